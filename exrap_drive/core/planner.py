@@ -1,0 +1,89 @@
+"""Exploration value v_R (eq. 11), graph distances in the TEKG, and the choice of eq. 12."""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from exrap_drive.core.types import Quad, Triple, Vocabulary
+
+
+class MemoryGraph:
+    """The TEKG as an undirected graph over entities, for the distance d of eq. 11.
+
+    Edges are the quadruples whose relation is a graph relation (location, topology);
+    state quadruples ("tv is off") hang off their source entity, so state values do not
+    become shortcuts between every object that is "off". The agent's edges are kept apart,
+    so G^z_t (the agent moved as skill z would move it) costs one multi-source BFS.
+    """
+
+    def __init__(self, triples: Iterable[Triple], vocab: Vocabulary):
+        self.vocab = vocab
+        self.adj: dict[str, set[str]] = {}
+        agent = vocab.agent
+        self.agent_neighbours: set[str] = set()
+        for tr in triples:
+            if tr.relation not in vocab.graph_relations:
+                continue
+            if tr.source == agent or tr.target == agent:
+                other = tr.target if tr.source == agent else tr.source
+                self.agent_neighbours.add(other)
+                continue
+            self.adj.setdefault(tr.source, set()).add(tr.target)
+            self.adj.setdefault(tr.target, set()).add(tr.source)
+        self._cache: dict[frozenset[str], dict[str, int]] = {}
+
+    def distances(self, neighbours: Iterable[str]) -> dict[str, int]:
+        """Hop distance from the agent, given the agent's neighbours, to every entity."""
+        key = frozenset(neighbours)
+        hit = self._cache.get(key)
+        if hit is not None:
+            return hit
+        dist = {self.vocab.agent: 0}
+        queue = deque()
+        for n in sorted(key):
+            if n not in dist:
+                dist[n] = 1
+                queue.append(n)
+        while queue:
+            u = queue.popleft()
+            du = dist[u] + 1
+            for v in self.adj.get(u, ()):
+                if v not in dist:
+                    dist[v] = du
+                    queue.append(v)
+        self._cache[key] = dist
+        return dist
+
+
+def mean_distance(quads: Sequence[Quad], dist: dict[str, int], vocab: Vocabulary) -> float | None:
+    """d of eq. 11: mean distance between the retrieved quadruples and the agent's entity.
+
+    A quadruple's distance is that of the nearer of its entities (its source only, for a state
+    quadruple). Quadruples the agent cannot reach in the graph are left out; None if none is
+    reachable.
+    """
+    total, n = 0, 0
+    for q in quads:
+        ends = (q.source,) if q.relation == vocab.state_relation else (q.source, q.target)
+        best = min((dist[e] for e in ends if e in dist), default=None)
+        if best is not None:
+            total += best
+            n += 1
+    return total / n if n else None
+
+
+def exploration_term(h: float, d_now: float | None, d_after: float | None) -> float:
+    """One query's term of eq. 11: H(P(q|G_t)) (1 - d(Phi_R(G^z_t,q)) / d(Phi_R(G_t,q)))."""
+    if d_now is None or d_after is None or d_now <= 0:
+        return 0.0
+    return h * (1.0 - d_after / d_now)
+
+
+def choose(totals: Sequence[float], rng: np.random.Generator) -> int:
+    """eq. 12: argmax of the integrated value, ties broken by the seeded generator."""
+    arr = np.asarray(totals, dtype=np.float64)
+    best = np.flatnonzero(arr >= arr.max() - 1e-9)
+    return int(best[0] if len(best) == 1 else rng.choice(best))

@@ -1,0 +1,1 @@
+"""Environments: the protocol, the household adapter, the SUMO delivery world, gymnasium ids."""

@@ -1,0 +1,143 @@
+"""The household adapter: joins home_sim to the ExRAP core."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from exrap_drive.core.types import Fact, Triple, Vocabulary
+from exrap_drive.envs.protocol import Observation, StepOutcome
+from exrap_drive.envs.tasks import Task
+from home_sim.catalog import ALIASES, BASE_ROOMS, EXTRA_ROOMS, FURNITURE, MOVABLES
+from home_sim.world import AGENT, House, HouseState, make_house
+
+SKILL_SECONDS = 1.0  # the household has no clock of its own: one skill is one second
+
+
+def home_vocabulary() -> Vocabulary:
+    furniture = {f.name: f for f in FURNITURE}
+    place_relation = {f.name: ("on" if f.surface else "inside") for f in FURNITURE
+                      if f.surface or f.container}
+    object_types = dict(ALIASES)
+    for m in MOVABLES:
+        for a in m.aliases:
+            object_types[a] = m.name
+    descriptions = {f.name: f.description for f in FURNITURE}
+    descriptions.update({m.name: m.description for m in MOVABLES})
+    return Vocabulary(
+        agent=AGENT,
+        entities=tuple(BASE_ROOMS + EXTRA_ROOMS) + tuple(furniture) + tuple(m.name for m in MOVABLES),
+        exclusive_groups=(frozenset({"on", "off"}), frozenset({"open", "closed"})),
+        state_relation="is",
+        location_relations={"on": "source", "inside": "source", "in": "source", "holds": "target"},
+        graph_relations=frozenset({"on", "inside", "in", "adjacent", "near", "holds"}),
+        object_types=object_types,
+        home_of={m.name: m.home for m in MOVABLES},
+        state_words={"on": "on", "off": "off", "open": "open", "opened": "open", "closed": "closed",
+                     "close": "closed", "shut": "closed"},
+        descriptions=descriptions,
+        place_relation=place_relation,
+    )
+
+
+def _fact(f: Fact) -> tuple[str, str, str, bool]:
+    return (f.subject, f.relation, f.value, f.negated)
+
+
+class HomeWorldModel:
+    """The household's skill dynamics for the core's planners (no access to the truth)."""
+
+    def __init__(self, house: House):
+        self.house = house
+
+    def belief(self, triples: Iterable[Triple]) -> HouseState:
+        h = self.house
+        state = HouseState(agent_room=h.rooms[0])
+        for s, r, o in triples:
+            if s == AGENT:
+                if r == "in":
+                    state.agent_room = o
+                elif r == "near":
+                    state.near = o
+                elif r == "holds":
+                    state.holding = o
+            elif r in ("on", "inside") and s in h.movables and o in h.spec:
+                state.place[s] = (r, o)
+            elif r == "is" and s in h.spec:
+                (state.power if o in ("on", "off") else state.door)[s] = o
+        return state
+
+    def predict(self, state: HouseState, skill: str) -> HouseState:
+        return self.house.apply(state, skill)
+
+    def cost_to_go(self, state: HouseState, fact: Fact) -> float:
+        return self.house.cost_to_go(state, _fact(fact))
+
+    def agent_triples(self, state: HouseState) -> list[Triple]:
+        return [Triple(*t) for t in self.house.agent_triples(state)]
+
+
+class HomeEnv:
+    """The household world for ExRAP: observation = the agent's room.
+
+    Args:
+        profile: "virtualhome" or "alfred" (the skill profile).
+    """
+
+    name = "home"
+
+    def __init__(self, profile: str = "virtualhome"):
+        self.profile = profile
+        self.vocab = home_vocabulary()
+        # The skill table is the same for every setting (gymnasium spaces must not change).
+        house, _ = make_house(0, profile)
+        self.skills = tuple(house.skills)
+        self.house: House | None = None
+        self.state: HouseState | None = None
+
+    def reset(self, seed: int, setting: int) -> None:
+        self.house, self.state = make_house(setting, profile=self.profile)
+        self.setting = setting
+        assert tuple(self.house.skills) == self.skills  # one skill table for every layout
+
+    def static(self) -> tuple[Triple, ...]:
+        return tuple(Triple(*t) for t in self.house.static_triples())
+
+    def observe(self) -> Observation:
+        triples, covers = self.house.observe(self.state)
+        adm = tuple(s for s in self.skills if self.house.admissible(self.state, s))
+        return Observation(tuple(Triple(*t) for t in triples), tuple(covers), adm)
+
+    def step(self, skill: str) -> StepOutcome:
+        if not self.house.admissible(self.state, skill):
+            return StepOutcome(False, SKILL_SECONDS)
+        self.state = self.house.apply(self.state, skill)
+        return StepOutcome(True, SKILL_SECONDS)
+
+    def world_model(self) -> HomeWorldModel:
+        return HomeWorldModel(self.house)
+
+    def truth(self) -> HouseState:
+        return self.state.copy()
+
+    def holds(self, fact: tuple[str, str, str, bool]) -> bool:
+        return self.house.holds(self.state, fact)
+
+    def set_condition(self, task: Task, truth: bool, rng: np.random.Generator) -> bool:
+        return self.house.set_fact(self.state, task.condition, truth, rng)
+
+    def snapshot(self) -> dict[str, Any]:
+        s = self.state
+        return {"agent_room": s.agent_room, "near": s.near, "holding": s.holding,
+                "place": {k: list(v) for k, v in sorted(s.place.items())},
+                "power": dict(sorted(s.power.items())), "door": dict(sorted(s.door.items()))}
+
+    def layout(self) -> dict[str, Any]:
+        h = self.house
+        return {"rooms": h.rooms, "adjacency": [list(p) for p in h.adjacency],
+                "furniture_room": dict(sorted(h.furniture_room.items()))}
+
+    def close(self) -> None:
+        pass

@@ -1,0 +1,1 @@
+"""Scenarios, schedules, metrics, the episode runner and sweeps."""

@@ -1,0 +1,162 @@
+"""Scenario files (TOML): what to run. Loaded into a frozen, checked dataclass."""
+
+from __future__ import annotations
+
+import tomllib
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from exrap_drive.core.config import ExrapConfig
+from exrap_drive.errors import InputError, ScenarioError
+from exrap_drive.experiments.schedules import Schedule, builtin_schedules
+
+ENVS = ("home", "drive")
+PROFILES = ("virtualhome", "alfred")
+RETRIEVERS = ("minilm", "lexical")
+
+_KEYS = {"env", "profile", "instructions", "scale", "steps", "seeds", "agent", "schedule",
+         "retriever", "schedules", "agent_config", "network", "traffic", "name", "description"}
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A resolved scenario.
+
+    Attributes:
+        path: the file it came from (paths inside resolve relative to it).
+        instructions: the instruction pool (sentences); `instruction_set` names a built-in
+            set when the file gave one.
+        scale: active instructions per episode, drawn from the pool by seed.
+        steps: skill steps per episode.
+        network: drive only, the network folder.
+        traffic: drive only, background-traffic options.
+    """
+
+    path: Path | None
+    env: str
+    profile: str = "virtualhome"
+    instructions: tuple[str, ...] = ()
+    instruction_set: str | None = None
+    scale: int = 5
+    steps: int = 150
+    seeds: int = 10
+    agent: str = "exrap"
+    schedule: str = "medium"
+    retriever: str = "minilm"
+    schedules: dict[str, Schedule] = field(default_factory=builtin_schedules)
+    agent_config: ExrapConfig = field(default_factory=ExrapConfig)
+    network: Path | None = None
+    traffic: dict[str, Any] = field(default_factory=dict)
+    name: str = ""
+
+    def resolved(self) -> dict[str, Any]:
+        """The scenario as plain data (recorded with every episode)."""
+        return {
+            "path": str(self.path) if self.path else None, "env": self.env, "profile": self.profile,
+            "instructions": list(self.instructions), "instruction_set": self.instruction_set,
+            "scale": self.scale, "steps": self.steps, "seeds": self.seeds, "agent": self.agent,
+            "schedule": self.schedule, "retriever": self.retriever,
+            "schedules": {k: v.describe() for k, v in sorted(self.schedules.items())},
+            "agent_config": asdict(self.agent_config),
+            "network": str(self.network) if self.network else None,
+            "traffic": dict(self.traffic), "name": self.name,
+        }
+
+
+def _need(data: dict, key: str, kind: type | tuple, where: str):
+    value = data[key]
+    if not isinstance(value, kind) or isinstance(value, bool) and kind is int:
+        names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
+        raise ScenarioError(f"{where}: field {key!r} must be {names}, got {value!r}")
+    return value
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and check a scenario file. Raises ScenarioError naming the file and field."""
+    path = Path(path)
+    if not path.is_file():
+        raise ScenarioError(f"scenario file {path} not found")
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{path}: malformed TOML: {exc}") from exc
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"{path}: unreadable: {exc}") from exc
+    return scenario_from_mapping(data, path)
+
+
+def scenario_from_mapping(data: dict[str, Any], path: Path | None = None) -> Scenario:
+    where = str(path) if path else "scenario"
+    unknown = sorted(set(data) - _KEYS)
+    if unknown:
+        raise ScenarioError(f"{where}: unknown field(s) {unknown}; accepted: {sorted(_KEYS)}")
+    if "env" not in data:
+        raise ScenarioError(f"{where}: field 'env' is required ({' or '.join(ENVS)})")
+    env = _need(data, "env", str, where)
+    if env not in ENVS:
+        raise ScenarioError(f"{where}: field 'env' must be one of {ENVS}, got {env!r}")
+    kw: dict[str, Any] = {"path": path, "env": env}
+    if "profile" in data:
+        kw["profile"] = _need(data, "profile", str, where)
+        if kw["profile"] not in PROFILES:
+            raise ScenarioError(f"{where}: field 'profile' must be one of {PROFILES}, got {kw['profile']!r}")
+    for key in ("scale", "steps", "seeds"):
+        if key in data:
+            kw[key] = _need(data, key, int, where)
+            if kw[key] < 1:
+                raise ScenarioError(f"{where}: field {key!r} must be >= 1, got {kw[key]}")
+    for key in ("agent", "schedule", "retriever", "name"):
+        if key in data:
+            kw[key] = _need(data, key, str, where)
+    if kw.get("retriever", "minilm") not in RETRIEVERS:
+        raise ScenarioError(f"{where}: field 'retriever' must be one of {RETRIEVERS}")
+    instr = data.get("instructions", env if env == "drive" else kw.get("profile", "virtualhome"))
+    if isinstance(instr, str):
+        kw["instruction_set"] = instr
+        kw["instructions"] = _builtin_instructions(instr, env, where)
+    elif isinstance(instr, list) and instr and all(isinstance(s, str) and s.strip() for s in instr):
+        kw["instructions"] = tuple(instr)
+    else:
+        raise ScenarioError(f"{where}: field 'instructions' must be a built-in set's name or a"
+                            " non-empty list of sentences")
+    schedules = builtin_schedules()
+    raw = data.get("schedules", {})
+    if not isinstance(raw, dict):
+        raise ScenarioError(f"{where}: [schedules] must be a table of tables")
+    for name, spec in raw.items():
+        if not isinstance(spec, dict) or set(spec) - {"period", "rate"}:
+            raise ScenarioError(f"{where}: [schedules.{name}] takes 'period' or 'rate' only")
+        try:
+            schedules[name] = Schedule(name, spec.get("period"), spec.get("rate"))
+        except InputError as exc:
+            raise ScenarioError(f"{where}: {exc}") from exc
+    kw["schedules"] = schedules
+    if "agent_config" in data:
+        if not isinstance(data["agent_config"], dict):
+            raise ScenarioError(f"{where}: [agent_config] must be a table")
+        try:
+            kw["agent_config"] = ExrapConfig.from_mapping(data["agent_config"], f"{where}: [agent_config]")
+        except (InputError, TypeError) as exc:
+            raise ScenarioError(str(exc)) from exc
+    if "network" in data:
+        net = Path(_need(data, "network", str, where))
+        kw["network"] = net if net.is_absolute() or path is None else (path.parent / net).resolve()
+    if "traffic" in data:
+        if not isinstance(data["traffic"], dict):
+            raise ScenarioError(f"{where}: [traffic] must be a table")
+        kw["traffic"] = dict(data["traffic"])
+    return Scenario(**kw)
+
+
+def _builtin_instructions(name: str, env: str, where: str) -> tuple[str, ...]:
+    if env == "home":
+        from home_sim.catalog import INSTRUCTION_SETS
+
+        sets = INSTRUCTION_SETS
+    else:
+        from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS as sets
+    if name not in sets:
+        raise ScenarioError(f"{where}: field 'instructions': unknown built-in set {name!r};"
+                            f" accepted: {sorted(sets)} or a list of sentences")
+    return tuple(sets[name])

@@ -1,0 +1,1 @@
+"""Who answers the "LLM" calls: the embedded reasoner (default) and language models."""

@@ -1,0 +1,1 @@
+"""Episode recording to MCAP (JSON messages with JSON Schema)."""

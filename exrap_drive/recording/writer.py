@@ -1,0 +1,70 @@
+"""The episode writer: one MCAP file per episode, flushed every step."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from exrap_drive.errors import RecordingError
+from exrap_drive.recording import topics
+
+
+def _dumps(obj: Any) -> bytes:
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False).encode()
+
+
+class EpisodeWriter:
+    """Writes one episode. Use as a context manager: the file is finished on any exit.
+
+    log_time is simulated time [ns]; publish_time equals it, so the recorded bytes depend on
+    the episode alone, not on the wall clock (timing lives on its own topic).
+    The writer flushes after every step, so a crash loses at most the step being written.
+    """
+
+    def __init__(self, path: Path, metadata: dict[str, str], scenario: dict[str, Any]):
+        from mcap.writer import CompressionType, Writer
+
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            self._fh = open(self.path, "wb")
+        except OSError as exc:
+            raise RecordingError(f"cannot write {self.path}: {exc}") from exc
+        self._w = Writer(self._fh, compression=CompressionType.ZSTD, chunk_size=1024 * 1024)
+        self._w.start(profile="", library="exrap-drive")
+        self._channels: dict[str, int] = {}
+        for topic, (name, schema) in topics.SCHEMAS.items():
+            sid = self._w.register_schema(name=name, encoding="jsonschema", data=_dumps(schema))
+            self._channels[topic] = self._w.register_channel(topic=topic, message_encoding="json",
+                                                             schema_id=sid)
+        self._w.add_metadata("episode", {k: str(v) for k, v in metadata.items()})
+        self._w.add_attachment(log_time=0, create_time=0, name="scenario.json",
+                               media_type="application/json", data=_dumps(scenario))
+        self._seq = 0
+        self._finished = False
+
+    def write(self, topic: str, sim_ns: int, message: dict[str, Any]) -> None:
+        self._w.add_message(channel_id=self._channels[topic], log_time=int(sim_ns),
+                            publish_time=int(sim_ns), data=_dumps(message), sequence=self._seq)
+        self._seq += 1
+
+    def end_step(self) -> None:
+        """Close the open chunk and push it to the file: a crash now loses nothing before."""
+        self._w.flush()
+
+    def add_metadata(self, name: str, data: dict[str, Any]) -> None:
+        self._w.add_metadata(name, {k: str(v) for k, v in data.items()})
+
+    def finish(self) -> None:
+        if self._finished:
+            return
+        self._finished = True
+        self._w.finish()
+        self._fh.close()
+
+    def __enter__(self) -> EpisodeWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.finish()
