@@ -27,10 +27,13 @@ class HouseState:
     place: dict[str, tuple[str, str]] = field(default_factory=dict)  # obj -> (on|inside, furniture)
     power: dict[str, str] = field(default_factory=dict)  # on | off
     door: dict[str, str] = field(default_factory=dict)  # open | closed
+    # Belief only: where an object of unknown place may be (receptacles not in view when the
+    # belief was formed). Empty in the true state.
+    candidates: tuple[str, ...] = ()
 
     def copy(self) -> HouseState:
         return HouseState(self.agent_room, self.near, self.holding, dict(self.place),
-                          dict(self.power), dict(self.door))
+                          dict(self.power), dict(self.door), self.candidates)
 
 
 class House:
@@ -102,6 +105,13 @@ class House:
         p = state.place.get(x)
         return self.furniture_room[p[1]] if p else None
 
+    def at(self, state: HouseState, furniture: str) -> bool:
+        """Near the furniture, or near an object standing on or in it."""
+        if state.near == furniture:
+            return True
+        p = state.place.get(state.near) if state.near else None
+        return p is not None and p[1] == furniture
+
     def admissible(self, state: HouseState, skill: str) -> bool:
         verb, _, arg = skill.partition(" ")
         spec = self.spec.get(arg)
@@ -119,10 +129,10 @@ class House:
             p = state.place.get(arg)
             if state.holding is not None or p is None:
                 return False
-            if state.near not in (arg, p[1]):
+            if state.near != arg and not self.at(state, p[1]):
                 return False
             return not (p[0] == "inside" and self.spec[p[1]].openable and state.door.get(p[1]) != "open")
-        if spec is None or state.near != arg:
+        if spec is None or not self.at(state, arg):
             return False
         if verb in ("switch", "toggle"):
             return spec.switchable
@@ -238,13 +248,13 @@ class House:
     # -- planning help (the dynamics are known; the state may be a belief) -------------------
     def reach(self, state: HouseState, x: str) -> float | None:
         """Skills until the agent is near x (or near the furniture that holds x)."""
-        if state.near == x or state.holding == x:
+        if state.near == x or state.holding == x or (x in self.spec and self.at(state, x)):
             return 0.0
         if x not in self.spec:
             p = state.place.get(x)
             if p is None:
                 return None
-            if state.near == p[1]:
+            if self.at(state, p[1]):
                 return 0.0
             x = p[1]
         if self.profile == "alfred":
@@ -267,9 +277,17 @@ class House:
             return self.reach(state, value) + dest + 1.0
         p = state.place.get(subject)
         if p is None:
-            return UNKNOWN_COST
+            if not state.candidates:
+                return UNKNOWN_COST
+            # Unknown place: the expected cost over the places it may be, equally likely.
+            total = 0.0
+            for f in state.candidates:
+                s = state.copy()
+                s.place[subject] = ("on" if self.spec[f].surface else "inside", f)
+                total += self.cost_to_go(s, fact)
+            return total / len(state.candidates)
         r = self.reach(state, subject)
-        grab = 1.0 + self._open_cost(state, p[1], p[0]) + (2.0 if state.holding else 0.0)
+        grab = 1.0 + self._open_cost(state, p[1], p[0]) + (1.0 if state.holding else 0.0)
         if self.profile == "alfred":
             move = 1.0
         else:

@@ -140,8 +140,9 @@ class ExrapAgent:
         if executions:
             retrieved = self.retriever.sample(current, [n_q + i for i in active], (self.episode.seed, t, EXPLOIT_KEY))
         demos = self.demos.retrieve(step.observation, cfg.demonstrations) if self.demos else ()
+        others = tuple(e for e in self.interpretation.executions if e.index not in set(active))
         v_t = self.reasoner.skill_values(SkillRequest(t, executions, retrieved, demos, skills,
-                                                      belief, self.world))
+                                                      belief, self.world, others))
         t3 = time.perf_counter()
 
         v_r = self._exploration(t, evals, current, belief, skills) if cfg.exploration else [0.0] * len(skills)
@@ -163,7 +164,14 @@ class ExrapAgent:
 
     def _exploration(self, t: int, evals: Sequence[QueryEvaluation], current: list[Quad],
                      belief: Any, skills: Sequence[str]) -> list[float]:
-        """v_R for each skill (eq. 11), over G_t and G^z_t with common random numbers."""
+        """v_R for each skill (eq. 11), over G_t and G^z_t with common random numbers.
+
+        Departure from the paper: d is the retrieval-weighted mean distance (each retrieved
+        quadruple weighted by its softmax weight exp(score / T)), not the plain mean. With
+        k = 12 most draws are weakly related context; their plain mean pins the agent to
+        whatever room it stands in (every step away raises the distance of that room's
+        quadruples), while the weighted mean follows the quadruples the query is about.
+        """
         vocab = self.vocab
         agent_now = set(self.memory.agent_triples())
         rest = [q for q in current if q.triple not in agent_now]
@@ -174,7 +182,7 @@ class ExrapAgent:
         base = {}
         for e in uncertain:
             draw = self.retriever.sample(current, [e.query], keys[e.query])
-            base[e.query] = mean_distance(draw, dist_now, vocab)
+            base[e.query] = mean_distance(draw, dist_now, vocab, self._weights(draw, e.query))
         out = []
         for z in skills:
             moved = self.world.agent_triples(self.world.predict(belief, z))
@@ -189,6 +197,11 @@ class ExrapAgent:
             value = 0.0
             for e in uncertain:
                 draw = self.retriever.sample(g_z, [e.query], keys[e.query])
-                value += exploration_term(e.entropy, base[e.query], mean_distance(draw, dist_z, vocab))
+                d_z = mean_distance(draw, dist_z, vocab, self._weights(draw, e.query))
+                value += exploration_term(e.entropy, base[e.query], d_z)
             out.append(value)
         return out
+
+    def _weights(self, draw: Sequence[Quad], query: int) -> list[float]:
+        scores = self.retriever.scores(draw, [query]) / self.retriever.temperature
+        return list(np.exp(scores - scores.max())) if len(draw) else []

@@ -58,28 +58,39 @@ class MemoryGraph:
         return dist
 
 
-def mean_distance(quads: Sequence[Quad], dist: dict[str, int], vocab: Vocabulary) -> float | None:
+def mean_distance(quads: Sequence[Quad], dist: dict[str, int], vocab: Vocabulary,
+                  weights: Sequence[float] | None = None) -> float | None:
     """d of eq. 11: mean distance between the retrieved quadruples and the agent's entity.
 
     A quadruple's distance is that of the nearer of its entities (its source only, for a state
     quadruple). Quadruples the agent cannot reach in the graph are left out; None if none is
-    reachable.
+    reachable. With `weights`, the mean is weighted (see ExrapAgent._exploration).
     """
-    total, n = 0, 0
-    for q in quads:
+    total, n = 0.0, 0.0
+    for i, q in enumerate(quads):
         ends = (q.source,) if q.relation == vocab.state_relation else (q.source, q.target)
         best = min((dist[e] for e in ends if e in dist), default=None)
         if best is not None:
-            total += best
-            n += 1
-    return total / n if n else None
+            w = 1.0 if weights is None else float(weights[i])
+            total += w * best
+            n += w
+    return total / n if n > 0 else None
 
 
-def exploration_term(h: float, d_now: float | None, d_after: float | None) -> float:
-    """One query's term of eq. 11: H(P(q|G_t)) (1 - d(Phi_R(G^z_t,q)) / d(Phi_R(G_t,q)))."""
+def exploration_term(h: float, d_now: float | None, d_after: float | None,
+                     clip: bool = True) -> float:
+    """One query's term of eq. 11: H(P(q|G_t)) (1 - d(Phi_R(G^z_t,q)) / d(Phi_R(G_t,q))).
+
+    Departure from the paper (clip=True): a negative term is clipped to 0, so moving away
+    from one query's region is not penalised. Unclipped, the ratio punishes a step away
+    (1 - 2.5/1.5 = -0.67) more than it rewards a step closer (1 - 0.5/1.5 = +0.33): from a
+    room between the regions of two queries every move scores below standing still, and the
+    agent stands still for the rest of the episode (seen in the household before this change).
+    """
     if d_now is None or d_after is None or d_now <= 0:
         return 0.0
-    return h * (1.0 - d_after / d_now)
+    term = h * (1.0 - d_after / d_now)
+    return max(term, 0.0) if clip else term
 
 
 def choose(totals: Sequence[float], rng: np.random.Generator) -> int:

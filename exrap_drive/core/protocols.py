@@ -48,6 +48,7 @@ class SkillRequest:
     skills: tuple[str, ...]
     belief: Any  # the world model's state as read off G_t
     world: WorldModel
+    others: tuple[Execution, ...] = ()  # executions not in E_t (a skill must not undo them)
 
 
 class WorldModel(Protocol):

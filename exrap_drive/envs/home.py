@@ -67,6 +67,7 @@ class HomeWorldModel:
                 state.place[s] = (r, o)
             elif r == "is" and s in h.spec:
                 (state.power if o in ("on", "off") else state.door)[s] = o
+        state.candidates = tuple(f for f in h.receptacles if h.furniture_room[f] != state.agent_room)
         return state
 
     def predict(self, state: HouseState, skill: str) -> HouseState:

@@ -9,10 +9,12 @@ answered as follows.
   P = 1/2 + (a - 1/2) exp(-2 lambda dt), a = 1 - eps or eps. Lambda is estimated online from
   the changes the agent itself observed: (changes + 1) / (entity-steps of exposure + 40).
   With nothing bearing on the query, the previous estimate decays one step.
-- Exploitation value: goal progress over the believed state: for each execution in E_t, the
-  drop in the world model's cost-to-go (shortest paths to the goal's entities over the
-  memory graph, admissible skills only) that the skill brings, plus a small bonus for each of
-  the retrieved demonstrations that took the same skill in a similar observation.
+- Exploitation value: goal progress over the believed state: for the execution in E_t
+  nearest to done (plus a tenth of the help to all of E_t), the drop in the world model's cost-to-go (shortest paths to the goal's entities over the
+  memory graph, admissible skills only) that the skill brings, minus what the skill would
+  undo of other executions believed done (switching off a TV another instruction wants on),
+  plus a small bonus for each of the retrieved demonstrations that took the same skill in a
+  similar observation.
 - Interpreter: the grammar interpreter with embedding grounding.
 """
 
@@ -37,6 +39,7 @@ class EmbeddedReasoner:
     EPS = 0.01  # confidence cap of a fresh observation
     RATE_PRIOR = (1.0, 40.0)  # pseudo-counts (changes, entity-steps): lambda_0 = 0.025/step
     DEMO_BONUS = 0.25  # v_T bonus when every retrieved demonstration took this skill
+    SHARED = 0.1  # weight of the summed progress over all of E_t (see skill_values)
 
     def __init__(self, vocab: Vocabulary, encoder: TextEncoder | None = None):
         self.vocab = vocab
@@ -110,6 +113,8 @@ class EmbeddedReasoner:
         world, belief = request.world, request.belief
         goals = [f for e in request.executions for f in e.goal]
         base = [world.cost_to_go(belief, f) for f in goals]
+        target = min(range(len(base)), key=lambda i: base[i]) if base else 0
+        done = [f for e in request.others for f in e.goal if world.cost_to_go(belief, f) == 0.0]
         demo_votes: dict[str, int] = {}
         for d in request.demonstrations:
             demo_votes[d.skill] = demo_votes.get(d.skill, 0) + 1
@@ -117,9 +122,16 @@ class EmbeddedReasoner:
         out = []
         for skill in request.skills:
             value = 0.0
-            if goals:
+            if goals or done:
                 after = world.predict(belief, skill)
-                value = sum(b - world.cost_to_go(after, f) for b, f in zip(base, goals))
+                progress = [b - world.cost_to_go(after, f) for b, f in zip(base, goals)]
+                if progress:
+                    # Progress toward the nearest task (least cost-to-go), plus a tenth of the
+                    # progress over all of E_t so skills that serve several tasks win ties.
+                    # A plain sum deadlocks (grabbing one of two objects to deliver fills the
+                    # hand the other needs) and a max cycles (put one down, pick it up again).
+                    value = progress[target] + self.SHARED * sum(progress)
+                value -= sum(world.cost_to_go(after, f) for f in done)
             value += self.DEMO_BONUS * demo_votes.get(skill, 0) / n_demo
             out.append(value)
         return out
