@@ -57,7 +57,7 @@ def save_demos(path: Path, trajectories: Sequence[Sequence[Demonstration]], meta
     """
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
-    with open(tmp, "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0) as fh:
+    with open(tmp, "wb") as raw, gzip.GzipFile(filename="", fileobj=raw, mode="wb", mtime=0) as fh:
         fh.write((json.dumps({"meta": meta}, sort_keys=True) + "\n").encode())
         for traj in trajectories:
             steps = [{"obs": sorted(list(tr) for tr in d.observation), "exe": list(d.executions),

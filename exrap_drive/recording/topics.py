@@ -19,8 +19,8 @@ _num = {"type": "number"}
 _int = {"type": "integer"}
 _nullable_num = {"type": ["number", "null"]}
 _str = {"type": "string"}
-_quad = {"type": "array", "items": [_str, _str, _str, _int], "minItems": 4, "maxItems": 4}
-_triple = {"type": "array", "items": [_str, _str, _str], "minItems": 3, "maxItems": 3}
+_quad = {"type": "array", "prefixItems": [_str, _str, _str, _int], "minItems": 4, "maxItems": 4}
+_triple = {"type": "array", "prefixItems": [_str, _str, _str], "minItems": 3, "maxItems": 3}
 
 SCHEMAS: dict[str, tuple[str, dict]] = {
     TASK_EVENTS: ("exrap.TaskEvent", {

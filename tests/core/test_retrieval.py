@@ -1,0 +1,78 @@
+import math
+
+import numpy as np
+import pytest
+
+from exrap_drive.core.retrieval import LexicalEncoder, Retriever, tokens
+from exrap_drive.core.types import Quad
+
+
+class FixedEncoder:
+    """Vectors by table, so similarities are known exactly."""
+
+    name = "fixed"
+
+    def __init__(self, table):
+        self.table = table
+
+    def encode(self, texts):
+        return np.array([self.table[t] for t in texts], dtype=np.float32)
+
+
+def _retriever(k=2, temperature=0.1):
+    table = {
+        "tv is off": [1.0, 0.0],
+        "tv is on": [0.9, math.sqrt(1 - 0.81)],  # cosine 0.9 with the directive
+        "apple on desk": [0.0, 1.0],  # cosine 0.0
+        "radio is off": [0.8, 0.6],  # cosine 0.8
+    }
+    return Retriever(FixedEncoder(table), ["tv is off"], k=k, temperature=temperature)
+
+
+def test_softmax_of_highest_similarity_by_hand():
+    r = _retriever()
+    quads = [Quad("tv", "is", "on", 1), Quad("radio", "is", "off", 2), Quad("apple", "on", "desk", 3)]
+    p = r.softmax(quads, [0])
+    z = np.exp(np.array([0.9, 0.8, 0.0]) / 0.1)
+    assert p == pytest.approx(z / z.sum(), rel=1e-5)
+    # e^9 / (e^9 + e^8 + 1) = 0.7310
+    assert p[0] == pytest.approx(0.7310, abs=1e-3)
+
+
+def test_sample_without_replacement_and_seeded():
+    r = _retriever(k=2)
+    quads = [Quad("tv", "is", "on", 1), Quad("radio", "is", "off", 2), Quad("apple", "on", "desk", 3)]
+    a = r.sample(quads, [0], (1, 2, 3))
+    assert len(set(a)) == 2
+    assert a == r.sample(quads, [0], (1, 2, 3))
+
+
+def test_first_draw_follows_the_softmax():
+    r = _retriever(k=1, temperature=0.1)
+    quads = [Quad("tv", "is", "on", 1), Quad("radio", "is", "off", 2), Quad("apple", "on", "desk", 3)]
+    firsts = [r.sample(quads, [0], (s,))[0].source for s in range(4000)]
+    share = firsts.count("tv") / len(firsts)
+    assert share == pytest.approx(0.7310, abs=0.03)
+
+
+def test_common_random_numbers_across_memories():
+    """Adding a quadruple changes a draw only where the memories differ."""
+    r = _retriever(k=1, temperature=10.0)  # nearly uniform, so the noise decides
+    base = [Quad("tv", "is", "on", 1), Quad("radio", "is", "off", 2)]
+    for seed in range(50):
+        a = r.sample(base, [0], (seed,))
+        b = r.sample(list(reversed(base)), [0], (seed,))
+        assert a == b  # order of the memory does not matter, ids do
+
+
+def test_lexical_encoder_cosine_by_hand():
+    enc = LexicalEncoder(["tv", "radio"])
+    v = enc.encode(["tv is off", "tv is on"])
+    # shared tokens "tv", "is"; tf-idf weights: idf(tv)=log(3/2)+1, idf(is)=idf(off)=idf(on)=log 3 + 1
+    a, b = math.log(3 / 2) + 1, math.log(3) + 1
+    expected = (a * a + b * b) / (a * a + 2 * b * b)
+    assert float(v[0] @ v[1]) == pytest.approx(expected, abs=1e-5)
+
+
+def test_tokens_strip_plurals():
+    assert tokens("Towels, plates and glass") == ["towel", "plate", "and", "glass"]

@@ -1,0 +1,82 @@
+"""The commands, run as a user runs them."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from exrap_drive.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "exrap_drive.cli", *args], capture_output=True,
+                          text=True, cwd=ROOT, timeout=600)
+
+
+def test_help_starts_fast():
+    r = _run("--help")
+    assert r.returncode == 0 and "run" in r.stdout and "demos" in r.stdout
+
+
+def test_run_writes_summary_and_one_mcap_per_episode(lexical_scenario, tmp_path):
+    out = tmp_path / "out"
+    r = _run("run", str(lexical_scenario), "--seeds", "2", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "seed 0:" in r.stdout and "seed 1:" in r.stdout and "SR" in r.stdout
+    s = json.loads((out / "summary.json").read_text())
+    for key in ("env", "agent", "reasoner", "schedule", "scale", "seeds", "sr_mean", "sr_ci95",
+                "ps_mean", "ps_ci95", "episodes"):
+        assert key in s
+    assert s["agent"] == "exrap" and s["reasoner"] == "embedded" and s["seeds"] == [0, 1]
+    for ep in s["episodes"]:
+        assert set(("seed", "sr", "ps", "ps_censored", "instances", "completed", "steps", "mcap")) <= set(ep)
+        assert Path(ep["mcap"]).is_file() and ep["steps"] == 30
+
+
+def test_default_output_goes_under_logs_beside_scenarios(lexical_scenario):
+    assert main(["run", str(lexical_scenario), "--seed", "1", "--steps", "5", "--agent", "random",
+                 "--quiet"]) == 0
+    logs = lexical_scenario.parent.parent / "logs" / "tiny-random-medium"
+    assert (logs / "summary.json").is_file() and (logs / "random-medium-seed1.mcap").is_file()
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--agent", "nobody"], "unknown agent 'nobody'"),
+    (["--schedule", "weekly"], "unknown schedule 'weekly'"),
+    (["--steps", "0"], "--steps"),
+])
+def test_bad_flags_exit_2_and_write_nothing(lexical_scenario, tmp_path, args, needle):
+    out = tmp_path / "never"
+    r = _run("run", str(lexical_scenario), "--out", str(out), *args)
+    assert r.returncode == 2 and needle in r.stderr
+    assert not out.exists()
+
+
+def test_bad_scenarios_exit_2_naming_the_culprit(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('env = "home"\nscale = [\n')
+    r = _run("run", str(bad), "--out", str(tmp_path / "o1"))
+    assert r.returncode == 2 and "bad.toml" in r.stderr and "malformed TOML" in r.stderr
+    r = _run("run", str(tmp_path / "missing.toml"), "--out", str(tmp_path / "o2"))
+    assert r.returncode == 2 and "missing.toml" in r.stderr and "not found" in r.stderr
+    bad.write_text('env = "home"\nscale = 2\ninstructions = ["If the radio is off, turn it on.",'
+                   ' "If the unicorn sings, dance."]\nretriever = "lexical"\n')
+    r = _run("run", str(bad), "--out", str(tmp_path / "o3"))
+    assert r.returncode == 2 and "If the unicorn sings, dance." in r.stderr
+    bad.write_text('env = "home"\nscale = "five"\n')
+    r = _run("run", str(bad), "--out", str(tmp_path / "o4"))
+    assert r.returncode == 2 and "'scale'" in r.stderr
+    assert not any((tmp_path / f"o{i}").exists() for i in range(1, 5))
+
+
+def test_demos_command_is_deterministic(tmp_path):
+    out = tmp_path / "demos.jsonl.gz"
+    assert main(["demos", "--env", "home", "--out", str(out), "--quiet"]) == 0
+    packaged = ROOT / "exrap_drive" / "data" / "demos" / "home-virtualhome.jsonl.gz"
+    assert out.read_bytes() == packaged.read_bytes()
