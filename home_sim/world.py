@@ -27,9 +27,9 @@ class HouseState:
     place: dict[str, tuple[str, str]] = field(default_factory=dict)  # obj -> (on|inside, furniture)
     power: dict[str, str] = field(default_factory=dict)  # on | off
     door: dict[str, str] = field(default_factory=dict)  # open | closed
-    # Belief only: where an object of unknown place may be (receptacles not in view when the
-    # belief was formed). Empty in the true state.
-    candidates: tuple[str, ...] = ()
+    # Belief only: where an object of unknown place may be, with weights (receptacles looked
+    # at long ago weigh more). Empty in the true state.
+    candidates: tuple[tuple[str, float], ...] = ()
 
     def copy(self) -> HouseState:
         return HouseState(self.agent_room, self.near, self.holding, dict(self.place),
@@ -279,13 +279,14 @@ class House:
         if p is None:
             if not state.candidates:
                 return UNKNOWN_COST
-            # Unknown place: the expected cost over the places it may be, equally likely.
-            total = 0.0
-            for f in state.candidates:
+            # Unknown place: the expected cost over the places it may be.
+            total = weight = 0.0
+            for f, w in state.candidates:
                 s = state.copy()
                 s.place[subject] = ("on" if self.spec[f].surface else "inside", f)
-                total += self.cost_to_go(s, fact)
-            return total / len(state.candidates)
+                total += w * self.cost_to_go(s, fact)
+                weight += w
+            return total / weight
         r = self.reach(state, subject)
         grab = 1.0 + self._open_cost(state, p[1], p[0]) + (1.0 if state.holding else 0.0)
         if self.profile == "alfred":

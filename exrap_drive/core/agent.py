@@ -175,13 +175,14 @@ class ExrapAgent:
         vocab = self.vocab
         agent_now = set(self.memory.agent_triples())
         rest = [q for q in current if q.triple not in agent_now]
+        current_c = self.retriever.candidates(current)
         graph = MemoryGraph((q.triple for q in current), vocab)
         dist_now = graph.distances(graph.agent_neighbours)
         uncertain = [e for e in evals if e.entropy > 1e-6]
         keys = {e.query: (self.episode.seed, t, e.query, EXPLORE_KEY) for e in uncertain}
         base = {}
         for e in uncertain:
-            draw = self.retriever.sample(current, [e.query], keys[e.query])
+            draw = self.retriever.sample(current_c, [e.query], keys[e.query])
             base[e.query] = mean_distance(draw, dist_now, vocab, self._weights(draw, e.query))
         out = []
         for z in skills:
@@ -190,7 +191,7 @@ class ExrapAgent:
                 out.append(0.0)
                 continue
             self.retriever.prepare(moved)
-            g_z = rest + [Quad(*tr, t + 1) for tr in moved]
+            g_z = self.retriever.candidates(rest + [Quad(*tr, t + 1) for tr in moved])
             nbrs = {tr.target if tr.source == vocab.agent else tr.source
                     for tr in moved if tr.relation in vocab.graph_relations}
             dist_z = graph.distances(nbrs)

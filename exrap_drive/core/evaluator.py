@@ -55,8 +55,10 @@ class QueryEvaluator:
     def evaluate(self, t: int, history_prev: Sequence[Quad],
                  history_now: Sequence[Quad]) -> list[QueryEvaluation]:
         """P(q|G_t) for every query, given G_1:t-1 and G_1:t as quadruples."""
+        history_now = self.retriever.candidates(history_now)
         if not self.temporal_consistency:
             return self._evaluate_plain(t, history_now)
+        history_prev = self.retriever.candidates(history_prev)
         reqs: list[ResponseRequest] = []
         draws: list[list[tuple[Quad, ...]]] = []
         for q in self.queries:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
 
@@ -54,8 +54,9 @@ class SkillRequest:
 class WorldModel(Protocol):
     """What an environment tells the core about its skills (dynamics, never the true state)."""
 
-    def belief(self, triples: Iterable[Triple]) -> Any:
-        """A state built from remembered triples (unknowns stay unknown)."""
+    def belief(self, triples: Mapping[Triple, int]) -> Any:
+        """A state built from G_t: remembered triples -> the step each was last observed
+        (unknowns stay unknown)."""
 
     def predict(self, state: Any, skill: str) -> Any:
         """The state after `skill`, assuming it succeeds."""

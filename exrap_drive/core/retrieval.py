@@ -115,11 +115,40 @@ def make_encoder(name: str, corpus: Sequence[str] = ()) -> TextEncoder:
     raise InputError(f"unknown retriever {name!r}; accepted: 'minilm', 'lexical'")
 
 
+class Candidates:
+    """A memory prepared for retrieval: its quadruples, their triple ids and cached scores.
+
+    Build it once per memory and step; every draw from it (ten per query for the prior,
+    one per skill for eq. 11) then costs one vectorised top-k.
+    """
+
+    def __init__(self, retriever: Retriever, quads: Sequence[Quad]):
+        self.quads = list(quads)
+        retriever.prepare([q.triple for q in self.quads])
+        self.ids = np.array([retriever.triple_id(q.triple) for q in self.quads], dtype=np.int64)
+        self._retriever = retriever
+        self._scores: dict[tuple[int, ...], np.ndarray] = {}
+
+    def __len__(self) -> int:
+        return len(self.quads)
+
+    def scores(self, directive_idx: Sequence[int]) -> np.ndarray:
+        key = tuple(directive_idx)
+        hit = self._scores.get(key)
+        if hit is None:
+            if len(self.ids):
+                hit = self._retriever.matrix()[self.ids][:, list(key)].max(axis=1)
+            else:
+                hit = np.zeros(0)
+            self._scores[key] = hit
+        return hit
+
+
 class Retriever:
     """Phi_R over a fixed set of directives (an agent's query and execution texts).
 
-    Each triple's text is embedded once and its similarities to every directive are cached,
-    so a retrieval costs a lookup and a partial sort over the candidates.
+    Each triple's text is embedded once and its similarities to every directive are cached
+    (one row per triple id), so a retrieval costs a row lookup and a partial sort.
     """
 
     def __init__(self, encoder: TextEncoder, directives: Sequence[str], k: int = 12,
@@ -129,51 +158,61 @@ class Retriever:
         self.temperature = temperature
         self.directives = list(directives)
         self._dir_vecs = encoder.encode(self.directives)
-        self._sims: dict[Triple, np.ndarray] = {}
         self._ids: dict[Triple, int] = {}
+        self._rows: list[np.ndarray] = []
+        self._matrix: np.ndarray | None = None
         self.embedded = 0
 
     def triple_id(self, tr: Triple) -> int:
         i = self._ids.get(tr)
         if i is None:
-            i = self._ids[tr] = len(self._ids)
+            self.prepare([tr])
+            i = self._ids[tr]
         return i
 
     def prepare(self, triples: Sequence[Triple]) -> None:
         """Embed, in one batch, the triples not seen before (in a stable order)."""
-        new = [tr for tr in dict.fromkeys(triples) if tr not in self._sims]
+        new = [tr for tr in dict.fromkeys(triples) if tr not in self._ids]
         if not new:
             return
         vecs = self.encoder.encode([tr.text() for tr in new])
         sims = vecs @ self._dir_vecs.T if len(self.directives) else np.zeros((len(new), 0))
         for tr, row in zip(new, sims):
-            self._sims[tr] = row.astype(np.float64)
-            self.triple_id(tr)
+            self._ids[tr] = len(self._rows)
+            self._rows.append(np.asarray(row, dtype=np.float64))
+        self._matrix = None
         self.embedded += len(new)
 
-    def scores(self, quads: Sequence[Quad], directive_idx: Sequence[int]) -> np.ndarray:
-        """Highest similarity of each quadruple to any of the given directives."""
-        self.prepare([q.triple for q in quads])
-        idx = list(directive_idx)
-        return np.array([self._sims[q.triple][idx].max() for q in quads], dtype=np.float64)
+    def matrix(self) -> np.ndarray:
+        if self._matrix is None:
+            self._matrix = np.vstack(self._rows) if self._rows else np.zeros((0, len(self.directives)))
+        return self._matrix
 
-    def sample(self, quads: Sequence[Quad], directive_idx: Sequence[int],
+    def candidates(self, quads: Sequence[Quad]) -> Candidates:
+        return quads if isinstance(quads, Candidates) else Candidates(self, quads)
+
+    def scores(self, quads: Sequence[Quad] | Candidates, directive_idx: Sequence[int]) -> np.ndarray:
+        """Highest similarity of each quadruple to any of the given directives."""
+        return self.candidates(quads).scores(directive_idx)
+
+    def sample(self, quads: Sequence[Quad] | Candidates, directive_idx: Sequence[int],
                key: Sequence[int]) -> tuple[Quad, ...]:
         """Draw min(k, len(quads)) quadruples without replacement, seeded by `key`.
 
         Returns them best-first; two calls with the same key over memories sharing triples
         make the same draw on those triples.
         """
-        if not quads:
+        cands = self.candidates(quads)
+        if not len(cands):
             return ()
-        score = self.scores(quads, directive_idx) / self.temperature
-        ids = np.array([self.triple_id(q.triple) for q in quads])
-        noise = np.random.default_rng(list(key)).gumbel(size=int(ids.max()) + 1)[ids]
+        score = cands.scores(directive_idx) / self.temperature
+        noise = np.random.default_rng(list(key)).gumbel(size=int(cands.ids.max()) + 1)[cands.ids]
         keyed = score + noise
-        k = min(self.k, len(quads))
-        top = np.argpartition(-keyed, k - 1)[:k] if k < len(quads) else np.arange(len(quads))
+        n = len(cands)
+        k = min(self.k, n)
+        top = np.argpartition(-keyed, k - 1)[:k] if k < n else np.arange(n)
         top = top[np.argsort(-keyed[top], kind="stable")]
-        return tuple(quads[i] for i in top)
+        return tuple(cands.quads[i] for i in top)
 
     def softmax(self, quads: Sequence[Quad], directive_idx: Sequence[int]) -> np.ndarray:
         """The retrieval distribution of the first draw (for tests and inspection)."""

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 import numpy as np
@@ -52,9 +52,15 @@ class HomeWorldModel:
     def __init__(self, house: House):
         self.house = house
 
-    def belief(self, triples: Iterable[Triple]) -> HouseState:
+    # An unseen object is as likely at any receptacle not looked at for this many steps; at one
+    # looked at more recently, proportionally less likely (it may have been moved there since).
+    STALE_STEPS = 20
+
+    def belief(self, triples: Mapping[Triple, int] | Iterable[Triple]) -> HouseState:
+        """The believed house from G_t (a mapping triple -> step last observed, or triples)."""
         h = self.house
         state = HouseState(agent_room=h.rooms[0])
+        seen = triples if isinstance(triples, Mapping) else {}
         for s, r, o in triples:
             if s == AGENT:
                 if r == "in":
@@ -67,7 +73,14 @@ class HomeWorldModel:
                 state.place[s] = (r, o)
             elif r == "is" and s in h.spec:
                 (state.power if o in ("on", "off") else state.door)[s] = o
-        state.candidates = tuple(f for f in h.receptacles if h.furniture_room[f] != state.agent_room)
+        now = max(seen.values(), default=0)
+        cands = []
+        for f in h.receptacles:
+            t_f = seen.get(Triple(f, "in", h.furniture_room[f]), 0)  # 0: never looked at
+            w = 1.0 if t_f == 0 else min(1.0, (now - t_f) / self.STALE_STEPS)
+            if w > 0 and h.furniture_room[f] != state.agent_room:
+                cands.append((f, w))
+        state.candidates = tuple(cands)
         return state
 
     def predict(self, state: HouseState, skill: str) -> HouseState:
