@@ -116,6 +116,9 @@ class HomeEnv:
         self.setting = setting
         assert tuple(self.house.skills) == self.skills  # one skill table for every layout
 
+    def set_tasks(self, tasks: list[Task]) -> None:
+        """The household needs no task knowledge: goals and conditions are plain facts."""
+
     def static(self) -> tuple[Triple, ...]:
         return tuple(Triple(*t) for t in self.house.static_triples())
 

@@ -177,6 +177,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     tasks = draw_tasks(rc.pool, sc.scale, seed, env.vocab)
     rng = np.random.default_rng([seed, 17])
     env.reset(seed, setting)
+    env.set_tasks(tasks)
     for task in tasks:  # initial conditions: each true with probability 1/2
         env.set_condition(task, bool(rng.random() < 0.5), rng)
     world = env.world_model()

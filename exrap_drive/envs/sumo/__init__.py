@@ -1,0 +1,1 @@
+"""The SUMO delivery world: network folders, skills on libsumo, the delivery task."""

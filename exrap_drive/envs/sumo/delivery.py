@@ -1,0 +1,419 @@
+"""The delivery world on SUMO (libsumo, headless): drive skills, load/unload, calls.
+
+Skills: `turn_left`, `turn_right`, `go_straight` take the ego from its edge through the next
+junction onto the chosen outgoing edge and end when it enters that edge; `load` and `unload`
+are a timed parkingArea stop at the building on the current edge (goods and calls live in
+Python: TraCI has no container domain). A call is seen only from near the building: on the
+current edge or on the edges out of the junction ahead.
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from exrap_drive.core.types import Fact, Triple, Vocabulary
+from exrap_drive.envs.protocol import Observation, StepOutcome
+from exrap_drive.envs.sumo.network import RoadNetwork, background_routes, load_network, sumo_home
+from exrap_drive.envs.tasks import Task
+from exrap_drive.errors import NetworkError
+
+EGO = "ego"
+SKILLS = ("turn_left", "turn_right", "go_straight", "load", "unload")
+DRIVE_CAP_S = 180.0  # a drive skill that has not entered its edge by then is reported capped
+STOP_CAP_S = 120.0
+STOP_S = 20  # parking stop duration of load / unload [s]
+WARMUP_S = 60  # background traffic fills the network before the ego departs [s]
+UNKNOWN_COST = 40.0
+DEFAULT_BUILDINGS = ("green", "red", "blue", "yellow", "white", "black", "orange", "purple")
+
+
+def _instructions(buildings: tuple[str, ...]) -> list[str]:
+    """16 delivery instructions: each building sends to two others, in several phrasings."""
+    n = len(buildings)
+    forms = ("If the {a} building calls, load the goods from the {a} building to the {b} building.",
+             "When the {a} building calls, deliver the goods from the {a} building to the {b} building.",
+             "Whenever the {a} building calls, take the goods from the {a} building to the {b} building.",
+             "If the {a} building is calling, bring the goods from the {a} building to the {b} building.")
+    out = []
+    for i, a in enumerate(buildings):
+        for j, step in enumerate((1, 3)):
+            b = buildings[(i + step) % n]
+            out.append(forms[(2 * i + j) % len(forms)].format(a=a, b=b))
+    return out
+
+
+DRIVE_INSTRUCTION_SETS = {"drive": _instructions(DEFAULT_BUILDINGS)}
+
+
+def goods_of(building: str) -> str:
+    return f"goods_{building}"
+
+
+def drive_vocabulary(net: RoadNetwork) -> Vocabulary:
+    names = tuple(sorted(net.buildings))
+    return Vocabulary(
+        agent=EGO,
+        entities=names + tuple(goods_of(b) for b in names) + tuple(net.edges),
+        exclusive_groups=(frozenset({"calling", "idle"}),),
+        state_relation="is",
+        location_relations={"at": "source", "carries": "target", "on": "source"},
+        graph_relations=frozenset({"leads_to", "on", "at", "carries"}),
+        object_types={f"{b} building": b for b in names} | {f"{b}'s building": b for b in names},
+        state_words={"calls": "calling", "calling": "calling", "called": "calling", "idle": "idle",
+                     "quiet": "idle"},
+        descriptions={b: f"the {b} building" for b in names},
+        place_relation={b: "at" for b in names},
+        cargo_of={b: goods_of(b) for b in names},
+    )
+
+
+@dataclass
+class DriveState:
+    """What changes; as a belief, missing keys are unknown."""
+
+    edge: str
+    before: tuple[str, ...] = ()  # buildings still ahead on the edge (a stop is possible)
+    cargo: frozenset[str] = frozenset()
+    goods_at: dict[str, str] = field(default_factory=dict)
+    calls: dict[str, str] = field(default_factory=dict)
+
+    def copy(self) -> DriveState:
+        return DriveState(self.edge, self.before, self.cargo, dict(self.goods_at), dict(self.calls))
+
+
+class DriveWorldModel:
+    """Skill dynamics over the road topology (for the core's planners and the oracle)."""
+
+    def __init__(self, net: RoadNetwork):
+        self.net = net
+
+    def belief(self, triples: Mapping[Triple, int] | Iterable[Triple]) -> DriveState:
+        s = DriveState(edge=self.net.edges[0])
+        before = []
+        cargo = set()
+        for a, r, b in triples:
+            if a == EGO and r == "on":
+                s.edge = b
+            elif a == EGO and r == "before":
+                before.append(b)
+            elif a == EGO and r == "carries":
+                cargo.add(b)
+            elif r == "at" and b in self.net.buildings:
+                s.goods_at[a] = b
+            elif r == "is":
+                s.calls[a] = b
+        s.before, s.cargo = tuple(sorted(before)), frozenset(cargo)
+        return s
+
+    def predict(self, state: DriveState, skill: str) -> DriveState:
+        s = state.copy()
+        net = self.net
+        if skill in ("load", "unload"):
+            b = net.building_on.get(s.edge)
+            if b is None or b not in s.before:
+                return s
+            if skill == "load":
+                here = {g for g, at in s.goods_at.items() if at == b}
+                s.cargo = s.cargo | here
+                for g in here:
+                    del s.goods_at[g]
+            else:
+                for g in s.cargo:
+                    s.goods_at[g] = b
+                s.cargo = frozenset()
+            s.before = tuple(x for x in s.before if x != b)
+            return s
+        nxt = net.turns.get(s.edge, {}).get(skill)
+        if nxt is None:
+            return s
+        s.edge = nxt
+        s.before = (net.building_on[nxt],) if nxt in net.building_on else ()
+        return s
+
+    def _reach(self, state: DriveState, building: str) -> float:
+        """Skills until a stop at `building` is possible."""
+        target = self.net.buildings[building].edge
+        if state.edge == target and building in state.before:
+            return 0.0
+        return float(self.net.hops[state.edge].get(target, UNKNOWN_COST))
+
+    def cost_to_go(self, state: DriveState, fact: Fact) -> float:
+        goods, rel, dest = fact.subject, fact.relation, fact.value
+        if rel == "is":  # a call state: only the world changes it
+            return 0.0 if state.calls.get(goods) == dest else UNKNOWN_COST
+        if state.goods_at.get(goods) == dest:
+            return 0.0
+        if goods in state.cargo:
+            return self._reach(state, dest) + 1.0
+        src = state.goods_at.get(goods)
+        if src is None:
+            return UNKNOWN_COST
+        via = state.copy()
+        via.edge, via.before = self.net.buildings[src].edge, ()
+        return self._reach(state, src) + 1.0 + self._reach(via, dest) + 1.0
+
+    def agent_triples(self, state: DriveState) -> list[Triple]:
+        out = [Triple(EGO, "on", state.edge)]
+        out += [Triple(EGO, "before", b) for b in state.before]
+        out += [Triple(EGO, "carries", g) for g in sorted(state.cargo)]
+        return out
+
+
+class DeliveryEnv:
+    """A delivery vehicle in SUMO serving calls from coloured buildings.
+
+    Args:
+        network: the network folder, read and checked.
+        traffic_period: randomTrips' -p (a vehicle every P seconds); 1.5 gives ~70 vehicles on
+            grid5x5.
+        horizon_s: simulated seconds of background traffic to generate.
+        gui: run sumo-gui through TraCI instead of libsumo (needs a display).
+    """
+
+    name = "drive"
+
+    def __init__(self, network: RoadNetwork, traffic_period: float = 1.5, horizon_s: int = 7200,
+                 gui: bool = False):
+        self.net = network
+        self.vocab = drive_vocabulary(network)
+        self.skills = SKILLS
+        self.traffic_period = traffic_period
+        self.horizon_s = horizon_s
+        self.gui = gui
+        self._sumo = None
+        self.state: DriveState | None = None
+        self.deliveries: dict[str, str] = {}
+        self.sim_s = 0.0
+
+    @classmethod
+    def from_scenario(cls, scenario) -> DeliveryEnv:
+        folder = scenario.network or (Path(__file__).resolve().parents[3] / "networks" / "grid5x5")
+        net = load_network(folder)
+        env = cls(net, **_traffic_options(scenario.traffic, scenario.path))
+        env.check_instructions(scenario.instructions, where=str(scenario.path or "scenario"))
+        return env
+
+    def check_instructions(self, instructions: Iterable[str], where: str) -> None:
+        """A building named in an instruction must stand in the network (checked before SUMO)."""
+        for text in instructions:
+            for word in re.findall(r"\b(\w+)(?:'s)? building\b", text.lower()):
+                if word not in self.net.buildings:
+                    raise NetworkError(
+                        f"{where}: instruction {text!r} names the {word} building, which is not in "
+                        f"network {self.net.folder} (buildings: {', '.join(sorted(self.net.buildings))})")
+
+    # -- lifecycle -------------------------------------------------------------------------
+    def set_tasks(self, tasks: list[Task]) -> None:
+        self.deliveries = {g[0]: g[2] for t in tasks for g in t.goal}
+
+    def reset(self, seed: int, setting: int) -> None:
+        self.close()
+        routes = background_routes(self.net, setting, self.horizon_s, self.traffic_period)
+        self._sumo = importlib.import_module("traci" if self.gui else "libsumo")
+        binary = str(Path(sumo_home()) / "bin" / ("sumo-gui" if self.gui else "sumo"))
+        cmd = [binary, "-n", str(self.net.net_file), "-r", str(routes), "-a", str(self.net.add_file),
+               "--no-step-log", "--no-warnings", "--duration-log.disable", "--seed", str(setting),
+               "--step-length", "1", "--time-to-teleport", "300"]
+        if self.gui:
+            cmd += ["--start", "--quit-on-end"]
+        self._sumo.start(cmd)
+        sim = self._sumo
+        for _ in range(WARMUP_S):
+            sim.simulationStep()
+        rng = np.random.default_rng([setting, 5])
+        starts = [e for e in self.net.edges if self.net.turns.get(e)]
+        start = starts[int(rng.integers(len(starts)))]
+        nxt = sorted(self.net.turns[start].values())[0]
+        sim.route.add("ego_route", [start, nxt])
+        sim.vehicle.add(EGO, "ego_route", departPos="0", departSpeed="0")
+        sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+        for _ in range(300):
+            sim.simulationStep()
+            if EGO in sim.vehicle.getIDList():
+                break
+        else:
+            raise RuntimeError(f"the ego could not enter the network on edge {start}")
+        self.sim_s = 0.0
+        self._t0 = sim.simulation.getTime()
+        edge = self._edge()
+        self.state = DriveState(edge, self._ahead(edge))
+
+    def close(self) -> None:
+        if self._sumo is not None:
+            try:
+                self._sumo.close()
+            except Exception:  # noqa: BLE001 (already closed)
+                pass
+            self._sumo = None
+
+    # -- helpers ---------------------------------------------------------------------------
+    def _edge(self) -> str:
+        return self._sumo.vehicle.getRoadID(EGO)
+
+    def _ahead(self, edge: str) -> tuple[str, ...]:
+        b = self.net.building_on.get(edge)
+        if b is None:
+            return ()
+        pos = self._sumo.vehicle.getLanePosition(EGO)
+        return (b,) if pos + 10.0 < self.net.buildings[b].start_m else ()
+
+    def _tick(self) -> None:
+        self._sumo.simulationStep()
+        if EGO not in self._sumo.vehicle.getIDList():
+            raise RuntimeError("the ego left the simulation (teleported off or route ended)")
+
+    def _now(self) -> float:
+        return self._sumo.simulation.getTime() - self._t0
+
+    # -- protocol --------------------------------------------------------------------------
+    def static(self) -> tuple[Triple, ...]:
+        out = [Triple(e, "leads_to", n) for e in self.net.edges for n in sorted(self.net.turns[e].values())]
+        out += [Triple(b.name, "on", b.edge) for b in sorted(self.net.buildings.values(), key=lambda b: b.name)]
+        return tuple(out)
+
+    def visible_buildings(self) -> list[str]:
+        s = self.state
+        edges = [s.edge] + sorted(self.net.turns.get(s.edge, {}).values())
+        return [self.net.building_on[e] for e in edges if e in self.net.building_on]
+
+    def observe(self) -> Observation:
+        s = self.state
+        triples = [Triple(EGO, "on", s.edge)]
+        triples += [Triple(EGO, "before", b) for b in s.before]
+        triples += [Triple(EGO, "carries", g) for g in sorted(s.cargo)]
+        seen = self.visible_buildings()
+        for b in seen:
+            triples.append(Triple(b, "is", s.calls.get(b, "idle")))
+        for g, b in sorted(s.goods_at.items()):
+            if b in seen:
+                triples.append(Triple(g, "at", b))
+        return Observation(tuple(triples), tuple(seen), tuple(z for z in SKILLS if self._admissible(z)))
+
+    def _admissible(self, skill: str) -> bool:
+        s = self.state
+        if skill in ("load", "unload"):
+            b = self.net.building_on.get(s.edge)
+            if b is None or b not in s.before:
+                return False
+            if skill == "load":
+                return any(at == b for at in s.goods_at.values())
+            return bool(s.cargo)
+        return skill in self.net.turns.get(s.edge, {})
+
+    def step(self, skill: str) -> StepOutcome:
+        if not self._admissible(skill):
+            return StepOutcome(False, 0.0)
+        start = self._now()
+        capped = self._stop(skill) if skill in ("load", "unload") else self._drive(skill)
+        return StepOutcome(True, self._now() - start, capped)
+
+    def _drive(self, skill: str) -> bool:
+        sim, s = self._sumo, self.state
+        nxt = self.net.turns[s.edge][skill]
+        cont = sorted(self.net.turns.get(nxt, {}).values()) or [nxt]
+        sim.vehicle.setRoute(EGO, [s.edge, nxt] + ([cont[0]] if cont[0] != nxt else []))
+        t0 = self._now()
+        capped = False
+        while True:
+            self._tick()
+            road = self._edge()
+            if road == nxt:
+                break
+            if not road.startswith(":") and road not in (s.edge, nxt):  # teleported on
+                nxt = road
+                break
+            if self._now() - t0 >= DRIVE_CAP_S:
+                capped = True
+                break
+        s.edge = self._edge() if not self._edge().startswith(":") else s.edge
+        s.before = self._ahead(s.edge)
+        return capped
+
+    def _stop(self, skill: str) -> bool:
+        sim, s = self._sumo, self.state
+        b = self.net.building_on[s.edge]
+        cont = sorted(self.net.turns.get(s.edge, {}).values())
+        if cont:
+            sim.vehicle.setRoute(EGO, [s.edge, cont[0]])
+        sim.vehicle.setParkingAreaStop(EGO, b, duration=STOP_S)
+        t0 = self._now()
+        stopped = capped = False
+        while True:
+            self._tick()
+            parked = sim.vehicle.isStoppedParking(EGO)
+            if parked:
+                stopped = True
+            elif stopped:
+                break
+            if self._now() - t0 >= STOP_CAP_S:
+                capped = True
+                break
+        if stopped:
+            if skill == "load":
+                here = {g for g, at in s.goods_at.items() if at == b}
+                s.cargo = s.cargo | here
+                for g in here:
+                    del s.goods_at[g]
+            else:
+                for g in sorted(s.cargo):
+                    s.goods_at[g] = b
+                    src = g[len("goods_"):]
+                    if self.deliveries.get(g) == b and s.calls.get(src) == "calling":
+                        s.calls[src] = "idle"  # the call is served
+                s.cargo = frozenset()
+        s.before = tuple(x for x in s.before if x != b)
+        if not self._edge().startswith(":"):
+            s.edge = self._edge()
+        return capped or not stopped
+
+    def world_model(self) -> DriveWorldModel:
+        return DriveWorldModel(self.net)
+
+    def truth(self) -> DriveState:
+        return self.state.copy()
+
+    def holds(self, fact: tuple[str, str, str, bool]) -> bool:
+        subject, rel, value, negated = fact
+        s = self.state
+        truth = s.calls.get(subject, "idle") == value if rel == "is" else s.goods_at.get(subject) == value
+        return truth != negated
+
+    def set_condition(self, task: Task, truth: bool, rng: np.random.Generator) -> bool:
+        b, rel, value, negated = task.condition
+        if rel != "is" or b not in self.net.buildings:
+            return False
+        s = self.state
+        calling = truth != negated if value == "calling" else truth == negated
+        s.calls[b] = "calling" if calling else "idle"
+        g = goods_of(b)
+        if calling and g not in s.cargo:
+            s.goods_at[g] = b  # fresh goods wait at the caller
+        elif not calling and s.goods_at.get(g) == b:
+            del s.goods_at[g]
+        return True
+
+    def snapshot(self) -> dict[str, Any]:
+        s = self.state
+        out = {"edge": s.edge, "cargo": sorted(s.cargo), "goods_at": dict(sorted(s.goods_at.items())),
+               "calls": dict(sorted(s.calls.items())), "sim_s": round(self._now(), 3)}
+        if self._sumo is not None:
+            x, y = self._sumo.vehicle.getPosition(EGO)
+            out["ego_xy"] = [round(x, 2), round(y, 2)]
+            out["ego_angle"] = round(self._sumo.vehicle.getAngle(EGO), 2)
+            out["vehicles"] = len(self._sumo.vehicle.getIDList())
+        return out
+
+
+def _traffic_options(traffic: dict, path) -> dict:
+    allowed = {"period": "traffic_period", "horizon_s": "horizon_s", "gui": "gui"}
+    unknown = sorted(set(traffic) - set(allowed))
+    if unknown:
+        raise NetworkError(f"{path}: [traffic] unknown key(s) {unknown}; accepted: {sorted(allowed)}")
+    return {allowed[k]: v for k, v in traffic.items()}
