@@ -39,6 +39,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         if n < 1:
             raise InputError(f"--seeds must be >= 1, got {n}")
         seeds = list(range(n))
+    if args.gui:
+        if sc.env != "drive":
+            raise InputError("--gui is for drive scenarios (it runs sumo-gui through TraCI)")
+        from dataclasses import replace
+
+        sc = replace(sc, traffic={**sc.traffic, "gui": True})
     rc = prepare(sc, agent, schedule)
     out = Path(args.out) if args.out else _default_out(Path(args.scenario),
                                                        f"{Path(args.scenario).stem}-{agent}-{schedule}")
@@ -63,6 +69,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         episodes.append(ep)
         say(f"seed {seed}: SR {fmt(ep['sr'], True)} ({ep['completed']}/{ep['instances']}) "
             f"PS {fmt(ep['ps'])} PS* {fmt(ep['ps_censored'])} [{time.perf_counter() - t0:.1f} s] {path.name}")
+    rc.env.close()
     summary = summarize(rc, agent, schedule, episodes)
     summary["failed"] = failed
     write_json(out / "summary.json", summary)
@@ -96,6 +103,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--steps", type=int, help="skill steps per episode")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>)")
     r.add_argument("--quiet", action="store_true", help="print the summary only")
+    r.add_argument("--gui", action="store_true",
+                   help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
     d = sub.add_parser("demos", help="(re)generate the expert dataset from the oracle")
     d.add_argument("--env", choices=["home", "drive"], required=True)

@@ -80,3 +80,35 @@ def test_demos_command_is_deterministic(tmp_path):
     assert main(["demos", "--env", "home", "--out", str(out), "--quiet"]) == 0
     packaged = ROOT / "exrap_drive" / "data" / "demos" / "home-virtualhome.jsonl.gz"
     assert out.read_bytes() == packaged.read_bytes()
+
+
+def _payloads(path):
+    from exrap_drive.recording import topics
+    from exrap_drive.recording.reader import read_messages
+
+    return [(m.topic, m.log_time, m.data) for m in read_messages(path)
+            if m.topic not in topics.WALL_CLOCK_TOPICS]
+
+
+def test_determinism_across_processes(lexical_scenario, tmp_path):
+    """Same scenario, agent and seed in two processes with different hash seeds: same bytes."""
+    import os
+
+    outs = []
+    for h in ("1", "2"):
+        out = tmp_path / f"h{h}"
+        r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(lexical_scenario),
+                            "--seed", "5", "--out", str(out), "--quiet"], capture_output=True, text=True,
+                           cwd=ROOT, env={**os.environ, "PYTHONHASHSEED": h}, timeout=600)
+        assert r.returncode == 0, r.stderr
+        outs.append(_payloads(out / "exrap-medium-seed5.mcap"))
+    assert len(outs[0]) > 50 and outs[0] == outs[1]
+
+
+def test_network_regeneration_is_deterministic(tmp_path):
+    from exrap_drive.envs.sumo.netgen import main as netgen
+
+    netgen(["--out", str(tmp_path)])
+    for name in ("grid5x5", "grid4x4"):
+        for f in (f"{name}.net.xml", "buildings.add.xml"):
+            assert (tmp_path / name / f).read_bytes() == (ROOT / "networks" / name / f).read_bytes(), f

@@ -199,7 +199,7 @@ class ExrapAgent:
             for e in uncertain:
                 draw = self.retriever.sample(g_z, [e.query], keys[e.query])
                 d_z = mean_distance(draw, dist_z, vocab, self._weights(draw, e.query))
-                value += exploration_term(e.entropy, base[e.query], d_z)
+                value += exploration_term(e.entropy, base[e.query], d_z, self.config.explore_clip)
             out.append(value)
         return out
 

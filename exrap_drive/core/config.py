@@ -32,6 +32,12 @@ class ExrapConfig:
     # Not in the paper: the smallest entropy increase [bits] the fallback projection enforces
     # when no sample meets the temporal-consistency constraint (eq. 6).
     entropy_margin: float = 1e-3
+    # Not in the paper: clip each query's eq. 11 term at 0 (see planner.exploration_term).
+    # Where the agent can stand still (the household), the unclipped ratio traps it in a room
+    # between two queries' regions for good; on roads every skill moves the ego and the
+    # unclipped form explores better, so scenarios/drive.toml turns the clip off. Measured
+    # figures for both worlds are in the README.
+    explore_clip: bool = True
     temporal_consistency: bool = True  # off in the exrap-tc ablation
     exploration: bool = True  # off in the exrap-exp ablation
     memory: bool = True  # off in the exrap-ma ablation

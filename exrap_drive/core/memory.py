@@ -66,8 +66,9 @@ class TEKG:
 
     def __init__(self, vocab: Vocabulary, static: Iterable[Triple] = ()):
         self.vocab = vocab
-        self.static: frozenset[Triple] = frozenset(static)
-        self.current: dict[Triple, int] = {tr: 0 for tr in self.static}
+        ordered = list(dict.fromkeys(static))  # keep the given order: it fixes triple ids
+        self.static: frozenset[Triple] = frozenset(ordered)
+        self.current: dict[Triple, int] = {tr: 0 for tr in ordered}
         self.history: dict[Triple, int] = dict(self.current)
         self._entity_seen: dict[str, int] = {}
         self._by_source: dict[str, set[Triple]] = {}
@@ -115,17 +116,19 @@ class TEKG:
             loc = vocab.located(new)
             if loc is not None:
                 located_now.add(loc)
+        # Sets are walked in sorted order: the order of drops and absences reaches the
+        # history's order, hence the retriever's triple ids (and so every seeded draw).
         for new in obs:
-            for old in self._candidates(new):
+            for old in sorted(self._candidates(new)):
                 if old in self.static or not contradicts(old, new, vocab):
                     continue
                 self._drop(old, report)
                 if old.source != vocab.agent and old.target != vocab.agent:
                     report.changes.add(vocab.located(old) or old.source)
-        covered = set(covers)
+        covered = sorted(set(covers))
         if covered:
             for place in covered:
-                for old in list(self._placed_at(place)):
+                for old in sorted(self._placed_at(place)):
                     loc = vocab.located(old)
                     if old in self.static or loc in located_now or loc == vocab.agent:
                         continue

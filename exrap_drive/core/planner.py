@@ -11,7 +11,9 @@ from exrap_drive.core.types import Quad, Triple, Vocabulary
 
 
 class MemoryGraph:
-    """The TEKG as an undirected graph over entities, for the distance d of eq. 11.
+    """The TEKG as a graph over entities, for the distance d of eq. 11.
+
+    Relations are followed both ways, except the vocabulary's directed relations (roads).
 
     Edges are the quadruples whose relation is a graph relation (location, topology);
     state quadruples ("tv is off") hang off their source entity, so state values do not
@@ -32,7 +34,8 @@ class MemoryGraph:
                 self.agent_neighbours.add(other)
                 continue
             self.adj.setdefault(tr.source, set()).add(tr.target)
-            self.adj.setdefault(tr.target, set()).add(tr.source)
+            if tr.relation not in vocab.directed_relations:
+                self.adj.setdefault(tr.target, set()).add(tr.source)
         self._cache: dict[frozenset[str], dict[str, int]] = {}
 
     def distances(self, neighbours: Iterable[str]) -> dict[str, int]:
@@ -86,6 +89,7 @@ def exploration_term(h: float, d_now: float | None, d_after: float | None,
     (1 - 2.5/1.5 = -0.67) more than it rewards a step closer (1 - 0.5/1.5 = +0.33): from a
     room between the regions of two queries every move scores below standing still, and the
     agent stands still for the rest of the episode (seen in the household before this change).
+    ExrapConfig.explore_clip chooses; the drive scenario uses the unclipped paper form.
     """
     if d_now is None or d_after is None or d_now <= 0:
         return 0.0

@@ -104,6 +104,8 @@ class Vocabulary:
         place_relation: place entity -> the relation that puts things there ("inside" for a
             cabinet, "on" for a desk, "at" for a building).
         cargo_of: place -> the goods it sends ("green" -> "goods_green"), for delivery worlds.
+        directed_relations: graph relations that can only be followed from source to target
+            (a road "leads_to" the next; one cannot drive it backwards).
     """
 
     agent: str
@@ -118,6 +120,7 @@ class Vocabulary:
     descriptions: dict[str, str] = field(default_factory=dict)
     place_relation: dict[str, str] = field(default_factory=dict)
     cargo_of: dict[str, str] = field(default_factory=dict)
+    directed_relations: frozenset[str] = frozenset()
 
     def group_of(self, value: str) -> frozenset[str] | None:
         for group in self.exclusive_groups:

@@ -158,6 +158,46 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str) -> RunContext:
     return RunContext(scenario, env, pool, ctx, reasoner.name)
 
 
+class EpisodeWorld:
+    """The world side of an episode: the environment, its tasks, the schedule's toggles and
+    the task bookkeeping. The runner and the gymnasium environments both drive it."""
+
+    def __init__(self, env, tasks: list[Task], schedule, seed: int, setting: int):
+        self.env, self.tasks, self.schedule = env, tasks, schedule
+        self.seed, self.setting = seed, setting
+        self.rng = np.random.default_rng([seed, 17])
+        self.sim_s = 0.0
+        self.t = 0
+
+    def reset(self) -> list[dict]:
+        env = self.env
+        env.reset(self.seed, self.setting)
+        env.set_tasks(self.tasks)
+        for task in self.tasks:  # initial conditions: each true with probability 1/2
+            env.set_condition(task, bool(self.rng.random() < 0.5), self.rng)
+        self.tracker = TaskTracker(len(self.tasks))
+        self.truths = [env.holds(t.condition) for t in self.tasks]
+        return self.tracker.start(self.truths, self.sim_s)
+
+    def open_goals(self) -> list[Fact]:
+        return [Fact(*g) for task, tr in zip(self.tasks, self.truths) if tr for g in task.goal]
+
+    def step(self, skill: str, believed: set[tuple] = frozenset()) -> tuple[Any, list[dict]]:
+        """Run one skill, then the schedule; returns the outcome and the task events."""
+        self.t += 1
+        t, env, tasks = self.t, self.env, self.tasks
+        outcome = env.step(skill)
+        self.sim_s += outcome.duration_s
+        events = self.tracker.detect(t, {i for i, task in enumerate(tasks) if task.condition in believed})
+        self.truths = [env.holds(task.condition) for task in tasks]
+        events += self.tracker.observe(t, self.truths, "agent", self.sim_s)
+        if self.schedule.fires(t, self.rng):
+            _toggle(env, tasks, self.rng)
+            self.truths = [env.holds(task.condition) for task in tasks]
+            events += self.tracker.observe(t, self.truths, "world", self.sim_s)
+        return outcome, events
+
+
 def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                 mcap_path: Path | None, setting: int | None = None, steps: int | None = None,
                 on_step: Callable[[StepInput, Any, list[Task], list[bool]], None] | None = None,
@@ -168,25 +208,17 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     sc = rc.scenario
     env = rc.env
     steps = steps or sc.steps
-    schedule = sc.schedules[schedule_name]
     setting = EVAL_SETTING_OFFSET + seed if setting is None else setting
     # A fresh reasoner per episode: its change-rate estimate must not leak between episodes.
     ctx = rc.agent_ctx
     ctx = AgentContext(EmbeddedReasoner(env.vocab, ctx.encoder), ctx.encoder, ctx.demos, ctx.config)
     agent = make_agent(agent_name, ctx)
     tasks = draw_tasks(rc.pool, sc.scale, seed, env.vocab)
-    rng = np.random.default_rng([seed, 17])
-    env.reset(seed, setting)
-    env.set_tasks(tasks)
-    for task in tasks:  # initial conditions: each true with probability 1/2
-        env.set_condition(task, bool(rng.random() < 0.5), rng)
+    world_side = EpisodeWorld(env, tasks, sc.schedules[schedule_name], seed, setting)
+    events = world_side.reset()
     world = env.world_model()
     agent.reset(EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab,
                             env.static(), env.skills, world))
-    tracker = TaskTracker(len(tasks))
-    sim_s = 0.0
-    truths = [env.holds(t.condition) for t in tasks]
-    events = tracker.start(truths, sim_s)
     all_goals = [Fact(*g) for t in tasks for g in t.goal]
     meta = {"env": sc.env, "profile": sc.profile if sc.env == "home" else "", "agent": agent_name,
             "reasoner": rc.reasoner_name, "schedule": schedule_name, "seed": seed,
@@ -209,33 +241,24 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             obs = env.observe()
             truth = None
             if agent.needs_truth:
-                truth = {"state": env.truth(), "all_goals": all_goals,
-                         "open_goals": [Fact(*g) for task, tr in zip(tasks, truths) if tr for g in task.goal]}
+                truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals()}
             step_in = StepInput(t, obs.triples, obs.covers, obs.admissible, True, truth)
             a0 = time.perf_counter()
             decision = agent.act(step_in)
             a1 = time.perf_counter()
             if on_step is not None:
-                on_step(step_in, decision, tasks, truths)
-            outcome = env.step(decision.skill)
+                on_step(step_in, decision, tasks, world_side.truths)
+            sim_before = world_side.sim_s
+            outcome, step_events = world_side.step(decision.skill,
+                                                   {_fact_tuple(f) for f in decision.believed})
             a2 = time.perf_counter()
             agent_ms.append((a1 - a0) * 1e3)
             env_ms.append((a2 - a1) * 1e3)
             capped += outcome.capped
-            sim_before = sim_s
-            sim_s += outcome.duration_s
-            believed = {_fact_tuple(f) for f in decision.believed}
-            step_events = tracker.detect(t, {i for i, task in enumerate(tasks) if task.condition in believed})
-            truths = [env.holds(task.condition) for task in tasks]
-            step_events += tracker.observe(t, truths, "agent", sim_s)
-            if schedule.fires(t, rng):
-                _toggle(env, tasks, rng)
-                truths = [env.holds(task.condition) for task in tasks]
-                step_events += tracker.observe(t, truths, "world", sim_s)
             all_events += step_events
             if writer:
-                _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, truths,
-                             step_events, env, agent_ms[-1], env_ms[-1], all_events, steps)
+                _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,
+                             world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events)
             if progress is not None:
                 progress(t, steps)
     finally:
@@ -246,9 +269,10 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             writer.finish()
     result.update({
         "seed": seed, "setting": setting, "steps": steps, "mcap": str(mcap_path) if mcap_path else None,
-        "sim_s": sim_s, "capped_skills": capped,
+        "sim_s": world_side.sim_s, "capped_skills": capped,
         "agent_ms_median": float(np.median(agent_ms)) if agent_ms else None,
         "env_ms_median": float(np.median(env_ms)) if env_ms else None,
+        "agent_s": sum(agent_ms) / 1e3, "env_s": sum(env_ms) / 1e3,
         "wall_s": (sum(agent_ms) + sum(env_ms)) / 1e3,
     })
     return result
@@ -264,7 +288,7 @@ def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
 
 
 def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, truths, events, env,
-                 agent_ms, env_ms, all_events, steps) -> None:
+                 agent_ms, env_ms, all_events) -> None:
     ns0, ns1 = int(round(sim_before * 1e9)), int(round(sim_s * 1e9))
     writer.write(topics.OBSERVATION, ns0, {"t": t, "triples": [list(x) for x in obs.triples],
                                            "covers": list(obs.covers)})

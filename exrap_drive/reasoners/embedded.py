@@ -14,7 +14,7 @@ answered as follows.
   memory graph, admissible skills only) that the skill brings, minus what the skill would
   undo of other executions believed done (switching off a TV another instruction wants on),
   plus a small bonus for each of the retrieved demonstrations that took the same skill in a
-  similar observation.
+  similar observation while serving one of the same executions.
 - Interpreter: the grammar interpreter with embedding grounding.
 """
 
@@ -115,8 +115,12 @@ class EmbeddedReasoner:
         base = [world.cost_to_go(belief, f) for f in goals]
         target = min(range(len(base)), key=lambda i: base[i]) if base else 0
         done = [f for e in request.others for f in e.goal if world.cost_to_go(belief, f) == 0.0]
+        # Demonstrations inform v_T only for the executions of E_t: a demonstration counts
+        # when the expert was serving one of them (with E_t empty there is nothing to exploit).
+        wanted = {e.text for e in request.executions}
+        relevant = [d for d in request.demonstrations if wanted & set(d.executions)]
         demo_votes: dict[str, int] = {}
-        for d in request.demonstrations:
+        for d in relevant:
             demo_votes[d.skill] = demo_votes.get(d.skill, 0) + 1
         n_demo = max(len(request.demonstrations), 1)
         out = []

@@ -3,7 +3,9 @@
 Skills: `turn_left`, `turn_right`, `go_straight` take the ego from its edge through the next
 junction onto the chosen outgoing edge and end when it enters that edge; `load` and `unload`
 are a timed parkingArea stop at the building on the current edge (goods and calls live in
-Python: TraCI has no container domain). A call is seen only from near the building: on the
+Python: TraCI has no container domain). `load` takes the building's own goods (they wait there
+while it calls); `unload` leaves all cargo at the building, and goods left at their
+destination serve the call. A call is seen only from near the building: on the
 current edge or on the edges out of the junction ahead.
 """
 
@@ -71,6 +73,7 @@ def drive_vocabulary(net: RoadNetwork) -> Vocabulary:
         descriptions={b: f"the {b} building" for b in names},
         place_relation={b: "at" for b in names},
         cargo_of={b: goods_of(b) for b in names},
+        directed_relations=frozenset({"leads_to"}),
     )
 
 
@@ -120,10 +123,9 @@ class DriveWorldModel:
             if b is None or b not in s.before:
                 return s
             if skill == "load":
-                here = {g for g, at in s.goods_at.items() if at == b}
-                s.cargo = s.cargo | here
-                for g in here:
-                    del s.goods_at[g]
+                if s.goods_at.get(goods_of(b)) == b:
+                    del s.goods_at[goods_of(b)]
+                    s.cargo = s.cargo | {goods_of(b)}
             else:
                 for g in s.cargo:
                     s.goods_at[g] = b
@@ -190,6 +192,7 @@ class DeliveryEnv:
         self._sumo = None
         self.state: DriveState | None = None
         self.deliveries: dict[str, str] = {}
+        self._notices: set[str] = set()
         self.sim_s = 0.0
 
     @classmethod
@@ -241,6 +244,7 @@ class DeliveryEnv:
         else:
             raise RuntimeError(f"the ego could not enter the network on edge {start}")
         self.sim_s = 0.0
+        self._notices = set()
         self._t0 = sim.simulation.getTime()
         edge = self._edge()
         self.state = DriveState(edge, self._ahead(edge))
@@ -289,6 +293,9 @@ class DeliveryEnv:
         triples += [Triple(EGO, "before", b) for b in s.before]
         triples += [Triple(EGO, "carries", g) for g in sorted(s.cargo)]
         seen = self.visible_buildings()
+        for b in sorted(self._notices - set(seen)):  # a served call is confirmed to the driver
+            triples.append(Triple(b, "is", s.calls.get(b, "idle")))
+        self._notices = set()
         for b in seen:
             triples.append(Triple(b, "is", s.calls.get(b, "idle")))
         for g, b in sorted(s.goods_at.items()):
@@ -302,8 +309,8 @@ class DeliveryEnv:
             b = self.net.building_on.get(s.edge)
             if b is None or b not in s.before:
                 return False
-            if skill == "load":
-                return any(at == b for at in s.goods_at.values())
+            if skill == "load":  # a building's own goods, waiting at it
+                return s.goods_at.get(goods_of(b)) == b
             return bool(s.cargo)
         return skill in self.net.turns.get(s.edge, {})
 
@@ -357,16 +364,16 @@ class DeliveryEnv:
                 break
         if stopped:
             if skill == "load":
-                here = {g for g, at in s.goods_at.items() if at == b}
-                s.cargo = s.cargo | here
-                for g in here:
-                    del s.goods_at[g]
+                if s.goods_at.get(goods_of(b)) == b:
+                    del s.goods_at[goods_of(b)]
+                    s.cargo = s.cargo | {goods_of(b)}
             else:
                 for g in sorted(s.cargo):
                     s.goods_at[g] = b
                     src = g[len("goods_"):]
                     if self.deliveries.get(g) == b and s.calls.get(src) == "calling":
-                        s.calls[src] = "idle"  # the call is served
+                        s.calls[src] = "idle"  # the call is served, and the driver is told so
+                        self._notices.add(src)
                 s.cargo = frozenset()
         s.before = tuple(x for x in s.before if x != b)
         if not self._edge().startswith(":"):

@@ -24,12 +24,18 @@ SKILL_OF_DIRECTION = {"l": "turn_left", "L": "turn_left", "r": "turn_right", "R"
 
 
 def sumo_home() -> str:
-    home = os.environ.get("SUMO_HOME")
-    if home and Path(home).is_dir():
-        return home
-    import sumo
+    """The SUMO installation with bin/ and tools/ (eclipse-sumo's, unless SUMO_HOME has them).
 
-    os.environ["SUMO_HOME"] = sumo.SUMO_HOME
+    Importing libsumo sets SUMO_HOME to the sumo-data package, which has data/ but no
+    tools/, so the variable alone cannot be trusted.
+    """
+    home = os.environ.get("SUMO_HOME")
+    if home and (Path(home) / "tools" / "randomTrips.py").is_file():
+        return home
+    try:
+        import sumo
+    except ImportError as exc:
+        raise NetworkError("SUMO is not installed: pip install eclipse-sumo libsumo sumolib") from exc
     return sumo.SUMO_HOME
 
 

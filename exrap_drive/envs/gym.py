@@ -1,0 +1,109 @@
+"""Gymnasium environments: `exrap/Home-v0` and `exrap/SumoDelivery-v0`.
+
+The observation is the admissibility mask and the step counter; what an agent reasons with
+goes in `info` (gymnasium 1.x wrappers no longer forward custom attributes): the observed
+triples, the places seen completely, the admissible skills, and at reset the static facts,
+the skill table and the active instructions. The reward is the number of task instances
+completed by the step. Per-episode variation goes through reset(seed=..., options=...) and
+never changes the spaces.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from exrap_drive.experiments.runner import EVAL_SETTING_OFFSET, EpisodeWorld, compile_pool, draw_tasks
+from exrap_drive.experiments.schedules import builtin_schedules
+
+
+class _ExrapEnv(gym.Env):
+    metadata = {"render_modes": []}
+
+    def __init__(self, env, instructions, scale: int = 5, steps: int = 150, schedule: str = "medium"):
+        self.env = env
+        self.pool = compile_pool(tuple(instructions), env.vocab)
+        self.scale, self.steps = scale, steps
+        self.schedule = builtin_schedules()[schedule]
+        self.skills = tuple(env.skills)
+        self.action_space = spaces.Discrete(len(self.skills))
+        self.observation_space = spaces.Dict({
+            "mask": spaces.MultiBinary(len(self.skills)),
+            "t": spaces.Discrete(steps + 1),
+        })
+        self._world: EpisodeWorld | None = None
+
+    def _obs(self) -> tuple[dict, dict]:
+        o = self.env.observe()
+        mask = np.array([z in o.admissible for z in self.skills], dtype=np.int8)
+        info = {"triples": list(o.triples), "covers": list(o.covers), "admissible": list(o.admissible),
+                "sim_s": self._world.sim_s}
+        return {"mask": mask, "t": self._world.t}, info
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        super().reset(seed=seed)
+        episode = int(self.np_random.integers(1 << 30)) if seed is None else int(seed)
+        options = options or {}
+        setting = int(options.get("setting", EVAL_SETTING_OFFSET + episode))
+        tasks = draw_tasks(self.pool, self.scale, episode, self.env.vocab)
+        self._world = EpisodeWorld(self.env, tasks, self.schedule, episode, setting)
+        events = self._world.reset()
+        obs, info = self._obs()
+        info.update(static=list(self.env.static()), skills=list(self.skills), events=events,
+                    instructions=list(dict.fromkeys(t.instruction for t in tasks)))
+        return obs, info
+
+    def step(self, action):
+        skill = self.skills[int(action)]
+        outcome, events = self._world.step(skill)
+        obs, info = self._obs()
+        info.update(success=outcome.success, duration_s=outcome.duration_s, capped=outcome.capped,
+                    events=events)
+        reward = float(sum(e["kind"] == "completion" for e in events))
+        truncated = self._world.t >= self.steps
+        return obs, reward, False, truncated, info
+
+    def close(self):
+        self.env.close()
+
+
+class HomeEnv(_ExrapEnv):
+    """exrap/Home-v0: the household (VirtualHome profile by default)."""
+
+    def __init__(self, profile: str = "virtualhome", scale: int = 5, steps: int = 150,
+                 schedule: str = "medium"):
+        from exrap_drive.envs.home import HomeEnv as World
+        from home_sim.catalog import INSTRUCTION_SETS
+
+        super().__init__(World(profile), INSTRUCTION_SETS[profile], scale, steps, schedule)
+
+
+class SumoDeliveryEnv(_ExrapEnv):
+    """exrap/SumoDelivery-v0: the delivery world on libsumo (grid5x5 by default)."""
+
+    def __init__(self, network: str | None = None, scale: int = 5, steps: int = 150,
+                 schedule: str = "medium", traffic_period: float = 1.5):
+        from pathlib import Path
+
+        from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS, DeliveryEnv
+        from exrap_drive.envs.sumo.network import load_network
+
+        folder = network or Path(__file__).resolve().parents[2] / "networks" / "grid5x5"
+        world = DeliveryEnv(load_network(folder), traffic_period=traffic_period)
+        world.check_instructions(DRIVE_INSTRUCTION_SETS["drive"], where="exrap/SumoDelivery-v0")
+        super().__init__(world, DRIVE_INSTRUCTION_SETS["drive"], scale, steps, schedule)
+
+
+def register_envs() -> None:
+    from gymnasium.envs.registration import register, registry
+
+    if "exrap/Home-v0" not in registry:
+        register(id="exrap/Home-v0", entry_point="exrap_drive.envs.gym:HomeEnv")
+    if "exrap/SumoDelivery-v0" not in registry:
+        register(id="exrap/SumoDelivery-v0", entry_point="exrap_drive.envs.gym:SumoDeliveryEnv")
+
+
+register_envs()

@@ -1,0 +1,139 @@
+"""The SUMO delivery world on the small grid4x4 network."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from exrap_drive.envs.sumo.delivery import DeliveryEnv, DriveWorldModel
+from exrap_drive.envs.sumo.network import load_network
+from exrap_drive.envs.tasks import Task
+from exrap_drive.errors import NetworkError
+
+ROOT = Path(__file__).resolve().parents[2]
+GRID4 = ROOT / "networks" / "grid4x4"
+
+
+@pytest.fixture(scope="module")
+def env():
+    e = DeliveryEnv(load_network(GRID4), traffic_period=3.0, horizon_s=3000)
+    yield e
+    e.close()
+
+
+def test_network_topology_from_sumolib():
+    net = load_network(GRID4)
+    assert sorted(net.buildings) == ["blue", "green", "red", "yellow"]
+    # heading north on A0A1: straight to A1A2, right to A1B1, no left off the grid, no U-turn
+    assert net.turns["A0A1"] == {"go_straight": "A1A2", "turn_right": "A1B1"}
+    assert net.hops["A0A1"]["A1B1"] == 1 and net.hops["A0A1"]["A0A1"] == 4  # around the block
+
+
+def test_skills_move_the_ego_through_junctions(env):
+    env.reset(0, 1000)
+    start = env.state.edge
+    obs = env.observe()
+    turns = [z for z in obs.admissible if z.startswith(("turn", "go"))]
+    assert turns and set(turns) == set(env.net.turns[start])
+    skill = turns[0]
+    out = env.step(skill)
+    assert out.success and not out.capped and out.duration_s > 0
+    assert env.state.edge == env.net.turns[start][skill]
+    assert env.step("load").success is False  # no goods called for here
+
+
+def test_load_and_unload_serve_a_call(env):
+    env.reset(1, 1001)
+    task = Task(0, "x", ("green", "is", "calling", False), (("goods_green", "at", "red", False),))
+    env.set_tasks([task])
+    env.set_condition(task, True, np.random.default_rng(0))
+    model = DriveWorldModel(env.net)
+    for _ in range(40):  # drive the cost-to-go down, as the oracle does
+        if env.holds(("goods_green", "at", "red", False)):
+            break
+        obs = env.observe()
+        state = env.truth()
+        goal = ("goods_green", "at", "red")
+        from exrap_drive.core.types import Fact
+
+        costs = [model.cost_to_go(model.predict(state, z), Fact(*goal)) for z in obs.admissible]
+        assert env.step(obs.admissible[int(np.argmin(costs))]).success
+    assert env.holds(("goods_green", "at", "red", False))
+    assert not env.holds(("green", "is", "calling", False))  # the call is served
+    assert any(t == ("green", "is", "idle") for t in env.observe().triples)  # and the driver told
+
+
+def test_calls_are_seen_only_near_the_building(env):
+    env.reset(2, 1002)
+    for b in env.net.buildings.values():
+        env.state.calls[b.name] = "calling"
+    seen = {t[0] for t in env.observe().triples if t[1] == "is"}
+    near = {env.net.building_on[e] for e in [env.state.edge, *env.net.turns[env.state.edge].values()]
+            if e in env.net.building_on}
+    assert seen == near
+
+
+def test_bad_network_folders_are_named(tmp_path):
+    with pytest.raises(NetworkError, match="not found"):
+        load_network(tmp_path / "nowhere")
+    bad = tmp_path / "bad"
+    shutil.copytree(GRID4, bad)
+    (bad / "buildings.add.xml").write_text("<additional><parkingArea id='x' lane='nope_0'/>")
+    with pytest.raises(NetworkError, match="malformed XML"):
+        load_network(bad)
+    (bad / "buildings.add.xml").write_text("<additional><parkingArea id='x' lane='nope_0'/></additional>")
+    with pytest.raises(NetworkError, match="'x' stands on lane 'nope_0'"):
+        load_network(bad)
+    (bad / "grid4x4.net.xml").unlink()
+    with pytest.raises(NetworkError, match="exactly one"):
+        load_network(bad)
+
+
+def _drive_scenario(tmp_path, instructions, extra=""):
+    p = tmp_path / "d.toml"
+    lines = "\n".join(f'  "{s}",' for s in instructions)
+    p.write_text(f'env = "drive"\nnetwork = "{GRID4}"\nscale = 2\nsteps = 12\nretriever = "lexical"\n'
+                 f"instructions = [\n{lines}\n]\n[traffic]\nperiod = 3.0\nhorizon_s = 3000\n{extra}")
+    return p
+
+
+def _cli(*args):
+    return subprocess.run([sys.executable, "-m", "exrap_drive.cli", *args], capture_output=True,
+                          text=True, timeout=600)
+
+
+def test_drive_run_and_bad_inputs(tmp_path):
+    ok = _drive_scenario(tmp_path, [
+        "If the green building calls, load the goods from the green building to the red building.",
+        "When the blue building calls, deliver the goods from the blue building to the yellow building.",
+    ])
+    r = _cli("run", str(ok), "--seed", "0", "--out", str(tmp_path / "out"))
+    assert r.returncode == 0, r.stderr
+    import json
+
+    s = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert s["env"] == "drive" and "ps_sim_s_mean" in s and s["episodes"][0]["sim_s"] > 0
+    absent = _drive_scenario(tmp_path, [
+        "If the purple building calls, load the goods from the purple building to the red building.",
+        "If the green building calls, load the goods from the green building to the red building."])
+    r = _cli("run", str(absent), "--out", str(tmp_path / "o2"))
+    assert r.returncode == 2 and "purple building" in r.stderr and not (tmp_path / "o2").exists()
+    missing = tmp_path / "m.toml"
+    missing.write_text(f'env = "drive"\nnetwork = "{tmp_path / "nonet"}"\n')
+    r = _cli("run", str(missing), "--out", str(tmp_path / "o3"))
+    assert r.returncode == 2 and "nonet" in r.stderr and not (tmp_path / "o3").exists()
+
+
+def test_unreadable_route_file_is_named(tmp_path):
+    net = tmp_path / "net"
+    shutil.copytree(GRID4, net)
+    (net / "routes").mkdir()
+    (net / "routes" / "seed1000.rou.xml").write_text("<routes><vehicle")
+    e = DeliveryEnv(load_network(net))
+    with pytest.raises(NetworkError, match="seed1000.rou.xml"):
+        e.reset(0, 1000)
