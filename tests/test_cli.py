@@ -112,3 +112,13 @@ def test_network_regeneration_is_deterministic(tmp_path):
     for name in ("grid5x5", "grid4x4"):
         for f in (f"{name}.net.xml", "buildings.add.xml"):
             assert (tmp_path / name / f).read_bytes() == (ROOT / "networks" / name / f).read_bytes(), f
+
+
+def test_readme_main_job_shortened(tmp_path):
+    """The quick start's main job (drive, ExRAP, MiniLM retriever), cut to 8 skills."""
+    out = tmp_path / "main"
+    r = _run("run", "scenarios/drive.toml", "--seed", "0", "--steps", "8", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["env"] == "drive" and s["agent"] == "exrap" and len(s["episodes"]) == 1
+    assert Path(s["episodes"][0]["mcap"]).is_file()

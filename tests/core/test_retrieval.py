@@ -76,3 +76,15 @@ def test_lexical_encoder_cosine_by_hand():
 
 def test_tokens_strip_plurals():
     assert tokens("Towels, plates and glass") == ["towel", "plate", "and", "glass"]
+
+
+def test_minilm_loads_offline_and_grounds_vague_mentions(vocab):
+    from exrap_drive.core.interpreter import GrammarInterpreter
+    from exrap_drive.core.retrieval import MiniLMEncoder
+
+    enc = MiniLMEncoder()
+    v = enc.encode(["tv is off", "tv is off", "apple on desk"])
+    assert v.shape == (3, 384) and float(v[0] @ v[1]) == pytest.approx(1.0, abs=1e-5)
+    assert float(v[0] @ v[2]) < 0.6
+    ((_, goal),) = GrammarInterpreter(vocab, enc).parse("Put something to read on the sofa.")
+    assert goal[0].subject == "book"
