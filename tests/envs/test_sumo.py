@@ -137,3 +137,23 @@ def test_unreadable_route_file_is_named(tmp_path):
     e = DeliveryEnv(load_network(net))
     with pytest.raises(NetworkError, match="seed1000.rou.xml"):
         e.reset(0, 1000)
+
+
+def test_drive_episode_is_the_same_in_two_processes(tmp_path):
+    import os
+
+    from exrap_drive.recording import topics
+    from exrap_drive.recording.reader import read_messages
+
+    sc = _drive_scenario(tmp_path, [
+        "If the green building calls, load the goods from the green building to the red building.",
+        "If the yellow building calls, take the goods from the yellow building to the blue building."])
+    outs = []
+    for h in ("3", "4"):
+        r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(sc), "--seed", "2",
+                            "--out", str(tmp_path / h), "--quiet"], capture_output=True, text=True,
+                           env={**os.environ, "PYTHONHASHSEED": h}, timeout=600)
+        assert r.returncode == 0, r.stderr
+        outs.append([(m.topic, m.log_time, m.data) for m in read_messages(tmp_path / h / "exrap-medium-seed2.mcap")
+                     if m.topic not in topics.WALL_CLOCK_TOPICS])
+    assert len(outs[0]) > 50 and outs[0] == outs[1]
