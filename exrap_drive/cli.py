@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import threading
 import time
 import traceback
 from pathlib import Path
 
-from exrap_drive.errors import InputError
+from exrap_drive.errors import InputError, RecordingError
 
 
 def _default_out(scenario_path: Path, name: str) -> Path:
@@ -54,11 +56,16 @@ def cmd_run(args: argparse.Namespace) -> int:
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
     episodes = []
     failed = 0
+    interrupted = False
     for seed in seeds:
         t0 = time.perf_counter()
         path = out / f"{agent}-{schedule}-seed{seed}.mcap"
         try:
             ep = run_episode(rc, agent, schedule, seed, path, progress=progress_printer(seed, args.quiet))
+        except KeyboardInterrupt:  # SIGINT or SIGTERM: the episode's log was finished on the way out
+            interrupted = True
+            print(f"seed {seed}: interrupted; its log is finished and kept: {path}", file=sys.stderr)
+            break
         except InputError:
             raise
         except Exception as exc:  # one failed episode must not lose the others
@@ -72,13 +79,24 @@ def cmd_run(args: argparse.Namespace) -> int:
     rc.env.close()
     summary = summarize(rc, agent, schedule, episodes)
     summary["failed"] = failed
+    summary["interrupted"] = interrupted
     write_json(out / "summary.json", summary)
     ci = lambda m, c, pct=False: fmt(m, pct) + ("" if c is None else f" ± {fmt(c, pct)}")  # noqa: E731
     print(f"{agent}: SR {ci(summary['sr_mean'], summary['sr_ci95'], True)}  "
           f"PS {ci(summary['ps_mean'], summary['ps_ci95'])}  "
           f"PS* {ci(summary['ps_censored_mean'], summary['ps_censored_ci95'])}  "
           f"over {len(episodes)} seed(s); summary: {out / 'summary.json'}")
+    if interrupted:
+        return 130
     return 1 if failed else 0
+
+
+def threading_is_main() -> bool:
+    return threading.current_thread() is threading.main_thread()
+
+
+def _sigterm(signum, frame):  # noqa: ARG001
+    raise KeyboardInterrupt
 
 
 def cmd_demos(args: argparse.Namespace) -> int:
@@ -88,6 +106,25 @@ def cmd_demos(args: argparse.Namespace) -> int:
                           network=args.network, quiet=args.quiet)
     print(f"wrote {path}")
     return 0
+
+
+def cmd_logs(args: argparse.Namespace) -> int:
+    from exrap_drive.recording import inspect
+
+    what = args.logs_command
+    if what == "info":
+        return inspect.info(args.file)
+    if what == "cat":
+        return inspect.cat(args.file, args.topics, args.start, args.end, args.format)
+    if what == "events":
+        return inspect.events(args.file)
+    if what == "metrics":
+        return inspect.metrics(args.target, args.json)
+    if what == "recover":
+        return inspect.recover(args.input, args.output)
+    if what == "doctor":
+        return inspect.doctor(args.file)
+    return inspect.diff(args.a, args.b)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -113,20 +150,54 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--out", help="output file (default: the packaged dataset)")
     d.add_argument("--quiet", action="store_true")
     d.set_defaults(func=cmd_demos)
+    lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)")
+    ls = lg.add_subparsers(dest="logs_command", required=True)
+    x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome")
+    x.add_argument("file")
+    x = ls.add_parser("cat", help="print messages")
+    x.add_argument("file")
+    x.add_argument("--topics", help="comma-separated topics")
+    x.add_argument("--start", type=float, help="simulated seconds, inclusive")
+    x.add_argument("--end", type=float, help="simulated seconds, exclusive")
+    x.add_argument("--format", default="text", choices=["text", "ndjson"])
+    x = ls.add_parser("events", help="the timeline of task events")
+    x.add_argument("file")
+    x = ls.add_parser("metrics", help="SR, PS and censored PS recomputed from the task events")
+    x.add_argument("target", help="an .mcap file or a folder of them")
+    x.add_argument("--json", action="store_true")
+    x = ls.add_parser("recover", help="make a crashed file whole (exit 3 if a tail was dropped)")
+    x.add_argument("input")
+    x.add_argument("-o", "--output", required=True)
+    x = ls.add_parser("doctor", help="structure, schema validation of a sample, log_time order")
+    x.add_argument("file")
+    x = ls.add_parser("diff", help="the first message where two episodes differ")
+    x.add_argument("a")
+    x.add_argument("b")
+    lg.set_defaults(func=cmd_logs)
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
+    import signal
+
     parser = build_parser()
     args = parser.parse_args(argv)
+    if threading_is_main():
+        signal.signal(signal.SIGTERM, _sigterm)  # finish logs on SIGTERM as on Ctrl-C
     try:
         return args.func(args)
     except InputError as exc:
         print(f"exrap-drive: error: {exc}", file=sys.stderr)
         return 2
+    except RecordingError as exc:
+        print(f"exrap-drive: error: {exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("exrap-drive: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `... | head`
+        sys.stdout = open(os.devnull, "w")
+        return 0
 
 
 if __name__ == "__main__":

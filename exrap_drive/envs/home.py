@@ -151,9 +151,12 @@ class HomeEnv:
                 "place": {k: list(v) for k, v in sorted(s.place.items())},
                 "power": dict(sorted(s.power.items())), "door": dict(sorted(s.door.items()))}
 
+    def poses(self) -> dict[str, Any]:
+        return {}
+
     def layout(self) -> dict[str, Any]:
         h = self.house
-        return {"rooms": h.rooms, "adjacency": [list(p) for p in h.adjacency],
+        return {"kind": "house", "rooms": h.rooms, "adjacency": [list(p) for p in h.adjacency],
                 "furniture_room": dict(sorted(h.furniture_room.items()))}
 
     def close(self) -> None:

@@ -23,7 +23,7 @@ from exrap_drive.envs.tasks import Task, TaskTracker, metrics_from_events
 from exrap_drive.errors import InputError
 from exrap_drive.experiments.scenario import Scenario
 from exrap_drive.experiments.stats import mean_ci95
-from exrap_drive.recording import topics
+from exrap_drive.recording import scene, topics
 from exrap_drive.recording.writer import EpisodeWriter
 
 DATA = Path(exrap_drive.__file__).parent / "data"
@@ -233,9 +233,12 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     env_ms = []
     capped = 0
     try:
+        layout = env.layout()
         if writer:
+            writer.write(topics.SCENE, 0, scene.scene_static(layout))
             for ev in events:
                 writer.write(topics.TASK_EVENTS, 0, {**ev, "instruction": tasks[ev["task"]].instruction})
+                writer.write(topics.LOG, 0, scene.log_message(0, _describe(ev, tasks)))
             writer.end_step()
         for t in range(1, steps + 1):
             obs = env.observe()
@@ -258,7 +261,8 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             all_events += step_events
             if writer:
                 _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,
-                             world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events)
+                             world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events,
+                             layout)
             if progress is not None:
                 progress(t, steps)
     finally:
@@ -287,8 +291,19 @@ def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
             return
 
 
+def _describe(ev: dict, tasks: list[Task]) -> str:
+    text = tasks[ev["task"]].instruction
+    if ev["kind"] == "onset":
+        return f"condition became true: {text}"
+    if ev["kind"] == "detection":
+        return f"agent believes (after {ev['t'] - ev['onset']} steps): {text}"
+    if ev["kind"] == "completion":
+        return f"completed after {ev['pending']} steps: {text}"
+    return f"lapsed after {ev['pending']} steps: {text}"
+
+
 def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, truths, events, env,
-                 agent_ms, env_ms, all_events) -> None:
+                 agent_ms, env_ms, all_events, layout) -> None:
     ns0, ns1 = int(round(sim_before * 1e9)), int(round(sim_s * 1e9))
     writer.write(topics.OBSERVATION, ns0, {"t": t, "triples": [list(x) for x in obs.triples],
                                            "covers": list(obs.covers)})
@@ -305,9 +320,19 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
         writer.write(topics.MEMORY, ns1, {"t": t, **decision.memory})
     writer.write(topics.TIMING, ns1, {"t": t, "agent_ms": agent_ms, "env_ms": env_ms,
                                       "parts_ms": decision.timing_ms})
-    writer.write(topics.TRUTH, ns1, {"t": t, "conditions": truths, "state": env.snapshot()})
+    snap = env.snapshot()
+    writer.write(topics.TRUTH, ns1, {"t": t, "conditions": truths, "state": snap})
+    poses = env.poses()
+    if poses:
+        writer.write(topics.POSES, ns1, {"t": t, **poses})
+    writer.write(topics.SCENE, ns1, scene.scene_step(layout, snap, poses, ns1))
+    writer.write(topics.TF, ns1, scene.agent_transform(layout, snap, poses, ns1))
+    if not outcome.success or outcome.capped:
+        why = "failed" if not outcome.success else "hit its time cap"
+        writer.write(topics.LOG, ns1, scene.log_message(ns1, f"skill {decision.skill} {why}", scene.LOG_WARNING))
     for ev in events:
         writer.write(topics.TASK_EVENTS, ns1, {**ev, "instruction": tasks[ev["task"]].instruction})
+        writer.write(topics.LOG, ns1, scene.log_message(ns1, _describe(ev, tasks)))
     m = metrics_from_events(all_events, t)
     writer.write(topics.METRICS, ns1, {"t": t, "instances": m["instances"], "completed": m["completed"],
                                        "sr": m["sr"], "ps": m["ps"], "ps_censored": m["ps_censored"]})

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 SCHEMA_VERSION = 1
 
 TASK_EVENTS = "/task/events"
@@ -12,6 +15,10 @@ MEMORY = "/agent/memory"
 OBSERVATION = "/world/observation"
 TRUTH = "/world/truth"
 METRICS = "/task/metrics"
+POSES = "/world/poses"
+SCENE = "/scene"  # foxglove.SceneUpdate
+TF = "/tf"  # foxglove.FrameTransform
+LOG = "/log"  # foxglove.Log
 
 WALL_CLOCK_TOPICS = frozenset({TIMING})
 
@@ -84,3 +91,13 @@ SCHEMAS: dict[str, tuple[str, dict]] = {
                        "sr": _nullable_num, "ps": _nullable_num, "ps_censored": _nullable_num},
     }),
 }
+
+SCHEMAS[POSES] = ("exrap.Poses", {
+    "type": "object", "required": ["t"],
+    "properties": {"t": _int, "ego": {"type": "array", "items": _num},
+                   "vehicles": {"type": "array", "items": {"type": "array"}}},
+})
+
+_FOXGLOVE = Path(__file__).parent / "foxglove"
+for _topic, _name in ((SCENE, "SceneUpdate"), (TF, "FrameTransform"), (LOG, "Log")):
+    SCHEMAS[_topic] = (f"foxglove.{_name}", json.loads((_FOXGLOVE / f"{_name}.json").read_text()))

@@ -406,6 +406,24 @@ class DeliveryEnv:
             del s.goods_at[g]
         return True
 
+    def poses(self) -> dict[str, Any]:
+        """Poses at the end of the step: the ego and every background vehicle [m, deg]."""
+        sim = self._sumo
+        out = []
+        for vid in sorted(sim.vehicle.getIDList()):
+            x, y = sim.vehicle.getPosition(vid)
+            out.append([vid, round(x, 2), round(y, 2), round(sim.vehicle.getAngle(vid), 1)])
+        ego = next(v for v in out if v[0] == EGO)
+        return {"ego": ego[1:], "vehicles": [v for v in out if v[0] != EGO]}
+
+    def layout(self) -> dict[str, Any]:
+        """Static geometry for pictures: road centre lines and buildings."""
+        return {"kind": "roads",
+                "edges": {e: [[round(x, 2), round(y, 2)] for x, y in pts] for e, pts in sorted(self.net.shapes.items())},
+                "buildings": {b.name: {"xy": list(b.xy), "colour": list(b.colour), "edge": b.edge}
+                              for b in sorted(self.net.buildings.values(), key=lambda b: b.name)},
+                "network": str(self.net.folder)}
+
     def snapshot(self) -> dict[str, Any]:
         s = self.state
         out = {"edge": s.edge, "cargo": sorted(s.cargo), "goods_at": dict(sorted(s.goods_at.items())),
