@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
-from collections import Counter, defaultdict
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -255,13 +255,6 @@ def diff(a, b, out=sys.stdout) -> int:
         return 1
     print(f"identical: {len(ma)} messages (wall-clock topics {sorted(topics.WALL_CLOCK_TOPICS)} left out)", file=out)
     return 0
-
-
-def _by_topic(msgs) -> dict[str, list]:
-    out = defaultdict(list)
-    for m in msgs:
-        out[m.topic].append(m)
-    return out
 
 
 __all__ = ["cat", "diff", "doctor", "events", "info", "metrics", "recover", "RecordingError"]

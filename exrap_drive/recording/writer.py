@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 from exrap_drive.errors import RecordingError
 from exrap_drive.recording import topics
@@ -22,15 +22,19 @@ class EpisodeWriter:
     The writer flushes after every step, so a crash loses at most the step being written.
     """
 
-    def __init__(self, path: Path, metadata: dict[str, str], scenario: dict[str, Any]):
+    def __init__(self, path: Path | BinaryIO, metadata: dict[str, str], scenario: dict[str, Any]):
         from mcap.writer import CompressionType, Writer
 
-        self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            self._fh = open(self.path, "wb")
-        except OSError as exc:
-            raise RecordingError(f"cannot write {self.path}: {exc}") from exc
+        if hasattr(path, "write"):  # a file object (BytesIO in tests): the caller owns it
+            self.path, self._fh, self._owns = None, path, False
+        else:
+            self.path = Path(path)
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            try:
+                self._fh = open(self.path, "wb")
+            except OSError as exc:
+                raise RecordingError(f"cannot write {self.path}: {exc}") from exc
+            self._owns = True
         # One chunk per step (flushed): LZ4 compresses such small chunks at a fraction of zstd's
         # cost (recording overhead 7-9% of an episode's wall time against 8-10% with zstd).
         self._w = Writer(self._fh, compression=CompressionType.LZ4, chunk_size=1024 * 1024)
@@ -63,7 +67,8 @@ class EpisodeWriter:
             return
         self._finished = True
         self._w.finish()
-        self._fh.close()
+        if self._owns:
+            self._fh.close()
 
     def __enter__(self) -> EpisodeWriter:
         return self

@@ -12,12 +12,15 @@ from exrap_drive.recording.reader import read_log
 from exrap_drive.recording.writer import EpisodeWriter
 
 
-def test_write_then_read_back(tmp_path):
-    path = tmp_path / "e.mcap"
-    with EpisodeWriter(path, {"env": "home", "seed": 3}, {"steps": 2}) as w:
+def test_write_then_read_back_in_memory():
+    import io
+
+    buf = io.BytesIO()
+    with EpisodeWriter(buf, {"env": "home", "seed": 3}, {"steps": 2}) as w:
         w.write(topics.SKILL, 10**9, {"t": 1, "skill": "walk kitchen", "success": True, "duration_s": 1.0})
         w.end_step()
-    log = read_log(path)
+    buf.seek(0)
+    log = read_log(buf)
     assert log.complete and log.metadata["episode"] == {"env": "home", "seed": "3"}
     assert json.loads(log.attachments["scenario.json"]) == {"steps": 2}
     (m,) = log.messages
