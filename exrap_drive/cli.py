@@ -91,6 +91,49 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    from exrap_drive.agents import REGISTRY
+    from exrap_drive.experiments.runner import prepare
+    from exrap_drive.experiments.scenario import load_scenario
+    from exrap_drive.experiments.sweep import compare, render_table
+
+    sc = load_scenario(args.scenario)
+    agents = [a.strip() for a in args.agents.split(",") if a.strip()]
+    schedules = [s.strip() for s in args.schedules.split(",") if s.strip()]
+    for a in agents:
+        if a not in REGISTRY:
+            raise InputError(f"unknown agent {a!r} in --agents; accepted: {', '.join(sorted(REGISTRY))}")
+    for s in schedules:
+        if s not in sc.schedules:
+            raise InputError(f"unknown schedule {s!r} in --schedules; accepted: {', '.join(sorted(sc.schedules))}")
+    try:
+        scales = [int(x) for x in (args.scales or str(sc.scale)).split(",")]
+    except ValueError as exc:
+        raise InputError(f"--scales must be integers, got {args.scales!r}") from exc
+    if args.seeds < 1 or args.jobs < 1 or any(x < 1 for x in scales):
+        raise InputError("--seeds, --jobs and --scales must be >= 1")
+    if args.executor not in ("local", "dask"):
+        raise InputError(f"--executor must be local or dask, got {args.executor!r}")
+    if args.executor == "dask":
+        try:
+            import distributed  # noqa: F401
+        except ImportError as exc:
+            raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+    prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
+    summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
+                      args.executor, args.scheduler, args.resume, args.quiet)
+    for scale in scales:
+        print(render_table(summary, scale))
+    print(f"results: {Path(args.out) / 'results.csv'}; summary: {Path(args.out) / 'summary.json'}")
+    if summary["interrupted"]:
+        print("interrupted: run again with --resume to finish", file=sys.stderr)
+        return 130
+    if summary["failed"]:
+        print(f"{summary['failed']} episode(s) failed; see the 'error' column of results.csv", file=sys.stderr)
+        return 1
+    return 0
+
+
 def threading_is_main() -> bool:
     return threading.current_thread() is threading.main_thread()
 
@@ -150,6 +193,19 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--out", help="output file (default: the packaged dataset)")
     d.add_argument("--quiet", action="store_true")
     d.set_defaults(func=cmd_demos)
+    c = sub.add_parser("compare", help="agents x schedules x scales x seeds: the paper's tables")
+    c.add_argument("scenario")
+    c.add_argument("--agents", required=True, help="comma-separated agent names")
+    c.add_argument("--schedules", default="low,medium,high")
+    c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's)")
+    c.add_argument("--seeds", type=int, default=10)
+    c.add_argument("--jobs", type=int, default=1, help="worker processes")
+    c.add_argument("--executor", default="local", help="local (process pool) or dask")
+    c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster)")
+    c.add_argument("--resume", action="store_true", help="skip episodes already in results.csv")
+    c.add_argument("--out", required=True)
+    c.add_argument("--quiet", action="store_true")
+    c.set_defaults(func=cmd_compare)
     lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)")
     ls = lg.add_subparsers(dest="logs_command", required=True)
     x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome")

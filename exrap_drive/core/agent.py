@@ -83,9 +83,26 @@ class ExrapAgent:
 
     needs_truth = False
 
+    EXPLORE_MODES = ("value", "find", "staleness", "prompt", "none")
+
     def __init__(self, reasoner: Reasoner, encoder: TextEncoder, demos: DemoIndex | None,
-                 config: ExrapConfig | None = None, name: str = "exrap"):
+                 config: ExrapConfig | None = None, name: str = "exrap", explore: str = "value",
+                 aggregate: str = "nearest", avoid_failed: bool = False):
+        """Args beyond the paper's hyperparameters select the variants of the registry:
+        explore: "value" (v_R, eq. 11), "find" (with E_t empty, head for the subject of the
+            most uncertain query), "staleness" (with E_t empty, for the subject observed the
+            longest ago), "prompt" (the reasoner's answer to "explore": head where memory is
+            stalest), "none".
+        aggregate: how v_T combines E_t ("nearest" task or "sum" over all).
+        avoid_failed: after a failed skill, do not choose it again at once (LLM-Planner).
+        """
+        if explore not in self.EXPLORE_MODES:
+            raise ValueError(f"explore must be one of {self.EXPLORE_MODES}")
         self.name = name
+        self.explore = explore
+        self.aggregate = aggregate
+        self.avoid_failed = avoid_failed
+        self._last_skill: str | None = None
         self.reasoner = reasoner
         self.encoder = encoder
         self.demos = demos
@@ -142,15 +159,25 @@ class ExrapAgent:
         demos = self.demos.retrieve(step.observation, cfg.demonstrations) if self.demos else ()
         others = tuple(e for e in self.interpretation.executions if e.index not in set(active))
         v_t = self.reasoner.skill_values(SkillRequest(t, executions, retrieved, demos, skills,
-                                                      belief, self.world, others))
+                                                      belief, self.world, others, self.aggregate))
         t3 = time.perf_counter()
 
-        v_r = self._exploration(t, evals, current, belief, skills) if cfg.exploration else [0.0] * len(skills)
+        if self.explore == "value" and cfg.exploration:
+            v_r = self._exploration(t, evals, current, belief, skills)
+        elif self.explore in ("find", "staleness") and not active:
+            v_r = self._find(t, evals, current, belief, skills)
+        elif self.explore == "prompt":
+            v_r = self._stalest_place(t, current, belief, skills)
+        else:
+            v_r = [0.0] * len(skills)
         t4 = time.perf_counter()
 
         totals = [self.w_t * a + cfg.w_r * b for a, b in zip(v_t, v_r)]
+        if self.avoid_failed and not step.last_success and self._last_skill in skills and len(skills) > 1:
+            totals[skills.index(self._last_skill)] = float("-inf")  # replan around the failure
         idx = choose(totals, self.rng)
         skill = skills[idx]
+        self._last_skill = skill
         self.last_skill_args = set(skill.split()[1:])
         return Decision(
             skill=skill, queries=evals, active=active,
@@ -206,3 +233,55 @@ class ExrapAgent:
     def _weights(self, draw: Sequence[Quad], query: int) -> list[float]:
         scores = self.retriever.scores(draw, [query]) / self.retriever.temperature
         return list(np.exp(scores - scores.max())) if len(draw) else []
+
+    # -- exploration variants (ablations and heuristics) ------------------------------------
+    def _moves(self, current: list[Quad], belief: Any, skills: Sequence[str]):
+        """The memory graph, the agent's distances now, and after each skill (G^z_t)."""
+        vocab = self.vocab
+        graph = MemoryGraph((q.triple for q in current), vocab)
+        now = graph.distances(graph.agent_neighbours)
+        after = []
+        for z in skills:
+            moved = self.world.agent_triples(self.world.predict(belief, z))
+            nbrs = {tr.target if tr.source == vocab.agent else tr.source
+                    for tr in moved if tr.relation in vocab.graph_relations}
+            after.append((nbrs, graph.distances(nbrs)))
+        return graph, now, after
+
+    def _find(self, t: int, evals: Sequence[QueryEvaluation], current: list[Quad], belief: Any,
+              skills: Sequence[str]) -> list[float]:
+        """Hop progress toward one query's subject: the most uncertain ("find {query}",
+        exrap-exp) or the one observed the longest ago (max-staleness-first)."""
+        queries = self.interpretation.queries
+        if self.explore == "find":
+            target = max(evals, key=lambda e: (e.entropy, -e.query)).query
+        else:
+            seen = self._last_seen(current)
+            target = min(range(len(queries)), key=lambda i: (seen.get(queries[i].fact.subject, 0), i))
+        subject = queries[target].fact.subject
+        _, now, after = self._moves(current, belief, skills)
+        if subject not in now:
+            return [0.0] * len(skills)
+        return [float(now[subject] - d.get(subject, now[subject])) for _, d in after]
+
+    def _stalest_place(self, t: int, current: list[Quad], belief: Any, skills: Sequence[str]) -> list[float]:
+        """exrap-llm's "explore" answered by the embedded reasoner: go where the memory is
+        stalest (the share of the episode since the new neighbourhood was last observed)."""
+        seen = self._last_seen(current)
+        graph, _, after = self._moves(current, belief, skills)
+        out = []
+        for nbrs, _d in after:
+            fresh = nbrs - graph.agent_neighbours
+            out.append(sum((t - seen.get(n, 0)) / max(t, 1) for n in fresh) / len(fresh) if fresh else 0.0)
+        return out
+
+    def _last_seen(self, current: list[Quad]) -> dict[str, int]:
+        seen: dict[str, int] = {}
+        agent = self.vocab.agent
+        for q in current:
+            if q.source == agent or q.target == agent:
+                continue
+            for e in (q.source, q.target):
+                if q.t > seen.get(e, -1):
+                    seen[e] = q.t
+        return seen

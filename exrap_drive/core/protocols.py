@@ -49,6 +49,7 @@ class SkillRequest:
     belief: Any  # the world model's state as read off G_t
     world: WorldModel
     others: tuple[Execution, ...] = ()  # executions not in E_t (a skill must not undo them)
+    aggregate: str = "nearest"  # "nearest": serve the nearest task; "sum": all of E_t equally
 
 
 class WorldModel(Protocol):

@@ -232,6 +232,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     agent_ms = []
     env_ms = []
     capped = 0
+    last_success = True
     try:
         layout = env.layout()
         if writer:
@@ -245,7 +246,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             truth = None
             if agent.needs_truth:
                 truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals()}
-            step_in = StepInput(t, obs.triples, obs.covers, obs.admissible, True, truth)
+            step_in = StepInput(t, obs.triples, obs.covers, obs.admissible, last_success, truth)
             a0 = time.perf_counter()
             decision = agent.act(step_in)
             a1 = time.perf_counter()
@@ -258,6 +259,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             agent_ms.append((a1 - a0) * 1e3)
             env_ms.append((a2 - a1) * 1e3)
             capped += outcome.capped
+            last_success = outcome.success and not outcome.capped
             all_events += step_events
             if writer:
                 _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,

@@ -134,7 +134,10 @@ class EmbeddedReasoner:
                     # progress over all of E_t so skills that serve several tasks win ties.
                     # A plain sum deadlocks (grabbing one of two objects to deliver fills the
                     # hand the other needs) and a max cycles (put one down, pick it up again).
-                    value = progress[target] + self.SHARED * sum(progress)
+                    if request.aggregate == "sum":
+                        value = sum(progress)
+                    else:
+                        value = progress[target] + self.SHARED * sum(progress)
                 value -= sum(world.cost_to_go(after, f) for f in done)
             value += self.DEMO_BONUS * demo_votes.get(skill, 0) / n_demo
             out.append(value)

@@ -1,0 +1,357 @@
+"""`exrap-drive compare`: agents x schedules x scales x seeds, one episode per task.
+
+A local process pool by default (libsumo holds one simulation per process); Dask distributed
+for clusters (`pip install "exrap-drive[dask]"`), giving the same rows. Rows are appended to
+`results.csv` as episodes finish, so `--resume` skips what is done and an interrupted sweep
+loses nothing that finished.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+import time
+from collections.abc import Iterable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+from exrap_drive.errors import InputError
+from exrap_drive.experiments.stats import mean_ci95
+
+COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
+           "completed", "sim_s", "wall_s", "mcap", "status", "error"]
+BOUNDS = ("oracle", "random")
+
+
+@dataclass(frozen=True)
+class Job:
+    scenario: str
+    agent: str
+    schedule: str
+    scale: int
+    seed: int
+    out: str
+
+    @property
+    def key(self) -> tuple[str, str, int, int]:
+        return (self.agent, self.schedule, self.scale, self.seed)
+
+
+_CONTEXTS: dict[tuple[str, int], Any] = {}
+
+
+def run_job(job: Job) -> dict[str, Any]:
+    """One episode in a worker process; the shared parts are built once per process."""
+    from exrap_drive.experiments.runner import prepare, run_episode
+    from exrap_drive.experiments.scenario import load_scenario
+
+    t0 = time.perf_counter()
+    row = {"agent": job.agent, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
+    try:
+        key = (job.scenario, job.scale)
+        rc = _CONTEXTS.get(key)
+        if rc is None:
+            sc = replace(load_scenario(job.scenario), scale=job.scale)
+            rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule)
+        mcap = Path(job.out) / "logs" / f"{job.agent}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
+        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap)
+        row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
+                                           "sim_s", "mcap")}, status="ok", error="")
+    except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
+        row.update(status="failed", error=f"{type(exc).__name__}: {exc}"[:500])
+    row["wall_s"] = round(time.perf_counter() - t0, 3)
+    return row
+
+
+def _read_rows(path: Path) -> list[dict]:
+    if not path.is_file():
+        return []
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _num(v):
+    if v in (None, "", "None"):
+        return None
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+class _Progress:
+    def __init__(self, total: int, quiet: bool):
+        self.total, self.done, self.t0, self.quiet = total, 0, time.perf_counter(), quiet
+        self.tty = sys.stderr.isatty()
+        self._shown = -1
+
+    def tick(self, n: int = 1) -> None:
+        self.done += n
+        if self.quiet:
+            return
+        el = time.perf_counter() - self.t0
+        eta = el / self.done * (self.total - self.done) if self.done else 0
+        bar = "#" * int(30 * self.done / max(self.total, 1))
+        line = f"[{bar:<30}] {self.done}/{self.total}  elapsed {el / 60:4.1f} min  eta {eta / 60:4.1f} min"
+        if self.tty:
+            sys.stderr.write("\r" + line + ("\n" if self.done == self.total else ""))
+        elif 10 * self.done // max(self.total, 1) != self._shown:  # a line per 10% in logs
+            self._shown = 10 * self.done // max(self.total, 1)
+            sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+
+
+def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None, on_row) -> bool:
+    """Run the jobs; returns False if interrupted (what finished is already written)."""
+    if executor == "dask":
+        try:
+            from distributed import Client, LocalCluster, as_completed
+        except ImportError as exc:
+            raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+        cluster = None if scheduler else LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
+        client = Client(scheduler or cluster)
+        futures = client.map(run_job, jobs, pure=False)
+        try:
+            for fut in as_completed(futures):
+                on_row(fut.result())
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            return False
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        return True
+    with ProcessPoolExecutor(max_workers=n_jobs) as pool:
+        pending = {pool.submit(run_job, j) for j in jobs}
+        try:
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in done:
+                    on_row(fut.result())
+        except KeyboardInterrupt:
+            for fut in pending:
+                fut.cancel()
+            pool.shutdown(wait=False, cancel_futures=True)
+            return False
+    return True
+
+
+def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int,
+            out: Path, n_jobs: int = 1, executor: str = "local", scheduler: str | None = None,
+            resume: bool = False, quiet: bool = False) -> dict[str, Any]:
+    out.mkdir(parents=True, exist_ok=True)
+    results = out / "results.csv"
+    rows = _read_rows(results) if resume else []
+    done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
+    rows = [r for r in rows if r["status"] == "ok"]  # failed ones are run again
+    jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()))
+            for sc in scales for sch in schedules for a in agents for s in range(seeds)]
+    todo = [j for j in jobs if j.key not in done]
+    with open(results, "w", newline="") as fh:  # rewrite the finished rows, then append
+        w = csv.DictWriter(fh, fieldnames=COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in COLUMNS})
+    progress = _Progress(len(jobs), quiet)
+    progress.tick(len(jobs) - len(todo)) if len(jobs) != len(todo) else None
+    fh = open(results, "a", newline="")
+    writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+
+    def on_row(row: dict) -> None:
+        writer.writerow({k: row.get(k, "") for k in COLUMNS})
+        fh.flush()
+        rows.append({k: str(row.get(k, "")) for k in COLUMNS})
+        if row["status"] != "ok":
+            print(f"\n{row['agent']} {row['schedule']} scale {row['scale']} seed {row['seed']} failed: "
+                  f"{row['error']}", file=sys.stderr)
+        progress.tick()
+
+    t0 = time.perf_counter()
+    try:
+        finished = _execute(todo, n_jobs, executor, scheduler, on_row)
+    finally:
+        fh.close()
+    summary = summarize(rows, agents, schedules, scales)
+    summary.update(scenario=str(scenario), seeds=seeds, executor=executor, jobs=n_jobs,
+                   failed=sum(r["status"] != "ok" for r in rows),
+                   interrupted=not finished, wall_s=round(time.perf_counter() - t0, 1))
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    tables = [render_table(summary, sc) for sc in scales]
+    (out / "table.md").write_text("\n\n".join(tables) + "\n")
+    try:
+        plots(summary, rows, out, scenario)
+    except ImportError:
+        print("matplotlib is not installed: no PNGs (pip install matplotlib)", file=sys.stderr)
+    return summary
+
+
+def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]:
+    ok = [r for r in rows if r["status"] == "ok"]
+    by: dict[tuple, dict[int, dict]] = {}
+    for r in ok:
+        by.setdefault((r["agent"], r["schedule"], int(r["scale"])), {})[int(r["seed"])] = r
+    cells = []
+    for sc in scales:
+        for sch in schedules:
+            base = by.get(("exrap", sch, sc), {})
+            for a in agents:
+                eps = by.get((a, sch, sc), {})
+                if not eps:
+                    continue
+                cell = {"agent": a, "schedule": sch, "scale": sc, "n": len(eps)}
+                for k in ("sr", "ps", "ps_censored", "ps_sim_s"):
+                    m, ci = mean_ci95([_num(e[k]) for e in eps.values()])
+                    cell[f"{k}_mean"], cell[f"{k}_ci95"] = m, ci
+                if a != "exrap" and base:
+                    common = sorted(set(eps) & set(base))
+                    for k in ("sr", "ps_censored"):
+                        diffs = [(_num(eps[s][k]) or 0.0) - (_num(base[s][k]) or 0.0) for s in common]
+                        m, ci = mean_ci95(diffs)
+                        cell[f"{k}_diff_vs_exrap"], cell[f"{k}_diff_ci95"] = m, ci
+                cells.append(cell)
+    return {"cells": cells, "agents": agents, "schedules": schedules, "scales": scales}
+
+
+def _fmt(m, ci, pct=False):
+    if m is None:
+        return "n/a"
+    s = f"{100 * m:.1f}%" if pct else f"{m:.2f}"
+    return s + ("" if ci is None else f" ± {100 * ci:.1f}" if pct else f" ± {ci:.2f}")
+
+
+def render_table(summary: dict, scale: int) -> str:
+    """Rows: agents; per schedule SR and PS. Best non-bound value of each column in bold."""
+    cells = {(c["agent"], c["schedule"]): c for c in summary["cells"] if c["scale"] == scale}
+    schedules, agents = summary["schedules"], summary["agents"]
+    best = {}
+    for sch in schedules:
+        cand = [cells[(a, sch)] for a in agents if (a, sch) in cells and a not in BOUNDS]
+        srs = [c["sr_mean"] for c in cand if c["sr_mean"] is not None]
+        pss = [c["ps_mean"] for c in cand if c["ps_mean"] is not None]
+        best[sch] = (max(srs) if srs else None, min(pss) if pss else None)
+    head = "| Agent | " + " | ".join(f"{s} SR (↑) | {s} PS (↓)" for s in schedules) + " |"
+    lines = [f"Scale {scale} (mean ± 95% CI over seeds; best non-bound in bold)", "", head,
+             "|" + "---|" * (1 + 2 * len(schedules))]
+    for a in agents:
+        row = [a + (" (bound)" if a in BOUNDS else "")]
+        for sch in schedules:
+            c = cells.get((a, sch))
+            if c is None:
+                row += ["", ""]
+                continue
+            sr = _fmt(c["sr_mean"], c["sr_ci95"], True)
+            ps = _fmt(c["ps_mean"], c["ps_ci95"])
+            if a not in BOUNDS and c["sr_mean"] is not None and c["sr_mean"] == best[sch][0]:
+                sr = f"**{sr}**"
+            if a not in BOUNDS and c["ps_mean"] is not None and c["ps_mean"] == best[sch][1]:
+                ps = f"**{ps}**"
+            row += [sr, ps]
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    schedules, agents = summary["schedules"], summary["agents"]
+    for sc in summary["scales"]:
+        cells = {(c["agent"], c["schedule"]): c for c in summary["cells"] if c["scale"] == sc}
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+        for a in agents:
+            xs = [i for i, s in enumerate(schedules) if (a, s) in cells]
+            for ax, key in zip(axes, ("sr_mean", "ps_mean")):
+                ys = [cells[(a, schedules[i])][key] for i in xs]
+                ax.plot(xs, [y if y is not None else float("nan") for y in ys], marker="o", label=a,
+                        linewidth=2.5 if a == "exrap" else 1.2)
+        for ax, title in zip(axes, ("SR (higher is better)", "PS [skill steps] (lower is better)")):
+            ax.set_xticks(range(len(schedules)), schedules)
+            ax.set_xlabel("non-stationarity schedule")
+            ax.set_title(title)
+            ax.grid(alpha=0.3)
+        axes[1].legend(fontsize=7, ncol=2)
+        fig.tight_layout()
+        fig.savefig(out / f"sr_ps_scale{sc}.png", dpi=110)
+        plt.close(fig)
+    heatmaps(rows, out, agents, scenario)
+
+
+def _visits(path: str) -> tuple[str, dict[str, int]]:
+    from collections import Counter
+
+    from exrap_drive.recording import topics
+    from exrap_drive.recording.reader import read_messages
+
+    counts: Counter[str] = Counter()
+    kind = "home"
+    for m in read_messages(path, {topics.TRUTH}):
+        st = m.json()["state"]
+        if "edge" in st:
+            kind = "drive"
+            counts[st["edge"]] += 1
+        else:
+            counts[st["agent_room"]] += 1
+    return kind, counts
+
+
+def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str) -> None:
+    """Exploration heatmaps from the logs: drive, edges coloured by visits; home, rooms."""
+    import matplotlib.pyplot as plt
+    from collections import Counter
+
+    per_agent: dict[str, Counter] = {a: Counter() for a in agents}
+    kind = "home"
+    for r in rows:
+        if r["status"] == "ok" and r.get("mcap") and Path(r["mcap"]).is_file() and r["agent"] in per_agent:
+            kind, c = _visits(r["mcap"])
+            per_agent[r["agent"]].update(c)
+    agents = [a for a in agents if per_agent[a]]
+    if not agents:
+        return
+    if kind == "drive":
+        from exrap_drive.envs.sumo.network import load_network
+        from exrap_drive.experiments.scenario import load_scenario
+
+        sc = load_scenario(scenario)
+        net = load_network(sc.network or Path(__file__).resolve().parents[2] / "networks" / "grid5x5")
+        n = len(agents)
+        cols = min(4, n)
+        fig, axes = plt.subplots((n + cols - 1) // cols, cols, figsize=(3.2 * cols, 3.2 * ((n + cols - 1) // cols)),
+                                 squeeze=False)
+        cmap = plt.get_cmap("inferno_r")
+        for ax, a in zip(axes.flat, agents):
+            c = per_agent[a]
+            top = max(c.values())
+            for e, pts in net.shapes.items():
+                xs, ys = zip(*pts)
+                ax.plot(xs, ys, color=cmap(0.08 + 0.92 * c.get(e, 0) / top), linewidth=1 + 3 * c.get(e, 0) / top)
+            for b in net.buildings.values():
+                ax.scatter([b.xy[0]], [b.xy[1]], color=[tuple(v / 255 for v in b.colour)], s=30,
+                           edgecolors="k", zorder=3)
+            ax.set_title(a, fontsize=9)
+            ax.set_aspect("equal")
+            ax.axis("off")
+        for ax in list(axes.flat)[n:]:
+            ax.axis("off")
+        fig.suptitle("exploration: edge visits (darker = more)")
+    else:
+        rooms = sorted({r for a in agents for r in per_agent[a]})
+        import numpy as np
+
+        grid = np.array([[per_agent[a].get(r, 0) / max(sum(per_agent[a].values()), 1) for r in rooms]
+                         for a in agents])
+        fig, ax = plt.subplots(figsize=(1.1 * len(rooms) + 3, 0.4 * len(agents) + 1.5))
+        im = ax.imshow(grid, cmap="inferno_r", aspect="auto")
+        ax.set_xticks(range(len(rooms)), rooms, rotation=30)
+        ax.set_yticks(range(len(agents)), agents)
+        fig.colorbar(im, ax=ax, label="share of steps in the room")
+        ax.set_title("exploration: time spent per room")
+    fig.tight_layout()
+    fig.savefig(out / "exploration.png", dpi=110)
+    plt.close(fig)
