@@ -96,3 +96,12 @@ def test_table_bolds_the_best_non_bound():
     assert "**60.0%" in table and "| oracle (bound) | 90.0%" in table
     cell = next(c for c in s["cells"] if c["agent"] == "saycan")
     assert cell["sr_diff_vs_exrap"] == pytest.approx(-0.15)
+
+
+def test_a_failed_episode_is_recorded_with_its_error(lexical_scenario, tmp_path):
+    from exrap_drive.experiments.sweep import Job, run_job
+
+    row = run_job(Job(str(lexical_scenario), "nobody", "medium", 3, 0, str(tmp_path)))
+    assert row["status"] == "failed" and "nobody" in row["error"]
+    ok = run_job(Job(str(lexical_scenario), "random", "medium", 3, 0, str(tmp_path)))
+    assert ok["status"] == "ok" and Path(ok["mcap"]).is_file()
