@@ -61,7 +61,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         t0 = time.perf_counter()
         path = out / f"{agent}-{schedule}-seed{seed}.mcap"
         try:
-            ep = run_episode(rc, agent, schedule, seed, path, progress=progress_printer(seed, args.quiet))
+            ep = run_episode(rc, agent, schedule, seed, path, progress=progress_printer(seed, args.quiet),
+                             render=args.render)
         except KeyboardInterrupt:  # SIGINT or SIGTERM: the episode's log was finished on the way out
             interrupted = True
             print(f"seed {seed}: interrupted; its log is finished and kept: {path}", file=sys.stderr)
@@ -167,6 +168,18 @@ def cmd_logs(args: argparse.Namespace) -> int:
         return inspect.recover(args.input, args.output)
     if what == "doctor":
         return inspect.doctor(args.file)
+    if what == "render":
+        from exrap_drive.recording.render import render_log
+
+        try:
+            w, h = (int(v) for v in args.size.lower().split("x"))
+        except ValueError as exc:
+            raise InputError(f"--size must be WxH, got {args.size!r}") from exc
+        if args.fps <= 0 or w < 64 or h < 64:
+            raise InputError("--fps must be > 0 and --size at least 64x64")
+        r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end)
+        print(f"wrote {r['out']}: {r['frames']} frames, {1e3 * r['s_per_frame']:.1f} ms per frame")
+        return 0
     return inspect.diff(args.a, args.b)
 
 
@@ -183,6 +196,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--steps", type=int, help="skill steps per episode")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>)")
     r.add_argument("--quiet", action="store_true", help="print the summary only")
+    r.add_argument("--render", action="store_true",
+                   help="also write rendered frames into each MCAP (foxglove.CompressedImage)")
     r.add_argument("--gui", action="store_true",
                    help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
@@ -226,6 +241,14 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("-o", "--output", required=True)
     x = ls.add_parser("doctor", help="structure, schema validation of a sample, log_time order")
     x.add_argument("file")
+    x = ls.add_parser("render", help="draw an episode to OUT.gif or OUT.mp4 (no display needed)")
+    x.add_argument("file")
+    x.add_argument("-o", "--output", required=True, help="OUT.gif or OUT.mp4")
+    x.add_argument("--fps", type=float, default=4.0)
+    x.add_argument("--size", default="800x800", help="WxH in pixels")
+    x.add_argument("--follow", default="ego", choices=["ego", "none"])
+    x.add_argument("--start", type=float, help="simulated seconds, inclusive")
+    x.add_argument("--end", type=float, help="simulated seconds, inclusive")
     x = ls.add_parser("diff", help="the first message where two episodes differ")
     x.add_argument("a")
     x.add_argument("b")

@@ -201,8 +201,10 @@ class EpisodeWorld:
 def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                 mcap_path: Path | None, setting: int | None = None, steps: int | None = None,
                 on_step: Callable[[StepInput, Any, list[Task], list[bool]], None] | None = None,
-                progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:
-    """Run one episode; record it to `mcap_path` if given. Returns its metrics."""
+                progress: Callable[[int, int], None] | None = None,
+                render: bool = False) -> dict[str, Any]:
+    """Run one episode; record it to `mcap_path` if given (with rendered frames on
+    /camera/render when `render`). Returns its metrics."""
     from exrap_drive.reasoners.embedded import EmbeddedReasoner
 
     sc = rc.scenario
@@ -235,6 +237,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     last_success = True
     try:
         layout = env.layout()
+        painter = _painter(env, layout) if render and writer else None
         if writer:
             writer.write(topics.SCENE, 0, scene.scene_static(layout))
             for ev in events:
@@ -264,7 +267,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             if writer:
                 _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,
                              world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events,
-                             layout)
+                             layout, painter)
             if progress is not None:
                 progress(t, steps)
     finally:
@@ -293,6 +296,17 @@ def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
             return
 
 
+def _painter(env, layout: dict):
+    """A frame renderer for `run --render` (pictures cost time: off unless asked for)."""
+    from exrap_drive.recording.render import DriveRenderer, HomeRenderer
+
+    if layout["kind"] == "roads":
+        r = DriveRenderer(layout["network"], (480, 480), "ego")
+        return r.frame
+    h = HomeRenderer((480, 480))
+    return lambda rec: h.frame(rec, layout)
+
+
 def _describe(ev: dict, tasks: list[Task]) -> str:
     text = tasks[ev["task"]].instruction
     if ev["kind"] == "onset":
@@ -305,7 +319,7 @@ def _describe(ev: dict, tasks: list[Task]) -> str:
 
 
 def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, truths, events, env,
-                 agent_ms, env_ms, all_events, layout) -> None:
+                 agent_ms, env_ms, all_events, layout, painter=None) -> None:
     ns0, ns1 = int(round(sim_before * 1e9)), int(round(sim_s * 1e9))
     writer.write(topics.OBSERVATION, ns0, {"t": t, "triples": [list(x) for x in obs.triples],
                                            "covers": list(obs.covers)})
@@ -328,6 +342,15 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
     if poses:
         writer.write(topics.POSES, ns1, {"t": t, **poses})
     writer.write(topics.SCENE, ns1, scene.scene_step(layout, snap, poses, ns1))
+    if painter is not None:
+        import base64
+
+        rec = {"t": t, "sim_s": sim_s, topics.POSES: poses, topics.TRUTH: {"state": snap},
+               topics.SKILL: {"skill": decision.skill}}
+        from exrap_drive.recording.render import png_bytes
+
+        writer.write(topics.RENDER, ns1, {"timestamp": scene.stamp(ns1), "frame_id": "agent", "format": "png",
+                                          "data": base64.b64encode(png_bytes(painter(rec))).decode()})
     writer.write(topics.TF, ns1, scene.agent_transform(layout, snap, poses, ns1))
     if not outcome.success or outcome.capped:
         why = "failed" if not outcome.success else "hit its time cap"

@@ -19,6 +19,7 @@ POSES = "/world/poses"
 SCENE = "/scene"  # foxglove.SceneUpdate
 TF = "/tf"  # foxglove.FrameTransform
 LOG = "/log"  # foxglove.Log
+RENDER = "/camera/render"  # foxglove.CompressedImage (only with `run --render`)
 
 WALL_CLOCK_TOPICS = frozenset({TIMING})
 
@@ -99,5 +100,6 @@ SCHEMAS[POSES] = ("exrap.Poses", {
 })
 
 _FOXGLOVE = Path(__file__).parent / "foxglove"
-for _topic, _name in ((SCENE, "SceneUpdate"), (TF, "FrameTransform"), (LOG, "Log")):
+for _topic, _name in ((SCENE, "SceneUpdate"), (TF, "FrameTransform"), (LOG, "Log"),
+                      (RENDER, "CompressedImage")):
     SCHEMAS[_topic] = (f"foxglove.{_name}", json.loads((_FOXGLOVE / f"{_name}.json").read_text()))
