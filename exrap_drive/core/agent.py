@@ -133,9 +133,7 @@ class ExrapAgent:
         t0 = time.perf_counter()
         if not cfg.memory:  # exrap-ma: the current observation and the static facts only
             self.memory = TEKG(self.vocab, self.episode.static)
-            hist_prev = self.memory.history_quads()
-        else:
-            hist_prev = self.memory.history_quads()
+        hist_prev = self.memory.history_quads()
         report = self.memory.update(step.observation, t, step.covers)
         changes = len((report.changes & self.subjects) - self.last_skill_args)
         exposure = sum(v for e, v in report.exposure.items() if e in self.subjects)

@@ -157,7 +157,8 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         for r in rows:
             w.writerow({k: r.get(k, "") for k in COLUMNS})
     progress = _Progress(len(jobs), quiet)
-    progress.tick(len(jobs) - len(todo)) if len(jobs) != len(todo) else None
+    if len(jobs) != len(todo):  # resumed: count what is already done
+        progress.tick(len(jobs) - len(todo))
     fh = open(results, "a", newline="")
     writer = csv.DictWriter(fh, fieldnames=COLUMNS)
 
