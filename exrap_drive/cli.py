@@ -47,12 +47,12 @@ def cmd_run(args: argparse.Namespace) -> int:
         from dataclasses import replace
 
         sc = replace(sc, traffic={**sc.traffic, "gui": True})
-    rc = prepare(sc, agent, schedule)
+    rc = prepare(sc, agent, schedule, lm=args.lm, use_cache=not args.no_cache, interpreter=args.lm_interpreter)
     out = Path(args.out) if args.out else _default_out(Path(args.scenario),
                                                        f"{Path(args.scenario).stem}-{agent}-{schedule}")
     out.mkdir(parents=True, exist_ok=True)
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
-    say(f"{agent} on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
+    say(f"{agent} ({rc.reasoner_name}) on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
     episodes = []
     failed = 0
@@ -120,9 +120,14 @@ def cmd_compare(args: argparse.Namespace) -> int:
             import distributed  # noqa: F401
         except ImportError as exc:
             raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+    lms = [x.strip() for x in args.lm.split(",") if x.strip()]
+    from exrap_drive.reasoners import parse_lm
+
+    for lm in lms:
+        parse_lm(lm)
     prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
     summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
-                      args.executor, args.scheduler, args.resume, args.quiet)
+                      args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache)
     for scale in scales:
         print(render_table(summary, scale))
     print(f"results: {Path(args.out) / 'results.csv'}; summary: {Path(args.out) / 'summary.json'}")
@@ -196,6 +201,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--steps", type=int, help="skill steps per episode")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>)")
     r.add_argument("--quiet", action="store_true", help="print the summary only")
+    r.add_argument("--lm", default="embedded",
+                   help="reasoner: embedded (default), smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
+    r.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
+    r.add_argument("--lm-interpreter", choices=["lm", "grammar", "lm+grammar"],
+                   help="who reads the instructions for a language-model reasoner (default: lm;"
+                        " smollm2: lm+grammar)")
     r.add_argument("--render", action="store_true",
                    help="also write rendered frames into each MCAP (foxglove.CompressedImage)")
     r.add_argument("--gui", action="store_true",
@@ -218,6 +229,9 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--executor", default="local", help="local (process pool) or dask")
     c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster)")
     c.add_argument("--resume", action="store_true", help="skip episodes already in results.csv")
+    c.add_argument("--lm", default="embedded",
+                   help="reasoner(s), comma-separated; with several, rows are labelled agent@lm")
+    c.add_argument("--no-cache", action="store_true")
     c.add_argument("--out", required=True)
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(func=cmd_compare)

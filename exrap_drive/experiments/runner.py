@@ -132,12 +132,14 @@ class RunContext:
     pool: list[list[Task]]
     agent_ctx: AgentContext
     reasoner_name: str
+    new_reasoner: Callable[[], Any] | None = None
 
 
-def prepare(scenario: Scenario, agent_name: str, schedule: str) -> RunContext:
+def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embedded",
+            use_cache: bool = True, interpreter: str | None = None) -> RunContext:
     """Check every input and build the shared parts; raises InputError before any output."""
     from exrap_drive.agents import REGISTRY
-    from exrap_drive.reasoners.embedded import EmbeddedReasoner
+    from exrap_drive.reasoners import parse_lm, reasoner_factory
 
     if agent_name not in REGISTRY:
         raise InputError(f"unknown agent {agent_name!r}; accepted: {', '.join(sorted(REGISTRY))}")
@@ -148,14 +150,16 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str) -> RunContext:
     pool = compile_pool(scenario.instructions, env.vocab)
     if scenario.scale > len(pool):
         raise InputError(f"{scenario.path}: scale {scenario.scale} exceeds the {len(pool)} instructions")
+    parse_lm(lm)  # a bad --lm is bad input, before anything loads
     needs_encoder = agent_name not in ("oracle", "random")
     encoder = build_encoder(scenario, env.vocab) if needs_encoder else LexicalEncoder()
-    reasoner = EmbeddedReasoner(env.vocab, encoder)
+    factory, name = reasoner_factory(lm, env.vocab, encoder, use_cache=use_cache, interpreter=interpreter)
+    reasoner = factory()
     # The agent's own interpreter must ground every instruction it may be given.
     reasoner.interpret(scenario.instructions)
     demos = load_demo_index(scenario) if needs_encoder else None
     ctx = AgentContext(reasoner, encoder, demos, scenario.agent_config)
-    return RunContext(scenario, env, pool, ctx, reasoner.name)
+    return RunContext(scenario, env, pool, ctx, name, factory)
 
 
 class EpisodeWorld:
@@ -205,15 +209,14 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                 render: bool = False) -> dict[str, Any]:
     """Run one episode; record it to `mcap_path` if given (with rendered frames on
     /camera/render when `render`). Returns its metrics."""
-    from exrap_drive.reasoners.embedded import EmbeddedReasoner
-
     sc = rc.scenario
     env = rc.env
     steps = steps or sc.steps
     setting = EVAL_SETTING_OFFSET + seed if setting is None else setting
-    # A fresh reasoner per episode: its change-rate estimate must not leak between episodes.
+    # A fresh reasoner per episode: its estimates and counters must not leak between episodes.
     ctx = rc.agent_ctx
-    ctx = AgentContext(EmbeddedReasoner(env.vocab, ctx.encoder), ctx.encoder, ctx.demos, ctx.config)
+    reasoner = rc.new_reasoner() if rc.new_reasoner else ctx.reasoner
+    ctx = AgentContext(reasoner, ctx.encoder, ctx.demos, ctx.config)
     agent = make_agent(agent_name, ctx)
     tasks = draw_tasks(rc.pool, sc.scale, seed, env.vocab)
     world_side = EpisodeWorld(env, tasks, sc.schedules[schedule_name], seed, setting)
@@ -228,6 +231,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             "instructions": json.dumps([t.instruction for t in tasks]),
             "tasks": json.dumps([{"instruction": t.instruction, "condition": list(t.condition),
                                   "goal": [list(g) for g in t.goal]} for t in tasks]),
+            "reasoner_settings": json.dumps(reasoner.describe(), sort_keys=True),
             "version": exrap_drive.__version__, "schema_version": topics.SCHEMA_VERSION}
     writer = EpisodeWriter(mcap_path, meta, sc.resolved()) if mcap_path else None
     all_events = list(events)
@@ -282,6 +286,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
         "agent_ms_median": float(np.median(agent_ms)) if agent_ms else None,
         "env_ms_median": float(np.median(env_ms)) if env_ms else None,
         "agent_s": sum(agent_ms) / 1e3, "env_s": sum(env_ms) / 1e3,
+        "reasoner_stats": dict(getattr(reasoner, "stats", {}) or {}),
         "wall_s": (sum(agent_ms) + sum(env_ms)) / 1e3,
     })
     return result
@@ -380,7 +385,7 @@ def summarize(rc: RunContext, agent: str, schedule: str, episodes: list[dict]) -
         "ps_sim_s_mean": pss_m, "ps_sim_s_ci95": pss_ci,
         "episodes": [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
                                             "completed", "steps", "sim_s", "capped_skills", "mcap",
-                                            "agent_ms_median", "env_ms_median", "wall_s")}
+                                            "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
                      for e in episodes],
     }
 

@@ -34,10 +34,16 @@ class Job:
     scale: int
     seed: int
     out: str
+    lm: str = "embedded"
+    use_cache: bool = True
+
+    @property
+    def label(self) -> str:
+        return self.agent if self.lm == "embedded" else f"{self.agent}@{self.lm}"
 
     @property
     def key(self) -> tuple[str, str, int, int]:
-        return (self.agent, self.schedule, self.scale, self.seed)
+        return (self.label, self.schedule, self.scale, self.seed)
 
 
 _CONTEXTS: dict[tuple[str, int], Any] = {}
@@ -49,14 +55,15 @@ def run_job(job: Job) -> dict[str, Any]:
     from exrap_drive.experiments.scenario import load_scenario
 
     t0 = time.perf_counter()
-    row = {"agent": job.agent, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
+    row = {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
     try:
-        key = (job.scenario, job.scale)
+        key = (job.scenario, job.scale, job.lm)
         rc = _CONTEXTS.get(key)
         if rc is None:
             sc = replace(load_scenario(job.scenario), scale=job.scale)
-            rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule)
-        mcap = Path(job.out) / "logs" / f"{job.agent}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
+            rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule, job.lm, job.use_cache)
+        safe = job.label.replace("/", "_").replace(":", "_").replace("@", "_")
+        mcap = Path(job.out) / "logs" / f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
         ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
                                            "sim_s", "mcap")}, status="ok", error="")
@@ -142,14 +149,17 @@ def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None,
 
 def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int,
             out: Path, n_jobs: int = 1, executor: str = "local", scheduler: str | None = None,
-            resume: bool = False, quiet: bool = False) -> dict[str, Any]:
+            resume: bool = False, quiet: bool = False, lms: list[str] | None = None,
+            use_cache: bool = True) -> dict[str, Any]:
+    lms = lms or ["embedded"]
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.csv"
     rows = _read_rows(results) if resume else []
     done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
     rows = [r for r in rows if r["status"] == "ok"]  # failed ones are run again
-    jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()))
-            for sc in scales for sch in schedules for a in agents for s in range(seeds)]
+    jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache)
+            for sc in scales for sch in schedules for lm in lms for a in agents for s in range(seeds)]
+    labels = list(dict.fromkeys(j.label for j in jobs))
     todo = [j for j in jobs if j.key not in done]
     with open(results, "w", newline="") as fh:  # rewrite the finished rows, then append
         w = csv.DictWriter(fh, fieldnames=COLUMNS)
@@ -176,7 +186,7 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         finished = _execute(todo, n_jobs, executor, scheduler, on_row)
     finally:
         fh.close()
-    summary = summarize(rows, agents, schedules, scales)
+    summary = summarize(rows, labels, schedules, scales)
     summary.update(scenario=str(scenario), seeds=seeds, executor=executor, jobs=n_jobs,
                    failed=sum(r["status"] != "ok" for r in rows),
                    interrupted=not finished, wall_s=round(time.perf_counter() - t0, 1))

@@ -1,1 +1,56 @@
 """Who answers the "LLM" calls: the embedded reasoner (default) and language models."""
+
+from __future__ import annotations
+
+from collections.abc import Callable  # noqa: E402
+
+from exrap_drive.errors import InputError  # noqa: E402
+
+
+def parse_lm(spec: str) -> dict:
+    """`embedded`, `hf:PATH_OR_HUB_ID`, `smollm2`, or `openai:MODEL@URL`."""
+    if spec in ("", "embedded"):
+        return {"kind": "embedded"}
+    if spec == "smollm2":
+        return {"kind": "smollm2"}
+    if spec.startswith("hf:") and len(spec) > 3:
+        return {"kind": "hf", "model": spec[3:]}
+    if spec.startswith("openai:") and "@" in spec:
+        model, url = spec[len("openai:"):].split("@", 1)
+        if model and url:
+            return {"kind": "openai", "model": model, "url": url}
+    raise InputError(f"--lm {spec!r}: accepted: embedded, smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
+
+
+def reasoner_factory(spec: str, vocab, encoder, cache_path=None, use_cache: bool = True,
+                     interpreter: str | None = None) -> tuple[Callable, str]:
+    """A factory of fresh reasoners (one per episode) that share one loaded model."""
+    from exrap_drive.reasoners.embedded import EmbeddedReasoner
+
+    s = parse_lm(spec)
+    if s["kind"] == "embedded":
+        return (lambda: EmbeddedReasoner(vocab, encoder)), "embedded"
+    from exrap_drive.reasoners.cache import CallCache, NoCache
+    from exrap_drive.reasoners.lm import LMReasoner
+
+    cache = CallCache(cache_path) if use_cache else NoCache()
+    if s["kind"] == "openai":
+        from exrap_drive.reasoners.openai import OpenAIBackend
+
+        backend = OpenAIBackend(s["model"], s["url"])
+    else:
+        from exrap_drive.reasoners.hf import HFBackend, smollm2_folder
+
+        if s["kind"] == "smollm2":
+            backend = HFBackend(smollm2_folder())
+            backend.model = "SmolLM2-135M-Instruct"
+        else:
+            backend = HFBackend(s["model"])
+    interpreter = interpreter or interpreter_default(s)
+    name = f"{backend.backend}:{backend.model}"
+    return (lambda: LMReasoner(backend, vocab, cache, encoder, interpreter)), name
+
+
+def interpreter_default(s: dict) -> str:
+    """SmolLM2-135M cannot write grounded JSON: for it the grammar stands in when it fails."""
+    return "lm+grammar" if s["kind"] == "smollm2" else "lm"

@@ -1,0 +1,187 @@
+"""The language-model reasoners, offline: a tiny llama built here, and a local HTTP server."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import threading
+from http.server import BaseHTTPRequestHandler, HTTPServer
+from pathlib import Path
+
+import pytest
+
+from exrap_drive.core.protocols import ResponseRequest
+from exrap_drive.core.types import Fact, Quad, Query
+from exrap_drive.errors import GroundingError, InputError
+from exrap_drive.reasoners.cache import CallCache
+from exrap_drive.reasoners.lm import LMReasoner, normalise
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def tiny_lm(tmp_path_factory):
+    """A random llama (hidden 64, 2 layers) and a BPE tokenizer trained on a few strings."""
+    torch = pytest.importorskip("torch")
+    from tokenizers import Tokenizer, models, pre_tokenizers, trainers
+    from transformers import LlamaConfig, LlamaForCausalLM, PreTrainedTokenizerFast
+
+    folder = tmp_path_factory.mktemp("tiny")
+    tok = Tokenizer(models.BPE(unk_token="<unk>"))
+    tok.pre_tokenizer = pre_tokenizers.ByteLevel(add_prefix_space=False)
+    corpus = ["Answer: Yes", "Answer: No", "the tv is off", "walk kitchen grab apple put desk",
+              "Memory: (tv, is, on, 3) Condition: radio is off Does the condition hold now?"] * 20
+    tok.train_from_iterator(corpus, trainers.BpeTrainer(vocab_size=300, special_tokens=["<unk>", "<pad>", "</s>"],
+                                                        initial_alphabet=pre_tokenizers.ByteLevel.alphabet()))
+    fast = PreTrainedTokenizerFast(tokenizer_object=tok, unk_token="<unk>", pad_token="<pad>", eos_token="</s>")
+    fast.save_pretrained(folder)
+    torch.manual_seed(0)
+    cfg = LlamaConfig(vocab_size=len(fast), hidden_size=64, intermediate_size=128, num_hidden_layers=2,
+                      num_attention_heads=4, num_key_value_heads=4, max_position_embeddings=1024,
+                      pad_token_id=fast.pad_token_id, eos_token_id=fast.eos_token_id)
+    LlamaForCausalLM(cfg).save_pretrained(folder)
+    return folder
+
+
+def test_normalised_yes_no_sum_to_one():
+    p = normalise(2.0, -1.0)
+    assert p == pytest.approx(1 / (1 + 2.718281828 ** -3))
+    assert p + normalise(-1.0, 2.0) == pytest.approx(1.0)
+
+
+def test_hf_batch_equals_one_at_a_time(tiny_lm):
+    from exrap_drive.reasoners.hf import HFBackend
+
+    b = HFBackend(tiny_lm)
+    prompts = ["Answer:", "the tv is off. Answer:", "Memory: (tv, is, on, 3) Condition: radio is off Answer:"]
+    batch = b.p_yes(prompts)
+    one = [b.p_yes([p])[0] for p in prompts]
+    assert all(0.0 < p < 1.0 for p, _ in batch)
+    assert [p for p, _ in batch] == pytest.approx([p for p, _ in one], abs=1e-5)
+    lb = b.loglik("walk kitchen", ["grab apple", "put desk", "grab"])
+    lo = [b.loglik("walk kitchen", [c])[0] for c in ("grab apple", "put desk", "grab")]
+    assert [v for v, _ in lb] == pytest.approx([v for v, _ in lo], abs=1e-4)
+    assert all(v < 0 for v, _ in lb)
+
+
+def test_cache_serves_repeated_calls(tiny_lm, tmp_path, vocab):
+    from exrap_drive.reasoners.hf import HFBackend
+
+    r = LMReasoner(HFBackend(tiny_lm), vocab, CallCache(tmp_path / "c.sqlite"), interpreter="grammar")
+    req = ResponseRequest(Query(0, Fact("tv", "is", "off"), "tv is off"), 5, (Quad("tv", "is", "on", 3),), 0.5)
+    first = r.respond([req, req])
+    assert r.stats["calls"] == 1 and r.stats["cache_hits"] == 1  # the batch itself shares the key
+    again = LMReasoner(HFBackend(tiny_lm), vocab, CallCache(tmp_path / "c.sqlite"), interpreter="grammar")
+    assert again.respond([req]) == first[:1] and again.stats["calls"] == 0
+
+
+def test_lm_interpreter_refuses_ungrounded_json(tiny_lm, tmp_path, vocab):
+    from exrap_drive.reasoners.hf import HFBackend
+
+    r = LMReasoner(HFBackend(tiny_lm), vocab, CallCache(tmp_path / "c.sqlite"), interpreter="lm", max_new_tokens=8)
+    with pytest.raises(GroundingError, match="If the radio is off, turn it on."):
+        r.interpret(["If the radio is off, turn it on."])
+    fallback = LMReasoner(HFBackend(tiny_lm), vocab, CallCache(tmp_path / "c.sqlite"), interpreter="lm+grammar",
+                          max_new_tokens=8)
+    assert fallback.interpret(["If the radio is off, turn it on."]).queries[0].fact == Fact("radio", "is", "off")
+
+
+def test_run_with_a_local_hf_model_completes(tiny_lm, lexical_scenario, tmp_path):
+    out = tmp_path / "o"
+    r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(lexical_scenario), "--seed", "0",
+                        "--steps", "4", "--lm", f"hf:{tiny_lm}", "--lm-interpreter", "grammar", "--out", str(out)],
+                       capture_output=True, text=True, cwd=ROOT, timeout=600,
+                       env={**__import__("os").environ, "XDG_CACHE_HOME": str(tmp_path / "cache")})
+    assert r.returncode == 0, r.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["reasoner"].startswith("hf:") and s["episodes"][0]["reasoner_stats"]["calls"] > 0
+
+
+# -- the openai path against a local server ------------------------------------------------------
+class _Handler(BaseHTTPRequestHandler):
+    mode = "ok"
+    fails_left = 0
+
+    def log_message(self, *a):
+        pass
+
+    def do_POST(self):
+        body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
+        cls = type(self)
+        if cls.fails_left > 0:
+            cls.fails_left -= 1
+            self.send_response(503)
+            self.end_headers()
+            return
+        prompts = body["prompt"] if isinstance(body["prompt"], list) else [body["prompt"]]
+        choices = []
+        for i, p in enumerate(prompts):
+            if cls.mode == "no-logprobs":
+                choices.append({"index": i, "text": " Yes", "logprobs": None})
+                continue
+            if body.get("echo"):
+                words = p.split(" ")
+                offs, pos = [], 0
+                for w in words:
+                    offs.append(pos)
+                    pos += len(w) + 1
+                lp = {"tokens": words, "token_logprobs": [None] + [-1.0] * (len(words) - 1),
+                      "text_offset": offs, "top_logprobs": [{" Yes": -0.2}]}
+                choices.append({"index": i, "text": "", "logprobs": lp})
+            elif body.get("max_tokens", 0) == 1:
+                choices.append({"index": i, "text": " Yes", "logprobs": {
+                    "tokens": [" Yes"], "token_logprobs": [-0.3], "text_offset": [len(p)],
+                    "top_logprobs": [{" Yes": -0.3, " No": -1.5, " Maybe": -4.0}]}})
+            else:
+                choices.append({"index": i, "text": '{"condition": {"subject": "radio", "relation": "is", "value": '
+                                '"off", "negated": false}, "goal": {"subject": "radio", "relation": "is", '
+                                '"value": "on", "negated": false}}'})
+        data = json.dumps({"choices": choices, "usage": {"prompt_tokens": 10 * len(prompts)}}).encode()
+        self.send_response(200)
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
+
+@pytest.fixture
+def server():
+    srv = HTTPServer(("127.0.0.1", 0), _Handler)
+    th = threading.Thread(target=srv.serve_forever, daemon=True)
+    th.start()
+    _Handler.mode, _Handler.fails_left = "ok", 0
+    yield f"http://127.0.0.1:{srv.server_address[1]}"
+    srv.shutdown()
+
+
+def test_openai_backend_p_yes_skills_and_json(server, vocab, tmp_path):
+    from exrap_drive.reasoners.openai import OpenAIBackend
+
+    b = OpenAIBackend("tiny", server, backoff_s=0.01)
+    (p, _), = b.p_yes(["Answer:"])
+    assert p == pytest.approx(normalise(-0.3, -1.5))
+    scores = b.loglik("walk to", ["the kitchen now", "x"])
+    assert [s for s, _ in scores] == [-3.0, -1.0]
+    r = LMReasoner(b, vocab, CallCache(tmp_path / "c.sqlite"))
+    q = r.interpret(["If the radio is off, turn it on."])
+    assert q.queries[0].fact == Fact("radio", "is", "off") and q.executions[0].goal[0] == Fact("radio", "is", "on")
+
+
+def test_openai_refuses_a_server_without_logprobs(server):
+    from exrap_drive.reasoners.openai import OpenAIBackend
+
+    _Handler.mode = "no-logprobs"
+    with pytest.raises(InputError, match="logprobs"):
+        OpenAIBackend("tiny", server, backoff_s=0.01)
+
+
+def test_openai_retries_with_backoff(server):
+    from exrap_drive.reasoners.openai import OpenAIBackend
+
+    _Handler.fails_left = 2
+    b = OpenAIBackend("tiny", server, retries=3, backoff_s=0.01)  # the probe survives two 503s
+    assert b.p_yes(["x"])[0][0] > 0.5
+    _Handler.fails_left = 10
+    with pytest.raises(InputError, match="no answer after 2 tries"):
+        OpenAIBackend("tiny", server, retries=1, backoff_s=0.01)
