@@ -111,8 +111,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         scales = [int(x) for x in (args.scales or str(sc.scale)).split(",")]
     except ValueError as exc:
         raise InputError(f"--scales must be integers, got {args.scales!r}") from exc
-    if args.seeds < 1 or args.jobs < 1 or any(x < 1 for x in scales):
-        raise InputError("--seeds, --jobs and --scales must be >= 1")
+    if args.seeds < 1 or args.jobs < 1 or any(x < 1 for x in scales) or (args.steps is not None and args.steps < 1):
+        raise InputError("--seeds, --jobs, --scales and --steps must be >= 1")
     if args.executor not in ("local", "dask"):
         raise InputError(f"--executor must be local or dask, got {args.executor!r}")
     if args.executor == "dask":
@@ -127,7 +127,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         parse_lm(lm)
     prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
     summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
-                      args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache)
+                      args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
+                      args.steps)
     for scale in scales:
         print(render_table(summary, scale))
     print(f"results: {Path(args.out) / 'results.csv'}; summary: {Path(args.out) / 'summary.json'}")
@@ -232,6 +233,7 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--lm", default="embedded",
                    help="reasoner(s), comma-separated; with several, rows are labelled agent@lm")
     c.add_argument("--no-cache", action="store_true")
+    c.add_argument("--steps", type=int, help="skill steps per episode (default: the scenario's)")
     c.add_argument("--out", required=True)
     c.add_argument("--quiet", action="store_true")
     c.set_defaults(func=cmd_compare)

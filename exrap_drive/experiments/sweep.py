@@ -36,6 +36,7 @@ class Job:
     out: str
     lm: str = "embedded"
     use_cache: bool = True
+    steps: int | None = None
 
     @property
     def label(self) -> str:
@@ -64,7 +65,7 @@ def run_job(job: Job) -> dict[str, Any]:
             rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule, job.lm, job.use_cache)
         safe = job.label.replace("/", "_").replace(":", "_").replace("@", "_")
         mcap = Path(job.out) / "logs" / f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
-        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap)
+        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
                                            "sim_s", "mcap")}, status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
@@ -150,14 +151,14 @@ def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None,
 def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int,
             out: Path, n_jobs: int = 1, executor: str = "local", scheduler: str | None = None,
             resume: bool = False, quiet: bool = False, lms: list[str] | None = None,
-            use_cache: bool = True) -> dict[str, Any]:
+            use_cache: bool = True, steps: int | None = None) -> dict[str, Any]:
     lms = lms or ["embedded"]
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.csv"
     rows = _read_rows(results) if resume else []
     done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
     rows = [r for r in rows if r["status"] == "ok"]  # failed ones are run again
-    jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache)
+    jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache, steps)
             for sc in scales for sch in schedules for lm in lms for a in agents for s in range(seeds)]
     labels = list(dict.fromkeys(j.label for j in jobs))
     todo = [j for j in jobs if j.key not in done]

@@ -23,7 +23,7 @@ class HFBackend:
         self.torch = torch
         self.device = device or ("cuda" if torch.cuda.is_available() else "cpu")
         dt = {"bf16": torch.bfloat16, "fp16": torch.float16, "fp32": torch.float32}.get(
-            dtype or ("bf16" if self.device == "cuda" else "fp32"))
+            dtype or ("bf16" if self.device == "cuda" or _cpu_bf16() else "fp32"))
         try:
             self.tok = AutoTokenizer.from_pretrained(self.model)
             self.lm = AutoModelForCausalLM.from_pretrained(self.model, dtype=dt).to(self.device).eval()
@@ -84,6 +84,15 @@ class HFBackend:
                                    pad_token_id=self.tok.pad_token_id)
         return self.tok.decode(gen[0, enc["input_ids"].shape[1]:], skip_special_tokens=True), \
             int(enc["input_ids"].shape[1])
+
+
+def _cpu_bf16() -> bool:
+    """bf16 where the CPU computes it natively (AMX or AVX-512 BF16): ~3x faster than fp32."""
+    try:
+        flags = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return False
+    return "amx_bf16" in flags or "avx512_bf16" in flags
 
 
 def smollm2_folder() -> Path:
