@@ -71,7 +71,7 @@ class ZSPAgent(_Planner):
         return plan
 
     def act(self, step: StepInput) -> Decision:
-        for attempt in range(2):
+        for _ in range(2):  # the plan, then one fresh plan
             if not self.plan:
                 self.plan = self._make_plan(step)
             while self.plan:

@@ -193,7 +193,6 @@ class DeliveryEnv:
         self.state: DriveState | None = None
         self.deliveries: dict[str, str] = {}
         self._notices: set[str] = set()
-        self.sim_s = 0.0
 
     @classmethod
     def from_scenario(cls, scenario) -> DeliveryEnv:
@@ -243,7 +242,6 @@ class DeliveryEnv:
                 break
         else:
             raise RuntimeError(f"the ego could not enter the network on edge {start}")
-        self.sim_s = 0.0
         self._notices = set()
         self._t0 = sim.simulation.getTime()
         edge = self._edge()
