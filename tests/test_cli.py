@@ -122,3 +122,14 @@ def test_readme_main_job_shortened(tmp_path):
     s = json.loads((out / "summary.json").read_text())
     assert s["env"] == "drive" and s["agent"] == "exrap" and len(s["episodes"]) == 1
     assert Path(s["episodes"][0]["mcap"]).is_file()
+
+
+def test_drive_demos_regenerate_byte_for_byte(tmp_path):
+    out = tmp_path / "drive.jsonl.gz"
+    assert main(["demos", "--env", "drive", "--out", str(out), "--quiet"]) == 0
+    assert out.read_bytes() == (ROOT / "exrap_drive" / "data" / "demos" / "drive.jsonl.gz").read_bytes()
+
+
+def test_bad_lm_spec_exits_2(lexical_scenario, tmp_path):
+    r = _run("run", str(lexical_scenario), "--lm", "gpt-9000", "--out", str(tmp_path / "o"))
+    assert r.returncode == 2 and "gpt-9000" in r.stderr and not (tmp_path / "o").exists()
