@@ -153,7 +153,8 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
     parse_lm(lm)  # a bad --lm is bad input, before anything loads
     needs_encoder = agent_name not in ("oracle", "random")
     encoder = build_encoder(scenario, env.vocab) if needs_encoder else LexicalEncoder()
-    factory, name = reasoner_factory(lm, env.vocab, encoder, use_cache=use_cache, interpreter=interpreter)
+    factory, name = reasoner_factory(lm, env.vocab, encoder, use_cache=use_cache, interpreter=interpreter,
+                                     max_new_tokens=scenario.agent_config.max_new_tokens)
     reasoner = factory()
     # The agent's own interpreter must ground every instruction it may be given.
     reasoner.interpret(scenario.instructions)

@@ -23,8 +23,12 @@ def parse_lm(spec: str) -> dict:
 
 
 def reasoner_factory(spec: str, vocab, encoder, cache_path=None, use_cache: bool = True,
-                     interpreter: str | None = None) -> tuple[Callable, str]:
-    """A factory of fresh reasoners (one per episode) that share one loaded model."""
+                     interpreter: str | None = None, max_new_tokens: int = 40) -> tuple[Callable, str]:
+    """A factory of fresh reasoners (one per episode) that share one loaded model.
+
+    Generation is greedy (deterministic, so episodes repeat bit for bit); the paper's
+    temperature 0.33 (table 10) would make the interpreter's JSON vary between runs.
+    """
     from exrap_drive.reasoners.embedded import EmbeddedReasoner
 
     s = parse_lm(spec)
@@ -48,7 +52,7 @@ def reasoner_factory(spec: str, vocab, encoder, cache_path=None, use_cache: bool
             backend = HFBackend(s["model"])
     interpreter = interpreter or interpreter_default(s)
     name = f"{backend.backend}:{backend.model}"
-    return (lambda: LMReasoner(backend, vocab, cache, encoder, interpreter)), name
+    return (lambda: LMReasoner(backend, vocab, cache, encoder, interpreter, max_new_tokens)), name
 
 
 def interpreter_default(s: dict) -> str:
