@@ -7,7 +7,7 @@ import numpy as np
 from exrap_drive.agents import AgentContext, register
 from exrap_drive.core.agent import Decision, EpisodeInfo, StepInput
 from exrap_drive.core.memory import TEKG
-from exrap_drive.core.planner import MemoryGraph
+from exrap_drive.core.planner import MemoryGraph, agent_neighbours
 from exrap_drive.core.protocols import ResponseRequest, SkillRequest
 from exrap_drive.core.types import Quad
 
@@ -144,8 +144,7 @@ class ProgPromptAgent(_Planner):
         best, choice = 0, None
         for z in step.admissible:
             moved = self.world.agent_triples(self.world.predict(belief, z))
-            nbrs = {tr.target if tr.source == self.vocab.agent else tr.source
-                    for tr in moved if tr.relation in self.vocab.graph_relations}
+            nbrs = agent_neighbours(moved, self.vocab)
             d1 = graph.distances(nbrs).get(subject)
             if d0 is not None and d1 is not None and d0 - d1 > best:
                 best, choice = d0 - d1, z

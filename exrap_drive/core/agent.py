@@ -13,7 +13,8 @@ from exrap_drive.core.config import ExrapConfig
 from exrap_drive.core.demos import DemoIndex
 from exrap_drive.core.evaluator import QueryEvaluation, QueryEvaluator, active_executions
 from exrap_drive.core.memory import TEKG
-from exrap_drive.core.planner import MemoryGraph, choose, exploration_term, mean_distance
+from exrap_drive.core.planner import (MemoryGraph, agent_neighbours, choose, exploration_term,
+                                      mean_distance)
 from exrap_drive.core.protocols import Reasoner, SkillRequest, WorldModel
 from exrap_drive.core.retrieval import Retriever, TextEncoder
 from exrap_drive.core.types import Fact, Interpretation, Quad, Triple, Vocabulary
@@ -217,8 +218,7 @@ class ExrapAgent:
                 continue
             self.retriever.prepare(moved)
             g_z = self.retriever.candidates(rest + [Quad(*tr, t + 1) for tr in moved])
-            nbrs = {tr.target if tr.source == vocab.agent else tr.source
-                    for tr in moved if tr.relation in vocab.graph_relations}
+            nbrs = agent_neighbours(moved, vocab)
             dist_z = graph.distances(nbrs)
             value = 0.0
             for e in uncertain:
@@ -241,8 +241,7 @@ class ExrapAgent:
         after = []
         for z in skills:
             moved = self.world.agent_triples(self.world.predict(belief, z))
-            nbrs = {tr.target if tr.source == vocab.agent else tr.source
-                    for tr in moved if tr.relation in vocab.graph_relations}
+            nbrs = agent_neighbours(moved, vocab)
             after.append((nbrs, graph.distances(nbrs)))
         return graph, now, after
 

@@ -10,6 +10,13 @@ import numpy as np
 from exrap_drive.core.types import Quad, Triple, Vocabulary
 
 
+def agent_neighbours(triples: Iterable[Triple], vocab: Vocabulary) -> set[str]:
+    """The entities the agent's graph-relation triples link it to (its room, edge, load)."""
+    agent = vocab.agent
+    return {tr.target if tr.source == agent else tr.source for tr in triples
+            if tr.relation in vocab.graph_relations and agent in (tr.source, tr.target)}
+
+
 class MemoryGraph:
     """The TEKG as a graph over entities, for the distance d of eq. 11.
 

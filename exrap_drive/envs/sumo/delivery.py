@@ -91,6 +91,22 @@ class DriveState:
         return DriveState(self.edge, self.before, self.cargo, dict(self.goods_at), dict(self.calls))
 
 
+def transfer(s: DriveState, skill: str, building: str) -> list[str]:
+    """The goods a stop moves (in place): `load` takes the building's own goods if they wait
+    there; `unload` leaves all cargo at the building. Returns the goods unloaded."""
+    if skill == "load":
+        g = goods_of(building)
+        if s.goods_at.get(g) == building:
+            del s.goods_at[g]
+            s.cargo = s.cargo | {g}
+        return []
+    dropped = sorted(s.cargo)
+    for g in dropped:
+        s.goods_at[g] = building
+    s.cargo = frozenset()
+    return dropped
+
+
 class DriveWorldModel:
     """Skill dynamics over the road topology (for the core's planners and the oracle)."""
 
@@ -122,14 +138,7 @@ class DriveWorldModel:
             b = net.building_on.get(s.edge)
             if b is None or b not in s.before:
                 return s
-            if skill == "load":
-                if s.goods_at.get(goods_of(b)) == b:
-                    del s.goods_at[goods_of(b)]
-                    s.cargo = s.cargo | {goods_of(b)}
-            else:
-                for g in s.cargo:
-                    s.goods_at[g] = b
-                s.cargo = frozenset()
+            transfer(s, skill, b)
             s.before = tuple(x for x in s.before if x != b)
             return s
         nxt = net.turns.get(s.edge, {}).get(skill)
@@ -361,18 +370,11 @@ class DeliveryEnv:
                 capped = True
                 break
         if stopped:
-            if skill == "load":
-                if s.goods_at.get(goods_of(b)) == b:
-                    del s.goods_at[goods_of(b)]
-                    s.cargo = s.cargo | {goods_of(b)}
-            else:
-                for g in sorted(s.cargo):
-                    s.goods_at[g] = b
-                    src = g[len("goods_"):]
-                    if self.deliveries.get(g) == b and s.calls.get(src) == "calling":
-                        s.calls[src] = "idle"  # the call is served, and the driver is told so
-                        self._notices.add(src)
-                s.cargo = frozenset()
+            for g in transfer(s, skill, b):
+                src = g[len("goods_"):]
+                if self.deliveries.get(g) == b and s.calls.get(src) == "calling":
+                    s.calls[src] = "idle"  # the call is served, and the driver is told so
+                    self._notices.add(src)
         s.before = tuple(x for x in s.before if x != b)
         if not self._edge().startswith(":"):
             s.edge = self._edge()
