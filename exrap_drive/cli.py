@@ -23,7 +23,7 @@ def _default_out(scenario_path: Path, name: str) -> Path:
 def cmd_run(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
                                                 summarize, write_json)
-    from exrap_drive.experiments.scenario import load_scenario
+    from exrap_drive.experiments.scenario import MAX_SEED, load_scenario, parse_seeds
 
     sc = load_scenario(args.scenario)
     if args.steps is not None:
@@ -35,12 +35,11 @@ def cmd_run(args: argparse.Namespace) -> int:
     agent = args.agent or sc.agent
     schedule = args.schedule or sc.schedule
     if args.seed is not None:
+        if not 0 <= args.seed <= MAX_SEED:
+            raise InputError(f"--seed must be in 0..{MAX_SEED}, got {args.seed}")
         seeds = [args.seed]
     else:
-        n = args.seeds if args.seeds is not None else sc.seeds
-        if n < 1:
-            raise InputError(f"--seeds must be >= 1, got {n}")
-        seeds = list(range(n))
+        seeds = parse_seeds(args.seeds if args.seeds is not None else sc.seeds)
     if args.gui:
         if sc.env != "drive":
             raise InputError("--gui is for drive scenarios (it runs sumo-gui through TraCI)")
@@ -52,6 +51,8 @@ def cmd_run(args: argparse.Namespace) -> int:
                                                        f"{Path(args.scenario).stem}-{agent}-{schedule}")
     out.mkdir(parents=True, exist_ok=True)
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
+    for notice in getattr(rc.env, "notices", ()):
+        print(f"note: {notice}", file=sys.stderr)
     say(f"{agent} ({rc.reasoner_name}) on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
     episodes = []
@@ -95,10 +96,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 def cmd_compare(args: argparse.Namespace) -> int:
     from exrap_drive.agents import REGISTRY
     from exrap_drive.experiments.runner import prepare
-    from exrap_drive.experiments.scenario import load_scenario
+    from exrap_drive.experiments.scenario import load_scenario, parse_seeds
     from exrap_drive.experiments.sweep import compare, render_table
 
     sc = load_scenario(args.scenario)
+    seeds = parse_seeds(args.seeds)
     agents = [a.strip() for a in args.agents.split(",") if a.strip()]
     schedules = [s.strip() for s in args.schedules.split(",") if s.strip()]
     for a in agents:
@@ -111,8 +113,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
         scales = [int(x) for x in (args.scales or str(sc.scale)).split(",")]
     except ValueError as exc:
         raise InputError(f"--scales must be integers, got {args.scales!r}") from exc
-    if args.seeds < 1 or args.jobs < 1 or any(x < 1 for x in scales) or (args.steps is not None and args.steps < 1):
-        raise InputError("--seeds, --jobs, --scales and --steps must be >= 1")
+    if args.jobs < 1 or any(x < 1 for x in scales) or (args.steps is not None and args.steps < 1):
+        raise InputError("--jobs, --scales and --steps must be >= 1")
     if args.executor not in ("local", "dask"):
         raise InputError(f"--executor must be local or dask, got {args.executor!r}")
     if args.executor == "dask":
@@ -125,8 +127,11 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     for lm in lms:
         parse_lm(lm)
-    prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
-    summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
+    env = prepare(sc, "oracle", schedules[0]).env  # every input checked before any output
+    for notice in getattr(env, "notices", ()):
+        print(f"note: {notice}", file=sys.stderr)
+    env.close()
+    summary = compare(args.scenario, agents, schedules, scales, seeds, Path(args.out), args.jobs,
                       args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
                       args.steps)
     for scale in scales:
@@ -197,7 +202,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--agent", help="agent name (default: the scenario's)")
     r.add_argument("--schedule", help="schedule name: low, medium, high or one from the scenario")
     g = r.add_mutually_exclusive_group()
-    g.add_argument("--seeds", type=int, help="run seeds 0..N-1")
+    g.add_argument("--seeds", help="seeds: a count N (0..N-1), a range A-B or a list a,b,c "
+                                   "(default: the scenario's count)")
     g.add_argument("--seed", type=int, help="run this one seed")
     r.add_argument("--steps", type=int, help="skill steps per episode")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>)")
@@ -225,7 +231,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--agents", required=True, help="comma-separated agent names")
     c.add_argument("--schedules", default="low,medium,high")
     c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's)")
-    c.add_argument("--seeds", type=int, default=10)
+    c.add_argument("--seeds", default="10",
+                   help="seeds: a count N (0..N-1), a range A-B or a list a,b,c (default: 10)")
     c.add_argument("--jobs", type=int, default=1, help="worker processes")
     c.add_argument("--executor", default="local", help="local (process pool) or dask")
     c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster)")

@@ -13,8 +13,11 @@ class OracleAgent:
 
     Each step it serves the open task nearest to completion (least cost-to-go in the true
     state) with the admissible skill that lowers that cost most (ties: the first in the skill
-    table); with nothing open it keeps close, on average, to every task's goal. It is also the
-    expert of the demonstrations.
+    table); with nothing open it keeps close, on average, to every task's goal and, where the
+    world model can tell (`observation_cost`), to the subjects of the conditions, where the
+    next task will start (on roads every goal is equally far while no building calls, and
+    without this it drove the first admissible skill). It is also the expert of the
+    demonstrations.
     """
 
     name = "oracle"
@@ -33,7 +36,15 @@ class OracleAgent:
             goal = min(open_goals, key=lambda f: (w.cost_to_go(state, f), f.text()))
             costs = [w.cost_to_go(w.predict(state, z), goal) for z in skills]
         else:  # stay close to every task's goal; undoing a finished task costs more
-            costs = [sum(w.cost_to_go(w.predict(state, z), f) for f in all_goals) for z in skills]
+            near = getattr(w, "observation_cost", None)
+            subjects = sorted({f.subject for f in step.truth.get("conditions", ())})
+            costs = []
+            for z in skills:
+                after = w.predict(state, z)
+                c = sum(w.cost_to_go(after, f) for f in all_goals)
+                if near is not None:  # a tie-break: where the next call will be
+                    c += 1e-3 * sum(near(after, subj) or 0.0 for subj in subjects)
+                costs.append(c)
         i = int(np.argmin(costs)) if skills else 0
         return Decision(skill=skills[i])
 

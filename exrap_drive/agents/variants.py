@@ -13,7 +13,8 @@ from exrap_drive.core.agent import ExrapAgent
 
 
 def _variant(ctx: AgentContext, name: str, demos=True, **kw) -> ExrapAgent:
-    cfg_keys = {k: kw.pop(k) for k in ("temporal_consistency", "exploration", "memory") if k in kw}
+    cfg_keys = {k: kw.pop(k) for k in ("temporal_consistency", "exploration", "memory", "explore_form")
+                if k in kw}
     cfg = replace(ctx.config, **cfg_keys)
     return ExrapAgent(ctx.reasoner, ctx.encoder, ctx.demos if demos else None, cfg, name=name, **kw)
 
@@ -29,6 +30,13 @@ def _tc(ctx):
                        "of the most uncertain query ('find {query}')")
 def _exp(ctx):
     return _variant(ctx, "exrap-exp", explore="find")
+
+
+@register("exrap-eq11", "variant: the paper's literal one-step eq. 11 (mean TEKG hop distance to "
+                        "the quadruples retrieved per query) instead of the observability-anchored, "
+                        "discounted lookahead of exrap")
+def _eq11(ctx):
+    return _variant(ctx, "exrap-eq11", explore_form="eq11")
 
 
 @register("exrap-llm", "ablation: exploration by prompting 'explore' instead of v_R (the "
@@ -56,7 +64,7 @@ def _saycan(ctx):
                          "value, no refinement")
 def _llm_planner(ctx):
     return _variant(ctx, "llm-planner", temporal_consistency=False, memory=False, explore="none",
-                    avoid_failed=True)
+                    avoid_failed=True, stateless=True)
 
 
 # -- analysis heuristics ------------------------------------------------------------------------

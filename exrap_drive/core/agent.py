@@ -14,7 +14,7 @@ from exrap_drive.core.demos import DemoIndex
 from exrap_drive.core.evaluator import QueryEvaluation, QueryEvaluator, active_executions
 from exrap_drive.core.memory import TEKG
 from exrap_drive.core.planner import (MemoryGraph, agent_neighbours, choose, exploration_term,
-                                      mean_distance)
+                                      mean_distance, reach_exploration)
 from exrap_drive.core.protocols import Reasoner, SkillRequest, WorldModel
 from exrap_drive.core.retrieval import Retriever, TextEncoder
 from exrap_drive.core.types import Fact, Interpretation, Quad, Triple, Vocabulary
@@ -88,7 +88,7 @@ class ExrapAgent:
 
     def __init__(self, reasoner: Reasoner, encoder: TextEncoder, demos: DemoIndex | None,
                  config: ExrapConfig | None = None, name: str = "exrap", explore: str = "value",
-                 aggregate: str = "nearest", avoid_failed: bool = False):
+                 aggregate: str = "nearest", avoid_failed: bool = False, stateless: bool = False):
         """Args beyond the paper's hyperparameters select the variants of the registry:
         explore: "value" (v_R, eq. 11), "find" (with E_t empty, head for the subject of the
             most uncertain query), "staleness" (with E_t empty, for the subject observed the
@@ -96,6 +96,8 @@ class ExrapAgent:
             stalest), "none".
         aggregate: how v_T combines E_t ("nearest" task or "sum" over all).
         avoid_failed: after a failed skill, do not choose it again at once (LLM-Planner).
+        stateless: no estimate carries from one step to the next (LLM-Planner sees the current
+            observation only).
         """
         if explore not in self.EXPLORE_MODES:
             raise ValueError(f"explore must be one of {self.EXPLORE_MODES}")
@@ -103,6 +105,7 @@ class ExrapAgent:
         self.explore = explore
         self.aggregate = aggregate
         self.avoid_failed = avoid_failed
+        self.stateless = stateless
         self._last_skill: str | None = None
         self.reasoner = reasoner
         self.encoder = encoder
@@ -121,7 +124,8 @@ class ExrapAgent:
         directives = [q.text for q in queries] + [e.text for e in self.interpretation.executions]
         self.retriever = Retriever(self.encoder, directives, cfg.k, cfg.retrieval_temperature)
         self.evaluator = QueryEvaluator(queries, self.retriever, self.reasoner, cfg.samples,
-                                        cfg.temporal_consistency, cfg.entropy_margin, episode.seed)
+                                        cfg.temporal_consistency, cfg.entropy_margin, episode.seed,
+                                        carry=not self.stateless)
         self.memory = TEKG(self.vocab, episode.static)
         self.retriever.prepare(list(self.memory.current))
         self.subjects = {q.fact.subject for q in queries}
@@ -162,7 +166,10 @@ class ExrapAgent:
         t3 = time.perf_counter()
 
         if self.explore == "value" and cfg.exploration:
-            v_r = self._exploration(t, evals, current, belief, skills)
+            if cfg.explore_form == "reach" and hasattr(self.world, "observation_cost"):
+                v_r = self._reach(evals, belief, skills)
+            else:
+                v_r = self._exploration(t, evals, current, belief, skills)
         elif self.explore in ("find", "staleness") and not active:
             v_r = self._find(t, evals, current, belief, skills)
         elif self.explore == "prompt":
@@ -177,7 +184,10 @@ class ExrapAgent:
         idx = choose(totals, self.rng)
         skill = skills[idx]
         self._last_skill = skill
-        self.last_skill_args = set(skill.split()[1:])
+        # What the agent's own skill changes is no evidence of a changing world (a delivery
+        # serves a call far away; a switch flips a TV): the world model names it.
+        affected = getattr(self.world, "affected", None)
+        self.last_skill_args = set(affected(belief, skill)) if affected else set(skill.split()[1:])
         return Decision(
             skill=skill, queries=evals, active=active,
             believed=[self.interpretation.queries[i].fact for i in active],
@@ -228,6 +238,27 @@ class ExrapAgent:
             out.append(value)
         return out
 
+    def _reach(self, evals: Sequence[QueryEvaluation], belief: Any, skills: Sequence[str]) -> list[float]:
+        """v_R in its default form (planner.reach_exploration): each uncertain query's entropy,
+        discounted by the skills until its subject comes into view.
+
+        Departure from the paper: d is measured from the agent to where the query's subject
+        can be observed (the world model's observation_cost: on roads, the edges a building's
+        call is seen from; in the household, the room believed to hold the subject), one query
+        at a time, instead of the mean TEKG hop distance to quadruples retrieved for it. The
+        literal form gave credit for approaching quadruples of other buildings that the
+        retriever surfaced and none for the move that brings a call into view; it stays as
+        explore_form = "eq11" (agent exrap-eq11).
+        """
+        cfg = self.config
+        targets: dict[str, float] = {}
+        for e in evals:
+            if e.entropy > 1e-6:
+                subj = self.interpretation.queries[e.query].fact.subject
+                targets[subj] = targets.get(subj, 0.0) + e.entropy
+        return reach_exploration(self.world, belief, skills, targets, cfg.explore_gamma,
+                                 cfg.explore_depth, self.episode.skills)
+
     def _weights(self, draw: Sequence[Quad], query: int) -> list[float]:
         scores = self.retriever.scores(draw, [query]) / self.retriever.temperature
         return list(np.exp(scores - scores.max())) if len(draw) else []
@@ -263,14 +294,23 @@ class ExrapAgent:
 
     def _stalest_place(self, t: int, current: list[Quad], belief: Any, skills: Sequence[str]) -> list[float]:
         """exrap-llm's "explore" answered by the embedded reasoner: go where the memory is
-        stalest (the share of the episode since the new neighbourhood was last observed)."""
-        seen = self._last_seen(current)
+        stalest: the share of the episode since the agent was last at the place a skill
+        leads to (1 for a place never visited)."""
+        visited = self._visits()
         graph, _, after = self._moves(current, belief, skills)
         out = []
         for nbrs, _d in after:
             fresh = nbrs - graph.agent_neighbours
-            out.append(sum((t - seen.get(n, 0)) / max(t, 1) for n in fresh) / len(fresh) if fresh else 0.0)
+            out.append(sum((t - visited.get(n, 0)) / max(t, 1) for n in fresh) / len(fresh) if fresh else 0.0)
         return out
+
+    def _visits(self) -> dict[str, int]:
+        """Place -> the last step the agent was there (from the history: its own quadruples)."""
+        agent, seen = self.vocab.agent, {}
+        for tr, when in self.memory.history.items():
+            if tr.source == agent and tr.relation in self.vocab.graph_relations and when > seen.get(tr.target, -1):
+                seen[tr.target] = when
+        return seen
 
     def _last_seen(self, current: list[Quad]) -> dict[str, int]:
         seen: dict[str, int] = {}

@@ -38,6 +38,14 @@ class ExrapConfig:
     # unclipped form explores better, so scenarios/drive.toml turns the clip off. Measured
     # figures for both worlds are in the README.
     explore_clip: bool = True
+    # Not in the paper: the form of v_R. "reach" (default): eq. 10-11 over observability-anchored
+    # distances, discounted, with a short lookahead (planner.reach_exploration); "eq11": the
+    # paper's literal one-step form over TEKG hop counts (the exrap-eq11 variant).
+    explore_form: str = "reach"
+    # Not in the paper: the discount per skill of the "reach" form (information sooner is worth
+    # more; 0.6 halves a query's worth in about 1.4 skills) and its lookahead depth in skills.
+    explore_gamma: float = 0.6
+    explore_depth: int = 3
     temporal_consistency: bool = True  # off in the exrap-tc ablation
     exploration: bool = True  # off in the exrap-exp ablation
     memory: bool = True  # off in the exrap-ma ablation
@@ -51,6 +59,12 @@ class ExrapConfig:
             raise InputError(f"agent config: theta must be in [0, 1), got {self.theta}")
         if self.retrieval_temperature <= 0:
             raise InputError("agent config: retrieval_temperature must be > 0")
+        if self.explore_form not in ("reach", "eq11"):
+            raise InputError(f"agent config: explore_form must be 'reach' or 'eq11', got {self.explore_form!r}")
+        if not 0.0 < self.explore_gamma < 1.0:
+            raise InputError(f"agent config: explore_gamma must be in (0, 1), got {self.explore_gamma}")
+        if not 1 <= self.explore_depth <= 6:
+            raise InputError(f"agent config: explore_depth must be in 1..6, got {self.explore_depth}")
 
     @classmethod
     def from_mapping(cls, data: dict[str, Any], where: str = "[agent]") -> ExrapConfig:

@@ -38,11 +38,14 @@ class QueryEvaluator:
             constraint and no decay.
         entropy_margin: bits by which the fallback projection raises H above H(P(q|G_t-1)).
         seed: the episode seed; retrieval keys are (seed, t, query, sample).
+        carry: keep P(q|G_t-1) from step to step (False: every step starts from `prior`, for
+            agents that see the current observation only, such as LLM-Planner).
     """
 
     def __init__(self, queries: Sequence[Query], retriever: Retriever, reasoner: Reasoner,
                  samples: int = 10, temporal_consistency: bool = True,
-                 entropy_margin: float = 1e-3, seed: int = 0, prior: float = 0.5):
+                 entropy_margin: float = 1e-3, seed: int = 0, prior: float = 0.5,
+                 carry: bool = True):
         self.queries = list(queries)
         self.retriever = retriever
         self.reasoner = reasoner
@@ -50,11 +53,15 @@ class QueryEvaluator:
         self.temporal_consistency = temporal_consistency
         self.entropy_margin = entropy_margin
         self.seed = seed
+        self.prior = prior
+        self.carry = carry
         self.previous = [prior] * len(self.queries)
 
     def evaluate(self, t: int, history_prev: Sequence[Quad],
                  history_now: Sequence[Quad]) -> list[QueryEvaluation]:
         """P(q|G_t) for every query, given G_1:t-1 and G_1:t as quadruples."""
+        if not self.carry:
+            self.previous = [self.prior] * len(self.queries)
         history_now = self.retriever.candidates(history_now)
         if not self.temporal_consistency:
             return self._evaluate_plain(t, history_now)

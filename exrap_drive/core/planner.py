@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -104,8 +105,73 @@ def exploration_term(h: float, d_now: float | None, d_after: float | None,
     return max(term, 0.0) if clip else term
 
 
+# The lookahead tries the whole skill table at each level: cheap on roads (three turns), but a
+# household has dozens of walk/grab skills per state, so beyond this many skills depth is 1.
+MAX_LOOKAHEAD_SKILLS = 8
+
+
+def reach_exploration(world: Any, belief: Any, skills: Sequence[str], targets: Mapping[str, float],
+                      gamma: float, depth: int = 1, table: Sequence[str] | None = None) -> list[float]:
+    """v_R over observability (this project's default form of eq. 10-11).
+
+    v_R(z) = V(s_z) - sum_q H_q gamma^c(s, q), with V(s) = sum_q H_q gamma^c(s, q) at depth 1:
+    each uncertain query q (H_q = H(P(q|G_t)) [bits], summed per subject in `targets`) is worth
+    its entropy, discounted by c(s, q), the skills from state s until q's subject is in view
+    (`world.observation_cost`; 0 when it is in view now). So z scores the information it
+    brings nearer, weighed by how soon it gets it: eq. 11's "1 - d(G^z_t)/d(G_t)" becomes
+    "gamma^d(G^z_t) - gamma^d(G_t)", with d measured to where the query can be observed.
+
+    With depth > 1, V looks further along a short tour: V(s) = sum of the entropies of the
+    subjects seen in s, plus gamma times the best V over the next skills, with the seen
+    subjects removed (their entropy resets when they come into view); at the horizon the
+    remaining subjects count with their discounted reach. Depth 1 is the one-step form.
+    Subjects the world cannot locate (cost None) are left out. `skills` are the admissible
+    skills now; `table` the whole skill table tried further along (a skill the world model
+    cannot apply leaves the state as it is and is passed over).
+    """
+    table = tuple(skills) if table is None else tuple(table)
+    if len(table) > MAX_LOOKAHEAD_SKILLS:
+        depth = 1
+
+    def cost(state: Any, subject: str) -> float | None:
+        return world.observation_cost(state, subject)
+
+    def potential(state: Any, remaining: Mapping[str, float]) -> float:
+        total = 0.0
+        for subj, h in remaining.items():
+            c = cost(state, subj)
+            if c is not None:
+                total += h * gamma ** c
+        return total
+
+    def value(state: Any, remaining: Mapping[str, float], left: int) -> float:
+        if left <= 1 or not remaining:
+            return potential(state, remaining)
+        seen = {subj for subj in remaining if cost(state, subj) == 0}
+        gain = sum(remaining[subj] for subj in seen)
+        rest = {subj: h for subj, h in remaining.items() if subj not in seen}
+        if not rest:
+            return gain
+        here = tuple(world.agent_triples(state))
+        best = None
+        for z in table:
+            nxt = world.predict(state, z)
+            if tuple(world.agent_triples(nxt)) != here:  # moves only: a stop reveals nothing new
+                v = value(nxt, rest, left - 1)
+                best = v if best is None else max(best, v)
+        return gain + gamma * (potential(state, rest) if best is None else best)
+
+    targets = {s: h for s, h in targets.items() if h > 0 and cost(belief, s) is not None}
+    if not targets:
+        return [0.0] * len(skills)
+    now = potential(belief, targets)
+    return [value(world.predict(belief, z), targets, depth) - now for z in skills]
+
+
 def choose(totals: Sequence[float], rng: np.random.Generator) -> int:
     """eq. 12: argmax of the integrated value, ties broken by the seeded generator."""
+    if len(totals) == 0:
+        raise ValueError("no admissible skill to choose from (the environment must offer one)")
     arr = np.asarray(totals, dtype=np.float64)
     best = np.flatnonzero(arr >= arr.max() - 1e-9)
     return int(best[0] if len(best) == 1 else rng.choice(best))

@@ -92,6 +92,26 @@ class HomeWorldModel:
     def agent_triples(self, state: HouseState) -> list[Triple]:
         return [Triple(*t) for t in self.house.agent_triples(state)]
 
+    def observation_cost(self, state: HouseState, subject: str) -> float | None:
+        """Skills until `subject` is in view: the agent sees what is in its room. An object of
+        unknown place counts the expected walk over the places it may be; None if there are
+        none (or the subject is no object of this house)."""
+        h = self.house
+        room = h.room_of(state, subject)
+        if room is not None:
+            return self._walk(state.agent_room, room)
+        if subject not in h.movables or not state.candidates:
+            return None
+        total = sum(w * self._walk(state.agent_room, h.furniture_room[f]) for f, w in state.candidates)
+        return total / sum(w for _, w in state.candidates)
+
+    def _walk(self, src: str, dst: str) -> float:
+        if src == dst:
+            return 0.0
+        if self.house.profile == "alfred":  # goto reaches any furniture in one skill
+            return 1.0
+        return float(self.house.dist[src].get(dst, 99))
+
 
 class HomeEnv:
     """The household world for ExRAP: observation = the agent's room.

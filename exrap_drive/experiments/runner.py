@@ -226,6 +226,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     agent.reset(EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab,
                             env.static(), env.skills, world))
     all_goals = [Fact(*g) for t in tasks for g in t.goal]
+    conditions = [Fact(*t.condition) for t in tasks]
     meta = {"env": sc.env, "profile": sc.profile if sc.env == "home" else "", "agent": agent_name,
             "reasoner": rc.reasoner_name, "schedule": schedule_name, "seed": seed,
             "setting": setting, "steps": steps, "scale": sc.scale,
@@ -253,7 +254,8 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             obs = env.observe()
             truth = None
             if agent.needs_truth:
-                truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals()}
+                truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals(),
+                         "conditions": conditions}
             step_in = StepInput(t, obs.triples, obs.covers, obs.admissible, last_success, truth)
             a0 = time.perf_counter()
             decision = agent.act(step_in)

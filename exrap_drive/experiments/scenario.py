@@ -142,11 +142,29 @@ def scenario_from_mapping(data: dict[str, Any], path: Path | None = None) -> Sce
     if "network" in data:
         net = Path(_need(data, "network", str, where))
         kw["network"] = net if net.is_absolute() or path is None else (path.parent / net).resolve()
+    if env == "drive" and kw.get("instruction_set") == "drive" and "network" in kw:
+        kw["instructions"] = _network_instructions(kw["network"]) or kw["instructions"]
     if "traffic" in data:
         if not isinstance(data["traffic"], dict):
             raise ScenarioError(f"{where}: [traffic] must be a table")
         kw["traffic"] = dict(data["traffic"])
     return Scenario(**kw)
+
+
+def _network_instructions(folder: Path) -> tuple[str, ...]:
+    """The built-in delivery set written for a network's own buildings (in file order), so
+    "drive" means "each building sends to two others" on any network folder. Empty when the
+    buildings file cannot be read (the network loader then says what is wrong)."""
+    import xml.etree.ElementTree as ET
+
+    from exrap_drive.envs.sumo.delivery import delivery_instructions
+
+    try:
+        root = ET.parse(Path(folder) / "buildings.add.xml").getroot()
+    except (OSError, ET.ParseError):
+        return ()
+    names = tuple(pa.get("id") for pa in root.iter("parkingArea") if pa.get("id"))
+    return tuple(delivery_instructions(names)) if len(names) >= 2 else ()
 
 
 def _builtin_instructions(name: str, env: str, where: str) -> tuple[str, ...]:
@@ -160,3 +178,35 @@ def _builtin_instructions(name: str, env: str, where: str) -> tuple[str, ...]:
         raise ScenarioError(f"{where}: field 'instructions': unknown built-in set {name!r};"
                             f" accepted: {sorted(sets)} or a list of sentences")
     return tuple(sets[name])
+
+
+MAX_SEED = 2**31 - 1  # SUMO's --seed is a signed 32-bit integer
+
+
+def parse_seeds(text: str | int, where: str = "--seeds") -> list[int]:
+    """Seeds from a count ("20": 0..19), an inclusive range ("20-39"), a list ("3,5,8") or a
+    mix ("1,4-6"); duplicates are dropped, the order kept."""
+    if isinstance(text, int) and not isinstance(text, bool):
+        text = str(text)
+    if not isinstance(text, str) or not text.strip():
+        raise InputError(f"{where}: give a count (20), a range (20-39) or a list (3,5,8), got {text!r}")
+    parts = [x.strip() for x in text.split(",")]
+    if len(parts) == 1 and parts[0].isdigit():
+        n = int(parts[0])
+        if not 1 <= n <= 10_000:
+            raise InputError(f"{where}: a count of seeds must be in 1..10000, got {n}")
+        return list(range(n))
+    seeds: list[int] = []
+    for part in parts:
+        lo, sep, hi = part.partition("-")
+        if not lo.isdigit() or (sep and not hi.isdigit()):
+            raise InputError(f"{where}: {part!r} is not a seed or a range A-B of non-negative integers"
+                             f" (in {text!r})")
+        a, b = int(lo), int(hi) if sep else int(lo)
+        if b < a or b > MAX_SEED:
+            raise InputError(f"{where}: range {part!r} must run upwards and stay <= {MAX_SEED}")
+        if b - a >= 10_000:
+            raise InputError(f"{where}: range {part!r} holds more than 10000 seeds")
+        seeds.extend(range(a, b + 1))
+    return list(dict.fromkeys(seeds))
+

@@ -148,18 +148,19 @@ def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None,
     return True
 
 
-def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int,
+def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int | list[int],
             out: Path, n_jobs: int = 1, executor: str = "local", scheduler: str | None = None,
             resume: bool = False, quiet: bool = False, lms: list[str] | None = None,
             use_cache: bool = True, steps: int | None = None) -> dict[str, Any]:
     lms = lms or ["embedded"]
+    seeds = list(range(seeds)) if isinstance(seeds, int) else list(seeds)
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.csv"
     rows = _read_rows(results) if resume else []
     done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
     rows = [r for r in rows if r["status"] == "ok"]  # failed ones are run again
     jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache, steps)
-            for sc in scales for sch in schedules for lm in lms for a in agents for s in range(seeds)]
+            for sc in scales for sch in schedules for lm in lms for a in agents for s in seeds]
     labels = list(dict.fromkeys(j.label for j in jobs))
     todo = [j for j in jobs if j.key not in done]
     with open(results, "w", newline="") as fh:  # rewrite the finished rows, then append

@@ -41,3 +41,64 @@ def test_exploration_value_eq11_by_hand(vocab):
     assert exploration_term(0.5, d1, d0, clip=False) == pytest.approx(0.5 * (1 - 2.5 / 1.5))
     assert exploration_term(0.5, d1, d0) == 0.0  # clipped (documented departure)
     assert exploration_term(1.0, None, 1.0) == 0.0
+
+
+class _Line:
+    """A toy world model: the agent walks a line of places 0..10; a subject is in view only
+    where it stands."""
+
+    def __init__(self, places):
+        self.places = places  # subject -> position
+
+    def predict(self, pos, skill):
+        return max(0, min(10, pos + {"left": -1, "right": 1}.get(skill, 0)))
+
+    def agent_triples(self, pos):
+        return [T("agent", "at", str(pos))]
+
+    def observation_cost(self, pos, subject):
+        return float(abs(pos - self.places[subject])) if subject in self.places else None
+
+
+def test_reach_exploration_one_step_by_hand():
+    from exrap_drive.core.planner import reach_exploration
+
+    w = _Line({"A": 0, "B": 5})
+    # now (at 2): 1 * .5^2 + .5 * .5^3 = .3125; left (1): .5 + .5 * .5^4 = .53125;
+    # right (3): .5^3 + .5 * .5^2 = .25; stay: no change
+    v = reach_exploration(w, 2, ["left", "right", "wait"], {"A": 1.0, "B": 0.5}, gamma=0.5, depth=1)
+    assert v == pytest.approx([0.21875, -0.0625, 0.0])
+    # a subject the world cannot locate is left out; no entropy, no value
+    assert reach_exploration(w, 2, ["left"], {"C": 1.0}, 0.5) == [0.0]
+    assert reach_exploration(w, 2, ["left"], {"A": 0.0}, 0.5) == [0.0]
+
+
+def test_reach_exploration_lookahead_by_hand():
+    from exrap_drive.core.planner import reach_exploration
+
+    w = _Line({"A": 0, "B": 5})
+    # depth 2 from 2: left -> 1, then best of 0 (1 + .5 * .5^5) or 2 (.3125): .5 * 1.015625
+    v = reach_exploration(w, 2, ["left", "right"], {"A": 1.0, "B": 0.5}, gamma=0.5, depth=2)
+    assert v == pytest.approx([0.5 * 1.015625 - 0.3125, 0.5 * 0.3125 - 0.3125])
+
+
+def test_reach_exploration_resets_a_subject_once_seen():
+    from exrap_drive.core.planner import reach_exploration
+
+    # From 1, A at 0 and B at 3 (1 bit each). Left sees A now (1) and then heads for B:
+    # 1 + .5 * (.5 * .5) = 1.125, minus now (.5 + .25): .375. Right: best is 2 -> 3 (sees B,
+    # then back toward A: 1 + .5 * .25) discounted once more: .5 * 1.125 - .75 = -.1875.
+    # Without the reset, seeing A again on the way back would count it twice.
+    w = _Line({"A": 0, "B": 3})
+    v = reach_exploration(w, 1, ["left", "right"], {"A": 1.0, "B": 1.0}, gamma=0.5, depth=3)
+    assert v == pytest.approx([0.375, -0.1875])
+
+
+def test_choose_needs_a_skill():
+    import numpy as np
+
+    from exrap_drive.core.planner import choose
+
+    with pytest.raises(ValueError, match="no admissible skill"):
+        choose([], np.random.default_rng(0))
+    assert choose([0.1, 0.3, 0.2], np.random.default_rng(0)) == 1

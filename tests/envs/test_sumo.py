@@ -31,7 +31,7 @@ def test_network_topology_from_sumolib():
     assert sorted(net.buildings) == ["blue", "green", "red", "yellow"]
     # heading north on A0A1: straight to A1A2, right to A1B1, no left off the grid, no U-turn
     assert net.turns["A0A1"] == {"go_straight": "A1A2", "turn_right": "A1B1"}
-    assert net.hops["A0A1"]["A1B1"] == 1 and net.hops["A0A1"]["A0A1"] == 4  # around the block
+    assert net.skills_to("A0A1", "A1B1") == 1 and net.skills_to("A0A1", "A0A1") == 4  # around the block
 
 
 def test_skills_move_the_ego_through_junctions(env):
@@ -157,3 +157,81 @@ def test_drive_episode_is_the_same_in_two_processes(tmp_path):
         outs.append([(m.topic, m.log_time, m.data) for m in read_messages(tmp_path / h / "exrap-medium-seed2.mcap")
                      if m.topic not in topics.WALL_CLOCK_TOPICS])
     assert len(outs[0]) > 50 and outs[0] == outs[1]
+
+
+IRREGULAR = ROOT / "networks" / "irregular"
+
+
+def test_irregular_network_turns_around_at_dead_ends():
+    from exrap_drive.envs.sumo.delivery import skill_table
+
+    net = load_network(IRREGULAR)
+    # 154 edges; five are entered only by a second connection of one direction (the skill
+    # table keeps one edge per direction), so the ego cannot reach them: dropped, and said so
+    assert len(net.edges) + len(net.dropped) == 154 and len(net.dropped) == 5 and len(net.buildings) == 6
+    dead_ends = [e for e, t in net.turns.items() if set(t) == {"turn_around"}]
+    assert dead_ends  # a dead end offers only the U-turn SUMO builds there
+    assert skill_table(net)[-1] == "turn_around" and "turn_around" not in skill_table(load_network(GRID4))
+    # every drivable edge has a skill, and every building is reachable from everywhere
+    assert all(net.turns[e] for e in net.edges)
+    assert max(net.skills_to(e, b.edge) for e in net.edges for b in net.buildings.values()) < 60
+
+
+def test_network_without_turnarounds_keeps_its_strongly_connected_part(tmp_path):
+    """netgenerate --rand --no-turnarounds leaves dead ends from which no skill leads out: the
+    loader keeps the largest strongly connected part, says what it dropped, and refuses a
+    building the ego could never leave."""
+    from exrap_drive.envs.sumo.netgen import _netgenerate, _spread_edges, _write_buildings
+
+    folder = tmp_path / "rand"
+    folder.mkdir()
+    net_file = folder / "rand.net.xml"
+    _netgenerate(net_file, ["--rand", "--rand.iterations", "40", "-L", "1", "--no-turnarounds", "--seed", "11"])
+    _write_buildings(folder, net_file, dict(zip(("green", "red", "blue"), _spread_edges(net_file, 3))))
+    net = load_network(folder)
+    assert net.dropped and set(net.dropped).isdisjoint(net.edges)
+    assert all(net.turns[e] and set(net.turns[e].values()) <= set(net.edges) for e in net.edges)
+    text = (folder / "buildings.add.xml").read_text()
+    lane = next(e for e in net.dropped if net.length_m[e] > 30) + "_0"
+    (folder / "buildings.add.xml").write_text(text.replace('lane="' + net.buildings["red"].lane + '"', f'lane="{lane}"'))
+    with pytest.raises(NetworkError, match="red stand on edges the ego cannot reach"):
+        load_network(folder)
+
+
+def test_observation_cost_and_distance_tables():
+    net = load_network(GRID4)
+    model = DriveWorldModel(net)
+    from exrap_drive.envs.sumo.delivery import DriveState
+
+    # green stands on A0A1: seen from A0A1 itself and from the edges into junction A0
+    assert set(net.seen_from["green"]) == {"A0A1", "B0A0"}
+    assert model.observation_cost(DriveState("A0A1"), "green") == 0.0
+    assert model.observation_cost(DriveState("B0A0"), "green") == 0.0
+    # from A1A2 (heading north): A2 -> B2 ... the shortest way back to B0A0 or A0A1, by hand
+    expect = min(net.skills_to("A1A2", "B0A0"), net.skills_to("A1A2", "A0A1"))
+    assert model.observation_cost(DriveState("A1A2"), "green") == expect > 0
+    assert model.observation_cost(DriveState("A1A2"), "goods_green") is None
+    # seconds: the drive along each edge left, at its speed limit
+    i, j = net.index["A0A1"], net.index["A1B1"]
+    assert net.seconds_table[i, j] == pytest.approx(net.length_m["A0A1"] / net.speed_mps["A0A1"])
+
+
+def test_goods_left_at_a_wrong_building_cannot_be_loaded():
+    from exrap_drive.core.types import Fact
+    from exrap_drive.envs.sumo.delivery import DriveState
+
+    model = DriveWorldModel(load_network(GRID4))
+    at_home = DriveState("B1C1", goods_at={"goods_green": "green"})
+    stranded = DriveState("B1C1", goods_at={"goods_green": "blue"})  # unloaded at the wrong place
+    goal = Fact("goods_green", "at", "red")
+    assert model.cost_to_go(at_home, goal) < 40.0
+    assert model.cost_to_go(stranded, goal) == 40.0  # `load` at blue takes blue's own goods only
+
+
+def test_a_delivery_is_not_a_change_of_the_world():
+    from exrap_drive.envs.sumo.delivery import DriveState
+
+    model = DriveWorldModel(load_network(GRID4))
+    s = DriveState("B1C1", before=("blue",), cargo=frozenset({"goods_green"}))
+    assert model.affected(s, "unload") == {"blue", "green"}  # green's call is served by it
+    assert model.affected(s, "go_straight") == set()

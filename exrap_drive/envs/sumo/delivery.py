@@ -22,12 +22,20 @@ import numpy as np
 
 from exrap_drive.core.types import Fact, Triple, Vocabulary
 from exrap_drive.envs.protocol import Observation, StepOutcome
-from exrap_drive.envs.sumo.network import RoadNetwork, background_routes, load_network, sumo_home
+from exrap_drive.envs.sumo.network import (TURN_AROUND, RoadNetwork, background_routes, load_network,
+                                           sumo_home)
 from exrap_drive.envs.tasks import Task
 from exrap_drive.errors import NetworkError
 
 EGO = "ego"
 SKILLS = ("turn_left", "turn_right", "go_straight", "load", "unload")
+
+
+def skill_table(net: RoadNetwork) -> tuple[str, ...]:
+    """The drive skills, plus `turn_around` where the network has turnarounds (dead ends)."""
+    if any(TURN_AROUND in t for t in net.turns.values()):
+        return SKILLS + (TURN_AROUND,)
+    return SKILLS
 DRIVE_CAP_S = 180.0  # a drive skill that has not entered its edge by then is reported capped
 STOP_CAP_S = 120.0
 STOP_S = 20  # parking stop duration of load / unload [s]
@@ -36,22 +44,27 @@ UNKNOWN_COST = 40.0
 DEFAULT_BUILDINGS = ("green", "red", "blue", "yellow", "white", "black", "orange", "purple")
 
 
-def _instructions(buildings: tuple[str, ...]) -> list[str]:
-    """16 delivery instructions: each building sends to two others, in several phrasings."""
+def delivery_instructions(buildings: tuple[str, ...]) -> list[str]:
+    """Two delivery instructions per building (16 for the default eight): each building sends
+    to two others, in several phrasings."""
     n = len(buildings)
+    steps: list[int] = []  # to the next building and the third after it, where those differ
+    for step in (1, 3, 2):
+        if step % n and step % n not in {x % n for x in steps} and len(steps) < 2:
+            steps.append(step)
     forms = ("If the {a} building calls, load the goods from the {a} building to the {b} building.",
              "When the {a} building calls, deliver the goods from the {a} building to the {b} building.",
              "Whenever the {a} building calls, take the goods from the {a} building to the {b} building.",
              "If the {a} building is calling, bring the goods from the {a} building to the {b} building.")
     out = []
     for i, a in enumerate(buildings):
-        for j, step in enumerate((1, 3)):
+        for j, step in enumerate(steps):
             b = buildings[(i + step) % n]
             out.append(forms[(2 * i + j) % len(forms)].format(a=a, b=b))
     return out
 
 
-DRIVE_INSTRUCTION_SETS = {"drive": _instructions(DEFAULT_BUILDINGS)}
+DRIVE_INSTRUCTION_SETS = {"drive": delivery_instructions(DEFAULT_BUILDINGS)}
 
 
 def goods_of(building: str) -> str:
@@ -153,7 +166,25 @@ class DriveWorldModel:
         target = self.net.buildings[building].edge
         if state.edge == target and building in state.before:
             return 0.0
-        return float(self.net.hops[state.edge].get(target, UNKNOWN_COST))
+        return min(self.net.skills_to(state.edge, target), UNKNOWN_COST)
+
+    def affected(self, state: DriveState, skill: str) -> set[str]:
+        """Entities whose state `skill` itself may change: a stop's building, and for an
+        unload the senders of the goods delivered (their calls are served)."""
+        b = self.net.building_on.get(state.edge) if skill in ("load", "unload") else None
+        if b is None:
+            return set()
+        out = {b}
+        if skill == "unload":
+            out |= {g[len("goods_"):] for g in state.cargo}
+        return out
+
+    def observation_cost(self, state: DriveState, subject: str) -> float | None:
+        """Skills from `state` until `subject` (a building) is in view: 0 when it is now.
+        None for what is not a building (goods are seen where they wait)."""
+        v = self.net.visibility_skills.get(subject)
+        i = self.net.index.get(state.edge)
+        return None if v is None or i is None else float(v[i])
 
     def cost_to_go(self, state: DriveState, fact: Fact) -> float:
         goods, rel, dest = fact.subject, fact.relation, fact.value
@@ -164,7 +195,7 @@ class DriveWorldModel:
         if goods in state.cargo:
             return self._reach(state, dest) + 1.0
         src = state.goods_at.get(goods)
-        if src is None:
+        if src is None or goods != goods_of(src):  # `load` takes only a building's own goods
             return UNKNOWN_COST
         via = state.copy()
         via.edge, via.before = self.net.buildings[src].edge, ()
@@ -194,7 +225,7 @@ class DeliveryEnv:
                  gui: bool = False):
         self.net = network
         self.vocab = drive_vocabulary(network)
-        self.skills = SKILLS
+        self.skills = skill_table(network)
         self.traffic_period = traffic_period
         self.horizon_s = horizon_s
         self.gui = gui
@@ -202,6 +233,14 @@ class DeliveryEnv:
         self.state: DriveState | None = None
         self.deliveries: dict[str, str] = {}
         self._notices: set[str] = set()
+        # Said once at the start of a run (cli): what the loader left out of the ego's roads.
+        self.notices: list[str] = []
+        if network.dropped:
+            self.notices.append(
+                f"network {network.folder.name}: the ego drives the largest strongly connected part "
+                f"({len(network.edges)} edges); {len(network.dropped)} edge(s) it could not leave again "
+                f"or cannot enter by a skill are left to background traffic: {', '.join(network.dropped[:8])}"
+                + (" ..." if len(network.dropped) > 8 else ""))
 
     @classmethod
     def from_scenario(cls, scenario) -> DeliveryEnv:
@@ -308,7 +347,7 @@ class DeliveryEnv:
         for g, b in sorted(s.goods_at.items()):
             if b in seen:
                 triples.append(Triple(g, "at", b))
-        return Observation(tuple(triples), tuple(seen), tuple(z for z in SKILLS if self._admissible(z)))
+        return Observation(tuple(triples), tuple(seen), tuple(z for z in self.skills if self._admissible(z)))
 
     def _admissible(self, skill: str) -> bool:
         s = self.state
@@ -347,8 +386,34 @@ class DeliveryEnv:
                 capped = True
                 break
         s.edge = self._edge() if not self._edge().startswith(":") else s.edge
+        if s.edge not in self.net.index:
+            self._rejoin()
         s.before = self._ahead(s.edge)
         return capped
+
+    def _rejoin(self) -> None:
+        """SUMO teleported the ego (a jam) onto an edge outside the drivable part: let SUMO's
+        router take it back to the nearest drivable edge it can reach, so every state the
+        agent sees has admissible skills."""
+        sim, s = self._sumo, self.state
+        x, y = sim.vehicle.getPosition(EGO)
+        near = sorted(self.net.edges, key=lambda e: ((self.net.shapes[e][0][0] - x) ** 2
+                                                     + (self.net.shapes[e][0][1] - y) ** 2, e))
+        for target in near[:20]:
+            try:
+                sim.vehicle.changeTarget(EGO, target)
+                break
+            except Exception:  # noqa: BLE001 (libsumo raises TraCIException: no route there)
+                continue
+        else:
+            raise RuntimeError(f"the ego was teleported onto edge {s.edge}, from which no drivable "
+                               "edge can be reached")
+        t0 = self._now()
+        while self._edge() not in self.net.index:
+            self._tick()
+            if self._now() - t0 >= 4 * DRIVE_CAP_S:
+                raise RuntimeError(f"the ego could not rejoin the drivable network from edge {s.edge}")
+        s.edge = self._edge()
 
     def _stop(self, skill: str) -> bool:
         sim, s = self._sumo, self.state

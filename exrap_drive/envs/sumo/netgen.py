@@ -30,19 +30,65 @@ NETWORKS = {
         "green": "A0A1", "red": "D2D3", "blue": "B1C1", "yellow": "C3B3"}),
 }
 
+# An irregular network: netgenerate --rand, two lanes, guessed traffic lights, turnarounds only
+# at dead ends (as on real streets), six buildings spread over it by farthest-point sampling.
+IRREGULAR = {"irregular": dict(seed=3, iterations=60, buildings=("green", "red", "blue", "yellow",
+                                                                 "orange", "purple"))}
 
-def make_network(name: str, out: Path) -> Path:
-    n, tls, buildings = NETWORKS[name]
-    folder = out / name
-    folder.mkdir(parents=True, exist_ok=True)
-    net = folder / f"{name}.net.xml"
+
+def _netgenerate(net: Path, args: list[str]) -> None:
     bin_ = Path(sumo_home()) / "bin"
-    subprocess.run([str(bin_ / "netgenerate"), "--grid", "--grid.number", str(n), "--grid.length", "200",
-                    "-L", "1", "-S", "13.89", "-j", "priority", "--tls.set", tls, "--no-turnarounds",
-                    "--seed", "1", "-o", str(net), "--no-warnings"], check=True, capture_output=True)
+    subprocess.run([str(bin_ / "netgenerate"), *args, "-o", str(net), "--no-warnings"], check=True,
+                   capture_output=True)
     # The header comment carries a timestamp and paths: drop it so the output is reproducible.
     text = re.sub(r"<!-- generated on .*?-->\s*", "", net.read_text(), flags=re.S)
     net.write_text(text)
+
+
+def make_network(name: str, out: Path) -> Path:
+    folder = out / name
+    folder.mkdir(parents=True, exist_ok=True)
+    net = folder / f"{name}.net.xml"
+    if name in IRREGULAR:
+        spec = IRREGULAR[name]
+        _netgenerate(net, ["--rand", "--rand.iterations", str(spec["iterations"]), "-L", "2", "-S", "13.89",
+                           "--tls.guess", "true", "--no-turnarounds.except-deadend", "--seed", str(spec["seed"])])
+        buildings = dict(zip(spec["buildings"], _spread_edges(net, len(spec["buildings"]))))
+    else:
+        n, tls, buildings = NETWORKS[name]
+        _netgenerate(net, ["--grid", "--grid.number", str(n), "--grid.length", "200", "-L", "1", "-S",
+                           "13.89", "-j", "priority", "--tls.set", tls, "--no-turnarounds", "--seed", "1"])
+    _write_buildings(folder, net, buildings)
+    return folder
+
+
+def _spread_edges(net: Path, n: int, min_length_m: float = 60.0) -> list[str]:
+    """`n` drivable edges far apart: farthest-point sampling over skill distances (both ways),
+    from the smallest edge id; one building per edge, edges long enough for a parking bay."""
+    import sumolib
+
+    from exrap_drive.envs.sumo.network import SKILL_OF_DIRECTION, drivable_part
+
+    netobj = sumolib.net.readNet(str(net))
+    turns = {}
+    for e in netobj.getEdges():
+        turns[e.getID()] = {SKILL_OF_DIRECTION[c.getDirection()]: nxt.getID()
+                            for nxt, conns in e.getOutgoing().items() for c in conns
+                            if c.getDirection() in SKILL_OF_DIRECTION}
+    kept = drivable_part(turns)
+    cands = sorted(e for e in kept if netobj.getEdge(e).getLength() >= min_length_m)
+    import networkx as nx
+
+    g = nx.DiGraph([(e, n2) for e in kept for n2 in turns[e].values() if n2 in kept])
+    dist = dict(nx.all_pairs_shortest_path_length(g))
+    chosen = [cands[0]]
+    while len(chosen) < n:
+        far = max(cands, key=lambda e: (min(dist[c].get(e, 99) + dist[e].get(c, 99) for c in chosen), e))
+        chosen.append(far)
+    return chosen
+
+
+def _write_buildings(folder: Path, net: Path, buildings: dict[str, str]) -> None:
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<additional>"]
     import sumolib
 
@@ -58,14 +104,13 @@ def make_network(name: str, out: Path) -> Path:
                      f'y="{y + 12:.2f}" width="14" height="14" layer="5"/>')
     lines.append("</additional>")
     (folder / "buildings.add.xml").write_text("\n".join(lines) + "\n")
-    return folder
 
 
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--out", default=str(Path(__file__).resolve().parents[3] / "networks"))
     args = p.parse_args(argv)
-    for name in NETWORKS:
+    for name in [*NETWORKS, *IRREGULAR]:
         print(f"wrote {make_network(name, Path(args.out))}")
 
 

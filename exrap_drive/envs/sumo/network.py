@@ -13,14 +13,17 @@ import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
-from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import numpy as np
 
 from exrap_drive.errors import NetworkError
 
 SKILL_OF_DIRECTION = {"l": "turn_left", "L": "turn_left", "r": "turn_right", "R": "turn_right",
-                      "s": "go_straight"}
+                      "s": "go_straight", "t": "turn_around"}
+TURN_AROUND = "turn_around"
+UNREACHABLE = 10_000  # skills, in the distance tables: "cannot get there"
 
 
 def sumo_home() -> str:
@@ -52,6 +55,13 @@ class Building:
 
 @dataclass
 class RoadNetwork:
+    """The drivable part of a network and the distance tables the planners read.
+
+    `edges` and `turns` are the largest strongly connected part of the skill graph (every edge
+    the ego can reach and come back from); `dropped` lists the edges left out (dead ends
+    without a turnaround, one-way exits), which background traffic still uses.
+    """
+
     folder: Path
     net_file: Path
     add_file: Path
@@ -60,25 +70,68 @@ class RoadNetwork:
     buildings: dict[str, Building]
     length_m: dict[str, float]
     shapes: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
+    speed_mps: dict[str, float] = field(default_factory=dict)
+    dropped: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.building_on: dict[str, str] = {b.edge: b.name for b in self.buildings.values()}
-        self.hops = {e: self._bfs(e) for e in self.edges}
+        self.index = {e: i for i, e in enumerate(self.edges)}
+        self.skills_table = self._table(lambda e: 1.0)
+        self.seconds_table = self._table(lambda e: self.length_m[e] / max(self.speed_mps.get(e, 13.89), 0.1))
+        self.seen_from = {b: sorted({e for e in self.edges if self.sees(e, b)}) for b in self.buildings}
+        self.visibility_skills = self._visibility(self.skills_table)
+        self.visibility_seconds = self._visibility(self.seconds_table)
 
-    def _bfs(self, src: str) -> dict[str, int]:
-        """Drive skills needed to *enter* each edge from the start of `src` (src itself: a loop)."""
-        dist: dict[str, int] = {}
-        queue = deque([(src, 0)])
-        seen = set()
-        while queue:
-            e, d = queue.popleft()
-            for nxt in self.turns.get(e, {}).values():
-                if nxt not in dist:
-                    dist[nxt] = d + 1
-                if nxt not in seen:
-                    seen.add(nxt)
-                    queue.append((nxt, d + 1))
-        return dist
+    def _table(self, cost) -> np.ndarray:
+        """[i, j]: the cost of entering edge j from the start of edge i, a skill at a time
+        (a skill from e costs cost(e), the drive along e; [i, i] is the way round back to i).
+
+        The skill graph is a networkx DiGraph; its all-pairs shortest paths come from scipy's
+        compiled Dijkstra (one table per network, ~0.1 s for a 20x20 grid), then the first
+        skill out of each edge is added in front.
+        """
+        import networkx as nx
+        from scipy.sparse.csgraph import shortest_path
+
+        g = nx.DiGraph()
+        g.add_nodes_from(self.edges)
+        g.add_weighted_edges_from((e, nxt, cost(nxt)) for e in self.edges for nxt in self.turns[e].values())
+        # between[a, b]: entering a, then skills to enter b, paying each entered edge's drive
+        # except the last; shifted to "pay the edge you leave" below.
+        between = shortest_path(nx.to_scipy_sparse_array(g, nodelist=self.edges, weight="weight"),
+                                method="D", directed=True)
+        w = np.array([cost(e) for e in self.edges])
+        between = between - w[None, :] + w[:, None]  # pay the edge left, not the edge entered
+        np.fill_diagonal(between, 0.0)
+        table = np.full((len(self.edges), len(self.edges)), np.inf)
+        for e in self.edges:
+            i = self.index[e]
+            for nxt in self.turns[e].values():
+                np.minimum(table[i], w[i] + between[self.index[nxt]], out=table[i])
+        table[~np.isfinite(table)] = UNREACHABLE
+        return table
+
+    def sees(self, edge: str, building: str) -> bool:
+        """A call is seen from the building's own edge and from the edges leading into the
+        junction before it (the driver sees the edges out of the junction ahead)."""
+        b_edge = self.buildings[building].edge
+        return b_edge == edge or b_edge in self.turns.get(edge, {}).values()
+
+    def _visibility(self, table: np.ndarray) -> dict[str, np.ndarray]:
+        """building -> [i]: cost from the start of edge i until the building is in view (0 when
+        it is in view from edge i)."""
+        out = {}
+        for b, edges in self.seen_from.items():
+            cols = [self.index[e] for e in edges]
+            v = table[:, cols].min(axis=1) if cols else np.full(len(self.edges), float(UNREACHABLE))
+            v[cols] = 0.0
+            out[b] = v
+        return out
+
+    def skills_to(self, src: str, dst: str) -> float:
+        """Drive skills needed to enter `dst` from the start of `src` (src itself: a loop)."""
+        i, j = self.index.get(src), self.index.get(dst)
+        return float(UNREACHABLE) if i is None or j is None else float(self.skills_table[i, j])
 
     def route_files(self) -> dict[int, Path]:
         d = self.folder / "routes"
@@ -115,11 +168,12 @@ def load_network(folder: str | Path) -> RoadNetwork:
         raise NetworkError(f"{add}: malformed XML: {exc}") from exc
     edges = sorted(e.getID() for e in net.getEdges() if e.getFunction() != "internal")
     turns: dict[str, dict[str, str]] = {}
-    lengths, shapes = {}, {}
+    lengths, shapes, speeds = {}, {}, {}
     for e in net.getEdges():
         if e.getFunction() == "internal":
             continue
         lengths[e.getID()] = e.getLength()
+        speeds[e.getID()] = e.getSpeed()
         shapes[e.getID()] = [tuple(p) for p in e.getShape()]
         t: dict[str, str] = {}
         for nxt, conns in sorted(e.getOutgoing().items(), key=lambda kv: kv[0].getID()):
@@ -155,7 +209,29 @@ def load_network(folder: str | Path) -> RoadNetwork:
         buildings[name] = Building(name, edge, lane, start, end, colour, xy)
     if len(buildings) < 2:
         raise NetworkError(f"{add}: needs at least two buildings (parkingArea elements), found {len(buildings)}")
-    return RoadNetwork(folder, nets[0], add, edges, turns, buildings, lengths, shapes)
+    kept = drivable_part(turns)
+    outside = sorted(b.name for b in buildings.values() if b.edge not in kept)
+    if outside:
+        raise NetworkError(
+            f"{add}: building(s) {', '.join(outside)} stand on edges the ego cannot reach and leave "
+            f"again with its skills (dead ends without a turnaround, one-way exits): move them onto "
+            f"one of the {len(kept)} edges of the network's largest strongly connected part")
+    dropped = [e for e in edges if e not in kept]
+    drive_turns = {e: {z: n for z, n in turns[e].items() if n in kept} for e in edges if e in kept}
+    return RoadNetwork(folder, nets[0], add, [e for e in edges if e in kept], drive_turns, buildings,
+                       lengths, shapes, speeds, dropped)
+
+
+def drivable_part(turns: dict[str, dict[str, str]]) -> set[str]:
+    """The largest strongly connected set of edges under the skills (ties: the one holding the
+    smallest edge id, so the choice is deterministic)."""
+    import networkx as nx
+
+    g = nx.DiGraph()
+    g.add_nodes_from(turns)
+    g.add_edges_from((e, n) for e, t in turns.items() for n in t.values())
+    parts = list(nx.strongly_connected_components(g))
+    return set(max(parts, key=lambda c: (len(c), [-ord(ch) for ch in min(c)]))) if parts else set()
 
 
 def _cache_dir() -> Path:
