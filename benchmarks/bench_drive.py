@@ -1,7 +1,12 @@
-"""Drive benchmarks (issue: The SUMO delivery world). Prints figures.
+"""Drive benchmarks. Prints figures.
 
-    python benchmarks/bench_drive.py quality [SEEDS]  # SR of exrap, oracle, random at medium
-    python benchmarks/bench_drive.py speed             # wall time of a 150-step episode, split
+    python benchmarks/bench_drive.py quality [SEEDS] [SCENARIO]  # SR and edge coverage at medium
+    python benchmarks/bench_drive.py speed                       # a 150-step episode, split
+
+quality runs exrap, exrap-eq11 (the paper's literal eq. 11), oracle and random on seeds
+0..SEEDS-1 of a drive scenario (default scenarios/drive.toml; scenarios/drive-irregular.toml
+and drive-grid4x4.toml are the other shipped networks) and prints SR and the distinct edges
+the ego drove per episode (an agent circling a short loop while calls go unseen shows here).
 """
 
 from __future__ import annotations
@@ -18,15 +23,19 @@ ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "drive.toml"
 
 
-def quality(seeds: int = 5) -> None:
-    sc = load_scenario(SCENARIO)
+def quality(seeds: int = 5, scenario: str = str(SCENARIO)) -> None:
+    sc = load_scenario(scenario)
     means = {}
-    for agent in ("oracle", "exrap", "random"):
+    print(f"{scenario}: medium, scale {sc.scale}, {sc.steps} skills, seeds 0..{seeds - 1}")
+    for agent in ("oracle", "exrap", "exrap-eq11", "random"):
         rc = prepare(sc, agent, "medium")
-        srs = [run_episode(rc, agent, "medium", s, None)["sr"] for s in range(seeds)]
+        eps = [run_episode(rc, agent, "medium", s, None) for s in range(seeds)]
         rc.env.close()
+        srs = [e["sr"] for e in eps]
+        edges = [e["places_visited"] for e in eps]
         means[agent] = statistics.mean(srs)
-        print(f"{agent:>7}: SR {means[agent]:.3f}  per seed {[round(x, 2) for x in srs]}")
+        print(f"{agent:>10}: SR {means[agent]:.3f}  edges visited {statistics.mean(edges):.1f} of "
+              f"{eps[0]['places_total']} (min {min(edges)})  per seed {[round(x, 2) for x in srs]}")
     print(f"exrap / oracle = {means['exrap'] / means['oracle']:.3f}; "
           f"random / oracle = {means['random'] / means['oracle']:.3f}")
 
@@ -47,5 +56,5 @@ def speed(seeds: int = 3) -> None:
 
 if __name__ == "__main__":
     what = sys.argv[1] if len(sys.argv) > 1 else "quality"
-    arg = [int(a) for a in sys.argv[2:3]]
+    arg = [int(a) for a in sys.argv[2:3]] + sys.argv[3:4]
     {"quality": quality, "speed": speed}[what](*arg)

@@ -133,3 +133,14 @@ def test_drive_demos_regenerate_byte_for_byte(tmp_path):
 def test_bad_lm_spec_exits_2(lexical_scenario, tmp_path):
     r = _run("run", str(lexical_scenario), "--lm", "gpt-9000", "--out", str(tmp_path / "o"))
     assert r.returncode == 2 and "gpt-9000" in r.stderr and not (tmp_path / "o").exists()
+
+
+def test_run_takes_a_seed_list_or_range(lexical_scenario, tmp_path):
+    r = _run("run", str(lexical_scenario), "--seeds", "3,5", "--steps", "3", "--out", str(tmp_path / "a"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert json.loads((tmp_path / "a" / "summary.json").read_text())["seeds"] == [3, 5]
+    r = _run("run", str(lexical_scenario), "--seeds", "7-8", "--steps", "3", "--out", str(tmp_path / "b"), "--quiet")
+    assert r.returncode == 0 and sorted(p.name for p in (tmp_path / "b").glob("*.mcap")) == \
+        ["exrap-medium-seed7.mcap", "exrap-medium-seed8.mcap"]
+    r = _run("run", str(lexical_scenario), "--seeds", "8-7", "--out", str(tmp_path / "c"))
+    assert r.returncode == 2 and "--seeds" in r.stderr and not (tmp_path / "c").exists()

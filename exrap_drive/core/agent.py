@@ -131,6 +131,7 @@ class ExrapAgent:
         self.subjects = {q.fact.subject for q in queries}
         self.rng = np.random.default_rng([episode.seed, 7])
         self.last_skill_args: set[str] = set()
+        self._plan: set[int] = set()  # the tasks a stateless planner has started
 
     def act(self, step: StepInput) -> Decision:
         cfg = self.config
@@ -144,7 +145,6 @@ class ExrapAgent:
         exposure = sum(v for e, v in report.exposure.items() if e in self.subjects)
         self.reasoner.observe(changes, exposure)
         hist_now = self.memory.history_quads()
-        self.retriever.prepare([q.triple for q in hist_now])
         t1 = time.perf_counter()
 
         evals = self.evaluator.evaluate(t, hist_prev, hist_now)
@@ -154,6 +154,8 @@ class ExrapAgent:
         skills = step.admissible
         current = self.memory.quads()
         belief = self.world.belief(self.memory.current)
+        if self.stateless:
+            active = self._keep_plan(active, evals, belief)
         n_q = len(self.interpretation.queries)
         executions = tuple(self.interpretation.executions[i] for i in active)
         retrieved: tuple[Quad, ...] = ()
@@ -237,6 +239,20 @@ class ExrapAgent:
                 value += exploration_term(e.entropy, base[e.query], d_z, self.config.explore_clip)
             out.append(value)
         return out
+
+    def _keep_plan(self, active: list[int], evals: Sequence[QueryEvaluation], belief: Any) -> list[int]:
+        """A step-wise planner that sees only the current observation still keeps the plan it
+        started (LLM-Planner replans on failure, not at every step): a task joins the plan when
+        its condition is seen to hold and leaves it when its goal is done or the condition is
+        seen not to hold."""
+        theta = self.config.theta
+        for i in list(self._plan):
+            goal = self.interpretation.executions[i].goal
+            done = all(self.world.cost_to_go(belief, f) == 0.0 for f in goal)
+            if done or evals[i].p < 1.0 - theta - 0.25:  # seen false: P well below 1/2
+                self._plan.discard(i)
+        self._plan.update(active)
+        return sorted(self._plan)
 
     def _reach(self, evals: Sequence[QueryEvaluation], belief: Any, skills: Sequence[str]) -> list[float]:
         """v_R in its default form (planner.reach_exploration): each uncertain query's entropy,

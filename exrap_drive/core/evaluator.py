@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 from exrap_drive.core.entropy import entropy, project_to_entropy
 from exrap_drive.core.protocols import Reasoner, ResponseRequest
-from exrap_drive.core.retrieval import Retriever
+from exrap_drive.core.retrieval import Candidates, Retriever
 from exrap_drive.core.types import Quad, Query
 
 
@@ -65,7 +65,11 @@ class QueryEvaluator:
         history_now = self.retriever.candidates(history_now)
         if not self.temporal_consistency:
             return self._evaluate_plain(t, history_now)
-        history_prev = self.retriever.candidates(history_prev)
+        last, self._last = getattr(self, "_last", None), history_now
+        if last is not None and not isinstance(history_prev, Candidates) and last.quads == list(history_prev):
+            history_prev = last  # G_1:t-1 is the G_1:t of the previous step: reuse its scores
+        else:
+            history_prev = self.retriever.candidates(history_prev)
         reqs: list[ResponseRequest] = []
         draws: list[list[tuple[Quad, ...]]] = []
         for q in self.queries:

@@ -239,6 +239,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     all_events = list(events)
     agent_ms = []
     env_ms = []
+    visited: set[str] = set()  # edge coverage (drive) or rooms (home): the agent's places
     capped = 0
     last_success = True
     try:
@@ -252,6 +253,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             writer.end_step()
         for t in range(1, steps + 1):
             obs = env.observe()
+            visited.update(_places(obs.triples, env.vocab))
             truth = None
             if agent.needs_truth:
                 truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals(),
@@ -286,6 +288,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     result.update({
         "seed": seed, "setting": setting, "steps": steps, "mcap": str(mcap_path) if mcap_path else None,
         "sim_s": world_side.sim_s, "capped_skills": capped,
+        "places_visited": len(visited), "places_total": _place_count(env),
         "agent_ms_median": float(np.median(agent_ms)) if agent_ms else None,
         "env_ms_median": float(np.median(env_ms)) if env_ms else None,
         "agent_s": sum(agent_ms) / 1e3, "env_s": sum(env_ms) / 1e3,
@@ -293,6 +296,19 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
         "wall_s": (sum(agent_ms) + sum(env_ms)) / 1e3,
     })
     return result
+
+
+def _places(triples, vocab: Vocabulary) -> list[str]:
+    """Where the agent is, from its own location triples ((ego, on, edge), (agent, in, room))."""
+    return [tr.target for tr in triples if tr.source == vocab.agent and tr.relation in ("on", "in")]
+
+
+def _place_count(env) -> int | None:
+    net = getattr(env, "net", None)
+    if net is not None:
+        return len(net.edges)
+    house = getattr(env, "house", None)
+    return len(house.rooms) if house is not None else None
 
 
 def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
@@ -386,11 +402,18 @@ def summarize(rc: RunContext, agent: str, schedule: str, episodes: list[dict]) -
         "sr_mean": sr_m, "sr_ci95": sr_ci, "ps_mean": ps_m, "ps_ci95": ps_ci,
         "ps_censored_mean": pc_m, "ps_censored_ci95": pc_ci,
         "ps_sim_s_mean": pss_m, "ps_sim_s_ci95": pss_ci,
+        "places_visited_mean": _mean([e.get("places_visited") for e in episodes]),
         "episodes": [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
                                             "completed", "steps", "sim_s", "capped_skills", "mcap",
+                                            "places_visited", "places_total",
                                             "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
                      for e in episodes],
     }
+
+
+def _mean(xs: list) -> float | None:
+    xs = [x for x in xs if x is not None]
+    return float(np.mean(xs)) if xs else None
 
 
 def fmt(x: float | None, pct: bool = False) -> str:

@@ -22,7 +22,7 @@ from exrap_drive.errors import InputError
 from exrap_drive.experiments.stats import mean_ci95
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
-           "completed", "sim_s", "wall_s", "mcap", "status", "error"]
+           "completed", "sim_s", "wall_s", "places_visited", "mcap", "status", "error"]
 BOUNDS = ("oracle", "random")
 
 
@@ -67,7 +67,7 @@ def run_job(job: Job) -> dict[str, Any]:
         mcap = Path(job.out) / "logs" / f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
         ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
-                                           "sim_s", "mcap")}, status="ok", error="")
+                                           "sim_s", "places_visited", "mcap")}, status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
         row.update(status="failed", error=f"{type(exc).__name__}: {exc}"[:500])
     row["wall_s"] = round(time.perf_counter() - t0, 3)
@@ -216,8 +216,8 @@ def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]
                 if not eps:
                     continue
                 cell = {"agent": a, "schedule": sch, "scale": sc, "n": len(eps)}
-                for k in ("sr", "ps", "ps_censored", "ps_sim_s"):
-                    m, ci = mean_ci95([_num(e[k]) for e in eps.values()])
+                for k in ("sr", "ps", "ps_censored", "ps_sim_s", "places_visited"):
+                    m, ci = mean_ci95([_num(e.get(k)) for e in eps.values()])
                     cell[f"{k}_mean"], cell[f"{k}_ci95"] = m, ci
                 if a != "exrap" and base:
                     common = sorted(set(eps) & set(base))

@@ -84,3 +84,18 @@ def test_active_executions_threshold_is_strict_eq8():
             self.query, self.p = q, p
 
     assert active_executions([E(0, 0.5), E(1, 0.51), E(2, 0.9)], 0.5) == [1, 2]
+
+
+def test_a_stateless_evaluator_starts_every_step_from_the_prior():
+    """LLM-Planner sees the current observation only: no estimate carries to the next step."""
+    r = Retriever(Flat(), [QUERY.text], k=3)
+    reasoner = Script([0.99, 0.5])
+    ev = QueryEvaluator([QUERY], r, reasoner, temporal_consistency=False, carry=False)
+    (a,) = ev.evaluate(1, [], HIST)
+    (b,) = ev.evaluate(2, [], [])
+    assert a.p == 0.99 and b.p == 0.5
+    assert [req.previous for call in reasoner.calls for req in call] == [0.5, 0.5]
+    carried = QueryEvaluator([QUERY], r, Script([0.99, 0.5]), temporal_consistency=False)
+    carried.evaluate(1, [], HIST)
+    carried.evaluate(2, [], [])
+    assert carried.reasoner.calls[1][0].previous == 0.99  # the default carries P(q|G_t-1)

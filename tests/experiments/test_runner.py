@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from exrap_drive.experiments.runner import compile_pool, draw_tasks, prepare, run_episode
@@ -35,21 +37,41 @@ def test_same_seed_same_episode_bit_for_bit(lexical_scenario, tmp_path):
            [(m.topic, m.log_time, m.data) for m in mb]
 
 
-def test_only_the_oracle_reads_the_truth(lexical_scenario):
-    """Hiding the truth from the world must not change any other agent's episode."""
-    rc = _rc(lexical_scenario)
-    before = run_episode(rc, "exrap", "medium", 2, None)
+def _drive_scenario(tmp_path):
+    grid4 = Path(__file__).resolve().parents[2] / "networks" / "grid4x4"
+    path = tmp_path / "drive-tiny.toml"
+    path.write_text(f'env = "drive"\nnetwork = "{grid4}"\nscale = 3\nsteps = 8\nretriever = "lexical"\n'
+                    '[traffic]\nperiod = 3.0\nhorizon_s = 3000\n')
+    return path
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("world", ["home", "drive"])
+def test_only_the_oracle_reads_the_truth(world, lexical_scenario, tmp_path):
+    """Hiding the truth from the world must not change any other agent's episode, for every
+    registered agent in both worlds; the oracle cannot run without it."""
+    from exrap_drive.agents import agent_names
+
+    path = lexical_scenario if world == "home" else _drive_scenario(tmp_path)
 
     def forbidden():
         raise AssertionError("a non-oracle agent read the true state")
 
-    rc.env.truth = forbidden
-    after = run_episode(rc, "exrap", "medium", 2, None)
-    assert before["sr"] == after["sr"] and before["ps_censored"] == after["ps_censored"]
-    rc_o = _rc(lexical_scenario, "oracle")
-    rc_o.env.truth = forbidden
-    with pytest.raises(AssertionError):
-        run_episode(rc_o, "oracle", "medium", 2, None)
+    for agent in agent_names():
+        rc = _rc(path, agent)
+        try:
+            if agent == "oracle":
+                rc.env.truth = forbidden
+                with pytest.raises(AssertionError):
+                    run_episode(rc, agent, "medium", 2, None, steps=8)
+                continue
+            before = run_episode(rc, agent, "medium", 2, None, steps=8)
+            rc.env.truth = forbidden
+            after = run_episode(rc, agent, "medium", 2, None, steps=8)
+        finally:
+            rc.env.close()
+        keys = ("sr", "ps_censored", "instances", "completed")
+        assert {k: before[k] for k in keys} == {k: after[k] for k in keys}, agent
 
 
 def test_oracle_beats_random(lexical_scenario):
@@ -57,3 +79,38 @@ def test_oracle_beats_random(lexical_scenario):
     o = [run_episode(rc, "oracle", "medium", s, None)["sr"] for s in range(3)]
     r = [run_episode(rc, "random", "medium", s, None)["sr"] for s in range(3)]
     assert sum(x or 0 for x in o) > sum(x or 0 for x in r) + 1.0
+
+
+def test_seed_ranges_and_lists():
+    from exrap_drive.errors import InputError
+    from exrap_drive.experiments.scenario import parse_seeds
+
+    assert parse_seeds("3") == [0, 1, 2] and parse_seeds(2) == [0, 1]
+    assert parse_seeds("20-23") == [20, 21, 22, 23]
+    assert parse_seeds("3,5,8") == [3, 5, 8] and parse_seeds("1,4-6,4") == [1, 4, 5, 6]
+    for bad in ("", "0", "-1", "5-3", "a", "1,,2", "2147483647-2147483648", "1-20000"):
+        with pytest.raises(InputError, match="--seeds"):
+            parse_seeds(bad)
+
+
+def test_idle_oracle_heads_for_the_callers():
+    """With nothing open on roads every goal is equally far; the oracle then keeps near the
+    buildings whose calls start tasks instead of taking the first admissible skill."""
+    from exrap_drive.agents.bounds import OracleAgent
+    from exrap_drive.core.agent import StepInput
+    from exrap_drive.core.types import Fact
+    from exrap_drive.envs.sumo.delivery import DriveState, DriveWorldModel
+    from exrap_drive.envs.sumo.network import load_network
+
+    net = load_network(Path(__file__).resolve().parents[2] / "networks" / "grid4x4")
+    w = DriveWorldModel(net)
+    oracle = OracleAgent()
+    oracle.world = w
+    state = DriveState("B1C1")  # heading east; blue stands on B1C1, green on A0A1 (far west)
+    conditions = [Fact("green", "is", "calling")]
+    goals = [Fact("goods_green", "at", "red")]
+    skills = tuple(z for z in ("turn_left", "turn_right", "go_straight") if z in net.turns["B1C1"])
+    d = oracle.act(StepInput(1, (), (), skills, True, {"state": state, "open_goals": [], "all_goals": goals,
+                                                       "conditions": conditions}))
+    after = {z: w.observation_cost(w.predict(state, z), "green") for z in skills}
+    assert after[d.skill] == min(after.values())
