@@ -16,7 +16,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from exrap_drive.experiments.runner import EVAL_SETTING_OFFSET, EpisodeWorld, compile_pool, draw_tasks
+from exrap_drive.envs.episode import EVAL_SETTING_OFFSET, EpisodeWorld, compile_pool, draw_tasks
 from exrap_drive.experiments.schedules import builtin_schedules
 
 

@@ -16,10 +16,17 @@ import exrap_drive
 from exrap_drive.agents import AgentContext, make_agent
 from exrap_drive.core.agent import EpisodeInfo, StepInput
 from exrap_drive.core.demos import DemoIndex, load_demos
-from exrap_drive.core.interpreter import GrammarInterpreter
 from exrap_drive.core.retrieval import LexicalEncoder, MiniLMEncoder, TextEncoder
 from exrap_drive.core.types import Fact, Vocabulary
-from exrap_drive.envs.tasks import Task, TaskTracker, metrics_from_events
+from exrap_drive.envs.episode import (  # noqa: F401
+    EVAL_SETTING_OFFSET,
+    EpisodeWorld,
+    LazyEncoder,
+    _fact_tuple,
+    compile_pool,
+    draw_tasks,
+)
+from exrap_drive.envs.tasks import Task, metrics_from_events
 from exrap_drive.errors import InputError
 from exrap_drive.experiments.scenario import Scenario
 from exrap_drive.experiments.stats import mean_ci95
@@ -27,21 +34,6 @@ from exrap_drive.recording import scene, topics
 from exrap_drive.recording.writer import EpisodeWriter
 
 DATA = Path(exrap_drive.__file__).parent / "data"
-EVAL_SETTING_OFFSET = 1000  # evaluation settings never overlap the training settings 0..99
-
-
-class LazyEncoder:
-    """MiniLM loaded on first use (grounding a vague mention is rare; loading costs ~8 s)."""
-
-    name = "minilm"
-
-    def __init__(self) -> None:
-        self._enc: MiniLMEncoder | None = None
-
-    def encode(self, texts):
-        if self._enc is None:
-            self._enc = MiniLMEncoder()
-        return self._enc.encode(texts)
 
 
 def build_env(scenario: Scenario):
@@ -72,55 +64,6 @@ def load_demo_index(scenario: Scenario) -> DemoIndex | None:
         return None
     _, trajs = load_demos(path)
     return DemoIndex([d for traj in trajs for d in traj])
-
-
-def _fact_tuple(f: Fact) -> tuple[str, str, str, bool]:
-    return (f.subject, f.relation, f.value, f.negated)
-
-
-def compile_pool(instructions: tuple[str, ...], vocab: Vocabulary) -> list[list[Task]]:
-    """The world's reading of each instruction (raises GroundingError naming the culprit)."""
-    interp = GrammarInterpreter(vocab, LazyEncoder())
-    pool = []
-    for text in instructions:
-        pool.append([Task(-1, text, _fact_tuple(c), tuple(_fact_tuple(g) for g in goal))
-                     for c, goal in interp.parse(text)])
-    return pool
-
-
-def _keys(tasks: list[Task], vocab: Vocabulary) -> dict[tuple[str, str], tuple]:
-    out = {}
-    for task in tasks:
-        for g in task.goal:
-            kind = "place" if g[1] in vocab.location_relations or g[1] in vocab.place_relation.values() \
-                else str(sorted(vocab.group_of(g[2]) or [g[2]]))
-            out[(g[0], kind)] = g
-    return out
-
-
-def draw_tasks(pool: list[list[Task]], scale: int, seed: int, vocab: Vocabulary) -> list[Task]:
-    """`scale` instructions drawn by seed, skipping ones whose goals fight an earlier pick
-    (two places for one towel), so that completing one task never undoes another."""
-    if scale > len(pool):
-        raise InputError(f"scale {scale} exceeds the {len(pool)} instructions in the scenario")
-    rng = np.random.default_rng([seed, 31])
-    order = [int(i) for i in rng.permutation(len(pool))]
-    chosen, taken, rest = [], {}, []
-    for i in order:
-        keys = _keys(pool[i], vocab)
-        if any(k in taken and taken[k] != g for k, g in keys.items()):
-            rest.append(i)
-            continue
-        chosen.append(i)
-        taken.update(keys)
-        if len(chosen) == scale:
-            break
-    chosen += rest[: scale - len(chosen)]
-    tasks = []
-    for i in chosen:
-        for t in pool[i]:
-            tasks.append(Task(len(tasks), t.instruction, t.condition, t.goal))
-    return tasks
 
 
 @dataclass
@@ -161,46 +104,6 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
     demos = load_demo_index(scenario) if needs_encoder else None
     ctx = AgentContext(reasoner, encoder, demos, scenario.agent_config)
     return RunContext(scenario, env, pool, ctx, name, factory)
-
-
-class EpisodeWorld:
-    """The world side of an episode: the environment, its tasks, the schedule's toggles and
-    the task bookkeeping. The runner and the gymnasium environments both drive it."""
-
-    def __init__(self, env, tasks: list[Task], schedule, seed: int, setting: int):
-        self.env, self.tasks, self.schedule = env, tasks, schedule
-        self.seed, self.setting = seed, setting
-        self.rng = np.random.default_rng([seed, 17])
-        self.sim_s = 0.0
-        self.t = 0
-
-    def reset(self) -> list[dict]:
-        env = self.env
-        env.reset(self.seed, self.setting)
-        env.set_tasks(self.tasks)
-        for task in self.tasks:  # initial conditions: each true with probability 1/2
-            env.set_condition(task, bool(self.rng.random() < 0.5), self.rng)
-        self.tracker = TaskTracker(len(self.tasks))
-        self.truths = [env.holds(t.condition) for t in self.tasks]
-        return self.tracker.start(self.truths, self.sim_s)
-
-    def open_goals(self) -> list[Fact]:
-        return [Fact(*g) for task, tr in zip(self.tasks, self.truths) if tr for g in task.goal]
-
-    def step(self, skill: str, believed: set[tuple] = frozenset()) -> tuple[Any, list[dict]]:
-        """Run one skill, then the schedule; returns the outcome and the task events."""
-        self.t += 1
-        t, env, tasks = self.t, self.env, self.tasks
-        outcome = env.step(skill)
-        self.sim_s += outcome.duration_s
-        events = self.tracker.detect(t, {i for i, task in enumerate(tasks) if task.condition in believed})
-        self.truths = [env.holds(task.condition) for task in tasks]
-        events += self.tracker.observe(t, self.truths, "agent", self.sim_s)
-        if self.schedule.fires(t, self.rng):
-            _toggle(env, tasks, self.rng)
-            self.truths = [env.holds(task.condition) for task in tasks]
-            events += self.tracker.observe(t, self.truths, "world", self.sim_s)
-        return outcome, events
 
 
 def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
@@ -309,15 +212,6 @@ def _place_count(env) -> int | None:
         return len(net.edges)
     house = getattr(env, "house", None)
     return len(house.rooms) if house is not None else None
-
-
-def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
-    """The world toggles one active instruction's condition, chosen uniformly; a condition the
-    world cannot toggle now (the agent holds the object) passes the turn to another."""
-    for i in rng.permutation(len(tasks)):
-        task = tasks[int(i)]
-        if env.set_condition(task, not env.holds(task.condition), rng):
-            return
 
 
 def _painter(env, layout: dict):

@@ -48,3 +48,13 @@ def test_home_env_pickles():
     env.reset(seed=1)
     clone = pickle.loads(pickle.dumps(env.unwrapped))
     assert clone.skills == env.unwrapped.skills
+
+
+def test_the_gym_adapter_does_not_import_the_runner():
+    """Layering: envs/ builds on core/ only; the runner (experiments/) builds on envs/."""
+    import subprocess
+    import sys
+
+    code = "import sys, exrap_drive.envs.gym; print(any(m.startswith('exrap_drive.experiments.runner') for m in sys.modules))"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stdout.strip() == "False", r.stderr
