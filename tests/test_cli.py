@@ -109,7 +109,7 @@ def test_network_regeneration_is_deterministic(tmp_path):
     from exrap_drive.envs.sumo.netgen import main as netgen
 
     netgen(["--out", str(tmp_path)])
-    for name in ("grid5x5", "grid4x4"):
+    for name in ("grid5x5", "grid4x4", "irregular"):
         for f in (f"{name}.net.xml", "buildings.add.xml"):
             assert (tmp_path / name / f).read_bytes() == (ROOT / "networks" / name / f).read_bytes(), f
 
