@@ -100,7 +100,7 @@ def _write_buildings(folder: Path, net: Path, buildings: dict[str, str]) -> None
         x, y = sumolib.geomhelper.positionAtShapeOffset(lane.getShape(), start + 12.5)
         lines.append(f'    <parkingArea id="{b}" lane="{lane.getID()}" startPos="{start:.2f}" '
                      f'endPos="{end:.2f}" roadsideCapacity="2" friendlyPos="true"/>')
-        lines.append(f'    <poi id="{b}_poi" type="building" color="{COLOURS[b]}" x="{x + 12:.2f}" '
+        lines.append(f'    <poi id="{b}_poi" type="building" color="{COLOURS.get(b, "128,128,128")}" x="{x + 12:.2f}" '
                      f'y="{y + 12:.2f}" width="14" height="14" layer="5"/>')
     lines.append("</additional>")
     (folder / "buildings.add.xml").write_text("\n".join(lines) + "\n")
