@@ -20,6 +20,41 @@ def _default_out(scenario_path: Path, name: str) -> Path:
     return root / "logs" / name
 
 
+def _say_tasks(say, interpretation, who: str) -> None:
+    from exrap_drive.experiments.runner import task_lines
+
+    n = len(interpretation.instructions)
+    say(f"understood {n} instruction{'s' if n != 1 else ''} as {len(interpretation.queries)} task(s) ({who}):")
+    for line in task_lines(interpretation):
+        say(line)
+
+
+def cmd_interpret(args: argparse.Namespace) -> int:
+    import json
+
+    from exrap_drive.core.interpreter import InstructionInterpreter
+    from exrap_drive.experiments.runner import scenario_vocabulary
+    from exrap_drive.experiments.scenario import load_scenario
+
+    sc = load_scenario(args.scenario)
+    texts = list(args.instruction) if args.instruction else list(sc.instructions)
+    interp = InstructionInterpreter(scenario_vocabulary(sc))
+    results = [interp.read(t) for t in texts]
+    if args.json:
+        print(json.dumps({"instructions": results}))
+    else:
+        for r in results:
+            print(r["instruction"])
+            if "error" in r:
+                print(f"  refused: {r['error']}")
+            for t in r.get("tasks", ()):
+                print(f"  task: when {t['condition']}: {t['goal']}")
+        refused = sum("error" in r for r in results)
+        print(f"{len(results) - refused} of {len(results)} instruction(s) understood"
+              + (f", {refused} refused" if refused else ""))
+    return 2 if any("error" in r for r in results) else 0
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
                                                 summarize, write_json)
@@ -54,6 +89,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
     say(f"{agent} ({rc.reasoner_name}) on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
+    _say_tasks(say, rc.interpretation, f"{rc.reasoner_name} interpreter" if rc.reasoner_name != "embedded"
+               else "embedded interpreter")
     episodes = []
     failed = 0
     interrupted = False
@@ -125,7 +162,12 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     for lm in lms:
         parse_lm(lm)
-    prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
+    rc = prepare(sc, "oracle", schedules[0])  # every input checked before any output
+    rc.env.close()
+    if not args.quiet:
+        who = "embedded interpreter" + ("; language-model reasoners read them in their workers"
+                                        if any(lm != "embedded" for lm in lms) else "")
+        _say_tasks(lambda *a: print(*a, flush=True), rc.interpretation, who)
     summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
                       args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
                       args.steps)
@@ -205,14 +247,22 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--lm", default="embedded",
                    help="reasoner: embedded (default), smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
     r.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
-    r.add_argument("--lm-interpreter", choices=["lm", "grammar", "lm+grammar"],
-                   help="who reads the instructions for a language-model reasoner (default: lm;"
-                        " smollm2: lm+grammar)")
+    r.add_argument("--lm-interpreter", choices=["lm+embedded", "lm", "embedded", "grammar", "lm+grammar"],
+                   help="who reads the instructions for a language-model reasoner: lm+embedded (default:"
+                        " the model, and the embedded interpreter where its answer does not ground), lm"
+                        " (the model only; an answer that does not ground stops the run), embedded"
+                        " (grammar and lm+grammar are older names)")
     r.add_argument("--render", action="store_true",
                    help="also write rendered frames into each MCAP (foxglove.CompressedImage)")
     r.add_argument("--gui", action="store_true",
                    help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
+    it = sub.add_parser("interpret", help="show how instructions are understood (tasks), or why not")
+    it.add_argument("scenario", help="scenario TOML file (its world, network and instructions)")
+    it.add_argument("--instruction", action="append", metavar="TEXT",
+                    help="an instruction to interpret (repeatable; default: the scenario's own)")
+    it.add_argument("--json", action="store_true", help="print one JSON object")
+    it.set_defaults(func=cmd_interpret)
     d = sub.add_parser("demos", help="(re)generate the expert dataset from the oracle")
     d.add_argument("--env", choices=["home", "drive"], required=True)
     d.add_argument("--profile", default="virtualhome", choices=["virtualhome", "alfred"])

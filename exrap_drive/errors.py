@@ -21,6 +21,7 @@ class GroundingError(InputError):
     def __init__(self, instruction: str, part: str, detail: str):
         self.instruction = instruction
         self.part = part
+        self.detail = detail
         super().__init__(f"cannot ground instruction {instruction!r}: {part}: {detail}")
 
 

@@ -78,6 +78,7 @@ class Interpretation:
     instructions: tuple[str, ...]
     queries: tuple[Query, ...]
     executions: tuple[Execution, ...]
+    sources: tuple[int, ...] = ()  # the instruction each query came from (index into instructions)
 
     def execution_of(self, query: Query) -> Execution:
         return self.executions[query.index]
@@ -106,6 +107,14 @@ class Vocabulary:
         cargo_of: place -> the goods it sends ("green" -> "goods_green"), for delivery worlds.
         directed_relations: graph relations that can only be followed from source to target
             (a road "leads_to" the next; one cannot drive it backwards).
+        states_of: entity -> the state values it can be in (a TV: on, off). Empty: every
+            entity may be in every state, except in a delivery world (`cargo_of` given),
+            where the places are the ones with states.
+        settable: entity -> the state values the agent's skills can bring about. Empty: as
+            `states_of`, except in a delivery world, where the agent changes no state (a
+            building calls on its own).
+        movables: the entities the agent can carry to a place. Empty: the goods of a delivery
+            world, else the entities with a home (`home_of`).
     """
 
     agent: str
@@ -121,6 +130,9 @@ class Vocabulary:
     place_relation: dict[str, str] = field(default_factory=dict)
     cargo_of: dict[str, str] = field(default_factory=dict)
     directed_relations: frozenset[str] = frozenset()
+    states_of: dict[str, frozenset[str]] = field(default_factory=dict)
+    settable: dict[str, frozenset[str]] = field(default_factory=dict)
+    movables: frozenset[str] = frozenset()
 
     def group_of(self, value: str) -> frozenset[str] | None:
         for group in self.exclusive_groups:

@@ -26,6 +26,14 @@ def home_vocabulary() -> Vocabulary:
             object_types[a] = m.name
     descriptions = {f.name: f.description for f in FURNITURE}
     descriptions.update({m.name: m.description for m in MOVABLES})
+    # What a thing can be, and what the skills can make it: switch and open/close exist for
+    # exactly the switchable and openable furniture, in both skill profiles.
+    states_of = {}
+    for f in FURNITURE:
+        values = (frozenset({"on", "off"}) if f.switchable else frozenset()) | \
+            (frozenset({"open", "closed"}) if f.openable else frozenset())
+        if values:
+            states_of[f.name] = values
     return Vocabulary(
         agent=AGENT,
         entities=tuple(BASE_ROOMS + EXTRA_ROOMS) + tuple(furniture) + tuple(m.name for m in MOVABLES),
@@ -39,6 +47,9 @@ def home_vocabulary() -> Vocabulary:
                      "close": "closed", "shut": "closed"},
         descriptions=descriptions,
         place_relation=place_relation,
+        states_of=states_of,
+        settable=dict(states_of),
+        movables=frozenset(m.name for m in MOVABLES),
     )
 
 

@@ -16,7 +16,7 @@ import exrap_drive
 from exrap_drive.agents import AgentContext, make_agent
 from exrap_drive.core.agent import EpisodeInfo, StepInput
 from exrap_drive.core.demos import DemoIndex, load_demos
-from exrap_drive.core.interpreter import GrammarInterpreter
+from exrap_drive.core.interpreter import InstructionInterpreter
 from exrap_drive.core.retrieval import LexicalEncoder, MiniLMEncoder, TextEncoder
 from exrap_drive.core.types import Fact, Vocabulary
 from exrap_drive.envs.tasks import Task, TaskTracker, metrics_from_events
@@ -30,18 +30,6 @@ DATA = Path(exrap_drive.__file__).parent / "data"
 EVAL_SETTING_OFFSET = 1000  # evaluation settings never overlap the training settings 0..99
 
 
-class LazyEncoder:
-    """MiniLM loaded on first use (grounding a vague mention is rare; loading costs ~8 s)."""
-
-    name = "minilm"
-
-    def __init__(self) -> None:
-        self._enc: MiniLMEncoder | None = None
-
-    def encode(self, texts):
-        if self._enc is None:
-            self._enc = MiniLMEncoder()
-        return self._enc.encode(texts)
 
 
 def build_env(scenario: Scenario):
@@ -52,6 +40,20 @@ def build_env(scenario: Scenario):
     from exrap_drive.envs.sumo.delivery import DeliveryEnv
 
     return DeliveryEnv.from_scenario(scenario)
+
+
+def scenario_vocabulary(scenario: Scenario) -> Vocabulary:
+    """The vocabulary of a scenario's world (its network's buildings for drive), without
+    starting a simulator or checking the scenario's instructions."""
+    if scenario.env == "home":
+        from exrap_drive.envs.home import home_vocabulary
+
+        return home_vocabulary()
+    from exrap_drive.envs.sumo.delivery import drive_vocabulary
+    from exrap_drive.envs.sumo.network import load_network
+
+    folder = scenario.network or (Path(exrap_drive.__file__).resolve().parents[1] / "networks" / "grid5x5")
+    return drive_vocabulary(load_network(folder))
 
 
 def build_encoder(scenario: Scenario, vocab: Vocabulary) -> TextEncoder:
@@ -79,8 +81,11 @@ def _fact_tuple(f: Fact) -> tuple[str, str, str, bool]:
 
 
 def compile_pool(instructions: tuple[str, ...], vocab: Vocabulary) -> list[list[Task]]:
-    """The world's reading of each instruction (raises GroundingError naming the culprit)."""
-    interp = GrammarInterpreter(vocab, LazyEncoder())
+    """The world's reading of each instruction (raises GroundingError naming the culprit).
+
+    The embedded interpreter reads them; the sentence encoder loads only if a sentence needs
+    it (an unknown word, a vague mention, a refusal's suggestions)."""
+    interp = InstructionInterpreter(vocab)
     pool = []
     for text in instructions:
         pool.append([Task(-1, text, _fact_tuple(c), tuple(_fact_tuple(g) for g in goal))
@@ -133,6 +138,7 @@ class RunContext:
     agent_ctx: AgentContext
     reasoner_name: str
     new_reasoner: Callable[[], Any] | None = None
+    interpretation: Any = None  # the agent's reading of the scenario's instructions
 
 
 def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embedded",
@@ -157,10 +163,19 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
                                      max_new_tokens=scenario.agent_config.max_new_tokens)
     reasoner = factory()
     # The agent's own interpreter must ground every instruction it may be given.
-    reasoner.interpret(scenario.instructions)
+    interpretation = reasoner.interpret(scenario.instructions)
     demos = load_demo_index(scenario) if needs_encoder else None
     ctx = AgentContext(reasoner, encoder, demos, scenario.agent_config)
-    return RunContext(scenario, env, pool, ctx, name, factory)
+    return RunContext(scenario, env, pool, ctx, name, factory, interpretation)
+
+
+def task_lines(interpretation) -> list[str]:
+    """One line per understood task: 'condition -> goal   <- instruction'."""
+    out = []
+    for q, e in zip(interpretation.queries, interpretation.executions):
+        src = interpretation.instructions[interpretation.sources[q.index]] if interpretation.sources else ""
+        out.append(f"  {q.text} -> {e.text}" + (f"   <- {src}" if src else ""))
+    return out
 
 
 class EpisodeWorld:

@@ -56,5 +56,6 @@ def reasoner_factory(spec: str, vocab, encoder, cache_path=None, use_cache: bool
 
 
 def interpreter_default(s: dict) -> str:
-    """SmolLM2-135M cannot write grounded JSON: for it the grammar stands in when it fails."""
-    return "lm+grammar" if s["kind"] == "smollm2" else "lm"
+    """The model reads the instructions; where its answer has no JSON or does not ground, the
+    embedded interpreter stands in (with a one-line notice). `--lm-interpreter lm` is strict."""
+    return "lm+embedded"

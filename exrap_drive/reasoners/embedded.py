@@ -15,7 +15,9 @@ answered as follows.
   undo of other executions believed done (switching off a TV another instruction wants on),
   plus a small bonus for each of the retrieved demonstrations that took the same skill in a
   similar observation while serving one of the same executions.
-- Interpreter: the grammar interpreter with embedding grounding.
+- Interpreter: the embedded instruction interpreter (exrap_drive.core.understand): word
+  frames over the world's vocabulary, hard constraints from the world's skills, and the
+  sentence encoder only for words no list knows; it refuses what it cannot read.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from exrap_drive.core.interpreter import GrammarInterpreter
+from exrap_drive.core.interpreter import InstructionInterpreter
 from exrap_drive.core.memory import NOT
 from exrap_drive.core.protocols import ResponseRequest, SkillRequest
 from exrap_drive.core.retrieval import TextEncoder
@@ -44,7 +46,7 @@ class EmbeddedReasoner:
     def __init__(self, vocab: Vocabulary, encoder: TextEncoder | None = None):
         self.vocab = vocab
         self.encoder = encoder
-        self._interpreter = GrammarInterpreter(vocab, encoder)
+        self._interpreter = InstructionInterpreter(vocab, encoder)
         self.changes = 0
         self.exposure = 0
 

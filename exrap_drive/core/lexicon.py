@@ -1,0 +1,203 @@
+"""The English the instruction interpreter reads, by role.
+
+No world's names live here: entities, places, state values and their own surface words come
+from the world's Vocabulary. What is here is the language around them: condition markers
+("as soon as"), verbs and particles that set a state ("switch ... off"), prepositions that
+name a destination, negators, words of people, call synonyms keyed on the state value they
+stand for, and the words that mark an instruction with no action ("ignore it").
+
+Words are compared in a light normal form: lower case, with a plural "s" dropped from words of
+four letters or more (`norm`), the same rule the retriever's tokenizer uses.
+"""
+
+from __future__ import annotations
+
+import re
+
+
+def norm(word: str) -> str:
+    """'towels' -> 'towel', 'calls' -> 'call'; short words and '-ss' words stay."""
+    if len(word) > 3 and word.endswith("s") and not word.endswith("ss"):
+        return word[:-1]
+    return word
+
+
+_SUBS = (
+    (r"[\u2018\u2019\u02bc`\u00b4]", "'"), (r"[\u201c\u201d]", '"'),
+    (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
+    (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
+    (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"'re\b", " are"), (r"'ll\b", " will"),
+    (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
+    (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
+    (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
+    (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
+    (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
+)
+_TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
+
+
+def words(text: str) -> list[str]:
+    """Lower-case words, "'s" and punctuation of a text, contractions expanded."""
+    t = text.lower()
+    for pattern, repl in _SUBS:
+        t = re.sub(pattern, repl, t)
+    return _TOKEN.findall(t)
+
+
+PUNCT = {",", ";", ":", ".", "!", "?"}
+CLAUSE_END = {";", ".", "!", "?"}
+
+# -- conditions ------------------------------------------------------------------------------
+# Longest first. "should" counts only at the start of a clause ("Should the green building call").
+COND_MARKERS: tuple[tuple[str, ...], ...] = tuple(sorted((
+    ("if",), ("when",), ("whenever",), ("once",), ("while",), ("whilst",), ("unless",), ("upon",),
+    ("in", "case"), ("in", "case", "of"), ("just", "in", "case"), ("in", "the", "event", "that"),
+    ("in", "the", "event", "of"), ("each", "time"), ("every", "time"), ("any", "time"), ("anytime",),
+    ("as", "soon", "as"), ("as", "long", "as"), ("the", "moment"), ("the", "minute"), ("the", "instant"),
+    ("the", "second"), ("provided", "that"), ("provided",), ("providing",), ("assuming", "that"),
+    ("assuming",), ("supposing",), ("suppose",), ("every", "single", "time"), ("should",), ("after",),
+), key=len, reverse=True))
+START_ONLY_MARKERS = {("should",), ("after",), ("suppose",), ("supposing",)}
+NEGATING_MARKERS = {("unless",)}
+
+# People: never the subject of a state ("if someone leaves the fridge open").
+PEOPLE = {"you", "someone", "somebody", "anyone", "anybody", "everyone", "everybody", "people",
+          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever", "one"}
+
+# -- negation --------------------------------------------------------------------------------
+NEGATORS = {"not", "never", "no", "nobody", "noone", "nowhere"}
+# These negate what follows when followed by a gerund or "to" ("stops calling", "forgets to close").
+NEGATING_VERBS = {"stop", "stopped", "stopping", "quit", "quitting", "cease", "ceased", "avoid",
+                  "avoided", "refrain", "forget", "forgot", "forgotten", "fail", "failed", "neglect",
+                  "neglected", "prevent"}
+# Words whose meaning the interpreter cannot represent: an instruction with one is refused.
+DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither", "nor", "without",
+          "but", "sometimes", "maybe", "perhaps", "half", "partly", "partially", "slightly", "unless",
+          "before", "later", "tomorrow", "yesterday", "whether", "remind", "tell", "ask", "notify",
+          "warn", "alert", "report", "count", "twice", "thrice", "night", "nights", "morning",
+          "mornings", "evening", "evenings", "afternoon", "tonight", "today", "weekend", "weekends",
+          "weekday", "weekdays", "hour", "hours", "minutes", "seconds", "daily", "weekly", "noon",
+          "midnight", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",
+          "o'clock", "pm"}
+DANGER_IN_CONDITION = DANGER - {"unless", "ask"}
+
+# -- actions ---------------------------------------------------------------------------------
+# Verbs that open an action (base form, as in an imperative): used to find where an action
+# starts and to tell an instruction from a statement.
+ACTION_VERBS = {
+    "put", "place", "set", "lay", "leave", "keep", "store", "stash", "stow", "hang", "move", "bring",
+    "take", "carry", "return", "drop", "get", "fetch", "grab", "pick", "collect", "load", "unload",
+    "deliver", "haul", "ship", "transport", "ferry", "send", "drive", "tidy", "clean", "clear",
+    "turn", "switch", "flip", "power", "boot", "start", "stop", "shut", "close", "open", "reopen",
+    "activate", "deactivate", "enable", "disable", "kill", "make", "ensure", "have", "let", "allow",
+    "go", "head", "come", "run", "hurry", "rush", "call", "ignore", "wait", "watch", "paint", "feed",
+    "do", "give", "serve", "answer", "handle", "relocate", "transfer", "unplug", "plug", "crank",
+    "fire", "restart", "toggle", "check", "see", "shelve", "file", "park", "stay", "remain", "try",
+    "remember", "always", "never", "please", "shift", "convey", "transfer", "lug", "cart", "tow",
+    "push", "pull", "throw", "toss", "hand", "dispatch", "forward", "courier", "offload", "deposit",
+    "mute", "silence", "light", "wake", "unlock", "lock", "seal", "prop", "fix", "use", "empty",
+    "fill", "wash", "dry", "cook", "heat", "visit", "travel", "proceed", "navigate", "pass",
+    "respond", "attend", "pickup", "stack", "arrange", "organise", "organize", "position", "return",
+    "bear", "disregard", "skip", "forget", "quit", "avoid", "refrain",
+}
+MODALS = {"should", "must", "need", "needs", "ought", "shall", "has", "have", "want", "wants",
+          "like", "prefer", "belong", "belongs", "go", "goes", "stay", "stays", "remain", "remains",
+          "always", "never", "ensure", "sure", "keep", "kept"}
+# Leading words that carry no content ("please", "go and", "remember to", "could you").
+LEAD_FILLERS = (
+    ("please",), ("kindly",), ("then",), ("also",), ("and",), ("so",), ("just",), ("now",),
+    ("go", "and"), ("come", "and"), ("try", "to"), ("try", "and"), ("remember", "to"),
+    ("be", "sure", "to"), ("make", "sure", "to"), ("make", "sure", "you"), ("you", "should"),
+    ("you", "must"), ("you", "need", "to"), ("you", "have", "to"), ("you", "will"), ("could", "you"),
+    ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"),
+    ("i", "would", "like", "you", "to"), ("go", "ahead", "and"), ("immediately",), ("quickly",),
+    ("right", "away"), ("always",), ("ok",), ("okay",), ("oh",), ("hey",), ("well",), ("first",),
+    ("simply",), ("promptly",), ("definitely",), ("also", "please"),
+)
+# A purpose after the action ("... to sterilize them", "... for preheat") carries no task.
+PURPOSE = {"to", "for", "so"}
+
+# State-setting particles: (verb, particle) -> value name. Particles "on"/"off" work after
+# any verb; "up"/"down" only after these verbs.
+UP_VERBS = {"power", "boot", "fire", "start", "crank", "light", "wake"}
+DOWN_VERBS = {"power", "shut", "switch", "turn", "close", "wind"}
+# Verbs whose own meaning is a state value (weaker than an explicit adjective or particle).
+VERB_VALUES = {"open": "open", "reopen": "open", "unlock": "open", "close": "closed", "shut": "closed",
+               "seal": "closed", "activate": "on", "enable": "on", "start": "on", "boot": "on",
+               "restart": "on", "deactivate": "off", "disable": "off", "stop": "off"}
+# Synonyms keyed by the state value they name, used for whichever of these values a world has.
+VALUE_SYNONYMS = {
+    "on": {"on", "running", "active", "activated", "enabled", "operating", "playing", "powered"},
+    "off": {"off", "deactivated", "disabled", "unplugged"},
+    "open": {"open", "opened", "opens", "opening", "ajar", "unlocked", "reopen", "reopened", "unshut"},
+    "closed": {"closed", "close", "closes", "closing", "shut", "shuts", "shutting", "sealed"},
+    "calling": {"calling", "call", "calls", "called", "ring", "rings", "ringing", "rang", "rung",
+                "phone", "phones", "phoning", "phoned", "request", "requests", "requesting",
+                "requested", "pickup", "pickups", "summon", "summons", "summoning", "summoned",
+                "signal", "signals", "signalling", "signaling", "signaled", "signalled", "ping",
+                "pings", "pinging", "pinged", "buzz", "buzzes", "buzzing", "buzzed", "order", "orders",
+                "ordering", "ordered", "collection"},
+    "idle": {"idle", "quiet", "inactive"},
+}
+# A state value's opposite for the canonical sentences of suggestions.
+CALL_VALUE_WORDS = VALUE_SYNONYMS["calling"]
+# "needs a pickup", "is waiting for a driver": a call in words of service.
+SERVICE_NOUNS = {"pickup", "driver", "truck", "van", "courier", "vehicle", "collection", "ride",
+                 "visit", "service", "delivery", "car", "lorry", "picked", "collected", "fetched",
+                 "collecting", "pick"}
+SERVICE_VERBS = {"need", "needs", "needed", "want", "wants", "wanted", "ask", "asks", "asking", "asked",
+                 "wait", "waits", "waiting", "await", "awaits", "awaiting", "expect", "expects",
+                 "expecting", "has", "have", "had"}
+WAITING = {"waiting", "ready", "pending", "available", "awaiting"}
+
+# Prepositions before a place.
+TO_PREPS = {"to", "into", "onto", "towards", "toward", "unto"}
+AT_PREPS = {"at", "in", "inside", "on", "within"}
+# Places relative to another ("next to the sink"): no world here can say them.
+NEAR_WORDS = {"next", "near", "nearby", "beside", "besides", "behind", "under", "underneath", "beneath",
+              "below", "above", "between", "outside", "by", "around", "opposite", "past",
+              "beyond", "across", "along", "away", "out"}
+# Verbs after which "on"/"off" is a particle even before a place ("switch off the stove").
+PARTICLE_VERBS = {"turn", "switch", "flip", "power", "click", "shut", "crank", "fire", "boot", "cut",
+                  "knock", "flick", "toggle"}
+PREP_SKIP = {"the", "a", "an", "your", "my", "our", "its", "their", "his", "her", "top", "of", "over",
+             "back", "off", "down", "up", "right", "straight", "directly", "all", "way", "this", "that",
+             "same", "nearest", "next", "front", "side", "over"}
+# Putting something back where it belongs.
+HOME_WORDS = {"back", "away", "belongs", "belong"}
+HOME_VERBS = {"return", "tidy", "shelve"}
+# Words that ask for no action at all.
+NO_ACTION = {"ignore", "ignored", "disregard", "nothing", "alone", "wait", "skip", "mind", "bother",
+             "nevermind"}
+# Words for the thing carried in a delivery world (the world's own word for its goods is added).
+CARGO_NOUNS = {"good", "goods", "cargo", "package", "parcel", "shipment", "freight", "item", "stuff",
+               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article"}
+# Nouns after a place name that name the place itself ("the green building", "the red shop").
+PLACE_NOUNS = {"building", "house", "shop", "store", "warehouse", "depot", "site", "office", "place",
+               "location", "customer", "client", "spot", "station", "one", "block", "tower", "hall",
+               "centre", "center", "facility", "point", "stop", "address", "premise", "destination"}
+# Verbs of moving a thing: with a building as their object they would move the building.
+MOVE_VERBS = {"bring", "take", "move", "carry", "haul", "drive", "transport", "ferry", "relocate",
+              "transfer", "put", "place", "push", "pull", "tow", "shift", "lug", "cart", "convey",
+              "get", "fetch", "drag"}
+# Verbs that name a delivery on their own ("deliver to the red building").
+DELIVER_VERBS = {"deliver", "ship", "dispatch", "courier", "forward", "send", "transport", "ferry"}
+PICK_VERBS = {"pick", "collect", "load", "fetch", "grab", "get", "retrieve", "gather"}
+DROP_VERBS = {"drop", "unload", "leave", "deliver", "put", "place", "offload", "deposit", "set",
+              "unpack", "hand"}
+# Moving the agent itself: not a task in a world whose goals are about things.
+GO_VERBS = {"go", "drive", "head", "travel", "come", "hurry", "rush", "proceed", "navigate", "visit",
+            "return", "run", "stop", "park", "wait"}
+PRONOUNS = {"it", "they", "them", "its", "their", "itself", "themselves", "those", "these"}
+POSSESSIVE_PRONOUNS = {"its", "their", "his", "her"}
+DETERMINERS = {"the", "a", "an", "any", "every", "each", "all", "some", "your", "my", "our", "this",
+               "that", "these", "those", "either", "both"}
+# Words that say "this is good" or "this is bad" before a condition ("It is good ... if ...").
+GOOD_WORDS = {"good", "best", "better", "nice", "great", "important", "helpful", "useful", "ideal",
+              "preferable", "fine", "wise", "right", "like", "prefer", "love", "appreciate", "want"}
+BAD_WORDS = {"bad", "worse", "worst", "annoying", "terrible", "awful", "hate", "dislike", "wrong",
+             "dangerous", "unsafe", "annoy", "annoys", "bother", "bothers"}
+COPULAS = {"is", "are", "was", "were", "be", "been", "being", "stay", "stays", "stayed", "remain",
+           "remains", "remained", "left", "get", "gets", "got", "seem", "seems", "look", "looks",
+           "kept", "keeps", "'s", "become", "becomes", "still", "always", "found", "sits",
+           "sit", "lie", "lies", "lying", "sitting", "standing", "stands", "being"}

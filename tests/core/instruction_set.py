@@ -1,0 +1,99 @@
+"""The interpreter's sentence set (tests/core/data/instructions.jsonl): worlds and scoring.
+
+Run `python -m tests.core.instruction_set [tune|test|all] [-v]` for the accuracy of each half
+and the time per sentence.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from functools import lru_cache
+from pathlib import Path
+from types import SimpleNamespace
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def load(split: str = "all") -> list[dict]:
+    rows = [json.loads(line) for line in (DATA / "instructions.jsonl").read_text().splitlines() if line.strip()]
+    return [r for r in rows if split == "all" or r["split"] == split]
+
+
+@lru_cache(maxsize=None)
+def world(name: str):
+    """The vocabulary of a named world of the set."""
+    from exrap_drive.envs.home import home_vocabulary
+    from exrap_drive.envs.sumo.delivery import drive_vocabulary
+
+    if name == "home":
+        return home_vocabulary()
+    if name == "drive-custom":  # another network's building names
+        names = {"cyan": None, "magenta": None, "brown": None, "pink": None, "teal": None}
+        return drive_vocabulary(SimpleNamespace(buildings=names, edges=("e1", "e2", "e3")))
+    from exrap_drive.envs.sumo.network import load_network
+
+    folder = "grid4x4" if name == "drive-grid4x4" else "grid5x5"
+    return drive_vocabulary(load_network(ROOT / "networks" / folder))
+
+
+def read(interp, text: str) -> list[dict] | None:
+    """The tasks as `interpret --json` writes them, or None for a refusal."""
+    from exrap_drive.errors import GroundingError
+
+    try:
+        pairs = interp.parse(text)
+    except GroundingError:
+        return None
+    return [{"condition": c.text(), "goal": " and ".join(g.text() for g in goal)} for c, goal in pairs]
+
+
+def score(rows: list[dict], interpreters: dict) -> dict:
+    right, refused, misread, wrong = 0, 0, [], []
+    for r in rows:
+        got = read(interpreters[r["world"]], r["instruction"])
+        want = None if r.get("refuse") else r["tasks"]
+        if got == want:
+            right += 1
+        elif got is None:
+            refused += 1
+            wrong.append((r, got))
+        else:
+            misread.append((r, got))
+            wrong.append((r, got))
+    n = len(rows)
+    return {"n": n, "right": right, "accuracy": right / n if n else None, "refused": refused,
+            "misread": misread, "wrong": wrong}
+
+
+def interpreters() -> dict:
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    names = sorted({r["world"] for r in load()})
+    return {n: InstructionInterpreter(world(n)) for n in names}
+
+
+def main(argv: list[str]) -> int:
+    split = next((a for a in argv if a in ("tune", "test", "all")), "all")
+    interps = interpreters()
+    rows = load(split)
+    t0 = time.perf_counter()
+    s = score(rows, interps)
+    dt = time.perf_counter() - t0
+    print(f"{split}: {s['right']}/{s['n']} right ({100 * s['accuracy']:.1f}%), {s['refused']} refused, "
+          f"{len(s['misread'])} misread; {1e3 * dt / max(s['n'], 1):.1f} ms a sentence")
+    if "-v" in argv:
+        for r, got in s["wrong"]:
+            print(f"  [{r['split']}/{r['world']}] {r['instruction']}\n     want {r.get('tasks', 'REFUSE')}\n     got  {got}")
+            if got is None:
+                try:
+                    interps[r["world"]].parse(r["instruction"])
+                except Exception as exc:  # noqa: BLE001
+                    print(f"     why  {exc}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
