@@ -30,7 +30,7 @@ _SUBS = (
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
-    (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
+    (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "), (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
 )
 _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
@@ -62,7 +62,7 @@ NEGATING_MARKERS = {("unless",)}
 
 # People: never the subject of a state ("if someone leaves the fridge open").
 PEOPLE = {"you", "someone", "somebody", "anyone", "anybody", "everyone", "everybody", "people",
-          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever", "one"}
+          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever"}
 
 # -- negation --------------------------------------------------------------------------------
 NEGATORS = {"not", "never", "no", "nobody", "noone", "nowhere"}
@@ -120,7 +120,7 @@ PURPOSE = {"to", "for", "so"}
 # State-setting particles: (verb, particle) -> value name. Particles "on"/"off" work after
 # any verb; "up"/"down" only after these verbs.
 UP_VERBS = {"power", "boot", "fire", "start", "crank", "light", "wake"}
-DOWN_VERBS = {"power", "shut", "switch", "turn", "close", "wind"}
+DOWN_VERBS = {"power", "shut", "close", "wind", "shutting"}
 # Verbs whose own meaning is a state value (weaker than an explicit adjective or particle).
 VERB_VALUES = {"open": "open", "reopen": "open", "unlock": "open", "close": "closed", "shut": "closed",
                "seal": "closed", "activate": "on", "enable": "on", "start": "on", "boot": "on",
@@ -188,7 +188,7 @@ DROP_VERBS = {"drop", "unload", "leave", "deliver", "put", "place", "offload", "
 # Moving the agent itself: not a task in a world whose goals are about things.
 GO_VERBS = {"go", "drive", "head", "travel", "come", "hurry", "rush", "proceed", "navigate", "visit",
             "return", "run", "stop", "park", "wait"}
-PRONOUNS = {"it", "they", "them", "its", "their", "itself", "themselves", "those", "these"}
+PRONOUNS = {"it", "they", "them", "its", "their", "itself", "themselves", "those", "these", "one"}
 POSSESSIVE_PRONOUNS = {"its", "their", "his", "her"}
 DETERMINERS = {"the", "a", "an", "any", "every", "each", "all", "some", "your", "my", "our", "this",
                "that", "these", "those", "either", "both"}

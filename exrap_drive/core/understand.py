@@ -99,6 +99,7 @@ class _Goal:
     place: str | None = None
     negated: bool = False
     words: str = ""
+    alternatives: bool = False  # subjects joined by "or": which one, unless a condition picks
     facts: list[tuple[str, Fact]] = field(default_factory=list)  # (owner, fact), once resolved
 
 
@@ -111,6 +112,18 @@ COND_PROTOTYPES = {
     "calling": ("is calling", "calls for a pickup", "requests a pickup", "has goods waiting to be collected"),
     "idle": ("is idle", "is quiet", "has no request", "needs nothing"),
 }
+# Things one does or says about an object that set none of its states: the encoder fallback
+# takes a state only when it beats these too (an open set: "load the dishwasher" is no state).
+OTHER_ACTIONS = ("clean it", "wash it", "move it", "use it", "look at it", "watch it", "fill it",
+                 "empty it", "load it", "unload it", "fix it", "repair it", "paint it", "check it",
+                 "touch it", "cool it down", "heat it up", "charge it", "sell it", "lock it", "pause it",
+                 "reset it", "dust it", "break it", "lift it", "throw it away", "listen to it", "call it",
+                 "play with it", "cook with it", "turn it up", "turn it down", "change it", "answer it",
+                 "visit it", "serve it", "help it", "wait for it")
+OTHER_STATES = ("is dirty", "is clean", "is broken", "is full", "is empty", "is loud", "is new",
+                "is old", "is used", "is missing", "is hot", "is cold", "is wet", "is dry", "is moving",
+                "is here", "is nearby", "is being used", "is being watched", "is beeping", "is ready",
+                "is busy", "is far", "is big", "is there")
 ACTION_PROTOTYPES = {
     "on": ("turn it on", "switch it on", "power it on", "start it"),
     "off": ("turn it off", "switch it off", "power it off", "stop it"),
@@ -437,6 +450,8 @@ class InstructionInterpreter:
         while i < len(units):
             u = units[i]
             if u.w in lx.CLAUSE_END:
+                if u.w == "?":
+                    cur.append(u)
                 out.append(cur)
                 cur = []
                 i += 1
@@ -447,6 +462,17 @@ class InstructionInterpreter:
                     j += 1
                 if cur and j < len(units) and self._marker_at(units, j, True) and self._has_marker(cur):
                     out.append(cur)
+                    cur = []
+                    i = j
+                    continue
+                rest = []
+                for y in units[j:]:
+                    if y.w in lx.CLAUSE_END:
+                        break
+                    rest.append(y)
+                if cur and rest and self._starts_action(rest) and self._has_marker(rest) and \
+                        self._marker_at(cur, 0, True) is None and self._has_marker(cur):
+                    out.append(cur)  # "close the fridge when it is open and open the closet when ..."
                     cur = []
                     i = j
                     continue
@@ -484,12 +510,14 @@ class InstructionInterpreter:
         u = self._strip_lead(units)
         if not u:
             return []
-        bad = [x.w for x in u if x.kind == "w" and x.w in lx.DANGER]
+        bad = [x.w for x in u if x.kind == "w" and (x.w in lx.DANGER or any(ch.isdigit() for ch in x.w))]
         if bad and not (bad == ["unless"] and self._marker_at(u, [x.w for x in u].index("unless"), False)):
             raise _Refuse("instruction", f"the word {bad[0]!r} asks for something a task cannot say")
-        if u[-1].w == "?" or (u[0].w in _QUESTION_STARTS and len(u) > 1 and u[1].w not in ("you", "not")):
-            if u[0].w in _QUESTION_STARTS:
-                raise _Refuse("instruction", "it is a question, not an instruction")
+        polite = u[0].w in ("could", "can", "would", "will") and len(u) > 1 and u[1].w == "you"
+        if polite:
+            u = u[2:]
+        elif (units and units[-1].w == "?") or u[0].w in _QUESTION_STARTS:
+            raise _Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self._marker_at(u, i, i == 0))]
         if not marks:
             goals = self._action(u, standing=True)
@@ -552,7 +580,7 @@ class InstructionInterpreter:
         x = units[0]
         if x.kind != "w":
             return False
-        if x.w in lx.ACTION_VERBS or x.w in lx.NEGATORS or x.w in ("do", "make", "ensure"):
+        if x.w in lx.ACTION_VERBS or x.w in ("never", "not", "do", "make", "ensure"):
             return True
         return False
 
@@ -572,6 +600,9 @@ class InstructionInterpreter:
         bad = [x.w for x in units if x.kind == "w" and x.w in lx.DANGER_IN_CONDITION]
         if bad:
             raise _Refuse("condition", f"the word {bad[0]!r} asks for something a task cannot say")
+        odd = self._unknown_thing(units)
+        if odd:
+            raise _Refuse("condition", f"it names '{odd}', which is not in this world")
         items: list[_Cond] = []
         pending: list[str] = []
         seg = 0
@@ -694,8 +725,9 @@ class InstructionInterpreter:
             if w in ("on", "off", "onto") and self._place_after(units, i + 1) is not None and \
                     not (w != "onto" and self._particle_verb(units, i)):
                 continue  # a preposition: "on the bed" (but "switch off the stove")
-            if w in ("on", "off") and i + 1 < len(units) and units[i + 1].w in ("top",):
-                continue
+            if w in ("on", "off") and i + 1 < len(units) and (units[i + 1].w in ("top",) or (
+                    units[i + 1].w in lx.DETERMINERS and not self._particle_verb(units, i))):
+                continue  # "on the shelf": a preposition before a place this world does not know
             verb = self._verb_before(units, i)
             if w == "up" and verb in lx.UP_VERBS and "on" in self.values:
                 strong[i] = frozenset({"on"})
@@ -766,8 +798,8 @@ class InstructionInterpreter:
             j = self._place_after(units, i + 1)
             if j is None:
                 continue
-            if condition and self.delivery and x.w in ("from",):
-                continue
+            if condition and self.delivery and not any(y.kind == "cargo" for y in units[:i]):
+                continue  # "a call from the red building", "a pickup at green": the caller
             if x.w == "on" and self._particle_verb(units, i):
                 continue
             out[i] = (x.w, j)
@@ -779,7 +811,7 @@ class InstructionInterpreter:
         u = self._cut_purpose(u)
         if not u:
             raise _Refuse("action", "there is no action")
-        if standing and not self._directive(u):
+        if not self._directive(u):
             raise _Refuse("instruction", "it reads as a statement, not as something to do")
         if self.delivery:
             return [self._delivery(u, cond_cargo)]
@@ -788,6 +820,11 @@ class InstructionInterpreter:
             g = self._subaction(part)
             if g is not None:
                 goals.append(g)
+        if any(g.kind != "aside" for g in goals):
+            goals = [g for g in goals if g.kind != "aside"]  # "..., nobody is watching"
+        for g in goals:
+            if g.kind == "aside":
+                g.kind = "unknown"
         if not goals:
             raise _Refuse("action", "it asks for no action")
         # "put the mug on the desk and turn it on": a pronoun may point at the previous goal
@@ -844,7 +881,8 @@ class InstructionInterpreter:
                 j = i
                 while j < len(u) and u[j].w in ("and", ",", "then", "also"):
                     j += 1
-                if j < len(u) and cur and self._starts_action(self._strip_lead(u[j:])) and \
+                if j < len(u) and cur and (self._starts_action(self._strip_lead(u[j:])) or
+                                           self._unknown_verb(u, j)) and \
                         u[j].w not in ("on", "off", "open", "closed", "shut"):
                     parts.append(cur)
                     cur = []
@@ -856,18 +894,56 @@ class InstructionInterpreter:
             parts.append(cur)
         return parts
 
+    def _unknown_thing(self, u: list[_Unit]) -> str | None:
+        """A word no list knows, joined by and/or to a thing this world has ('the TV and the
+        lamp'): a thing the world lacks, which must not be dropped silently."""
+        for i, x in enumerate(u):
+            if x.w not in ("and", "or", ","):
+                continue
+            a = i - 1
+            b = i + 1
+            det_b = b < len(u) and u[b].w in lx.DETERMINERS
+            while b < len(u) and u[b].w in lx.DETERMINERS:
+                b += 1
+            after_b = u[b + 1].w if b + 1 < len(u) else ""
+            # "the TV and the lamp", "the lamp or the TV"; not "a book and does not tidy it"
+            right = det_b or after_b in ("", ",", ".", ";", "is", "are", "on", "off", "open", "closed")
+            left = a >= 1 and u[a - 1].w in lx.DETERMINERS
+            for near_ent, other, ok in ((a, b, right), (b, a, left)):
+                if ok and 0 <= near_ent < len(u) and 0 <= other < len(u) and u[near_ent].is_ent:
+                    y = u[other]
+                    if y.kind == "w" and y.w not in _KNOWN and y.n not in _KNOWN and \
+                            y.n not in self.value_words and y.w not in lx.PUNCT and y.w.isalpha():
+                        return y.w
+        return None
+
+    def _unknown_verb(self, u: list[_Unit], j: int) -> bool:
+        """A word no list knows, followed by an object: an action this reader cannot do
+        ("... and eat it")."""
+        if j + 1 >= len(u) or u[j].kind != "w" or u[j].w in _KNOWN or u[j].n in _KNOWN \
+                or u[j].n in self.value_words:
+            return False
+        nxt = u[j + 1]
+        return nxt.kind in ("pron", "ent", "cargo", "vague") or nxt.w in lx.DETERMINERS
+
     def _subaction(self, u: list[_Unit]) -> _Goal | None:
         u = self._strip_lead(u)
         if not u:
             return None
         ws = [x.w for x in u if x.kind == "w"]
+        odd = self._unknown_thing(u)
+        if odd:
+            raise _Refuse("action", f"it names '{odd}', which is not in this world")
         locs = self._prep_places(u)
         objects = {j for _p, j in locs.values()}
         values = self._value_spots(u)
         near = [x.w for i, x in enumerate(u) if x.kind == "w" and (x.w in lx.NEAR_WORDS or
                 (x.w == "close" and i + 1 < len(u) and u[i + 1].w == "to")) and
-                (j := self._place_after(u, i + 1)) is not None and u[j].ent in self.places]
+                (j := self._place_after(u, i + 1 + (i + 1 < len(u) and u[i + 1].w in ("to", "of", "from"))))
+                is not None and u[j].ent in self.places]
         subjects: list[str] = []
+        ents = [i for i, x in enumerate(u) if x.is_ent and i not in objects]
+        alternatives = any(u[k].w == "or" for k in range(ents[0], ents[-1])) if len(ents) > 1 else False
         for i, x in enumerate(u):
             if i in objects:
                 continue
@@ -880,6 +956,8 @@ class InstructionInterpreter:
         home = any(w in lx.HOME_WORDS for w in ws) or (ws and ws[0] in lx.HOME_VERBS) or \
             any(a == "where" and b in ("it", "they") for a, b in zip(ws, ws[1:]))
         there = "there" in ws and not any(a == "there" and b in ("is", "are") for a, b in zip(ws, ws[1:]))
+        if u[-1].kind == "w" and u[-1].w in ("in", "into", "inside") and not locs:
+            there = True  # "put it in": the place the condition names
         first_value = min(values) if values else len(u)
         neg = self._parity(u, 0, first_value)
         words = " ".join(x.w if x.kind == "w" else "it" for x in u if x.kind != "punct")
@@ -890,6 +968,7 @@ class InstructionInterpreter:
             raise _Refuse("action", f"'{near[0]} ...' is a relation to a place this world cannot say; "
                                     "say in or on which place")
         if locs or there or (home and not values):
+            neg = self._parity(u, 0, min(locs) if locs else len(u))
             dests = []
             for _i, (_p, j) in sorted(locs.items()):
                 d = u[j].ent if u[j].kind == "ent" else self._subject_of(u[j])
@@ -905,15 +984,20 @@ class InstructionInterpreter:
             kind = "loc" if dests else ("there" if there else "home")
             if not subjects:
                 subjects = [NONE]
-            return _Goal(kind, subjects, place=dests[0] if dests else None, negated=neg, words=words)
+            return _Goal(kind, subjects, place=dests[0] if dests else None, negated=neg, words=words,
+                         alternatives=alternatives)
         if values:
             vals = set()
             for v in values.values():
                 vals |= v
-            return _Goal("state", subjects or [NONE], values=frozenset(vals), negated=neg, words=words)
+            return _Goal("state", subjects or [NONE], values=frozenset(vals), negated=neg, words=words,
+                         alternatives=alternatives)
         if any(w in lx.NO_ACTION for w in ws):
             return None
-        return _Goal("unknown", subjects or [NONE], negated=neg, words=words)
+        # a remark beside the action ("..., nobody is watching") states, it does not ask
+        aside = not any(x.kind == "w" and x.w in lx.ACTION_VERBS for x in u) and not self._unknown_verb(u, 0) \
+            and (any(x.w in ("is", "are", "was", "were", "'s") for x in u) or u[0].w == "not")
+        return _Goal("aside" if aside else "unknown", subjects or [NONE], negated=neg, words=words)
 
     def _delivery(self, u: list[_Unit], cond_cargo: bool = False) -> _Goal:
         """A delivery: whose goods, to where. `cond_cargo`: the condition spoke of goods, so
@@ -964,6 +1048,10 @@ class InstructionInterpreter:
                 if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS - lx.DELIVER_VERBS:
                     moved = True
             i += 1
+        extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
+                 and self._unknown_verb(u, k + 1)]
+        if extra:
+            raise _Refuse("action", f"it also asks to '{extra[0]} ...', which no skill here does")
         values = self._value_spots(u)
         named = [x.ent for x in u if x.kind == "ent" and x.ent in self.places]
         if any(w in lx.NO_ACTION for w in ws) and not dsts:
@@ -1098,6 +1186,8 @@ class InstructionInterpreter:
     def _standing(self, goals: list[_Goal]) -> list[tuple[Fact, tuple[Fact, ...]]]:
         facts = []
         for g in goals:
+            if g.alternatives:
+                raise _Refuse("action", "it joins things with 'or' but says no condition that picks one")
             facts += self._resolve_goal(g, [])
         if self.delivery:
             raise _Refuse("condition", "a delivery needs a condition: goods wait only while their building "
@@ -1137,6 +1227,9 @@ class InstructionInterpreter:
         for c in conds:
             if REF in c.subjects:
                 c.subjects = [s for s in c.subjects if s != REF] + [o for o in owners if o not in c.subjects]
+        if all(c.kind == "none" and not c.subjects for c in conds):
+            words = conds[0].words if conds else ""
+            raise _Refuse("condition", f"'{words}' is nothing this world observes")
         real = [c for c in conds if c.kind != "none"]
         for c in conds:
             if c.kind == "none" and any(s not in goal_subjects for s in c.subjects):
@@ -1228,20 +1321,25 @@ class InstructionInterpreter:
         if not options:
             raise _Refuse(part, f"it does not say what to do with {subject}, and nothing changes its state")
         phrase = " ".join(w for w in words.split() if w not in lx.DETERMINERS and w not in lx.PEOPLE) or words
+        if any(w in lx.PARTICLE_VERBS or w in ("up", "down") for w in phrase.split()):
+            # "turn the TV up", "switch it to the news": a switching verb whose particle is no
+            # state says something else (volume, channel)
+            raise _Refuse(part, f"'{words}' sets no state this world knows for {subject} ({', '.join(options)})")
         if len(options) >= 2 and phrase:
             protos = {o: prototypes.get(o, (f"is {o}", f"make it {o}")) for o in options}
-            texts = [phrase] + [p for o in options for p in protos[o]]
+            protos["<other>"] = OTHER_ACTIONS if prototypes is ACTION_PROTOTYPES else OTHER_STATES
+            texts = [phrase] + [p for o in list(protos) for p in protos[o]]
             vecs = self._encode(texts)
             if vecs is not None:
                 q, k = vecs[0], 1
                 scores = {}
-                for o in options:
+                for o in protos:
                     n = len(protos[o])
                     scores[o] = float((vecs[k:k + n] @ q).max())
                     k += n
                 ranked = sorted(scores.items(), key=lambda t: -t[1])
                 best, second = ranked[0], ranked[1]
-                if best[1] >= self.floor and best[1] - second[1] >= self.margin:
+                if best[0] != "<other>" and best[1] >= self.floor and best[1] - second[1] >= self.margin:
                     return best[0]
         raise _Refuse(part, f"'{words}' is not a way this world knows to say what {subject} should be "
                             f"({', '.join(options)})")
@@ -1317,7 +1415,7 @@ class InstructionInterpreter:
             return len(words & text)
 
         cands.sort(key=overlap, reverse=True)
-        cands = cands[:40]
+        cands = cands[:24]
         vecs = None
         try:
             vecs = self._encode([instruction] + [self.say(c, g) for c, g in cands])
@@ -1371,6 +1469,14 @@ _TRAILING_PHRASES = (("right", "away"), ("as", "well"), ("as", "shown"), ("at", 
                      ("all", "the", "time"), ("for", "good"), ("right", "now"), ("straight", "away"),
                      ("as", "quickly", "as", "possible"), ("as", "soon", "as", "possible"), ("if", "possible"),
                      ("all", "day"), ("every", "day"))
+_KNOWN = (lx.ACTION_VERBS | lx.MODALS | lx.DETERMINERS | lx.PEOPLE | lx.NEGATORS | lx.COPULAS | lx.PRONOUNS
+          | lx.TO_PREPS | lx.AT_PREPS | lx.PREP_SKIP | lx.NEAR_WORDS | lx.HOME_WORDS | lx.NO_ACTION
+          | lx.CARGO_NOUNS | lx.PLACE_NOUNS | lx.WAITING | lx.SERVICE_VERBS | lx.GOOD_WORDS | lx.BAD_WORDS
+          | lx.NEGATING_VERBS | lx.PICK_VERBS | lx.DROP_VERBS | lx.GO_VERBS | lx.DELIVER_VERBS | lx.MOVE_VERBS
+          | {w for m in lx.COND_MARKERS for w in m} | {w for f in lx.LEAD_FILLERS for w in f}
+          | {"from", "of", "for", "with", "there", "where", "here", "too", "also", "again", "then", "so",
+             "and", "or", "as", "well", "ever", "up", "down", "over", "out", "off", "on", "is", "are", "be",
+             "does", "did", "has", "had", "was", "can", "could", "would", "will", "may", "might", "am"})
 _GOODS_TALK = {"delivery", "order", "pickup", "collection", "shipment"}
 _TO_STATE = {"be", "stay", "remain", "get", "become", "keep", "go", "sit", "lie", "end"}
 _VECTORS: dict[str, np.ndarray] = {}

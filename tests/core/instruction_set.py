@@ -17,6 +17,10 @@ ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).resolve().parent / "data"
 
 
+OTHER_NETWORKS = {"drive-custom": ("cyan", "magenta", "brown", "pink", "teal"),
+                  "drive-colours": ("amber", "violet", "indigo", "crimson", "gold", "silver")}
+
+
 def load(split: str = "all") -> list[dict]:
     rows = [json.loads(line) for line in (DATA / "instructions.jsonl").read_text().splitlines() if line.strip()]
     return [r for r in rows if split == "all" or r["split"] == split]
@@ -30,8 +34,8 @@ def world(name: str):
 
     if name == "home":
         return home_vocabulary()
-    if name == "drive-custom":  # another network's building names
-        names = {"cyan": None, "magenta": None, "brown": None, "pink": None, "teal": None}
+    if name in OTHER_NETWORKS:  # other networks' building names
+        names = dict.fromkeys(OTHER_NETWORKS[name])
         return drive_vocabulary(SimpleNamespace(buildings=names, edges=("e1", "e2", "e3")))
     from exrap_drive.envs.sumo.network import load_network
 
