@@ -79,6 +79,8 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "weekday", "weekdays", "hour", "hours", "minutes", "seconds", "daily", "weekly", "noon",
           "midnight", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",
           "o'clock", "pm"}
+# In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
+# action no skill does.
 DANGER_IN_CONDITION = DANGER - {"unless", "ask"}
 
 # -- actions ---------------------------------------------------------------------------------
@@ -93,11 +95,11 @@ ACTION_VERBS = {
     "go", "head", "come", "run", "hurry", "rush", "call", "ignore", "wait", "watch", "paint", "feed",
     "do", "give", "serve", "answer", "handle", "relocate", "transfer", "unplug", "plug", "crank",
     "fire", "restart", "toggle", "check", "see", "shelve", "file", "park", "stay", "remain", "try",
-    "remember", "always", "never", "please", "shift", "convey", "transfer", "lug", "cart", "tow",
+    "remember", "always", "never", "please", "shift", "convey", "lug", "cart", "tow",
     "push", "pull", "throw", "toss", "hand", "dispatch", "forward", "courier", "offload", "deposit",
     "mute", "silence", "light", "wake", "unlock", "lock", "seal", "prop", "fix", "use", "empty",
     "fill", "wash", "dry", "cook", "heat", "visit", "travel", "proceed", "navigate", "pass",
-    "respond", "attend", "pickup", "stack", "arrange", "organise", "organize", "position", "return",
+    "respond", "attend", "pickup", "stack", "arrange", "organise", "organize", "position",
     "bear", "disregard", "skip", "forget", "quit", "avoid", "refrain",
 }
 MODALS = {"should", "must", "need", "needs", "ought", "shall", "has", "have", "want", "wants",
@@ -162,7 +164,7 @@ PARTICLE_VERBS = {"turn", "switch", "flip", "power", "click", "shut", "crank", "
                   "knock", "flick", "toggle"}
 PREP_SKIP = {"the", "a", "an", "your", "my", "our", "its", "their", "his", "her", "top", "of", "over",
              "back", "off", "down", "up", "right", "straight", "directly", "all", "way", "this", "that",
-             "same", "nearest", "next", "front", "side", "over"}
+             "same", "nearest", "next", "front", "side"}
 # Putting something back where it belongs.
 HOME_WORDS = {"back", "away", "belongs", "belong"}
 HOME_VERBS = {"return", "tidy", "shelve"}
@@ -200,4 +202,4 @@ BAD_WORDS = {"bad", "worse", "worst", "annoying", "terrible", "awful", "hate", "
 COPULAS = {"is", "are", "was", "were", "be", "been", "being", "stay", "stays", "stayed", "remain",
            "remains", "remained", "left", "get", "gets", "got", "seem", "seems", "look", "looks",
            "kept", "keeps", "'s", "become", "becomes", "still", "always", "found", "sits",
-           "sit", "lie", "lies", "lying", "sitting", "standing", "stands", "being"}
+           "sit", "lie", "lies", "lying", "sitting", "standing", "stands"}

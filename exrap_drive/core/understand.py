@@ -36,6 +36,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from itertools import pairwise
 
 import numpy as np
 
@@ -155,7 +156,6 @@ class InstructionInterpreter:
         self.margin = self.MARGIN if margin is None else margin
         self.floor = self.FLOOR if floor is None else floor
         self._encoder = encoder if getattr(encoder, "name", "") == "minilm" else None
-        self._vectors: dict[str, np.ndarray] = {}
         v = vocab
         self.delivery = bool(v.cargo_of)
         self.places = set(v.place_relation)
@@ -507,16 +507,15 @@ class InstructionInterpreter:
         return units
 
     def _clause(self, instruction: str, units: list[_Unit]) -> list[tuple[Fact, tuple[Fact, ...]]]:
+        words = [x.w for x in units if x.kind != "punct"]
+        polite = len(words) > 1 and words[0] in ("could", "can", "would", "will") and words[1] == "you"
         u = self._strip_lead(units)
         if not u:
             return []
-        bad = [x.w for x in u if x.kind == "w" and (x.w in lx.DANGER or any(ch.isdigit() for ch in x.w))]
-        if bad and not (bad == ["unless"] and self._marker_at(u, [x.w for x in u].index("unless"), False)):
+        bad = [x.w for x in u if x.kind == "w" and (x.w in lx.DANGER_IN_CONDITION or any(ch.isdigit() for ch in x.w))]
+        if bad:
             raise _Refuse("instruction", f"the word {bad[0]!r} asks for something a task cannot say")
-        polite = u[0].w in ("could", "can", "would", "will") and len(u) > 1 and u[1].w == "you"
-        if polite:
-            u = u[2:]
-        elif (units and units[-1].w == "?") or u[0].w in _QUESTION_STARTS:
+        if not polite and (units[-1].w == "?" or u[0].w in _QUESTION_STARTS):
             raise _Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self._marker_at(u, i, i == 0))]
         if not marks:
@@ -578,11 +577,7 @@ class InstructionInterpreter:
 
     def _starts_action(self, units: list[_Unit]) -> bool:
         x = units[0]
-        if x.kind != "w":
-            return False
-        if x.w in lx.ACTION_VERBS or x.w in ("never", "not", "do", "make", "ensure"):
-            return True
-        return False
+        return x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in ("never", "not", "do", "make", "ensure"))
 
     def _evaluative(self, units: list[_Unit]) -> bool | None:
         """True for 'it is good ...', False for 'it is bad ...', None when it is an action."""
@@ -627,9 +622,9 @@ class InstructionInterpreter:
                         u.w in lx.WAITING for u in units[i + 1:i + 4]):
                     pred = ("state", self.call_values)
                     if x.owner not in (None, REF):
-                        pending[-1:] = [x.owner]
-                    elif pending and pending[-1] == REF or pending[-1:] == [None]:
-                        pending.pop()
+                        pending[-1:] = [x.owner]  # the goods' owner is the one calling
+                    elif x.owner == REF and pending and pending[-1] == REF:
+                        pending.pop()  # "black has its goods waiting": black
                 else:
                     i += 1
                     continue
@@ -701,17 +696,14 @@ class InstructionInterpreter:
             if x.kind != "w":
                 continue
             if x.w in lx.NEGATORS:
-                if x.w == "no" and k + 1 < len(units) and units[k + 1].w == "one":
-                    pass
                 n += 1
             elif x.w in lx.NEGATING_VERBS or x.n in lx.NEGATING_VERBS:
                 nxt = units[k + 1] if k + 1 < len(units) else None
-                if nxt is not None and (nxt.w == "to" or (nxt.kind == "w" and nxt.w.endswith("ing"))
-                                        or nxt.w in ("it", "them") and k + 2 < len(units) and
-                                        units[k + 2].w.endswith("ing")):
-                    n += 1
-                elif nxt is not None and nxt.w in ("from",):  # "keep it from being on"
-                    n += 1
+                gerund_after = nxt is not None and nxt.w in ("it", "them") and k + 2 < len(units) \
+                    and units[k + 2].w.endswith("ing")
+                if nxt is not None and (nxt.w in ("to", "from") or gerund_after or
+                                        (nxt.kind == "w" and nxt.w.endswith("ing"))):
+                    n += 1  # "stops calling", "forgets to close it", "keep it from being on"
         return n % 2 == 1
 
     def _value_spots(self, units: list[_Unit]) -> dict[int, frozenset[str]]:
@@ -763,8 +755,7 @@ class InstructionInterpreter:
         """Whether on/off at i follows a switching verb ('turn on', 'switch the stove off')."""
         for k in range(i - 1, max(-1, i - 4), -1):
             x = units[k]
-            if x.kind == "w" and (x.w in lx.PARTICLE_VERBS or x.n in lx.PARTICLE_VERBS or
-                                  x.w.rstrip("ed") in lx.PARTICLE_VERBS or x.w[:-2] in lx.PARTICLE_VERBS):
+            if x.kind == "w" and _stems(x.w) & lx.PARTICLE_VERBS:
                 return True
             if x.kind == "w" and x.w in lx.ACTION_VERBS:
                 return False
@@ -811,6 +802,9 @@ class InstructionInterpreter:
         u = self._cut_purpose(u)
         if not u:
             raise _Refuse("action", "there is no action")
+        bad = [x.w for x in u if x.kind == "w" and x.w in lx.DANGER]
+        if bad:
+            raise _Refuse("action", f"the word {bad[0]!r} asks for something a task cannot say")
         if not self._directive(u):
             raise _Refuse("instruction", "it reads as a statement, not as something to do")
         if self.delivery:
@@ -847,9 +841,9 @@ class InstructionInterpreter:
                     continue
                 if x.w in ("to", "for") and nxt.kind == "w" and nxt.w not in lx.DETERMINERS and \
                         nxt.w not in lx.PREP_SKIP and nxt.w not in ("where", "its", "their", "wherever", "whatever") \
-                        and self._place_after(u, i + 1) is None and nxt.w not in ("me", "you", "us"):
-                    if any(y.is_ent or y.kind == "pron" for y in u[:i]) or x.w == "for":
-                        return u[:i]
+                        and self._place_after(u, i + 1) is None and nxt.w not in ("me", "you", "us") \
+                        and (any(y.is_ent or y.kind == "pron" for y in u[:i]) or x.w == "for"):
+                    return u[:i]
         changed = True
         while u and changed:
             changed = False
@@ -877,7 +871,7 @@ class InstructionInterpreter:
         i = 0
         while i < len(u):
             x = u[i]
-            if x.w in ("and", ",", "then") or (x.w == "or" and False):
+            if x.w in ("and", ",", "then"):
                 j = i
                 while j < len(u) and u[j].w in ("and", ",", "then", "also"):
                     j += 1
@@ -954,16 +948,16 @@ class InstructionInterpreter:
             elif x.kind == "pron" and REF not in subjects and not subjects:
                 subjects.append(REF)
         home = any(w in lx.HOME_WORDS for w in ws) or (ws and ws[0] in lx.HOME_VERBS) or \
-            any(a == "where" and b in ("it", "they") for a, b in zip(ws, ws[1:]))
-        there = "there" in ws and not any(a == "there" and b in ("is", "are") for a, b in zip(ws, ws[1:]))
+            any(a == "where" and b in ("it", "they") for a, b in pairwise(ws))
+        there = "there" in ws and not any(a == "there" and b in ("is", "are") for a, b in pairwise(ws))
         if u[-1].kind == "w" and u[-1].w in ("in", "into", "inside") and not locs:
             there = True  # "put it in": the place the condition names
         first_value = min(values) if values else len(u)
         neg = self._parity(u, 0, first_value)
         words = " ".join(x.w if x.kind == "w" else "it" for x in u if x.kind != "punct")
-        if not values and not locs and not home and not there:
-            if any(w in lx.NO_ACTION for w in ws) or (ws and ws[0] in ("leave", "let") and len(subjects) <= 1):
-                return None
+        if not values and not locs and not home and not there and (
+                any(w in lx.NO_ACTION for w in ws) or (ws and ws[0] in ("leave", "let") and len(subjects) <= 1)):
+            return None  # "ignore it", "leave it"
         if near and not locs:
             raise _Refuse("action", f"'{near[0]} ...' is a relation to a place this world cannot say; "
                                     "say in or on which place")
@@ -1184,14 +1178,14 @@ class InstructionInterpreter:
         return _Goal(g.kind, g.subjects, g.values, g.place, not g.negated, g.words)
 
     def _standing(self, goals: list[_Goal]) -> list[tuple[Fact, tuple[Fact, ...]]]:
+        if self.delivery:
+            raise _Refuse("condition", "a delivery needs a condition: goods wait only while their building "
+                                       "calls (say 'when the ... building calls')")
         facts = []
         for g in goals:
             if g.alternatives:
                 raise _Refuse("action", "it joins things with 'or' but says no condition that picks one")
             facts += self._resolve_goal(g, [])
-        if self.delivery:
-            raise _Refuse("condition", "a delivery needs a condition: goods wait only while their building "
-                                       "calls (say 'when the ... building calls')")
         return [(self._default_condition(f), (f,)) for _o, f in facts]
 
     def _default_condition(self, goal: Fact) -> Fact:
@@ -1206,7 +1200,6 @@ class InstructionInterpreter:
         return fact
 
     def _combine(self, conds: list[_Cond], goals: list[_Goal]) -> list[tuple[Fact, tuple[Fact, ...]]]:
-        v = self.vocab
         topics = [s for c in conds for s in c.subjects if s != REF]
         # "put it there": the place the condition names
         for g in goals:
@@ -1272,8 +1265,6 @@ class InstructionInterpreter:
         for c, goal in tasks:
             if c in goal:
                 raise _Refuse("goal", f"nothing to do: when {c.text()}, the goal already holds")
-            if any(self._positive(c.negate()) == g for g in goal) and False:
-                pass
             if not goal:
                 raise _Refuse("action", "it asks for no action")
         return tasks
@@ -1333,8 +1324,8 @@ class InstructionInterpreter:
             if vecs is not None:
                 q, k = vecs[0], 1
                 scores = {}
-                for o in protos:
-                    n = len(protos[o])
+                for o, texts_o in protos.items():
+                    n = len(texts_o)
                     scores[o] = float((vecs[k:k + n] @ q).max())
                     k += n
                 ranked = sorted(scores.items(), key=lambda t: -t[1])
@@ -1407,12 +1398,11 @@ class InstructionInterpreter:
         if not cands:
             return []
         cands = list(dict.fromkeys(cands))
-        words = set(lx.norm(w) for w in lx.words(instruction))
+        words = {lx.norm(w) for w in lx.words(instruction)}
 
         def overlap(c):
             cond, goal = c
-            text = set(lx.norm(w) for w in lx.words(self.say(cond, goal)))
-            return len(words & text)
+            return len(words & {lx.norm(w) for w in lx.words(self.say(cond, goal))})
 
         cands.sort(key=overlap, reverse=True)
         cands = cands[:24]
@@ -1456,6 +1446,18 @@ class InstructionInterpreter:
     def _list(items) -> str:
         items = sorted(items)
         return ", ".join(items[:12]) + (", ..." if len(items) > 12 else "")
+
+
+def _stems(word: str) -> set[str]:
+    """The word and its forms without -ing/-ed/-es/-s (and a doubled consonant): 'flipped' -> flip."""
+    out = {word}
+    for suffix in ("ing", "ed", "es", "s"):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            base = word[:-len(suffix)]
+            out |= {base, base + "e"}
+            if len(base) > 2 and base[-1] == base[-2]:
+                out.add(base[:-1])
+    return out
 
 
 _GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a", "an", "and", "or", "if",

@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import sys
 import time
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -26,7 +26,7 @@ def load(split: str = "all") -> list[dict]:
     return [r for r in rows if split == "all" or r["split"] == split]
 
 
-@lru_cache(maxsize=None)
+@cache
 def world(name: str):
     """The vocabulary of a named world of the set."""
     from exrap_drive.envs.home import home_vocabulary
