@@ -56,14 +56,8 @@ def cmd_interpret(args: argparse.Namespace) -> int:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from exrap_drive.experiments.runner import (
-        fmt,
-        prepare,
-        progress_printer,
-        run_episode,
-        summarize,
-        write_json,
-    )
+    from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
+                                                summarize, write_json)
     from exrap_drive.experiments.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
