@@ -133,3 +133,46 @@ def test_drive_demos_regenerate_byte_for_byte(tmp_path):
 def test_bad_lm_spec_exits_2(lexical_scenario, tmp_path):
     r = _run("run", str(lexical_scenario), "--lm", "gpt-9000", "--out", str(tmp_path / "o"))
     assert r.returncode == 2 and "gpt-9000" in r.stderr and not (tmp_path / "o").exists()
+
+
+def test_interpret_prints_one_json_object_and_exits_2_on_a_refusal(lexical_scenario):
+    r = _run("interpret", str(lexical_scenario), "--json", "--instruction", "Don't ever turn the TV on.",
+             "--instruction", "If the TV is on, ignore it.", "--instruction", "Put the mugs in the sink.")
+    assert r.returncode == 2, r.stderr
+    data = json.loads(r.stdout)  # exactly one object: anything else on stdout would not parse
+    assert list(data) == ["instructions"]
+    ok, refused, loc = data["instructions"]
+    assert ok == {"instruction": "Don't ever turn the TV on.", "tasks": [{"condition": "tv is on", "goal": "tv is off"}]}
+    assert set(refused) == {"instruction", "error"} and "did you mean" in refused["error"]
+    assert loc["tasks"] == [{"condition": "mug not inside sink", "goal": "mug inside sink"}]
+
+
+def test_interpret_reads_the_scenarios_own_instructions(lexical_scenario):
+    r = _run("interpret", str(lexical_scenario), "--json")
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(r.stdout)["instructions"]
+    pinned = json.loads((ROOT / "tests" / "core" / "data" / "pinned_interpretations.json").read_text())
+    assert rows == pinned["virtualhome"]
+    plain = _run("interpret", str(lexical_scenario))
+    assert plain.returncode == 0 and "task: when tv is off: tv is on" in plain.stdout
+    assert "19 of 19 instruction(s) understood" in plain.stdout
+
+
+def test_interpret_uses_the_scenarios_network(tmp_path):
+    sc = tmp_path / "d.toml"
+    sc.write_text(f'env = "drive"\nnetwork = "{ROOT / "networks" / "grid4x4"}"\n'
+                  'instructions = ["If the blue building calls, take its goods to the green building."]\n')
+    r = _run("interpret", str(sc), "--json", "--instruction", "If the purple building calls, take its goods to red.",
+             "--instruction", "Whenever yellow rings, bring yellow's goods over to red.")
+    assert r.returncode == 2
+    purple, yellow = json.loads(r.stdout)["instructions"]
+    assert "error" in purple and yellow["tasks"] == [{"condition": "yellow is calling", "goal": "goods_yellow at red"}]
+    assert json.loads(_run("interpret", str(sc), "--json").stdout)["instructions"][0]["tasks"] == \
+        [{"condition": "blue is calling", "goal": "goods_blue at green"}]
+
+
+def test_run_prints_the_understood_tasks_once(lexical_scenario, tmp_path):
+    r = _run("run", str(lexical_scenario), "--seeds", "2", "--steps", "3", "--out", str(tmp_path / "o"))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("understood 19 instructions as 19 task(s)") == 1
+    assert "  tv is off -> tv is on   <- If no one is watching the TV, turn it on." in r.stdout

@@ -1,7 +1,8 @@
 """The interpreter's sentence set (tests/core/data/instructions.jsonl): worlds and scoring.
 
-Run `python -m tests.core.instruction_set [tune|test|all] [-v]` for the accuracy of each half
-and the time per sentence.
+Run `python -m tests.core.instruction_set [tune|test|all] [-v]` for the accuracy of a half (or
+of both) and the time per sentence, `python -m tests.core.instruction_set bench` for the time
+of 20 instructions with the encoder loaded.
 """
 
 from __future__ import annotations
@@ -79,7 +80,25 @@ def interpreters() -> dict:
     return {n: InstructionInterpreter(world(n)) for n in names}
 
 
+def bench() -> float:
+    """Seconds to interpret 20 sentences of the test half, with the encoder loaded."""
+    from exrap_drive.core.understand import _VECTORS, InstructionInterpreter, shared_minilm
+
+    shared_minilm().encode(["warm up"])
+    rows = load("test")
+    rows = rows[::max(1, len(rows) // 20)][:20]
+    _VECTORS.clear()
+    interps = {w: InstructionInterpreter(world(w)) for w in {r["world"] for r in rows}}
+    t0 = time.perf_counter()
+    for r in rows:
+        read(interps[r["world"]], r["instruction"])
+    return time.perf_counter() - t0
+
+
 def main(argv: list[str]) -> int:
+    if "bench" in argv:
+        print(f"20 instructions interpreted in {bench():.3f} s (encoder loaded)")
+        return 0
     split = next((a for a in argv if a in ("tune", "test", "all")), "all")
     interps = interpreters()
     rows = load(split)

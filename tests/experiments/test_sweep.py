@@ -37,6 +37,7 @@ def test_compare_end_to_end_and_resume(lexical_scenario, tmp_path):
     assert "| exrap |" in (out / "table.md").read_text() and "**" in (out / "table.md").read_text()
     assert (out / "sr_ps_scale3.png").stat().st_size > 1000 and (out / "exploration.png").is_file()
     assert "medium SR" in r.stdout
+    assert r.stdout.count("understood 19 instructions") == 1 and "  cabinet is open -> cabinet is closed" in r.stdout
     r = _compare(str(lexical_scenario), "--agents", "exrap,saycan,random", "--schedules", "medium,high",
                  "--seeds", "3", "--jobs", "2", "--resume", "--out", str(out))
     assert r.returncode == 0

@@ -87,6 +87,69 @@ def test_lm_interpreter_refuses_ungrounded_json(tiny_lm, tmp_path, vocab):
     assert fallback.interpret(["If the radio is off, turn it on."]).queries[0].fact == Fact("radio", "is", "off")
 
 
+class _Answers:
+    """A backend that answers every interpretation prompt with the same text."""
+
+    backend, model = "fake", "fake"
+
+    def __init__(self, text):
+        self.text = text
+
+    def generate(self, prompt, max_new_tokens):
+        return self.text, 1
+
+
+def test_lm_interpreter_falls_back_with_one_notice(tiny_lm, tmp_path, vocab, capsys):
+    from exrap_drive.reasoners.hf import HFBackend
+
+    r = LMReasoner(HFBackend(tiny_lm), vocab, CallCache(tmp_path / "c.sqlite"), max_new_tokens=8)
+    assert r.interpreter == "lm+embedded"  # the default
+    for _ in range(2):  # a second episode reads the instruction again; the notice is not repeated
+        q = r.interpret(["Switch the radio on whenever it is off."])
+        assert q.queries[0].fact == Fact("radio", "is", "off") and q.executions[0].goal == (Fact("radio", "is", "on"),)
+    notices = [line for line in capsys.readouterr().err.splitlines() if "notice" in line]
+    assert len(notices) == 1 and "radio is off -> radio is on" in notices[0]
+
+
+def test_lm_json_that_asks_the_impossible_falls_back(tmp_path):
+    from tests.core.instruction_set import world
+
+    drive = world("drive")
+    moves_building = ('{"condition": {"subject": "blue", "relation": "is", "value": "calling"}, '
+                      '"goal": {"subject": "blue", "relation": "at", "value": "yellow"}}')
+    r = LMReasoner(_Answers(moves_building), drive, CallCache(tmp_path / "c.sqlite"))
+    q = r.interpret(["Whenever the blue building is calling, pick up its goods and drop them at the yellow building."])
+    assert q.executions[0].goal == (Fact("goods_blue", "at", "yellow"),)
+    strict = LMReasoner(_Answers(moves_building), drive, CallCache(tmp_path / "c2.sqlite"), interpreter="lm")
+    with pytest.raises(GroundingError, match="no skill puts blue at yellow"):
+        strict.interpret(["Whenever the blue building is calling, take its goods to yellow."])
+    good = ('{"condition": {"subject": "blue", "relation": "is", "value": "calling"}, '
+            '"goal": {"subject": "goods_blue", "relation": "at", "value": "white"}}')
+    q = LMReasoner(_Answers(good), drive, CallCache(tmp_path / "c3.sqlite")).interpret(["anything"])
+    assert q.executions[0].goal == (Fact("goods_blue", "at", "white"),)  # a grounded reading is the model's
+
+
+def test_run_with_a_tiny_model_and_paraphrased_instructions_completes(tiny_lm, tmp_path):
+    """The model writes no usable JSON; the embedded interpreter stands in, and the run goes on."""
+    sc = tmp_path / "scenarios" / "mine.toml"
+    sc.parent.mkdir()
+    sc.write_text('env = "home"\nprofile = "virtualhome"\nscale = 3\nsteps = 4\nseeds = 1\nretriever = "lexical"\n'
+                  'instructions = ["Switch the radio on whenever it is off.", "Don\'t ever turn the TV on.",\n'
+                  '  "Make sure the cupboard is shut if someone leaves it open.", "Towels belong in the closet."]\n')
+    env = {**__import__("os").environ, "XDG_CACHE_HOME": str(tmp_path / "cache")}
+    r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(sc), "--seed", "0",
+                        "--lm", f"hf:{tiny_lm}", "--out", str(tmp_path / "o")],
+                       capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr.count("using the embedded interpreter's") == 4
+    assert "radio is off -> radio is on" in r.stdout and "towel not inside closet -> towel inside closet" in r.stdout
+    assert json.loads((tmp_path / "o" / "summary.json").read_text())["episodes"][0]["steps"] == 4
+    strict = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(sc), "--seed", "0",
+                             "--lm", f"hf:{tiny_lm}", "--lm-interpreter", "lm", "--out", str(tmp_path / "o2")],
+                            capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
+    assert strict.returncode == 2 and "language-model interpreter" in strict.stderr
+
+
 def test_run_with_a_local_hf_model_completes(tiny_lm, lexical_scenario, tmp_path):
     out = tmp_path / "o"
     r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(lexical_scenario), "--seed", "0",

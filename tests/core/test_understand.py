@@ -1,0 +1,135 @@
+"""The embedded interpreter: the sentence set, the pinned readings, refusals and speed."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from exrap_drive.core.types import Fact
+from exrap_drive.core.understand import InstructionInterpreter, Refusal
+from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS
+from home_sim.catalog import ALFRED_INSTRUCTIONS, VIRTUALHOME_INSTRUCTIONS
+from tests.core.instruction_set import DATA, bench, interpreters, load, read, score, world
+
+PINNED = json.loads((DATA / "pinned_interpretations.json").read_text())
+
+
+@pytest.fixture(scope="module")
+def interps():
+    return interpreters()
+
+
+def test_the_sentence_set_is_what_was_asked_for():
+    rows = load()
+    assert len(rows) >= 150
+    assert sum(bool(r.get("refuse")) for r in rows) >= 20
+    assert {"home", "drive"} <= {r["world"] for r in rows}
+    test, tune = load("test"), load("tune")
+    assert len(test) + len(tune) == len(rows) and len(test) >= 100 and len(tune) >= 100
+    assert sum(bool(r.get("refuse")) for r in test) >= 20
+    assert not {r["instruction"] for r in test} & {r["instruction"] for r in tune}
+    # a paraphrase (another sentence) of every built-in instruction
+    readings: dict[tuple, set[str]] = {}
+    for r in rows:
+        for t in r.get("tasks", ()):
+            readings.setdefault((r["world"].split("-")[0], t["condition"], t["goal"]), set()).add(r["instruction"])
+    for name, pinned in PINNED.items():
+        w = "drive" if name == "drive" else "home"
+        for p in pinned:
+            (t,) = p["tasks"]
+            others = readings.get((w, t["condition"], t["goal"]), set()) - {p["instruction"]}
+            assert others, f"no paraphrase of {p['instruction']!r} in the set"
+
+
+def test_test_half_accuracy_and_no_silent_misread(interps):
+    s = score(load("test"), interps)
+    wrong = [(r["instruction"], got) for r, got in s["wrong"]]
+    print(f"test half: {s['right']}/{s['n']} right ({100 * s['accuracy']:.1f}%), {len(s['misread'])} misread")
+    assert not s["misread"], wrong
+    assert s["accuracy"] >= 0.95, wrong
+
+
+def test_tuning_half_has_no_silent_misread(interps):
+    s = score(load("tune"), interps)
+    assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
+
+
+@pytest.mark.parametrize("table,instructions", [("virtualhome", VIRTUALHOME_INSTRUCTIONS),
+                                                ("alfred", ALFRED_INSTRUCTIONS),
+                                                ("drive", DRIVE_INSTRUCTION_SETS["drive"])])
+def test_paper_and_builtin_instructions_read_as_before(table, instructions):
+    """Tables 6 and 7 and the 16 delivery instructions, recorded before the interpreter changed."""
+    pinned = PINNED[table]
+    assert [p["instruction"] for p in pinned] == list(instructions)
+    interp = InstructionInterpreter(world("drive" if table == "drive" else "home"))
+    for p in pinned:
+        assert read(interp, p["instruction"]) == p["tasks"], p["instruction"]
+
+
+def test_the_issue_examples():
+    home, drive = InstructionInterpreter(world("home")), InstructionInterpreter(world("drive"))
+    F = Fact
+    assert drive.parse("Should the green building call, bring its goods over to the blue building.") == \
+        [(F("green", "is", "calling"), (F("goods_green", "at", "blue"),))]
+    assert drive.parse("Whenever the blue building is calling, pick up its goods and drop them at the "
+                       "yellow building.") == [(F("blue", "is", "calling"), (F("goods_blue", "at", "yellow"),))]
+    assert home.parse("Switch the radio on whenever it is off.") == [(F("radio", "is", "off"), (F("radio", "is", "on"),))]
+    assert home.parse("Make sure the cupboard is shut if someone leaves it open.") == \
+        [(F("cabinet", "is", "open"), (F("cabinet", "is", "closed"),))]
+    assert home.parse("Don't ever turn the TV on.") == [(F("tv", "is", "on"), (F("tv", "is", "off"),))]
+    assert drive.parse("If the orange building requests a pickup, deliver its goods to the green building.") == \
+        [(F("orange", "is", "calling"), (F("goods_orange", "at", "green"),))]
+    assert drive.parse("Once the black building calls, haul the goods from black to orange.") == \
+        [(F("black", "is", "calling"), (F("goods_black", "at", "orange"),))]
+    assert drive.parse("If the green or the red building calls, bring its goods to the blue building.") == \
+        [(F("green", "is", "calling"), (F("goods_green", "at", "blue"),)),
+         (F("red", "is", "calling"), (F("goods_red", "at", "blue"),))]
+
+
+@pytest.mark.parametrize("sentence,needle", [
+    ("If the green building calls, ignore it.", "no action"),
+    ("Should the green building call, bring it to the blue building.", "cannot be moved"),
+    ("Make the red building call.", "calls on its own"),
+    ("Whenever the purple building calls, drive to the purple building.", "not a task"),
+])
+def test_refusals_say_why_and_show_the_closest_readings(sentence, needle):
+    with pytest.raises(Refusal) as err:
+        InstructionInterpreter(world("drive")).parse(sentence)
+    assert needle in str(err.value) and sentence in str(err.value)
+    assert "did you mean" in str(err.value) and err.value.suggestions
+    if "blue" in sentence:
+        assert (Fact("green", "is", "calling"), (Fact("goods_green", "at", "blue"),)) in err.value.suggestions
+
+
+def test_refusing_the_impossible_in_the_household():
+    home = InstructionInterpreter(world("home"))
+    for sentence, needle in [("Open the TV.", "tv cannot be open"), ("Put the fridge on the bed.", "cannot be carried"),
+                             ("If the TV is on, leave it on.", "nothing to do"), ("Feed the cat.", "nothing this world")]:
+        with pytest.raises(Refusal, match=needle):
+            home.parse(sentence)
+
+
+def test_a_network_with_other_building_names():
+    d = InstructionInterpreter(world("drive-colours"))
+    assert read(d, "Whenever crimson rings, haul its cargo to gold.") == \
+        [{"condition": "crimson is calling", "goal": "goods_crimson at gold"}]
+    assert read(d, "If the green building calls, take its goods to gold.") is None
+
+
+def test_lm_readings_are_checked_against_the_skills():
+    d = InstructionInterpreter(world("drive"))
+    d.check("x", Fact("green", "is", "calling"), (Fact("goods_green", "at", "red"),))
+    with pytest.raises(Refusal, match="no skill makes green calling"):
+        d.check("x", Fact("green", "is", "idle"), (Fact("green", "is", "calling"),))
+    with pytest.raises(Refusal):
+        d.check("x", Fact("blue", "is", "calling"), (Fact("blue", "at", "yellow"),))
+
+
+def test_twenty_instructions_take_under_a_second():
+    """With the encoder loaded (it loads once per process, ~8 s); fresh interpreters and an
+    empty vector cache, on a spread of the test half (refusals, whose suggestions cost the
+    most, included). `python -m tests.core.instruction_set bench` prints the same figure."""
+    dt = bench()
+    print(f"20 instructions interpreted in {dt:.3f} s")
+    assert dt <= 1.0
