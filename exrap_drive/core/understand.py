@@ -143,6 +143,7 @@ class InstructionInterpreter:
             the package is installed). A non-semantic encoder (lexical) is not used.
         margin, floor: the encoder fallback accepts its best reading only with at least this
             lead over the runner-up and at least this similarity.
+        min_similarity: the least similarity a vague mention needs to ground.
     """
 
     MARGIN = 0.09
@@ -151,8 +152,11 @@ class InstructionInterpreter:
     VAGUE_MARGIN = 0.04
 
     def __init__(self, vocab: Vocabulary, encoder=None, margin: float | None = None,
-                 floor: float | None = None):
+                 floor: float | None = None, min_similarity: float | None = None):
         self.vocab = vocab
+        self.encoder = encoder
+        if min_similarity is not None:
+            self.VAGUE_FLOOR = min_similarity
         self.margin = self.MARGIN if margin is None else margin
         self.floor = self.FLOOR if floor is None else floor
         self._encoder = encoder if getattr(encoder, "name", "") == "minilm" else None
@@ -344,7 +348,8 @@ class InstructionInterpreter:
                 else:
                     out.append(_Unit(w, ns[i]))
                 i += 1
-        out = self._vague(out)
+        if not self.delivery:  # a delivery world's only things are its goods
+            out = self._vague(out)
         out = self._possessives(out)
         if self.delivery:
             out = self._cargo(out)
@@ -357,7 +362,7 @@ class InstructionInterpreter:
         while i < len(units):
             u = units[i]
             nxt = units[i + 1].w if i + 1 < len(units) else ""
-            if u.kind == "w" and u.w in ("something", "anything", "thing", "object", "stuff") \
+            if u.kind == "w" and u.w in ("something", "anything", "thing", "object") \
                     and nxt in ("to", "for", "you", "that", "which", "used", "meant", "people", "we", "i"):
                 j = i + 1
                 while j < len(units) and units[j].kind in ("w", "pron") and units[j].w not in _VAGUE_STOP:
@@ -497,6 +502,12 @@ class InstructionInterpreter:
                     units = units[k:]
                     changed = True
                     break
+            # A leading label: "Preheat: if the stove is off, ..."
+            colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
+            if colon is not None and not any(x.is_ent or x.kind == "pron" for x in units[:colon]):
+                units = units[colon + 1:]
+                changed = True
+                continue
             # A leading purpose: "To wash dishes, place the plates ..."
             if units and units[0].w == "to" and len(units) > 1 and units[1].kind == "w" and \
                     units[1].w not in lx.DETERMINERS:
@@ -837,8 +848,8 @@ class InstructionInterpreter:
                 nxt = u[i + 1]
                 if x.w == "so" and nxt.w in ("that", "it", "they"):
                     return u[:i]
-                if x.w == "to" and nxt.w in _TO_STATE:  # "allow the closet to stay closed"
-                    continue
+                if x.w == "to" and (nxt.w in _TO_STATE or nxt.w in _TO_GOODS):
+                    continue  # "allow the closet to stay closed", "send a truck to pick up its goods"
                 if x.w in ("to", "for") and nxt.kind == "w" and nxt.w not in lx.DETERMINERS and \
                         nxt.w not in lx.PREP_SKIP and nxt.w not in ("where", "its", "their", "wherever", "whatever") \
                         and self._place_after(u, i + 1) is None and nxt.w not in ("me", "you", "us") \
@@ -1037,6 +1048,9 @@ class InstructionInterpreter:
                 prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
                 if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS:
                     moved = True
+                elif prev is not None and prev.kind == "w" and prev.w in ("reach", "reaches", "reaching"):
+                    if x.ent not in dsts:
+                        dsts.append(x.ent)  # "make sure its goods reach black"
             elif x.kind == "pron" and x.w in ("it", "them") and not cargo and not cond_cargo:
                 prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
                 if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS - lx.DELIVER_VERBS:
@@ -1069,8 +1083,10 @@ class InstructionInterpreter:
             raise _Refuse("action", "it names nothing this world knows")
         owners = [x.owner for x in cargo if x.owner is not None]
         for o in owners:
-            if o != REF and o not in srcs:
-                srcs.append(o)
+            if o not in srcs:
+                srcs.append(o)  # REF: the caller's ("its goods and green's goods")
+        if srcs == [REF]:
+            srcs = []
         if not dsts:
             raise _Refuse("action", "it says what to pick up but not where to deliver it")
         if len(dsts) > 1:
@@ -1095,6 +1111,10 @@ class InstructionInterpreter:
 
     # -- resolution ------------------------------------------------------------------------
     def _resolve_goal(self, g: _Goal, refs: list[str]) -> list[tuple[str, Fact]]:
+        # a pronoun points at what the goal can act on ("... other than the desk, bring it to
+        # the desk": the apple, not the desk)
+        fit = [r for r in refs if r != g.place and self._can_act(g, r)]
+        refs = fit or refs
         subjects = []
         for s in g.subjects:
             if s in (REF, NONE):
@@ -1167,6 +1187,13 @@ class InstructionInterpreter:
             out.append((s, fact))
         return out
 
+    def _can_act(self, g: _Goal, e: str) -> bool:
+        if g.kind == "delivery":
+            return e in self.vocab.cargo_of or e in self.owner_of
+        if g.kind in ("loc", "home", "there"):
+            return e in self.movables
+        return e in self.settable or e in self.states
+
     def _flip(self, fact: Fact, part: str) -> Fact:
         group = self.vocab.group_of(fact.value)
         if group is None or len(group) != 2:
@@ -1183,7 +1210,7 @@ class InstructionInterpreter:
                                        "calls (say 'when the ... building calls')")
         facts = []
         for g in goals:
-            if g.alternatives:
+            if g.alternatives and not g.negated:  # "never leave the oven or the microwave on": both
                 raise _Refuse("action", "it joins things with 'or' but says no condition that picks one")
             facts += self._resolve_goal(g, [])
         return [(self._default_condition(f), (f,)) for _o, f in facts]
@@ -1215,7 +1242,8 @@ class InstructionInterpreter:
             g.facts = self._resolve_goal(g, refs)
         owners = list(dict.fromkeys(o for g in goals for o, _f in g.facts))
         gfacts = [(o, f) for g in goals for o, f in g.facts]
-        goal_subjects = {f.subject for _o, f in gfacts} | set(owners)
+        goal_subjects = {f.subject for _o, f in gfacts} | set(owners) | \
+            {f.value for _o, f in gfacts if f.relation != self.vocab.state_relation}
         # the condition's pronouns point at the action's subjects
         for c in conds:
             if REF in c.subjects:
@@ -1480,6 +1508,7 @@ _KNOWN = (lx.ACTION_VERBS | lx.MODALS | lx.DETERMINERS | lx.PEOPLE | lx.NEGATORS
              "and", "or", "as", "well", "ever", "up", "down", "over", "out", "off", "on", "is", "are", "be",
              "does", "did", "has", "had", "was", "can", "could", "would", "will", "may", "might", "am"})
 _GOODS_TALK = {"delivery", "order", "pickup", "collection", "shipment"}
+_TO_GOODS = lx.MOVE_VERBS | lx.PICK_VERBS | lx.DROP_VERBS | lx.DELIVER_VERBS
 _TO_STATE = {"be", "stay", "remain", "get", "become", "keep", "go", "sit", "lie", "end"}
 _VECTORS: dict[str, np.ndarray] = {}
 _SHARED = []
