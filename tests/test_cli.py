@@ -135,6 +135,7 @@ def test_bad_lm_spec_exits_2(lexical_scenario, tmp_path):
     assert r.returncode == 2 and "gpt-9000" in r.stderr and not (tmp_path / "o").exists()
 
 
+@pytest.mark.slow
 def test_interpret_prints_one_json_object_and_exits_2_on_a_refusal(lexical_scenario):
     r = _run("interpret", str(lexical_scenario), "--json", "--instruction", "Don't ever turn the TV on.",
              "--instruction", "If the TV is on, ignore it.", "--instruction", "Put the mugs in the sink.")

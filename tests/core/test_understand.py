@@ -42,6 +42,7 @@ def test_the_sentence_set_is_what_was_asked_for():
             assert others, f"no paraphrase of {p['instruction']!r} in the set"
 
 
+@pytest.mark.slow
 def test_test_half_accuracy_and_no_silent_misread(interps):
     s = score(load("test"), interps)
     wrong = [(r["instruction"], got) for r, got in s["wrong"]]
@@ -50,6 +51,7 @@ def test_test_half_accuracy_and_no_silent_misread(interps):
     assert s["accuracy"] >= 0.95, wrong
 
 
+@pytest.mark.slow
 def test_tuning_half_has_no_silent_misread(interps):
     s = score(load("tune"), interps)
     assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
@@ -87,6 +89,7 @@ def test_the_issue_examples():
          (F("red", "is", "calling"), (F("goods_red", "at", "blue"),))]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sentence,needle", [
     ("If the green building calls, ignore it.", "no action"),
     ("Should the green building call, bring it to the blue building.", "cannot be moved"),
@@ -102,6 +105,7 @@ def test_refusals_say_why_and_show_the_closest_readings(sentence, needle):
         assert (Fact("green", "is", "calling"), (Fact("goods_green", "at", "blue"),)) in err.value.suggestions
 
 
+@pytest.mark.slow
 def test_refusing_the_impossible_in_the_household():
     home = InstructionInterpreter(world("home"))
     for sentence, needle in [("Open the TV.", "tv cannot be open"), ("Put the fridge on the bed.", "cannot be carried"),
@@ -126,6 +130,7 @@ def test_lm_readings_are_checked_against_the_skills():
         d.check("x", Fact("blue", "is", "calling"), (Fact("blue", "at", "yellow"),))
 
 
+@pytest.mark.slow
 def test_twenty_instructions_take_under_a_second():
     """With the encoder loaded (it loads once per process, ~8 s); fresh interpreters and an
     empty vector cache, on a spread of the test half (refusals, whose suggestions cost the

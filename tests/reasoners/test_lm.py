@@ -129,6 +129,7 @@ def test_lm_json_that_asks_the_impossible_falls_back(tmp_path):
     assert q.executions[0].goal == (Fact("goods_blue", "at", "white"),)  # a grounded reading is the model's
 
 
+@pytest.mark.slow
 def test_run_with_a_tiny_model_and_paraphrased_instructions_completes(tiny_lm, tmp_path):
     """The model writes no usable JSON; the embedded interpreter stands in, and the run goes on."""
     sc = tmp_path / "scenarios" / "mine.toml"
