@@ -159,6 +159,7 @@ def test_interpret_reads_the_scenarios_own_instructions(lexical_scenario):
     assert "19 of 19 instruction(s) understood" in plain.stdout
 
 
+@pytest.mark.slow
 def test_interpret_uses_the_scenarios_network(tmp_path):
     sc = tmp_path / "d.toml"
     sc.write_text(f'env = "drive"\nnetwork = "{ROOT / "networks" / "grid4x4"}"\n'

@@ -145,10 +145,7 @@ def test_run_with_a_tiny_model_and_paraphrased_instructions_completes(tiny_lm, t
     assert r.stderr.count("using the embedded interpreter's") == 4
     assert "radio is off -> radio is on" in r.stdout and "towel not inside closet -> towel inside closet" in r.stdout
     assert json.loads((tmp_path / "o" / "summary.json").read_text())["episodes"][0]["steps"] == 4
-    strict = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(sc), "--seed", "0",
-                             "--lm", f"hf:{tiny_lm}", "--lm-interpreter", "lm", "--out", str(tmp_path / "o2")],
-                            capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
-    assert strict.returncode == 2 and "language-model interpreter" in strict.stderr
+    # (--lm-interpreter lm keeps the strict behaviour: test_lm_interpreter_refuses_ungrounded_json)
 
 
 def test_run_with_a_local_hf_model_completes(tiny_lm, lexical_scenario, tmp_path):
