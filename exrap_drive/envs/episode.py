@@ -7,8 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from exrap_drive.core.interpreter import GrammarInterpreter
-from exrap_drive.core.retrieval import MiniLMEncoder
+from exrap_drive.core.interpreter import InstructionInterpreter
 from exrap_drive.core.types import Fact, Vocabulary
 from exrap_drive.envs.tasks import Task, TaskTracker
 from exrap_drive.errors import InputError
@@ -16,27 +15,16 @@ from exrap_drive.errors import InputError
 EVAL_SETTING_OFFSET = 1000  # evaluation settings never overlap the training settings 0..99
 
 
-class LazyEncoder:
-    """MiniLM loaded on first use (grounding a vague mention is rare; loading costs ~8 s)."""
-
-    name = "minilm"
-
-    def __init__(self) -> None:
-        self._enc: MiniLMEncoder | None = None
-
-    def encode(self, texts):
-        if self._enc is None:
-            self._enc = MiniLMEncoder()
-        return self._enc.encode(texts)
-
-
 def _fact_tuple(f: Fact) -> tuple[str, str, str, bool]:
     return (f.subject, f.relation, f.value, f.negated)
 
 
 def compile_pool(instructions: tuple[str, ...], vocab: Vocabulary) -> list[list[Task]]:
-    """The world's reading of each instruction (raises GroundingError naming the culprit)."""
-    interp = GrammarInterpreter(vocab, LazyEncoder())
+    """The world's reading of each instruction (raises GroundingError naming the culprit).
+
+    The embedded interpreter reads them; the sentence encoder loads only if a sentence needs
+    it (an unknown word, a vague mention, a refusal's suggestions)."""
+    interp = InstructionInterpreter(vocab)
     pool = []
     for text in instructions:
         pool.append([Task(-1, text, _fact_tuple(c), tuple(_fact_tuple(g) for g in goal))

@@ -21,7 +21,6 @@ from exrap_drive.core.types import Fact, Vocabulary
 from exrap_drive.envs.episode import (  # noqa: F401
     EVAL_SETTING_OFFSET,
     EpisodeWorld,
-    LazyEncoder,
     _fact_tuple,
     compile_pool,
     draw_tasks,
@@ -44,6 +43,20 @@ def build_env(scenario: Scenario):
     from exrap_drive.envs.sumo.delivery import DeliveryEnv
 
     return DeliveryEnv.from_scenario(scenario)
+
+
+def scenario_vocabulary(scenario: Scenario) -> Vocabulary:
+    """The vocabulary of a scenario's world (its network's buildings for drive), without
+    starting a simulator or checking the scenario's instructions."""
+    if scenario.env == "home":
+        from exrap_drive.envs.home import home_vocabulary
+
+        return home_vocabulary()
+    from exrap_drive.envs.sumo.delivery import drive_vocabulary
+    from exrap_drive.envs.sumo.network import load_network
+
+    folder = scenario.network or (Path(exrap_drive.__file__).resolve().parents[1] / "networks" / "grid5x5")
+    return drive_vocabulary(load_network(folder))
 
 
 def build_encoder(scenario: Scenario, vocab: Vocabulary) -> TextEncoder:
@@ -76,6 +89,7 @@ class RunContext:
     agent_ctx: AgentContext
     reasoner_name: str
     new_reasoner: Callable[[], Any] | None = None
+    interpretation: Any = None  # the agent's reading of the scenario's instructions
 
 
 def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embedded",
@@ -100,10 +114,19 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
                                      max_new_tokens=scenario.agent_config.max_new_tokens)
     reasoner = factory()
     # The agent's own interpreter must ground every instruction it may be given.
-    reasoner.interpret(scenario.instructions)
+    interpretation = reasoner.interpret(scenario.instructions)
     demos = load_demo_index(scenario) if needs_encoder else None
     ctx = AgentContext(reasoner, encoder, demos, scenario.agent_config)
-    return RunContext(scenario, env, pool, ctx, name, factory)
+    return RunContext(scenario, env, pool, ctx, name, factory, interpretation)
+
+
+def task_lines(interpretation) -> list[str]:
+    """One line per understood task: 'condition -> goal   <- instruction'."""
+    out = []
+    for q, e in zip(interpretation.queries, interpretation.executions):
+        src = interpretation.instructions[interpretation.sources[q.index]] if interpretation.sources else ""
+        out.append(f"  {q.text} -> {e.text}" + (f"   <- {src}" if src else ""))
+    return out
 
 
 def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
