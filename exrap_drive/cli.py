@@ -1,4 +1,4 @@
-"""The exrap-drive command line. Exit codes: 0 done, 1 a run failed, 2 bad input."""
+"""The exrap-drive command line: ExRAP agents on a SUMO delivery world and a household."""
 
 from __future__ import annotations
 
@@ -12,6 +12,14 @@ from pathlib import Path
 
 from exrap_drive.errors import InputError, RecordingError
 
+EXIT_CODES = """exit codes:
+  0    done
+  1    an episode failed (run, compare: the others are kept) or a check found problems
+       (logs doctor) or two logs differ (logs diff)
+  2    bad input: a message names the file, field, flag or instruction; nothing is written
+  3    logs recover: the input was cut short and its unfinished tail was dropped
+  130  interrupted (Ctrl-C or SIGTERM): logs are finished; compare --resume goes on"""
+
 
 def _default_out(scenario_path: Path, name: str) -> Path:
     """logs/ beside the scenarios/ folder a scenario sits in, else beside the scenario."""
@@ -22,7 +30,7 @@ def _default_out(scenario_path: Path, name: str) -> Path:
 
 def cmd_run(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
-                                                summarize, write_json)
+                                                summarize, write_json)  # noqa: F401
     from exrap_drive.experiments.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
@@ -52,6 +60,9 @@ def cmd_run(args: argparse.Namespace) -> int:
                                                        f"{Path(args.scenario).stem}-{agent}-{schedule}")
     out.mkdir(parents=True, exist_ok=True)
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
+    from exrap_drive.experiments.runner import METRICS_LEGEND
+
+    say(f"legend: {METRICS_LEGEND}")
     say(f"{agent} ({rc.reasoner_name}) on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
     episodes = []
@@ -82,11 +93,12 @@ def cmd_run(args: argparse.Namespace) -> int:
     summary["failed"] = failed
     summary["interrupted"] = interrupted
     write_json(out / "summary.json", summary)
-    ci = lambda m, c, pct=False: fmt(m, pct) + ("" if c is None else f" ± {fmt(c, pct)}")  # noqa: E731
-    print(f"{agent}: SR {ci(summary['sr_mean'], summary['sr_ci95'], True)}  "
-          f"PS {ci(summary['ps_mean'], summary['ps_ci95'])}  "
-          f"PS* {ci(summary['ps_censored_mean'], summary['ps_censored_ci95'])}  "
-          f"over {len(episodes)} seed(s); summary: {out / 'summary.json'}")
+    from exrap_drive.experiments.runner import fmt_interval
+
+    iv = lambda k, pct=False: fmt_interval(summary[f"{k}_mean"], summary[f"{k}_ci95_lo"],  # noqa: E731
+                                           summary[f"{k}_ci95_hi"], pct)
+    print(f"{agent}: SR {iv('sr', True)}  PS {iv('ps')}  PS* {iv('ps_censored')}  "
+          f"over {len(episodes)} seed(s) (mean [95% interval]); summary: {out / 'summary.json'}")
     if interrupted:
         return 130
     return 1 if failed else 0
@@ -96,7 +108,10 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from exrap_drive.agents import REGISTRY
     from exrap_drive.experiments.runner import prepare
     from exrap_drive.experiments.scenario import load_scenario
-    from exrap_drive.experiments.sweep import compare, render_table
+    import shlex
+
+    from exrap_drive.experiments.runner import METRICS_LEGEND
+    from exrap_drive.experiments.sweep import compare, paired_differences, render_table
 
     sc = load_scenario(args.scenario)
     agents = [a.strip() for a in args.agents.split(",") if a.strip()]
@@ -126,18 +141,35 @@ def cmd_compare(args: argparse.Namespace) -> int:
     for lm in lms:
         parse_lm(lm)
     prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
+    command = "exrap-drive " + " ".join(shlex.quote(a) for a in getattr(args, "argv", None) or sys.argv[1:])
     summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
                       args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
-                      args.steps)
+                      args.steps, command=command, gifs=not args.no_gifs)
     for scale in scales:
         print(render_table(summary, scale))
-    print(f"results: {Path(args.out) / 'results.csv'}; summary: {Path(args.out) / 'summary.json'}")
+        print()
+    diffs = paired_differences(summary)
+    if diffs:
+        print("Paired differences of SR against exrap (points of %, mean [95% interval] over paired seeds):")
+        for d in diffs:
+            print("  " + d)
+    print(f"legend: {METRICS_LEGEND}")
+    out = Path(args.out)
+    print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; report: {out / 'report.html'}")
     if summary["interrupted"]:
         print("interrupted: run again with --resume to finish", file=sys.stderr)
         return 130
     if summary["failed"]:
         print(f"{summary['failed']} episode(s) failed; see the 'error' column of results.csv", file=sys.stderr)
         return 1
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from exrap_drive.experiments.report import rebuild
+
+    path = rebuild(args.folder, gifs=not args.no_gifs, quiet=True)
+    print(f"wrote {path}")
     return 0
 
 
@@ -183,27 +215,62 @@ def cmd_logs(args: argparse.Namespace) -> int:
             raise InputError(f"--size must be WxH, got {args.size!r}") from exc
         if args.fps <= 0 or w < 64 or h < 64:
             raise InputError("--fps must be > 0 and --size at least 64x64")
-        r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end)
+        if args.max_frames is not None and args.max_frames < 1:
+            raise InputError(f"--max-frames must be >= 1, got {args.max_frames}")
+        r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end,
+                       args.max_frames)
         print(f"wrote {r['out']}: {r['frames']} frames, {1e3 * r['s_per_frame']:.1f} ms per frame")
         return 0
     return inspect.diff(args.a, args.b)
 
 
+def _agents_help() -> str:
+    import textwrap
+
+    from exrap_drive.agents import REGISTRY
+
+    width = max(len(a) for a in REGISTRY)
+    lines = ["agents (--agent / --agents):"]
+    for a, (_f, d) in REGISTRY.items():
+        wrapped = textwrap.wrap(d, 96 - width - 4) or [""]
+        lines.append(f"  {a:<{width}}  {wrapped[0]}")
+        lines += [" " * (width + 4) + w for w in wrapped[1:]]
+    return "\n".join(lines)
+
+
+class _Help(argparse.RawDescriptionHelpFormatter):
+    """Each option's default after its help text (unless the text says it); epilogs (agents,
+    exit codes) kept as written."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if "default" in text or action.default in (None, False, argparse.SUPPRESS) or not action.option_strings:
+            return text
+        return text + " (default: %(default)s)"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="exrap-drive", description=__doc__)
-    sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run a scenario: one agent, one schedule, one or more seeds")
+    agents = _agents_help()
+    p = argparse.ArgumentParser(prog="exrap-drive", description=__doc__, formatter_class=_Help,
+                                epilog="Each command has --help. " + EXIT_CODES)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    kw = {"formatter_class": _Help}
+    r = sub.add_parser("run", help="run a scenario: one agent, one schedule, one or more seeds",
+                       description="Run a scenario: one agent, one schedule, one or more seeds; one MCAP per\n"
+                                   "episode and summary.json in the output folder.",
+                       epilog=agents + "\n\n" + EXIT_CODES, **kw)
     r.add_argument("scenario", help="scenario TOML file")
-    r.add_argument("--agent", help="agent name (default: the scenario's)")
-    r.add_argument("--schedule", help="schedule name: low, medium, high or one from the scenario")
+    r.add_argument("--agent", help="agent name, see the list below (default: the scenario's, usually exrap)")
+    r.add_argument("--schedule", help="schedule name: low, medium, high or one from the scenario "
+                                      "(default: the scenario's)")
     g = r.add_mutually_exclusive_group()
-    g.add_argument("--seeds", type=int, help="run seeds 0..N-1")
+    g.add_argument("--seeds", type=int, help="run seeds 0..N-1 (default: the scenario's `seeds`)")
     g.add_argument("--seed", type=int, help="run this one seed")
-    r.add_argument("--steps", type=int, help="skill steps per episode")
+    r.add_argument("--steps", type=int, help="skill steps per episode (default: the scenario's)")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>)")
     r.add_argument("--quiet", action="store_true", help="print the summary only")
     r.add_argument("--lm", default="embedded",
-                   help="reasoner: embedded (default), smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
+                   help="reasoner: embedded, smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
     r.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
     r.add_argument("--lm-interpreter", choices=["lm", "grammar", "lm+grammar"],
                    help="who reads the instructions for a language-model reasoner (default: lm;"
@@ -213,61 +280,78 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--gui", action="store_true",
                    help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
-    d = sub.add_parser("demos", help="(re)generate the expert dataset from the oracle")
-    d.add_argument("--env", choices=["home", "drive"], required=True)
-    d.add_argument("--profile", default="virtualhome", choices=["virtualhome", "alfred"])
+    d = sub.add_parser("demos", help="(re)generate the expert dataset from the oracle",
+                       epilog=EXIT_CODES, **kw)
+    d.add_argument("--env", choices=["home", "drive"], required=True, help="which world")
+    d.add_argument("--profile", default="virtualhome", choices=["virtualhome", "alfred"], help="home: profile")
     d.add_argument("--network", help="drive: network folder (default: networks/grid5x5)")
     d.add_argument("--out", help="output file (default: the packaged dataset)")
-    d.add_argument("--quiet", action="store_true")
+    d.add_argument("--quiet", action="store_true", help="no progress output")
     d.set_defaults(func=cmd_demos)
-    c = sub.add_parser("compare", help="agents x schedules x scales x seeds: the paper's tables")
-    c.add_argument("scenario")
-    c.add_argument("--agents", required=True, help="comma-separated agent names")
-    c.add_argument("--schedules", default="low,medium,high")
-    c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's)")
-    c.add_argument("--seeds", type=int, default=10)
+    c = sub.add_parser("compare", help="agents x schedules x scales x seeds: the paper's tables and report.html",
+                       description="Agents x schedules x scales x seeds, one episode per task. Writes into --out:\n"
+                                   "results.csv, summary.json, table.md, sr_ps_scale<S>.png, exploration.png,\n"
+                                   "report.html (one self-contained page) and logs/*.mcap.",
+                       epilog=agents + "\n\n" + EXIT_CODES, **kw)
+    c.add_argument("scenario", help="scenario TOML file")
+    c.add_argument("--agents", required=True, help="comma-separated agent names, see the list below")
+    c.add_argument("--schedules", default="low,medium,high",
+                   help="comma-separated schedule names (built in: low, medium, high; or the scenario's own)")
+    c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's `scale`)")
+    c.add_argument("--seeds", type=int, default=10, help="seeds 0..N-1 per agent, schedule and scale")
     c.add_argument("--jobs", type=int, default=1, help="worker processes")
-    c.add_argument("--executor", default="local", help="local (process pool) or dask")
-    c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster)")
+    c.add_argument("--executor", default="local", choices=["local", "dask"],
+                   help="local: a process pool; dask: Dask distributed (pip install 'exrap-drive[dask]')")
+    c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster of --jobs workers)")
     c.add_argument("--resume", action="store_true", help="skip episodes already in results.csv")
     c.add_argument("--lm", default="embedded",
                    help="reasoner(s), comma-separated; with several, rows are labelled agent@lm")
-    c.add_argument("--no-cache", action="store_true")
+    c.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
     c.add_argument("--steps", type=int, help="skill steps per episode (default: the scenario's)")
-    c.add_argument("--out", required=True)
-    c.add_argument("--quiet", action="store_true")
+    c.add_argument("--out", required=True, help="output folder (created; --resume reads it)")
+    c.add_argument("--no-gifs", action="store_true",
+                   help="report.html without the films (one GIF per agent, first episode, highest schedule)")
+    c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=cmd_compare)
-    lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)")
-    ls = lg.add_subparsers(dest="logs_command", required=True)
-    x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome")
-    x.add_argument("file")
-    x = ls.add_parser("cat", help="print messages")
-    x.add_argument("file")
-    x.add_argument("--topics", help="comma-separated topics")
-    x.add_argument("--start", type=float, help="simulated seconds, inclusive")
-    x.add_argument("--end", type=float, help="simulated seconds, exclusive")
-    x.add_argument("--format", default="text", choices=["text", "ndjson"])
-    x = ls.add_parser("events", help="the timeline of task events")
-    x.add_argument("file")
-    x = ls.add_parser("metrics", help="SR, PS and censored PS recomputed from the task events")
-    x.add_argument("target", help="an .mcap file or a folder of them")
-    x.add_argument("--json", action="store_true")
-    x = ls.add_parser("recover", help="make a crashed file whole (exit 3 if a tail was dropped)")
-    x.add_argument("input")
-    x.add_argument("-o", "--output", required=True)
-    x = ls.add_parser("doctor", help="structure, schema validation of a sample, log_time order")
-    x.add_argument("file")
-    x = ls.add_parser("render", help="draw an episode to OUT.gif or OUT.mp4 (no display needed)")
-    x.add_argument("file")
+    rp = sub.add_parser("report", help="rebuild report.html (and the plots) from an existing compare folder",
+                        epilog=EXIT_CODES, **kw)
+    rp.add_argument("folder", help="a folder written by `exrap-drive compare --out`")
+    rp.add_argument("--no-gifs", action="store_true", help="leave the films out")
+    rp.set_defaults(func=cmd_report)
+    lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)", epilog=EXIT_CODES, **kw)
+    ls = lg.add_subparsers(dest="logs_command", required=True, metavar="SUBCOMMAND")
+    x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x = ls.add_parser("cat", help="print messages", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x.add_argument("--topics", help="comma-separated topics (default: all)")
+    x.add_argument("--start", type=float, help="simulated seconds, inclusive (default: the start)")
+    x.add_argument("--end", type=float, help="simulated seconds, exclusive (default: the end)")
+    x.add_argument("--format", default="text", choices=["text", "ndjson"], help="output format")
+    x = ls.add_parser("events", help="the timeline of task events", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x = ls.add_parser("metrics", help="SR, PS and censored PS recomputed from the task events", **kw)
+    x.add_argument("target", help="an .mcap file, or a folder searched recursively (a run's or a compare's)")
+    x.add_argument("--json", action="store_true", help="JSON: one object for a file, a list for a folder")
+    x = ls.add_parser("recover", help="make a crashed file whole (exit 3 if a tail was dropped)", **kw)
+    x.add_argument("input", help="the cut .mcap file")
+    x.add_argument("-o", "--output", required=True, help="where the whole file goes")
+    x = ls.add_parser("doctor", help="structure, schema validation of a sample, log_time order", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x = ls.add_parser("render", help="draw an episode to OUT.gif or OUT.mp4 (no display needed)", **kw)
+    x.add_argument("file", help="an .mcap file")
     x.add_argument("-o", "--output", required=True, help="OUT.gif or OUT.mp4")
-    x.add_argument("--fps", type=float, default=4.0)
-    x.add_argument("--size", default="800x800", help="WxH in pixels")
-    x.add_argument("--follow", default="ego", choices=["ego", "none"])
-    x.add_argument("--start", type=float, help="simulated seconds, inclusive")
-    x.add_argument("--end", type=float, help="simulated seconds, inclusive")
-    x = ls.add_parser("diff", help="the first message where two episodes differ")
-    x.add_argument("a")
-    x.add_argument("b")
+    x.add_argument("--fps", type=float, default=4.0, help="frames (skill steps) per second")
+    x.add_argument("--size", default="800x800", help="WxH in pixels (the text panel takes the bottom rows)")
+    x.add_argument("--follow", default="auto", choices=["auto", "ego", "none"],
+                   help="drive: none = the whole network; ego = centred on the ego with a minimap; "
+                        "auto = the whole network when it fits legibly, else ego")
+    x.add_argument("--start", type=float, help="simulated seconds, inclusive (default: the start)")
+    x.add_argument("--end", type=float, help="simulated seconds, exclusive, as in logs cat (default: the end)")
+    x.add_argument("--max-frames", type=int, help="stop after this many frames (default: no limit)")
+    x = ls.add_parser("diff", help="the first message where two episodes differ (exit 1 if they do)", **kw)
+    x.add_argument("a", help="an .mcap file")
+    x.add_argument("b", help="another .mcap file")
     lg.set_defaults(func=cmd_logs)
     return p
 
@@ -277,6 +361,7 @@ def main(argv: list[str] | None = None) -> int:
 
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)
     if threading_is_main():
         signal.signal(signal.SIGTERM, _sigterm)  # finish logs on SIGTERM as on Ctrl-C
     try:

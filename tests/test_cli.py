@@ -24,15 +24,39 @@ def test_help_starts_fast():
     assert r.returncode == 0 and "run" in r.stdout and "demos" in r.stdout
 
 
+def test_help_lists_defaults_agents_and_every_exit_code():
+    from exrap_drive.agents import REGISTRY
+
+    top = _run("--help").stdout
+    for code in ("0 ", "1 ", "2 ", "3 ", "130 "):
+        assert f"\n  {code}" in top, code
+    comp = _run("compare", "--help").stdout
+    flat = " ".join(comp.split())
+    assert "(default: low,medium,high)" in flat and "(default: 10)" in flat and "(default: local)" in flat
+    assert "--out OUT output folder" in flat and "--no-gifs" in flat
+    run = _run("run", "--help").stdout
+    for text in (comp, run):
+        assert all(f"\n  {a} " in text for a in REGISTRY), "every agent is listed"
+        assert "130" in text
+    render = _run("logs", "render", "--help").stdout
+    cat = _run("logs", "cat", "--help").stdout
+    assert "exclusive" in " ".join(render.split()) and "exclusive" in " ".join(cat.split())
+
+
 def test_run_writes_summary_and_one_mcap_per_episode(lexical_scenario, tmp_path):
     out = tmp_path / "out"
     r = _run("run", str(lexical_scenario), "--seeds", "2", "--out", str(out))
     assert r.returncode == 0, r.stderr
     assert "seed 0:" in r.stdout and "seed 1:" in r.stdout and "SR" in r.stdout
+    first = r.stdout.splitlines()[0]
+    assert first.startswith("legend: SR = ") and "PS = " in first and "PS* = " in first
     s = json.loads((out / "summary.json").read_text())
     for key in ("env", "agent", "reasoner", "schedule", "scale", "seeds", "sr_mean", "sr_ci95",
-                "ps_mean", "ps_ci95", "episodes"):
+                "sr_ci95_lo", "sr_ci95_hi", "ps_mean", "ps_ci95", "episodes"):
         assert key in s
+    assert 0.0 <= s["sr_ci95_lo"] <= s["sr_mean"] <= s["sr_ci95_hi"] <= 1.0
+    last = r.stdout.splitlines()[-1]
+    assert f"SR {100 * s['sr_mean']:.1f}% [{100 * s['sr_ci95_lo']:.1f}, {100 * s['sr_ci95_hi']:.1f}]" in last
     assert s["agent"] == "exrap" and s["reasoner"] == "embedded" and s["seeds"] == [0, 1]
     for ep in s["episodes"]:
         assert set(("seed", "sr", "ps", "ps_censored", "instances", "completed", "steps", "mcap")) <= set(ep)
@@ -119,6 +143,7 @@ def test_readme_main_job_shortened(tmp_path):
     out = tmp_path / "main"
     r = _run("run", "scenarios/drive.toml", "--seed", "0", "--steps", "8", "--out", str(out))
     assert r.returncode == 0, r.stderr
+    assert "Loading weights" not in r.stderr + r.stdout  # the encoder loads silently
     s = json.loads((out / "summary.json").read_text())
     assert s["env"] == "drive" and s["agent"] == "exrap" and len(s["episodes"]) == 1
     assert Path(s["episodes"][0]["mcap"]).is_file()

@@ -1,5 +1,8 @@
 """Gymnasium environments: `exrap/Home-v0` and `exrap/SumoDelivery-v0`.
 
+`import exrap_drive` registers both ids; `gymnasium.make("exrap/Home-v0")` then imports this
+module, and `gymnasium.make("exrap_drive.envs.gym:exrap/Home-v0")` imports it first by name.
+
 The observation is the admissibility mask and the step counter; what an agent reasons with
 goes in `info` (gymnasium 1.x wrappers no longer forward custom attributes): the observed
 triples, the places seen completely, the admissible skills, and at reset the static facts,
@@ -98,12 +101,10 @@ class SumoDeliveryEnv(_ExrapEnv):
 
 
 def register_envs() -> None:
-    from gymnasium.envs.registration import register, registry
+    """Kept for callers of the old name: `import exrap_drive` registers the ids already."""
+    from exrap_drive import register_gymnasium_envs
 
-    if "exrap/Home-v0" not in registry:
-        register(id="exrap/Home-v0", entry_point="exrap_drive.envs.gym:HomeEnv")
-    if "exrap/SumoDelivery-v0" not in registry:
-        register(id="exrap/SumoDelivery-v0", entry_point="exrap_drive.envs.gym:SumoDeliveryEnv")
+    register_gymnasium_envs()
 
 
 register_envs()

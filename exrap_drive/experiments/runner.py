@@ -22,7 +22,7 @@ from exrap_drive.core.types import Fact, Vocabulary
 from exrap_drive.envs.tasks import Task, TaskTracker, metrics_from_events
 from exrap_drive.errors import InputError
 from exrap_drive.experiments.scenario import Scenario
-from exrap_drive.experiments.stats import mean_ci95
+from exrap_drive.experiments.stats import SR_INTERVAL, interval95, sr_interval95
 from exrap_drive.recording import scene, topics
 from exrap_drive.recording.writer import EpisodeWriter
 
@@ -242,7 +242,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     last_success = True
     try:
         layout = env.layout()
-        painter = _painter(env, layout) if render and writer else None
+        painter = _painter(env, layout, tasks) if render and writer else None
         if writer:
             writer.write(topics.SCENE, 0, scene.scene_static(layout))
             for ev in events:
@@ -302,14 +302,16 @@ def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
             return
 
 
-def _painter(env, layout: dict):
+def _painter(env, layout: dict, tasks: list[Task]):
     """A frame renderer for `run --render` (pictures cost time: off unless asked for)."""
     from exrap_drive.recording.render import DriveRenderer, HomeRenderer
 
+    meta = [{"instruction": t.instruction, "condition": list(t.condition), "goal": [list(g) for g in t.goal]}
+            for t in tasks]
     if layout["kind"] == "roads":
-        r = DriveRenderer(layout["network"], (480, 480), "ego")
+        r = DriveRenderer(layout["network"], (480, 480), "auto", meta)
         return r.frame
-    h = HomeRenderer((480, 480))
+    h = HomeRenderer((480, 480), meta)
     return lambda rec: h.frame(rec, layout)
 
 
@@ -351,7 +353,7 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
     if painter is not None:
         import base64
 
-        rec = {"t": t, "sim_s": sim_s, topics.POSES: poses, topics.TRUTH: {"state": snap},
+        rec = {"t": t, "sim_s": sim_s, topics.POSES: poses, topics.TRUTH: {"state": snap, "conditions": truths},
                topics.SKILL: {"skill": decision.skill}}
         from exrap_drive.recording.render import png_bytes
 
@@ -371,24 +373,43 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
 
 
 def summarize(rc: RunContext, agent: str, schedule: str, episodes: list[dict]) -> dict[str, Any]:
+    """The run's summary: means over seeds and 95% intervals (half-width `*_ci95`, ends
+    `*_ci95_lo` / `*_ci95_hi`; SR's as fractions in [0, 1], see `experiments.stats`)."""
     sc = rc.scenario
-    sr_m, sr_ci = mean_ci95([e["sr"] for e in episodes])
-    ps_m, ps_ci = mean_ci95([e["ps"] for e in episodes])
-    pc_m, pc_ci = mean_ci95([e["ps_censored"] for e in episodes])
-    pss_m, pss_ci = mean_ci95([e.get("ps_sim_s") for e in episodes])
-    return {
+    out = {
         "env": sc.env, "profile": sc.profile if sc.env == "home" else None, "agent": agent,
         "reasoner": rc.reasoner_name, "schedule": schedule,
         "schedule_spec": sc.schedules[schedule].describe(), "scale": sc.scale, "steps": sc.steps,
         "seeds": [e["seed"] for e in episodes],
-        "sr_mean": sr_m, "sr_ci95": sr_ci, "ps_mean": ps_m, "ps_ci95": ps_ci,
-        "ps_censored_mean": pc_m, "ps_censored_ci95": pc_ci,
-        "ps_sim_s_mean": pss_m, "ps_sim_s_ci95": pss_ci,
-        "episodes": [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
-                                            "completed", "steps", "sim_s", "capped_skills", "mcap",
-                                            "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
-                     for e in episodes],
+        "sr_interval": SR_INTERVAL, "ps_interval": "Student-t over seeds, low end clipped at 0",
     }
+    m, half, lo, hi = sr_interval95([e["sr"] for e in episodes], [e.get("completed") for e in episodes],
+                                    [e.get("instances") for e in episodes])
+    out.update(sr_mean=m, sr_ci95=half, sr_ci95_lo=lo, sr_ci95_hi=hi)
+    for k in ("ps", "ps_censored", "ps_sim_s"):
+        m, half, lo, hi = interval95([e.get(k) for e in episodes], lo=0.0)
+        out.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
+    out["episodes"] = [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
+                                              "completed", "steps", "sim_s", "capped_skills", "mcap",
+                                              "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
+                       for e in episodes]
+    return out
+
+
+def fmt_interval(m: float | None, lo: float | None, hi: float | None, pct: bool = False) -> str:
+    """`mean [lo, hi]` (SR in %, the ends in points of %); the mean alone without an interval."""
+    if m is None:
+        return "n/a"
+    if lo is None:
+        return fmt(m, pct)
+    if pct:
+        return f"{100 * m:.1f}% [{100 * lo:.1f}, {100 * hi:.1f}]"
+    return f"{m:.2f} [{lo:.2f}, {hi:.2f}]"
+
+
+METRICS_LEGEND = ("SR = share of the task instances (a condition became true in the world) completed in time; "
+                  "PS = skill steps from onset to completion, completed instances only; PS* = PS with the "
+                  "unfinished ones counted at their elapsed steps; [lo, hi] = 95% interval over seeds")
 
 
 def fmt(x: float | None, pct: bool = False) -> str:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from exrap_drive.errors import InputError
-from exrap_drive.experiments.stats import mean_ci95
+from exrap_drive.experiments.stats import FEW_SEEDS, SR_INTERVAL, interval95, separated, sr_interval95
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
            "completed", "sim_s", "wall_s", "mcap", "status", "error"]
@@ -90,26 +90,31 @@ def _num(v):
         return v
 
 
-class _Progress:
-    def __init__(self, total: int, quiet: bool):
-        self.total, self.done, self.t0, self.quiet = total, 0, time.perf_counter(), quiet
-        self.tty = sys.stderr.isatty()
-        self._shown = -1
+class _Lines:
+    """stderr for tqdm when it is a log file, not a terminal: one plain line per refresh."""
 
-    def tick(self, n: int = 1) -> None:
-        self.done += n
-        if self.quiet:
-            return
-        el = time.perf_counter() - self.t0
-        eta = el / self.done * (self.total - self.done) if self.done else 0
-        bar = "#" * int(30 * self.done / max(self.total, 1))
-        line = f"[{bar:<30}] {self.done}/{self.total}  elapsed {el / 60:4.1f} min  eta {eta / 60:4.1f} min"
-        if self.tty:
-            sys.stderr.write("\r" + line + ("\n" if self.done == self.total else ""))
-        elif 10 * self.done // max(self.total, 1) != self._shown:  # a line per 10% in logs
-            self._shown = 10 * self.done // max(self.total, 1)
-            sys.stderr.write(line + "\n")
+    last = ""
+
+    def write(self, text: str) -> None:
+        text = text.replace("\r", "").strip()
+        if text and text != self.last:
+            self.last = text
+            sys.stderr.write(text + "\n")
+
+    def flush(self) -> None:
         sys.stderr.flush()
+
+
+def _progress(total: int, done: int, quiet: bool):
+    """tqdm's bar on stderr with elapsed time and ETA (on a log, a line every 10%)."""
+    from tqdm import tqdm
+
+    tty = sys.stderr.isatty()
+    return tqdm(total=total, initial=done, disable=quiet, unit="episode", file=sys.stderr if tty else _Lines(),
+                dynamic_ncols=tty, mininterval=0.5 if tty else 0.0,
+                miniters=None if tty else max(1, total // 10), smoothing=0.1,
+                bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} episodes [{elapsed} elapsed, eta {remaining}]"
+                if tty else "{n_fmt}/{total_fmt} episodes, {elapsed} elapsed, eta {remaining}")
 
 
 def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None, on_row) -> bool:
@@ -151,8 +156,14 @@ def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None,
 def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int,
             out: Path, n_jobs: int = 1, executor: str = "local", scheduler: str | None = None,
             resume: bool = False, quiet: bool = False, lms: list[str] | None = None,
-            use_cache: bool = True, steps: int | None = None) -> dict[str, Any]:
+            use_cache: bool = True, steps: int | None = None, command: str | None = None,
+            gifs: bool = True) -> dict[str, Any]:
+    """Run the sweep into `out`: results.csv, summary.json, table.md, the PNGs and report.html."""
+    from exrap_drive.experiments.scenario import load_scenario
+
     lms = lms or ["embedded"]
+    started = time.time()
+    sc_obj = load_scenario(scenario)
     out.mkdir(parents=True, exist_ok=True)
     results = out / "results.csv"
     rows = _read_rows(results) if resume else []
@@ -167,9 +178,7 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in COLUMNS})
-    progress = _Progress(len(jobs), quiet)
-    if len(jobs) != len(todo):  # resumed: count what is already done
-        progress.tick(len(jobs) - len(todo))
+    progress = _progress(len(jobs), len(jobs) - len(todo), quiet)
     fh = open(results, "a", newline="")
     writer = csv.DictWriter(fh, fieldnames=COLUMNS)
 
@@ -178,19 +187,27 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         fh.flush()
         rows.append({k: str(row.get(k, "")) for k in COLUMNS})
         if row["status"] != "ok":
-            print(f"\n{row['agent']} {row['schedule']} scale {row['scale']} seed {row['seed']} failed: "
-                  f"{row['error']}", file=sys.stderr)
-        progress.tick()
+            progress.write(f"{row['agent']} {row['schedule']} scale {row['scale']} seed {row['seed']} failed: "
+                           f"{row['error']}", file=sys.stderr)
+        progress.update()
 
     t0 = time.perf_counter()
     try:
         finished = _execute(todo, n_jobs, executor, scheduler, on_row)
     finally:
         fh.close()
+        progress.close()
     summary = summarize(rows, labels, schedules, scales)
     summary.update(scenario=str(scenario), seeds=seeds, executor=executor, jobs=n_jobs,
                    failed=sum(r["status"] != "ok" for r in rows),
-                   interrupted=not finished, wall_s=round(time.perf_counter() - t0, 1))
+                   interrupted=not finished, wall_s=round(time.perf_counter() - t0, 1),
+                   steps=steps or sc_obj.steps, lms=lms,
+                   scenario_info={"name": sc_obj.name or Path(scenario).stem, "env": sc_obj.env,
+                                  "profile": sc_obj.profile if sc_obj.env == "home" else None,
+                                  "network": str(sc_obj.network) if sc_obj.network else None,
+                                  "retriever": sc_obj.retriever, "steps": sc_obj.steps},
+                   schedule_specs={s: sc_obj.schedules[s].describe() for s in schedules},
+                   provenance=provenance(command, started))
     (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
     tables = [render_table(summary, sc) for sc in scales]
     (out / "table.md").write_text("\n\n".join(tables) + "\n")
@@ -198,10 +215,49 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         plots(summary, rows, out, scenario)
     except ImportError:
         print("matplotlib is not installed: no PNGs (pip install matplotlib)", file=sys.stderr)
+    from exrap_drive.experiments.report import write_report
+
+    write_report(out, summary, rows, gifs=gifs, quiet=quiet)
     return summary
 
 
+def provenance(command: str | None, started: float | None = None) -> dict[str, Any]:
+    """Who made the results, where and when: the command, the machine, the date, the version."""
+    import datetime
+    import os
+    import platform
+
+    import exrap_drive
+
+    mem = None
+    try:
+        with open("/proc/meminfo") as fh:
+            kb = int(next(line for line in fh if line.startswith("MemTotal")).split()[1])
+            mem = round(kb / 2**20, 1)
+    except (OSError, StopIteration, ValueError):
+        pass
+    commit = None
+    try:
+        import subprocess
+
+        root = Path(exrap_drive.__file__).resolve().parents[1]
+        got = subprocess.run(["git", "-C", str(root), "rev-parse", "--short", "HEAD"], capture_output=True,
+                             text=True, timeout=5)
+        commit = got.stdout.strip() or None if got.returncode == 0 else None
+    except (OSError, subprocess.SubprocessError):
+        pass
+    when = datetime.datetime.fromtimestamp(started or time.time()).astimezone()
+    return {"command": command, "date": when.isoformat(timespec="seconds"),
+            "version": exrap_drive.__version__, "commit": commit,
+            "machine": {"host": platform.node(), "platform": platform.platform(), "cpus": os.cpu_count(),
+                        "memory_gib": mem, "python": platform.python_version(),
+                        "processor": platform.processor() or platform.machine()}}
+
+
 def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]:
+    """Cells per agent, schedule and scale: means over seeds, 95% intervals (half-width `*_ci95`
+    and ends `*_ci95_lo` / `*_ci95_hi`; SR's as fractions in [0, 1], see `stats`), and the
+    paired differences against exrap over the seeds both ran (`*_diff_vs_exrap` = agent - exrap)."""
     ok = [r for r in rows if r["status"] == "ok"]
     by: dict[tuple, dict[int, dict]] = {}
     for r in ok:
@@ -214,40 +270,75 @@ def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]
                 eps = by.get((a, sch, sc), {})
                 if not eps:
                     continue
-                cell = {"agent": a, "schedule": sch, "scale": sc, "n": len(eps)}
-                for k in ("sr", "ps", "ps_censored", "ps_sim_s"):
-                    m, ci = mean_ci95([_num(e[k]) for e in eps.values()])
-                    cell[f"{k}_mean"], cell[f"{k}_ci95"] = m, ci
+                cell = {"agent": a, "schedule": sch, "scale": sc, "n": len(eps), "seeds": sorted(eps)}
+                m, half, lo, hi = sr_interval95([_num(e["sr"]) for e in eps.values()],
+                                                [_num(e.get("completed")) for e in eps.values()],
+                                                [_num(e.get("instances")) for e in eps.values()])
+                cell.update(sr_mean=m, sr_ci95=half, sr_ci95_lo=lo, sr_ci95_hi=hi)
+                for k in ("ps", "ps_censored", "ps_sim_s"):
+                    m, half, lo, hi = interval95([_num(e[k]) for e in eps.values()], lo=0.0)
+                    cell.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
                 if a != "exrap" and base:
                     common = sorted(set(eps) & set(base))
-                    for k in ("sr", "ps_censored"):
+                    for k, bound in (("sr", 1.0), ("ps_censored", None)):
                         diffs = [(_num(eps[s][k]) or 0.0) - (_num(base[s][k]) or 0.0) for s in common]
-                        m, ci = mean_ci95(diffs)
-                        cell[f"{k}_diff_vs_exrap"], cell[f"{k}_diff_ci95"] = m, ci
+                        m, half, lo, hi = interval95(diffs, -bound if bound else None, bound)
+                        cell.update({f"{k}_diff_vs_exrap": m, f"{k}_diff_ci95": half,
+                                     f"{k}_diff_ci95_lo": lo, f"{k}_diff_ci95_hi": hi,
+                                     f"{k}_diff_n": len(common)})
                 cells.append(cell)
-    return {"cells": cells, "agents": agents, "schedules": schedules, "scales": scales}
+    return {"cells": cells, "agents": agents, "schedules": schedules, "scales": scales,
+            "sr_interval": SR_INTERVAL, "ps_interval": "Student-t over seeds, low end clipped at 0"}
 
 
-def _fmt(m, ci, pct=False):
+def _fmt(m, lo, hi, pct=False):
+    """`mean [lo, hi]`; SR in % (its ends in points of %), PS in skill steps."""
     if m is None:
         return "n/a"
-    s = f"{100 * m:.1f}%" if pct else f"{m:.2f}"
-    return s + ("" if ci is None else f" ± {100 * ci:.1f}" if pct else f" ± {ci:.2f}")
+    if pct:
+        s = f"{100 * m:.1f}%"
+        return s if lo is None else f"{s} [{100 * lo:.1f}, {100 * hi:.1f}]"
+    return f"{m:.2f}" if lo is None else f"{m:.2f} [{lo:.2f}, {hi:.2f}]"
+
+
+def _best(cands: list[dict], key: str, higher: bool) -> dict | None:
+    """The cell to bold in a column: the best mean; with fewer than FEW_SEEDS seeds, only if its
+    interval separates from every other candidate's (else None)."""
+    cands = [c for c in cands if c[f"{key}_mean"] is not None]
+    if not cands:
+        return None
+    best = (max if higher else min)(cands, key=lambda c: c[f"{key}_mean"])
+    if min(c["n"] for c in cands) >= FEW_SEEDS:
+        return best
+    iv = lambda c: (c[f"{key}_ci95_lo"], c[f"{key}_ci95_hi"])  # noqa: E731
+    others = [c for c in cands if c is not best]
+    return best if others and all(separated(iv(best), iv(c)) for c in others) else None
+
+
+def table_caption(summary: dict, scale: int) -> list[str]:
+    cells = [c for c in summary["cells"] if c["scale"] == scale]
+    n = max((c["n"] for c in cells), default=0)
+    lines = [f"Scale {scale}: mean [95% interval] over {n} seed{'s' if n != 1 else ''}; SR in % "
+             f"({summary.get('sr_interval', SR_INTERVAL)}), PS in skill steps (Student-t over seeds); "
+             "best non-bound in bold"]
+    if cells and min(c["n"] for c in cells) < FEW_SEEDS:
+        lines.append(f"With fewer than {FEW_SEEDS} seeds the intervals are wide: a cell is bold only "
+                     "when its interval separates from every other non-bound agent's.")
+    return lines
 
 
 def render_table(summary: dict, scale: int) -> str:
-    """Rows: agents; per schedule SR and PS. Best non-bound value of each column in bold."""
+    """Rows: agents; per schedule SR and PS as `mean [lo, hi]`. The best non-bound value of each
+    column in bold (with fewer than 5 seeds only where intervals separate)."""
     cells = {(c["agent"], c["schedule"]): c for c in summary["cells"] if c["scale"] == scale}
     schedules, agents = summary["schedules"], summary["agents"]
+    n_max = max((c["n"] for c in cells.values()), default=0)
     best = {}
     for sch in schedules:
         cand = [cells[(a, sch)] for a in agents if (a, sch) in cells and a not in BOUNDS]
-        srs = [c["sr_mean"] for c in cand if c["sr_mean"] is not None]
-        pss = [c["ps_mean"] for c in cand if c["ps_mean"] is not None]
-        best[sch] = (max(srs) if srs else None, min(pss) if pss else None)
+        best[sch] = (_best(cand, "sr", True), _best(cand, "ps", False))
     head = "| Agent | " + " | ".join(f"{s} SR (↑) | {s} PS (↓)" for s in schedules) + " |"
-    lines = [f"Scale {scale} (mean ± 95% CI over seeds; best non-bound in bold)", "", head,
-             "|" + "---|" * (1 + 2 * len(schedules))]
+    lines = [*table_caption(summary, scale), "", head, "|" + "---|" * (1 + 2 * len(schedules))]
     for a in agents:
         row = [a + (" (bound)" if a in BOUNDS else "")]
         for sch in schedules:
@@ -255,43 +346,128 @@ def render_table(summary: dict, scale: int) -> str:
             if c is None:
                 row += ["", ""]
                 continue
-            sr = _fmt(c["sr_mean"], c["sr_ci95"], True)
-            ps = _fmt(c["ps_mean"], c["ps_ci95"])
-            if a not in BOUNDS and c["sr_mean"] is not None and c["sr_mean"] == best[sch][0]:
+            sr = _fmt(c["sr_mean"], c["sr_ci95_lo"], c["sr_ci95_hi"], True)
+            ps = _fmt(c["ps_mean"], c["ps_ci95_lo"], c["ps_ci95_hi"])
+            if c is best[sch][0]:
                 sr = f"**{sr}**"
-            if a not in BOUNDS and c["ps_mean"] is not None and c["ps_mean"] == best[sch][1]:
+            if c is best[sch][1]:
                 ps = f"**{ps}**"
+            if c["n"] != n_max:
+                sr += f" (n={c['n']})"
             row += [sr, ps]
         lines.append("| " + " | ".join(row) + " |")
     return "\n".join(lines)
 
 
-def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> None:
+def paired_differences(summary: dict) -> list[str]:
+    """The paired differences against exrap, readable: "exrap - saycan at high: +12.3 points
+    [4.1, 20.5] (2 seeds)" (SR, exrap minus the other agent, in points of %)."""
+    out = []
+    multi_scale = len(summary["scales"]) > 1
+    for c in summary["cells"]:
+        m = c.get("sr_diff_vs_exrap")
+        if m is None:
+            continue
+        where = c["schedule"] + (f", scale {c['scale']}" if multi_scale else "")
+        lo, hi = c.get("sr_diff_ci95_lo"), c.get("sr_diff_ci95_hi")
+        pts = lambda x: round(-100 * x, 1) + 0.0  # noqa: E731 (exrap minus the agent; no "-0.0")
+        iv = "" if lo is None else f" [{pts(hi):.1f}, {pts(lo):.1f}]"
+        n = c.get("sr_diff_n", c["n"])
+        verdict = ""
+        if lo is not None:
+            verdict = ("; excludes 0: exrap better" if hi < 0 else "; excludes 0: exrap worse" if lo > 0
+                       else "; includes 0")
+        out.append(f"exrap - {c['agent']} at {where}: {pts(m):+.1f} points{iv} "
+                   f"({n} paired seed{'s' if n != 1 else ''}{verdict})")
+    return out
+
+
+def _schedule_label(name: str, spec: dict | None) -> str:
+    if not spec:
+        return name
+    if spec.get("period"):
+        return f"{name}\n(toggle every {spec['period']} steps)"
+    return f"{name}\n(toggle rate {spec['rate']:g}/step)"
+
+
+def _seed_text(seeds: list[int]) -> str:
+    seeds = sorted(set(seeds))
+    if not seeds:
+        return "no seeds"
+    if seeds == list(range(seeds[0], seeds[-1] + 1)) and len(seeds) > 2:
+        return f"seeds {seeds[0]}-{seeds[-1]}"
+    return "seed" + ("s " if len(seeds) > 1 else " ") + ", ".join(map(str, seeds))
+
+
+def _title_name(summary: dict) -> str:
+    info = summary.get("scenario_info") or {}
+    name = info.get("name") or Path(summary.get("scenario", "")).stem or "compare"
+    env = info.get("env")
+    return f"{name} ({env})" if env else name
+
+
+def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Path]:
+    """sr_ps_scale<S>.png per scale (SR in % and PS, mean with 95% interval bars, one legend)
+    and exploration.png. Returns the files written."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     schedules, agents = summary["schedules"], summary["agents"]
+    specs = summary.get("schedule_specs") or {}
+    cmap = plt.get_cmap("tab20" if len(agents) > 10 else "tab10")
+    colours = {a: cmap(i % cmap.N) for i, a in enumerate(agents)}
+    written = []
     for sc in summary["scales"]:
         cells = {(c["agent"], c["schedule"]): c for c in summary["cells"] if c["scale"] == sc}
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-        for a in agents:
-            xs = [i for i, s in enumerate(schedules) if (a, s) in cells]
-            for ax, key in zip(axes, ("sr_mean", "ps_mean")):
-                ys = [cells[(a, schedules[i])][key] for i in xs]
-                ax.plot(xs, [y if y is not None else float("nan") for y in ys], marker="o", label=a,
-                        linewidth=2.5 if a == "exrap" else 1.2)
-        for ax, title in zip(axes, ("SR (higher is better)", "PS [skill steps] (lower is better)")):
-            ax.set_xticks(range(len(schedules)), schedules)
-            ax.set_xlabel("non-stationarity schedule")
+        ns = sorted({c["n"] for c in cells.values()})
+        n_text = f"{ns[-1]} seeds" if len(ns) == 1 else f"{ns[0]}-{ns[-1]} seeds"
+        fig, axes = plt.subplots(1, 2, figsize=(12.5, 4.8), layout="constrained")
+        width = min(0.7, 0.09 * len(agents))
+        handles = []
+        for i, a in enumerate(agents):
+            dx = (i - (len(agents) - 1) / 2) * (width / max(len(agents) - 1, 1))
+            bound = a in BOUNDS
+            for ax, key, k in ((axes[0], "sr", 100.0), (axes[1], "ps", 1.0)):
+                xs, ys, lo, hi = [], [], [], []
+                for j, s in enumerate(schedules):
+                    c = cells.get((a, s))
+                    if c is None or c[f"{key}_mean"] is None:
+                        continue
+                    m = c[f"{key}_mean"] * k
+                    xs.append(j + dx)
+                    ys.append(m)
+                    lo.append(m - (c[f"{key}_ci95_lo"] * k if c[f"{key}_ci95_lo"] is not None else m))
+                    hi.append((c[f"{key}_ci95_hi"] * k if c[f"{key}_ci95_hi"] is not None else m) - m)
+                if not xs:
+                    continue
+                h = ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", ms=5 if a == "exrap" else 4, capsize=3,
+                                color=colours[a], linewidth=2.6 if a == "exrap" else 1.2,
+                                linestyle="--" if bound else "-", elinewidth=1.0, alpha=0.95, label=a)
+                if ax is axes[0]:
+                    handles.append(h)
+        axes[0].set_ylabel("SR [% of task instances completed]  (higher is better)")
+        axes[0].set_ylim(-2, 102)
+        axes[1].set_ylabel("PS [skill steps from onset to completion]  (lower is better)")
+        axes[1].set_ylim(bottom=0)
+        for ax, title in zip(axes, ("success rate (SR)", "pending steps (PS)")):
+            ax.set_xticks(range(len(schedules)), [_schedule_label(s, specs.get(s)) for s in schedules])
+            ax.set_xlim(-0.6, len(schedules) - 0.4)
+            ax.set_xlabel("non-stationarity schedule (left to right as given)")
             ax.set_title(title)
             ax.grid(alpha=0.3)
-        axes[1].legend(fontsize=7, ncol=2)
-        fig.tight_layout()
-        fig.savefig(out / f"sr_ps_scale{sc}.png", dpi=110)
+        fig.legend(handles=handles, labels=[h.get_label() for h in handles], loc="outside right center",
+                   title="agent (dashed: bound)", fontsize=9, title_fontsize=9, frameon=False)
+        fig.suptitle(f"{_title_name(summary)}: scale {sc} (active instructions), {n_text} per point; "
+                     "mean and 95% interval (SR: t over seeds clipped to [0, 100] %, at least Wilson)",
+                     fontsize=10.5)
+        path = out / f"sr_ps_scale{sc}.png"
+        fig.savefig(path, dpi=110)
         plt.close(fig)
-    heatmaps(rows, out, agents, scenario)
+        written.append(path)
+    got = heatmaps(rows, out, agents, scenario, summary)
+    return written + ([got] if got else [])
 
 
 def _visits(path: str) -> tuple[str, dict[str, int]]:
@@ -312,58 +488,135 @@ def _visits(path: str) -> tuple[str, dict[str, int]]:
     return kind, counts
 
 
-def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str) -> None:
-    """Exploration heatmaps from the logs: drive, edges coloured by visits; home, rooms."""
-    import matplotlib.pyplot as plt
+def _streets(shapes: dict[str, list[tuple[float, float]]]) -> dict[str, str]:
+    """Each edge -> the id standing for its street (an edge and its reverse are drawn as one)."""
+    import math as _m
+
+    rep: dict[str, str] = {}
+    ends = {e: (pts[0], pts[-1]) for e, pts in shapes.items()}
+    for e in sorted(shapes):
+        if e in rep:
+            continue
+        rep[e] = e
+        s, t = ends[e]
+        for f in sorted(shapes):
+            if f not in rep and _m.dist(ends[f][0], t) < 12 and _m.dist(ends[f][1], s) < 12:
+                rep[f] = e
+                break
+    return rep
+
+
+def _network_folder(scenario: str, summary: dict | None) -> Path:
+    info = (summary or {}).get("scenario_info") or {}
+    if info.get("network"):
+        return Path(info["network"])
+    from exrap_drive.experiments.scenario import load_scenario
+
+    sc = load_scenario(scenario)
+    return Path(sc.network or Path(__file__).resolve().parents[2] / "networks" / "grid5x5")
+
+
+def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
+             summary: dict | None = None) -> Path | None:
+    """exploration.png from the logs: drive, the share of each agent's skill steps on each street
+    (an edge and its reverse together); home, the share of steps per room. One colour scale for
+    all agents, with its bar; the title says which episodes are pooled."""
+    import matplotlib
+
+    matplotlib.use("Agg")
     from collections import Counter
 
+    import matplotlib.pyplot as plt
+    import numpy as np
+
     per_agent: dict[str, Counter] = {a: Counter() for a in agents}
+    pooled: dict[str, list[dict]] = {a: [] for a in agents}
     kind = "home"
     for r in rows:
         if r["status"] == "ok" and r.get("mcap") and Path(r["mcap"]).is_file() and r["agent"] in per_agent:
             kind, c = _visits(r["mcap"])
             per_agent[r["agent"]].update(c)
+            pooled[r["agent"]].append(r)
     agents = [a for a in agents if per_agent[a]]
     if not agents:
-        return
+        return None
+    eps = [r for a in agents for r in pooled[a]]
+    n_per = sorted({len(pooled[a]) for a in agents})
+    what = (f"pooled per agent over schedules {', '.join(dict.fromkeys(r['schedule'] for r in eps))}; "
+            f"scale {', '.join(dict.fromkeys(str(r['scale']) for r in eps))}; "
+            f"{_seed_text([int(r['seed']) for r in eps])} "
+            f"({n_per[-1] if len(n_per) == 1 else f'{n_per[0]}-{n_per[-1]}'} episodes per agent)")
     if kind == "drive":
-        from exrap_drive.envs.sumo.network import load_network
-        from exrap_drive.experiments.scenario import load_scenario
+        net = None
+        try:
+            from exrap_drive.envs.sumo.network import load_network
 
-        sc = load_scenario(scenario)
-        net = load_network(sc.network or Path(__file__).resolve().parents[2] / "networks" / "grid5x5")
+            net = load_network(_network_folder(scenario, summary))
+        except Exception:  # noqa: BLE001 (no network folder here: no map)
+            return None
+        street = _streets(net.shapes)
+        shares = {}
+        for a in agents:
+            total = sum(per_agent[a].values())
+            sh: Counter[str] = Counter()
+            for e, v in per_agent[a].items():
+                sh[street.get(e, e)] += v / total
+            shares[a] = sh
+        top = max(max(sh.values()) for sh in shares.values())
+        norm = matplotlib.colors.Normalize(0, 100 * top)
+        cmap = plt.get_cmap("inferno_r")
         n = len(agents)
         cols = min(4, n)
-        fig, axes = plt.subplots((n + cols - 1) // cols, cols, figsize=(3.2 * cols, 3.2 * ((n + cols - 1) // cols)),
-                                 squeeze=False)
-        cmap = plt.get_cmap("inferno_r")
+        rws = (n + cols - 1) // cols
+        fig, axes = plt.subplots(rws, cols, figsize=(3.6 * cols + 1.2, 3.6 * rws + 0.9), squeeze=False,
+                                 layout="constrained")
+        xs_all = [x for pts in net.shapes.values() for x, _ in pts]
+        ys_all = [y for pts in net.shapes.values() for _, y in pts]
+        pad = 0.08 * max(max(xs_all) - min(xs_all), max(ys_all) - min(ys_all))
         for ax, a in zip(axes.flat, agents):
-            c = per_agent[a]
-            top = max(c.values())
+            sh = shares[a]
             for e, pts in net.shapes.items():
+                if street[e] != e:
+                    continue
+                v = sh.get(e, 0.0)
                 xs, ys = zip(*pts)
-                ax.plot(xs, ys, color=cmap(0.08 + 0.92 * c.get(e, 0) / top), linewidth=1 + 3 * c.get(e, 0) / top)
+                ax.plot(xs, ys, color=cmap(norm(100 * v)) if v else (0.85, 0.85, 0.85),
+                        linewidth=1.2 + 4.5 * v / top, solid_capstyle="round", zorder=2)
             for b in net.buildings.values():
-                ax.scatter([b.xy[0]], [b.xy[1]], color=[tuple(v / 255 for v in b.colour)], s=30,
-                           edgecolors="k", zorder=3)
-            ax.set_title(a, fontsize=9)
+                ax.scatter([b.xy[0]], [b.xy[1]], color=[tuple(v / 255 for v in b.colour)], marker="s", s=46,
+                           edgecolors="k", linewidths=0.8, zorder=3)
+                ax.annotate(b.name, b.xy, xytext=(4, 4), textcoords="offset points", fontsize=7, zorder=4,
+                            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.75})
+            ax.set_title(f"{a} ({len(pooled[a])} episodes)", fontsize=9)
+            ax.set_xlim(min(xs_all) - pad, max(xs_all) + pad)
+            ax.set_ylim(min(ys_all) - pad, max(ys_all) + pad)
             ax.set_aspect("equal")
-            ax.axis("off")
+            ax.set_xticks([])
+            ax.set_yticks([])
         for ax in list(axes.flat)[n:]:
             ax.axis("off")
-        fig.suptitle("exploration: edge visits (darker = more)")
+        fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), ax=axes, shrink=0.8,
+                     label="share of the agent's skill steps on the street [%] (grey: never)")
+        fig.suptitle(f"{_title_name(summary or {})}: where each agent drove (squares: buildings)\n{what}",
+                     fontsize=10)
     else:
         rooms = sorted({r for a in agents for r in per_agent[a]})
-        import numpy as np
-
-        grid = np.array([[per_agent[a].get(r, 0) / max(sum(per_agent[a].values()), 1) for r in rooms]
+        grid = np.array([[100 * per_agent[a].get(r, 0) / max(sum(per_agent[a].values()), 1) for r in rooms]
                          for a in agents])
-        fig, ax = plt.subplots(figsize=(1.1 * len(rooms) + 3, 0.4 * len(agents) + 1.5))
-        im = ax.imshow(grid, cmap="inferno_r", aspect="auto")
-        ax.set_xticks(range(len(rooms)), rooms, rotation=30)
+        fig, ax = plt.subplots(figsize=(1.15 * len(rooms) + 4.2, 0.42 * len(agents) + 2.6), layout="constrained")
+        im = ax.imshow(grid, cmap="inferno_r", aspect="auto", vmin=0)
+        for i in range(len(agents)):
+            for j in range(len(rooms)):
+                v = grid[i, j]
+                ax.text(j, i, f"{v:.0f}", ha="center", va="center", fontsize=8,
+                        color="white" if v > 0.6 * grid.max() else "black")
+        ax.set_xticks(range(len(rooms)), rooms, rotation=30, ha="right")
         ax.set_yticks(range(len(agents)), agents)
-        fig.colorbar(im, ax=ax, label="share of steps in the room")
-        ax.set_title("exploration: time spent per room")
-    fig.tight_layout()
-    fig.savefig(out / "exploration.png", dpi=110)
+        ax.set_xlabel("room")
+        ax.set_ylabel("agent")
+        fig.colorbar(im, ax=ax, label="share of steps [%]")
+        ax.set_title(f"{_title_name(summary or {})}: time spent per room\n{what}", fontsize=10)
+    path = out / "exploration.png"
+    fig.savefig(path, dpi=110)
     plt.close(fig)
+    return path

@@ -143,25 +143,87 @@ def episode_metrics(path: Path) -> dict[str, Any]:
     end_t = int(done) if done is not None else max((m.json()["t"] for m in log.messages
                                                     if m.topic == topics.SKILL), default=0)
     m = metrics_from_events(_events(log.messages), min(end_t, steps) if steps else end_t)
-    return {"file": str(path), "seed": int(ep.get("seed", -1)), **m}
+    reasoner = ep.get("reasoner", "embedded")
+    return {"file": str(path), "seed": int(ep.get("seed", -1)), "agent": ep.get("agent", "?"),
+            "reasoner": reasoner, "schedule": ep.get("schedule", "?"), "scale": int(ep.get("scale", 0) or 0),
+            **m}
+
+
+def _pct(x) -> str:
+    return "n/a" if x is None else f"{100 * x:.1f}%"
+
+
+def _f2(x) -> str:
+    return "n/a" if x is None else f"{x:.2f}"
+
+
+def aggregate(rows: list[dict]) -> list[dict]:
+    """Per agent (and reasoner), schedule and scale: episodes, mean and 95% interval of SR (as
+    in compare), PS and PS*."""
+    from exrap_drive.experiments.stats import interval95, sr_interval95
+
+    groups: dict[tuple, list[dict]] = {}
+    for r in rows:
+        label = r["agent"] if r.get("reasoner", "embedded") == "embedded" else f"{r['agent']}@{r['reasoner']}"
+        groups.setdefault((label, r["schedule"], r["scale"]), []).append(r)
+    out = []
+    for (agent, schedule, scale), eps in groups.items():
+        g = {"agent": agent, "schedule": schedule, "scale": scale, "episodes": len(eps),
+             "seeds": sorted(e["seed"] for e in eps),
+             "instances": sum(e["instances"] for e in eps), "completed": sum(e["completed"] for e in eps)}
+        m, _h, lo, hi = sr_interval95([e["sr"] for e in eps], [e["completed"] for e in eps],
+                                      [e["instances"] for e in eps])
+        g.update(sr_mean=m, sr_ci95_lo=lo, sr_ci95_hi=hi)
+        for k in ("ps", "ps_censored"):
+            m, _h, lo, hi = interval95([e[k] for e in eps], lo=0.0)
+            g.update({f"{k}_mean": m, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
+        out.append(g)
+    return out
+
+
+def _iv(m, lo, hi, pct=False) -> str:
+    f = _pct if pct else _f2
+    if m is None:
+        return "n/a"
+    if lo is None:
+        return f(m)
+    return f"{f(m)} [{100 * lo:.1f}, {100 * hi:.1f}]" if pct else f"{f(m)} [{lo:.2f}, {hi:.2f}]"
 
 
 def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
+    """SR, PS and PS* from the task events of a file, or of every .mcap under a folder
+    (recursively: a run's folder or a compare's), with the aggregate per agent and schedule."""
     target = Path(target)
     if target.is_dir():
-        files = sorted(target.glob("*.mcap"))
+        files = sorted(target.rglob("*.mcap"))
         if not files:
-            raise InputError(f"no .mcap files in {target}")
+            raise InputError(f"no .mcap files in {target} or its subfolders")
     else:
         files = [_need(target)]
     rows = [episode_metrics(f) for f in files]
     if as_json:
         out.write(json.dumps(rows[0] if len(rows) == 1 and not target.is_dir() else rows, indent=2,
                              sort_keys=True) + "\n")
-    else:
-        for r in rows:
-            print(f"{Path(r['file']).name}: SR {r['sr']} ({r['completed']}/{r['instances']}) PS {r['ps']} "
-                  f"PS* {r['ps_censored']}", file=out)
+        return 0
+    base = target if target.is_dir() else target.parent
+    for r in rows:
+        name = Path(r["file"]).relative_to(base).as_posix() if Path(r["file"]).is_relative_to(base) else r["file"]
+        print(f"{name}: {r['agent']} {r['schedule']} scale {r['scale']} seed {r['seed']}: "
+              f"SR {_pct(r['sr'])} ({r['completed']}/{r['instances']})  PS {_f2(r['ps'])}  "
+              f"PS* {_f2(r['ps_censored'])}", file=out)
+    if target.is_dir():
+        groups = aggregate(rows)
+        table = [("agent", "schedule", "scale", "episodes", "SR", "PS", "PS*")]
+        for g in groups:
+            table.append((g["agent"], g["schedule"], str(g["scale"]), str(g["episodes"]),
+                          _iv(g["sr_mean"], g["sr_ci95_lo"], g["sr_ci95_hi"], True) + f" ({g['completed']}/{g['instances']})",
+                          _iv(g["ps_mean"], g["ps_ci95_lo"], g["ps_ci95_hi"]),
+                          _iv(g["ps_censored_mean"], g["ps_censored_ci95_lo"], g["ps_censored_ci95_hi"])))
+        widths = [max(len(row[i]) for row in table) for i in range(len(table[0]))]
+        print(f"\nper agent, schedule and scale: mean [95% interval] over episodes (seeds); "
+              f"{len(rows)} episodes in {len(groups)} group(s)", file=out)
+        for row in table:
+            print("  " + "  ".join(c.ljust(w) for c, w in zip(row, widths)).rstrip(), file=out)
     return 0
 
 

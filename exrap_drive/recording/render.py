@@ -57,10 +57,82 @@ class _Steps:
         self.env = self.meta.get("env", "")
 
 
-class DriveRenderer:
-    """Draws drive frames; `follow="ego"` keeps the ego centred at a closer zoom."""
+MIN_FIT = 0.2  # [px/m]: under this the whole network does not fit legibly; auto follows the ego
+PANEL_BG = (18, 20, 24)
+DUE = (255, 214, 40)
+WAITING = (150, 156, 165)
 
-    def __init__(self, network_folder: str | Path, size=(800, 800), follow: str = "ego"):
+
+def task_labels(tasks: list[dict]) -> list[tuple[str, str]]:
+    """(instruction, compact form) per task: "orange is calling -> goods_orange at purple"."""
+    out = []
+    for t in tasks:
+        s, r, v, neg = (list(t.get("condition", [])) + ["", "", "", False])[:4]
+        cond = f"{s} {'not ' if neg else ''}{r} {v}"
+        goal = ", ".join(f"{g[0]}{' not' if len(g) > 3 and g[3] else ''} {g[1]} {g[2]}" for g in t.get("goal", []))
+        out.append((t.get("instruction", ""), f"if {cond} -> {goal}"))
+    return out
+
+
+class _Panel:
+    """The text panel below the picture: step, skill, what is carried or held, and the active
+    instructions with which are due (their condition holds in the world now). It never covers
+    the picture: the picture gets the rest of the frame."""
+
+    def __init__(self, pg, size, tasks: list[dict] | None, extra_lines: int = 1):
+        self.pg = pg
+        self.size = size
+        self.labels = task_labels(tasks or [])
+        self.fs = int(max(13, min(20, min(size) / 34)))
+        self.font = pg.font.Font(None, self.fs + 2)
+        self.lh = self.fs + 1
+        n = extra_lines + (1 + len(self.labels) if self.labels else 0)
+        self.height = min(int(size[1] * 0.45), 8 + n * self.lh)
+
+    def fit(self, text: str, width: int) -> str:
+        if self.font.size(text)[0] <= width:
+            return text
+        while text and self.font.size(text + "...")[0] > width:
+            text = text[:-1]
+        return text + "..."
+
+    def draw(self, view, header: list[str], conditions: list[bool], text_width: int | None = None) -> None:
+        pg = self.pg
+        w, h = self.size
+        y0 = h - self.height
+        pg.draw.rect(view, PANEL_BG, (0, y0, w, self.height))
+        pg.draw.line(view, (90, 96, 104), (0, y0), (w, y0), 1)
+        tw = (text_width or w) - 16
+        y = y0 + 5
+        for line in header:
+            view.blit(self.font.render(self.fit(line, tw), True, (255, 255, 255)), (8, y))
+            y += self.lh
+        if not self.labels:
+            return
+        due = sum(bool(c) for c in conditions[:len(self.labels)])
+        view.blit(self.font.render(self.fit(f"instructions ({due} due now, in yellow):", tw), True, (200, 205, 212)),
+                  (8, y))
+        y += self.lh
+        for i, (text, compact) in enumerate(self.labels):
+            if y + self.lh > h:
+                break
+            is_due = bool(conditions[i]) if i < len(conditions) else False
+            mark = "DUE " if is_due else "      "
+            body = text if self.font.size(mark + text)[0] <= tw else compact
+            colour = DUE if is_due else WAITING
+            view.blit(self.font.render(self.fit(mark + body, tw), True, colour), (8, y))
+            y += self.lh
+
+
+class DriveRenderer:
+    """Draws drive frames: the map above, the text panel below.
+
+    follow: "none" shows the whole network; "ego" keeps the ego centred at ~220 m across, with
+    a minimap of the whole network in the panel; "auto" (the default of `logs render`) shows
+    the whole network when it fits at MIN_FIT px/m or more, else follows the ego."""
+
+    def __init__(self, network_folder: str | Path, size=(800, 800), follow: str = "auto",
+                 tasks: list[dict] | None = None):
         from highway_env.road.graphics import LaneGraphics, WorldSurface
         from highway_env.road.lane import LineType, PolyLaneFixedWidth
         from highway_env.road.road import Road, RoadNetwork
@@ -70,22 +142,28 @@ class DriveRenderer:
         self.pg = pg = _pygame()
         self.net = load_network(network_folder)
         self.size = size
-        self.follow = follow
+        self.panel = _Panel(pg, size, tasks)
+        self.map_size = (size[0], size[1] - self.panel.height)
         xs = [x for pts in self.net.shapes.values() for x, _ in pts]
         ys = [-y for pts in self.net.shapes.values() for _, y in pts]
         margin = 40.0
         self.x0, self.y0 = min(xs) - margin, min(ys) - margin
-        span = max(max(xs) - min(xs), max(ys) - min(ys)) + 2 * margin
-        fit = min(size) / span
+        self.x1, self.y1 = max(xs) + margin, max(ys) + margin
+        span_x, span_y = self.x1 - self.x0, self.y1 - self.y0
+        fit = min(self.map_size[0] / span_x, self.map_size[1] / span_y)
+        if follow == "auto":
+            follow = "none" if fit >= MIN_FIT else "ego"
+        self.follow = follow
+        self.fit = fit
         # [px/m]: the whole network, or about 220 m around the ego
-        self.scale = min(size) / 220.0 if follow == "ego" else fit
+        self.scale = min(self.map_size) / 220.0 if follow == "ego" else fit
         rn = RoadNetwork()
         for e, pts in self.net.shapes.items():
             rn.add_lane(f"{e}:0", f"{e}:1", PolyLaneFixedWidth(
                 [(x, -y) for x, y in pts], width=3.2, line_types=(LineType.CONTINUOUS, LineType.NONE)))
         self.road = Road(rn, vehicles=[], np_random=np.random.default_rng(0))
-        w = int(span * self.scale) + 1
-        self.world = WorldSurface((w, w), 0, pg.Surface((w, w)))
+        ww, wh = int(span_x * self.scale) + 1, int(span_y * self.scale) + 1
+        self.world = WorldSurface((ww, wh), 0, pg.Surface((ww, wh)))
         self.world.scaling = self.scale
         self.world.origin = np.array([self.x0, self.y0])
         self.world.fill(BG)
@@ -95,103 +173,240 @@ class DriveRenderer:
         for pts in self.net.shapes.values():  # junction areas (internal lanes are not drawn)
             for x, y in (pts[0], pts[-1]):
                 pg.draw.circle(self.world, (78, 78, 84), self.world.vec2pix((x, -y)), asphalt)
-        for lanes in rn.graph.values():  # highway-env's lane markings (RoadGraphics would fill)
-            for lane_list in lanes.values():
-                for lane in lane_list:
-                    LaneGraphics.display(lane, self.world)
-        self.font = pg.font.Font(None, 22)
+        if self.scale >= 1.0:  # markings are noise when a lane is a pixel wide
+            for lanes in rn.graph.values():  # highway-env's lane markings (RoadGraphics would fill)
+                for lane_list in lanes.values():
+                    for lane in lane_list:
+                        LaneGraphics.display(lane, self.world)
+        self.font = pg.font.Font(None, int(max(14, min(20, min(size) / 36))) + 2)
+        self.minimap = self._minimap() if self.follow == "ego" else None
+
+    def _minimap(self):
+        """The whole network, small, for the panel's right end (follow=ego)."""
+        pg = self.pg
+        side = max(40, self.panel.height - 10)
+        span = max(self.x1 - self.x0, self.y1 - self.y0)
+        k = side / span
+        surf = pg.Surface((side, side))
+        surf.fill((40, 52, 40))
+        for pts in self.net.shapes.values():
+            pg.draw.lines(surf, (120, 120, 128), False,
+                          [((x - self.x0) * k, (-y - self.y0) * k) for x, y in pts], 1)
+        for b in self.net.buildings.values():
+            pg.draw.rect(surf, b.colour, ((b.xy[0] - self.x0) * k - 2, (-b.xy[1] - self.y0) * k - 2, 5, 5))
+        return surf, k
 
     def frame(self, rec: dict[str, Any]) -> np.ndarray:
         from highway_env.road.graphics import WorldSurface
+
+        pg = self.pg
+        poses = rec.get(topics.POSES, {})
+        truth = rec.get(topics.TRUTH, {})
+        state = truth.get("state", {})
+        skill = rec.get(topics.SKILL, {}).get("skill", "")
+        frame = pg.Surface(self.size)
+        frame.fill(PANEL_BG)
+        view = WorldSurface(self.map_size, 0, pg.Surface(self.map_size))
+        view.scaling = self.scale
+        view.origin = self.view_origin(poses)
+        view.fill(BG)
+        off = (view.origin - np.array([self.x0, self.y0])) * self.scale
+        view.blit(self.world, (-int(round(off[0])), -int(round(off[1]))))  # only the visible window is copied
+        self._vehicles(view, poses)
+        self._buildings(view, state.get("calls", {}))
+        frame.blit(view, (0, 0))
+        cargo = ", ".join(g.replace("goods_", "") for g in state.get("cargo", [])) or "empty"
+        steps = rec.get("steps")
+        header = [f"t={rec.get('t', '?')}{f'/{steps}' if steps else ''}   {rec.get('sim_s', 0):.0f} s simulated   "
+                  f"skill: {skill}   cargo: {cargo}"]
+        mm_w = 0
+        if self.minimap is not None:
+            surf, k = self.minimap
+            mm_w = surf.get_width() + 10
+        self.panel.draw(frame, header, truth.get("conditions", []), self.size[0] - mm_w)
+        if self.minimap is not None:
+            surf, k = self.minimap
+            mm = surf.copy()
+            if poses.get("ego"):
+                pg.draw.circle(mm, EGO, ((poses["ego"][0] - self.x0) * k, (-poses["ego"][1] - self.y0) * k), 3)
+                half = self.map_size[0] / 2 / self.scale * k, self.map_size[1] / 2 / self.scale * k
+                c = ((poses["ego"][0] - self.x0) * k, (-poses["ego"][1] - self.y0) * k)
+                pg.draw.rect(mm, (255, 255, 255), (c[0] - half[0], c[1] - half[1], 2 * half[0], 2 * half[1]), 1)
+            frame.blit(mm, (self.size[0] - surf.get_width() - 5, self.size[1] - self.panel.height + 5))
+        return np.transpose(pg.surfarray.array3d(frame), (1, 0, 2)).copy()
+
+    def view_origin(self, poses: dict) -> np.ndarray:
+        """The world point [m] (y flipped) at the map's top-left corner: the ego centred, or
+        the whole network centred."""
+        if self.follow == "ego" and poses.get("ego"):
+            cx, cy = poses["ego"][0], -poses["ego"][1]
+        else:
+            cx, cy = (self.x0 + self.x1) / 2, (self.y0 + self.y1) / 2
+        return np.array([cx - self.map_size[0] / 2 / self.scale, cy - self.map_size[1] / 2 / self.scale])
+
+    def to_pixel(self, poses: dict, x: float, y: float) -> tuple[int, int]:
+        """Where world point (x, y) [m, SUMO's y up] lands in the frame."""
+        o = self.view_origin(poses)
+        return int((x - o[0]) * self.scale), int((-y - o[1]) * self.scale)
+
+    def _vehicles(self, view, poses: dict) -> None:
         from highway_env.vehicle.graphics import VehicleGraphics
         from highway_env.vehicle.kinematics import Vehicle
 
         pg = self.pg
-        poses = rec.get(topics.POSES, {})
-        state = rec.get(topics.TRUTH, {}).get("state", {})
-        skill = rec.get(topics.SKILL, {}).get("skill", "")
-        view = WorldSurface(self.size, 0, pg.Surface(self.size))
-        view.scaling = self.scale
-        if self.follow == "ego" and poses.get("ego"):
-            ex, ey = poses["ego"][0], -poses["ego"][1]
-            view.origin = np.array([ex - self.size[0] / 2 / self.scale, ey - self.size[1] / 2 / self.scale])
-        else:
-            view.origin = np.array([self.x0, self.y0])
-        view.fill(BG)
-        off = (view.origin - np.array([self.x0, self.y0])) * self.scale
-        view.blit(self.world, (-int(off[0]), -int(off[1])))  # only the visible window is copied
-        calls = state.get("calls", {})
-        r = max(5, int(9 * self.scale))
-        for b in self.net.buildings.values():
-            cx, cy = view.vec2pix((b.xy[0], -b.xy[1]))
-            pg.draw.rect(view, b.colour, (cx - r, cy - r, 2 * r, 2 * r))
-            if calls.get(b.name) == "calling":  # a visible mark while it calls
-                pg.draw.rect(view, (255, 255, 0), (cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8), 3)
-                view.blit(self.font.render("CALL", True, (255, 255, 0)), (cx + r + 6, cy - r))
         drawn = [("", *v[1:]) for v in poses.get("vehicles", [])]
         if poses.get("ego"):
             drawn.append(("ego", *poses["ego"]))
         for vid, x, y, a in drawn:
+            colour = EGO if vid == "ego" else TRAFFIC
+            if self.scale < 1.5:  # a car would be a pixel: a dot instead
+                pg.draw.circle(view, colour, view.vec2pix((x, -y)), 4 if vid == "ego" else 2)
+                continue
             # SUMO: angle clockwise from north, y up; the surface: y down, heading from +x.
             rad = math.radians(a)
             # road=None: no closest-lane search per vehicle (a spline projection on every lane)
             veh = Vehicle(None, np.array([x, -y]), heading=math.atan2(-math.cos(rad), math.sin(rad)))
-            veh.color = EGO if vid == "ego" else TRAFFIC
+            veh.color = colour
             VehicleGraphics.display(veh, view, offscreen=True)
         if poses.get("ego"):  # ring the ego so it stands out at any zoom
             pg.draw.circle(view, EGO, view.vec2pix((poses["ego"][0], -poses["ego"][1])),
                            max(9, int(6 * self.scale)), 2)
-        cargo = ", ".join(g.replace("goods_", "") for g in state.get("cargo", [])) or "empty"
-        lines = [f"t={rec.get('t', '?')}  {rec.get('sim_s', 0):.0f} s sim", f"skill: {skill}",
-                 f"cargo: {cargo}"]
-        pg.draw.rect(view, (0, 0, 0), (0, 0, 300, 22 * len(lines) + 8))
-        for i, text in enumerate(lines):
-            view.blit(self.font.render(text, True, (255, 255, 255)), (8, 6 + 22 * i))
-        return np.transpose(pg.surfarray.array3d(view), (1, 0, 2)).copy()
+
+    def _buildings(self, view, calls: dict) -> None:
+        """Squares in the buildings' colours with their names beside; a yellow frame and CALL
+        while one calls."""
+        pg = self.pg
+        r = max(5, min(14, int(9 * self.scale)))
+        w, h = view.get_size()
+        for b in self.net.buildings.values():
+            cx, cy = view.vec2pix((b.xy[0], -b.xy[1]))
+            if not (-60 < cx < w + 60 and -30 < cy < h + 30):
+                continue
+            calling = calls.get(b.name) == "calling"
+            pg.draw.rect(view, b.colour, (cx - r, cy - r, 2 * r, 2 * r))
+            pg.draw.rect(view, (0, 0, 0), (cx - r, cy - r, 2 * r, 2 * r), 1)
+            if calling:  # a visible mark while it calls
+                pg.draw.rect(view, DUE, (cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8), 3)
+            label = self.font.render(b.name + (" CALL" if calling else ""), True, DUE if calling else (255, 255, 255))
+            lw, lh = label.get_size()
+            x = cx + r + 6 if cx + r + 6 + lw <= w else cx - r - 6 - lw
+            y = min(max(cy - lh // 2, 0), h - lh)
+            pg.draw.rect(view, (0, 0, 0), (x - 2, y - 1, lw + 4, lh + 2))
+            view.blit(label, (x, y))
 
 
 class HomeRenderer:
-    """A floor plan per step: rooms on a grid, furniture, objects and the agent."""
+    """The household floor plan per step: rooms fill the picture on a grid chosen for the
+    frame; in each room one row per piece of furniture (its state and what is on or in it), so
+    no label covers another; the agent (magenta) beside what it stands at; the panel below."""
 
-    def __init__(self, size=(800, 800)):
+    def __init__(self, size=(800, 800), tasks: list[dict] | None = None):
         self.pg = _pygame()
         self.size = size
-        self.font = self.pg.font.Font(None, 20)
-        self.big = self.pg.font.Font(None, 24)
+        self.panel = _Panel(self.pg, size, tasks)
+        self.map_size = (size[0], size[1] - self.panel.height)
+        self._fonts: dict[int, Any] = {}
+
+    def _font(self, px: int):
+        if px not in self._fonts:
+            self._fonts[px] = self.pg.font.Font(None, px)
+        return self._fonts[px]
+
+    @staticmethod
+    def grid(n: int, w: int, h: int) -> tuple[int, int]:
+        """Columns and rows for n rooms in w x h: the largest smallest side of a cell."""
+        best = (1, n)
+        score = -1.0
+        for cols in range(1, n + 1):
+            rows = -(-n // cols)
+            s = min(w / cols, h / rows) - 0.02 * (cols * rows - n) * min(w, h)
+            if s > score:
+                best, score = (cols, rows), s
+        return best
 
     def frame(self, rec: dict[str, Any], layout: dict) -> np.ndarray:
-        from exrap_drive.recording.scene import ROOM, house_positions
-
         pg = self.pg
         view = pg.Surface(self.size)
         view.fill(BG)
-        rooms, furn = house_positions(layout)
-        k = min(self.size) / (3 * (ROOM + 2))  # [px/m]
-        state = rec.get(topics.TRUTH, {}).get("state", {})
-        for r, (x, y) in rooms.items():
-            colour = (90, 90, 120) if r == state.get("agent_room") else (65, 65, 80)
-            pg.draw.rect(view, colour, (int(x * k), int(y * k), int(ROOM * k), int(ROOM * k)))
-            view.blit(self.big.render(r, True, (230, 230, 230)), (int(x * k) + 4, int(y * k) + 4))
-        for f, (x, y) in furn.items():
-            pg.draw.rect(view, (150, 110, 60), (int(x * k) - 10, int(y * k) - 8, 20, 16))
-            view.blit(self.font.render(f, True, (220, 200, 160)), (int(x * k) - 10, int(y * k) + 9))
-        for i, (obj, (_rel, f)) in enumerate(sorted(state.get("place", {}).items())):
-            x, y = furn[f]
-            pg.draw.circle(view, (60, 160, 230), (int(x * k) + 12 + 4 * (i % 3), int(y * k) - 10), 5)
-        x0, y0 = rooms.get(state.get("agent_room", ""), (0, 0))
-        ax, ay = furn.get(state.get("near") or "", (x0 + ROOM / 2, y0 + ROOM / 2))
-        pg.draw.circle(view, EGO, (int(ax * k) - 14, int(ay * k) - 14), 8)
+        truth = rec.get(topics.TRUTH, {})
+        state = truth.get("state", {})
+        rooms = list(layout["rooms"])
+        furn_in: dict[str, list[str]] = {r: [] for r in rooms}
+        for f, r in sorted(layout["furniture_room"].items()):
+            furn_in.setdefault(r, []).append(f)
+        mw, mh = self.map_size
+        cols, rows = self.grid(len(rooms), mw, mh)
+        cw, ch = mw / cols, mh / rows
+        lines = max(len(v) for v in furn_in.values()) + 1
+        px = int(max(11, min(22, (ch - 10) / (lines + 2) - 1, cw / 12)))
+        font, lh = self._font(px + 3), px + 1
+        on: dict[str, list[str]] = {}
+        for obj, (_rel, f) in sorted(state.get("place", {}).items()):
+            on.setdefault(f, []).append(obj)
+        status: dict[str, list[str]] = {}
+        for table in ("power", "door"):
+            for f, v in state.get(table, {}).items():
+                status.setdefault(f, []).append(v)
+        here, near = state.get("agent_room"), state.get("near")
+        self.labels: list[tuple[str, tuple[int, int, int, int]]] = []  # (text, rect) drawn, for tests
+
+        def put(surface, xy):
+            view.blit(surface, xy)
+            self.labels.append(("", (int(xy[0]), int(xy[1]), surface.get_width(), surface.get_height())))
+
+        for i, r in enumerate(rooms):
+            x, y = (i % cols) * cw, (i // cols) * ch
+            rect = (int(x) + 2, int(y) + 2, int(cw) - 4, int(ch) - 4)
+            pg.draw.rect(view, (92, 92, 128) if r == here else (62, 62, 78), rect)
+            if r == here:
+                pg.draw.rect(view, EGO, rect, 2)
+            title = r + ("  (agent here)" if r == here and not near else "")
+            put(font.render(_fit(font, title, rect[2] - 10), True, (240, 240, 240)), (rect[0] + 6, rect[1] + 4))
+            yy = rect[1] + 4 + lh + 2
+            for f in furn_in.get(r, []):
+                if yy + lh > rect[1] + rect[3]:
+                    break
+                sq = max(6, px - 4)
+                fx = rect[0] + 6 + sq + 6  # the agent marker goes left of it
+                if f == near:
+                    pg.draw.circle(view, EGO, (rect[0] + 6 + sq // 2, yy + lh // 2), sq // 2 + 1)
+                pg.draw.rect(view, (150, 110, 60), (fx, yy + (lh - sq) // 2, sq, sq))
+                text = f + (f" ({'/'.join(status[f])})" if f in status else "")
+                label = font.render(_fit(font, text, rect[2] - (fx - rect[0]) - sq - 10), True, (232, 212, 170))
+                put(label, (fx + sq + 5, yy))
+                if f in on:  # what is on or in it: after the label, or on the next row
+                    objs = ", ".join(on[f])
+                    used = fx + sq + 5 + label.get_width()
+                    right = rect[0] + rect[2] - 8
+                    if font.size(": " + objs)[0] <= right - used:
+                        put(font.render(": " + objs, True, (120, 190, 245)), (used, yy))
+                    elif yy + 2 * lh <= rect[1] + rect[3]:
+                        yy += lh
+                        put(font.render(_fit(font, objs, right - fx - sq - 5), True, (120, 190, 245)),
+                            (fx + sq + 5, yy))
+                yy += lh
         skill = rec.get(topics.SKILL, {}).get("skill", "")
         held = state.get("holding") or "nothing"
-        view.blit(self.big.render(f"t={rec.get('t')}  skill: {skill}  holds: {held}", True, (255, 255, 255)),
-                  (8, self.size[1] - 28))
+        steps = rec.get("steps")
+        header = [f"t={rec.get('t')}{f'/{steps}' if steps else ''}   skill: {skill}   holds: {held}"]
+        self.panel.draw(view, header, truth.get("conditions", []))
         return np.transpose(pg.surfarray.array3d(view), (1, 0, 2)).copy()
 
 
-def render_log(path: str | Path, out: str | Path, fps: float = 4.0, size=(800, 800), follow: str = "ego",
-               start: float | None = None, end: float | None = None) -> dict[str, Any]:
-    """Render an episode log to a GIF or MP4 (start/end in simulated seconds, inclusive).
-    Returns figures (frames, seconds per frame)."""
+def _fit(font, text: str, width: int) -> str:
+    if font.size(text)[0] <= width:
+        return text
+    while text and font.size(text + "...")[0] > width:
+        text = text[:-1]
+    return text + "..."
+
+
+def render_log(path: str | Path, out: str | Path, fps: float = 4.0, size=(800, 800), follow: str = "auto",
+               start: float | None = None, end: float | None = None,
+               max_frames: int | None = None) -> dict[str, Any]:
+    """Render an episode log to a GIF or MP4. start/end in simulated seconds, start inclusive
+    and end exclusive (as `logs cat`); at most max_frames frames. Returns figures (frames,
+    seconds per frame)."""
     import time
 
     path, out = Path(path), Path(out)
@@ -199,23 +414,29 @@ def render_log(path: str | Path, out: str | Path, fps: float = 4.0, size=(800, 8
         raise InputError(f"log {path} not found")
     if out.suffix.lower() not in (".gif", ".mp4"):
         raise InputError(f"-o must end in .gif or .mp4, got {out.name!r}")
+    if follow not in ("auto", "ego", "none"):
+        raise InputError(f"--follow must be auto, ego or none, got {follow!r}")
     steps = _Steps(path)
     ts = sorted(t for t, rec in steps.steps.items()
-                if (start is None or rec["sim_s"] >= start) and (end is None or rec["sim_s"] <= end))
+                if (start is None or rec["sim_s"] >= start) and (end is None or rec["sim_s"] < end))
+    if max_frames is not None:
+        ts = ts[:max_frames]
     if not ts:
         raise InputError(f"{path}: no steps to render in the chosen range")
+    tasks = json.loads(steps.meta.get("tasks", "[]") or "[]")
+    n_steps = int(steps.meta.get("steps", 0) or 0) or None
     if steps.env == "drive":
         net = steps.scenario.get("network") or str(Path(__file__).resolve().parents[2] / "networks" / "grid5x5")
         if not Path(net).is_dir():
             raise InputError(f"{path} names network {net}, which is not here; render needs its folder")
-        renderer = DriveRenderer(net, size, follow)
+        renderer = DriveRenderer(net, size, follow, tasks)
         draw = lambda rec: renderer.frame(rec)  # noqa: E731
     else:
         layout = _home_layout(steps)
-        renderer = HomeRenderer(size)
+        renderer = HomeRenderer(size, tasks)
         draw = lambda rec: renderer.frame(rec, layout)  # noqa: E731
     t0 = time.perf_counter()
-    frames = [draw({**steps.steps[t], "t": t}) for t in ts]
+    frames = [draw({**steps.steps[t], "t": t, "steps": n_steps}) for t in ts]
     per_frame = (time.perf_counter() - t0) / len(frames)
     write_animation(frames, out, fps)
     return {"frames": len(frames), "s_per_frame": per_frame, "out": str(out)}

@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 import pickle
+import subprocess
+import sys
+from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import exrap_drive.envs.gym  # noqa: F401 (registration)
+import exrap_drive
+
+gym.register_envs(exrap_drive)
 
 IDS = ["exrap/Home-v0", "exrap/SumoDelivery-v0"]
 KW = {"exrap/Home-v0": {}, "exrap/SumoDelivery-v0": {"traffic_period": 3.0}}
@@ -48,3 +53,33 @@ def test_home_env_pickles():
     env.reset(seed=1)
     clone = pickle.loads(pickle.dumps(env.unwrapped))
     assert clone.skills == env.unwrapped.skills
+
+
+def _fresh(code: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300,
+                          cwd=Path(__file__).resolve().parents[2])
+
+
+def test_import_exrap_drive_registers_the_ids_cheaply():
+    """ale-py / highway-env convention, in a fresh interpreter: the import registers, nothing heavy."""
+    r = _fresh("import sys, gymnasium as g, exrap_drive; g.register_envs(exrap_drive)\n"
+               "from gymnasium.envs.registration import registry\n"
+               "assert 'exrap/Home-v0' in registry and 'exrap/SumoDelivery-v0' in registry\n"
+               "heavy = [m for m in ('torch', 'libsumo', 'sumolib', 'traci', 'sentence_transformers', 'scipy',\n"
+               "                     'exrap_drive.envs.gym', 'exrap_drive.envs.sumo') if m in sys.modules]\n"
+               "assert not heavy, heavy\n"
+               "env = g.make('exrap/Home-v0'); obs, info = env.reset(seed=0); env.step(int(obs['mask'].argmax()))\n"
+               "print('ok', env.spec.id)")
+    assert r.returncode == 0 and "ok exrap/Home-v0" in r.stdout, r.stderr
+
+
+def test_make_with_module_prefix_in_a_fresh_interpreter():
+    r = _fresh("import gymnasium as g\n"
+               "env = g.make('exrap_drive.envs.gym:exrap/Home-v0'); env.reset(seed=1)\n"
+               "print('ok', env.spec.id)")
+    assert r.returncode == 0 and "ok exrap/Home-v0" in r.stdout, r.stderr
+
+
+def test_no_dead_gymnasium_entry_point():
+    text = (Path(__file__).resolve().parents[2] / "pyproject.toml").read_text()
+    assert "gymnasium.envs" not in text  # gymnasium 1.x no longer loads plugin entry points

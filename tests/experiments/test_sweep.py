@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import re
 import json
 import signal
 import subprocess
@@ -34,7 +35,9 @@ def test_compare_end_to_end_and_resume(lexical_scenario, tmp_path):
     s = json.loads((out / "summary.json").read_text())
     cell = next(c for c in s["cells"] if c["agent"] == "saycan" and c["schedule"] == "high")
     assert cell["n"] == 2 and "sr_ci95" in cell and "sr_diff_vs_exrap" in cell
-    assert "| exrap |" in (out / "table.md").read_text() and "**" in (out / "table.md").read_text()
+    assert 0.0 <= cell["sr_ci95_lo"] <= cell["sr_ci95_hi"] <= 1.0
+    table = (out / "table.md").read_text()
+    assert "| exrap |" in table and "over 2 seeds" in table and "intervals are wide" in table
     assert (out / "sr_ps_scale3.png").stat().st_size > 1000 and (out / "exploration.png").is_file()
     assert "medium SR" in r.stdout
     r = _compare(str(lexical_scenario), "--agents", "exrap,saycan,random", "--schedules", "medium,high",
@@ -85,17 +88,49 @@ def test_dask_gives_the_same_rows_as_the_local_pool(lexical_scenario, tmp_path):
     assert outs["local"] == outs["dask"]
 
 
-def test_table_bolds_the_best_non_bound():
+def _rows(srs_by_agent, completed=None):
     rows = []
-    for agent, srs in (("exrap", (0.5, 0.7)), ("saycan", (0.4, 0.5)), ("oracle", (0.9, 0.9))):
+    for agent, srs in srs_by_agent:
         for seed, sr in enumerate(srs):
             rows.append({"agent": agent, "schedule": "high", "scale": "5", "seed": str(seed), "sr": str(sr),
+                         "completed": str(round(10 * sr)), "instances": "10",
                          "ps": "3", "ps_censored": "4", "ps_sim_s": "", "status": "ok"})
-    s = summarize(rows, ["exrap", "saycan", "oracle"], ["high"], [5])
+    return rows
+
+
+def test_table_bolds_the_best_non_bound_only_when_it_is_clear():
+    agents = ["exrap", "saycan", "oracle"]
+    # Two seeds, overlapping intervals: nothing is bolded, and the table says why.
+    s = summarize(_rows((("exrap", (0.5, 0.7)), ("saycan", (0.4, 0.5)), ("oracle", (0.9, 0.9)))), agents,
+                  ["high"], [5])
     table = render_table(s, 5)
-    assert "**60.0%" in table and "| oracle (bound) | 90.0%" in table
+    assert "**" not in table and "intervals are wide" in table and "over 2 seeds" in table
+    assert "| oracle (bound) | 90.0% [" in table and "| exrap | 60.0% [0.0, 100.0] |" in table
     cell = next(c for c in s["cells"] if c["agent"] == "saycan")
     assert cell["sr_diff_vs_exrap"] == pytest.approx(-0.15)
+    # Two seeds whose intervals separate: bolded.
+    s = summarize(_rows((("exrap", (0.9, 0.91)), ("saycan", (0.1, 0.11)))), agents, ["high"], [5])
+    assert "**90.5% [" in render_table(s, 5)
+    # Five seeds: the best mean is bolded, and the warning is gone.
+    s = summarize(_rows((("exrap", (0.5, 0.7, 0.6, 0.6, 0.5)), ("saycan", (0.4, 0.5, 0.4, 0.6, 0.5)))), agents,
+                  ["high"], [5])
+    table = render_table(s, 5)
+    assert "**58.0% [" in table and "intervals are wide" not in table
+
+
+def test_sr_intervals_never_leave_0_100():
+    s = summarize(_rows((("exrap", (0.625, 0.0)), ("saycan", (1.0, 1.0)), ("random", (0.0, 0.0)))),
+                  ["exrap", "saycan", "random"], ["high"], [5])
+    for c in s["cells"]:
+        assert 0.0 <= c["sr_ci95_lo"] <= c["sr_mean"] <= c["sr_ci95_hi"] <= 1.0
+        assert c["sr_ci95_hi"] > c["sr_ci95_lo"]  # seeds that agree still get a Wilson-wide interval
+        if c.get("sr_diff_ci95_lo") is not None:
+            assert -1.0 <= c["sr_diff_ci95_lo"] <= c["sr_diff_ci95_hi"] <= 1.0
+    from exrap_drive.experiments.sweep import paired_differences
+
+    lines = paired_differences(s)
+    assert any(re.fullmatch(r"exrap - saycan at high: -68\.8 points \[-?[\d.]+, -?[\d.]+\] \(2 paired seeds; .*\)",
+                            ln) for ln in lines), lines
 
 
 def test_a_failed_episode_is_recorded_with_its_error(lexical_scenario, tmp_path):

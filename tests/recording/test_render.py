@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -13,7 +14,7 @@ import pytest
 
 from exrap_drive.recording import topics
 from exrap_drive.recording.reader import read_log
-from exrap_drive.recording.render import BG, EGO, DriveRenderer, HomeRenderer, _Steps
+from exrap_drive.recording.render import BG, DUE, EGO, PANEL_BG, DriveRenderer, HomeRenderer, _Steps
 
 ROOT = Path(__file__).resolve().parents[2]
 GRID4 = ROOT / "networks" / "grid4x4"
@@ -45,18 +46,50 @@ def test_drive_frame_shows_roads_and_the_ego_where_the_log_says(drive_log):
     r = DriveRenderer(GRID4, (600, 600), follow="none")
     img = r.frame(rec)
     assert img.shape == (600, 600, 3) and img.std() > 10  # not blank
-    ex, ey, _ = rec[topics.POSES]["ego"]
-    from highway_env.road.graphics import WorldSurface
-
-    ws = WorldSurface((600, 600), 0, r.pg.Surface((600, 600)))
-    ws.scaling, ws.origin = r.scale, np.array([r.x0, r.y0])
-    assert _near(img, ws.vec2pix((ex, -ey)), EGO)
+    poses = rec[topics.POSES]
+    ex, ey, _ = poses["ego"]
+    assert _near(img, r.to_pixel(poses, ex, ey), EGO)
     edge, pts = next(iter(r.net.shapes.items()))
-    mid = ((pts[0][0] + pts[-1][0]) / 2, -(pts[0][1] + pts[-1][1]) / 2)
-    px = ws.vec2pix(mid)
+    mid = ((pts[0][0] + pts[-1][0]) / 2, (pts[0][1] + pts[-1][1]) / 2)
+    px = r.to_pixel(poses, *mid)
     assert tuple(img[px[1], px[0]]) != BG  # a road is drawn where the network has one
-    follow = DriveRenderer(GRID4, (400, 400), follow="ego").frame(rec)
-    assert _near(follow, (200, 200), EGO, 10)  # follow=ego keeps it centred
+    follow = DriveRenderer(GRID4, (400, 400), follow="ego")
+    f = follow.frame(rec)
+    assert _near(f, (200, follow.map_size[1] // 2), EGO, 10)  # follow=ego keeps it centred in the map
+    assert follow.minimap is not None
+
+
+def test_whole_network_by_default_and_nothing_covers_the_map(drive_log):
+    steps = _Steps(drive_log)
+    rec = {**steps.steps[3], "t": 3}
+    r = DriveRenderer(GRID4, (480, 480), tasks=json.loads(steps.meta["tasks"]))
+    assert r.follow == "none" and r.map_size[1] < 480  # auto: the whole network fits; panel below
+    img = r.frame(rec)
+    poses = rec[topics.POSES]
+    for b in r.net.buildings.values():  # every building square is visible, none under the overlay
+        x, y = r.to_pixel(poses, *b.xy)
+        assert 0 <= x < 480 and 0 <= y < r.map_size[1], b.name
+        assert tuple(img[y, x]) == tuple(b.colour), b.name
+    panel = img[r.map_size[1] + 2:]
+    assert (np.abs(panel.astype(int) - np.array(PANEL_BG)).sum(axis=2) < 10).mean() > 0.6
+    due = (np.abs(panel.astype(int) - np.array(DUE)).sum(axis=2) < 60).any()
+    assert due == any(rec[topics.TRUTH]["conditions"])  # due instructions are shown in yellow
+
+
+def test_render_end_is_exclusive_like_cat(drive_log, tmp_path):
+    steps = _Steps(drive_log)
+    times = sorted(rec["sim_s"] for rec in steps.steps.values())
+    start, end = times[2], times[5]
+    r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "logs", "cat", str(drive_log), "--topics",
+                        "/agent/skill", "--start", str(start), "--end", str(end), "--format", "ndjson"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    n_cat = len(r.stdout.splitlines())
+    from exrap_drive.recording.render import render_log
+
+    got = render_log(drive_log, tmp_path / "x.gif", 4, (200, 200), start=start, end=end)
+    assert got["frames"] == n_cat == 3
+    assert render_log(drive_log, tmp_path / "y.gif", 4, (200, 200), max_frames=2)["frames"] == 2
 
 
 def test_run_render_writes_compressed_images(drive_log):
@@ -96,5 +129,19 @@ def test_home_floor_plan(lexical_scenario, tmp_path):
     steps = _Steps(tmp_path / "h.mcap")
     from exrap_drive.recording.render import _home_layout
 
-    img = HomeRenderer((400, 400)).frame({**steps.steps[3], "t": 3}, _home_layout(steps))
-    assert img.std() > 10 and (np.abs(img.astype(int) - np.array(EGO)).sum(axis=2) < 60).any()
+    layout = _home_layout(steps)
+    for size in ((400, 400), (800, 800), (640, 360)):
+        h = HomeRenderer(size, json.loads(steps.meta["tasks"]))
+        img = h.frame({**steps.steps[3], "t": 3}, layout)
+        assert img.shape == (size[1], size[0], 3)
+        assert img.std() > 10 and (np.abs(img.astype(int) - np.array(EGO)).sum(axis=2) < 60).any()
+        rects = [r for _, r in h.labels]
+        assert len(rects) >= len(layout["rooms"]) + len(layout["furniture_room"]) - 2
+        for i, a in enumerate(rects):  # no label covers another, and all are inside the picture
+            assert a[0] >= 0 and a[1] >= 0 and a[0] + a[2] <= size[0] and a[1] + a[3] <= h.map_size[1]
+            for b in rects[i + 1:]:
+                assert (a[0] + a[2] <= b[0] or b[0] + b[2] <= a[0] or a[1] + a[3] <= b[1]
+                        or b[1] + b[3] <= a[1]), (a, b)
+        # no wasted area: the rooms fill the picture above the panel (ground shows only between rooms)
+        plan = img[: h.map_size[1]]
+        assert (np.abs(plan.astype(int) - np.array(BG)).sum(axis=2) < 10).mean() < 0.06
