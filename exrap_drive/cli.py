@@ -29,8 +29,14 @@ def _default_out(scenario_path: Path, name: str) -> Path:
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
-                                                summarize, write_json)  # noqa: F401
+    from exrap_drive.experiments.runner import (
+        fmt,
+        prepare,
+        progress_printer,
+        run_episode,
+        summarize,  # noqa: F401
+        write_json,
+    )
     from exrap_drive.experiments.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
@@ -105,12 +111,11 @@ def cmd_run(args: argparse.Namespace) -> int:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    from exrap_drive.agents import REGISTRY
-    from exrap_drive.experiments.runner import prepare
-    from exrap_drive.experiments.scenario import load_scenario
     import shlex
 
-    from exrap_drive.experiments.runner import METRICS_LEGEND
+    from exrap_drive.agents import REGISTRY
+    from exrap_drive.experiments.runner import METRICS_LEGEND, prepare
+    from exrap_drive.experiments.scenario import load_scenario
     from exrap_drive.experiments.sweep import compare, paired_differences, render_table
 
     sc = load_scenario(args.scenario)

@@ -19,7 +19,13 @@ from pathlib import Path
 from typing import Any
 
 from exrap_drive.errors import InputError
-from exrap_drive.experiments.stats import FEW_SEEDS, SR_INTERVAL, interval95, separated, sr_interval95
+from exrap_drive.experiments.stats import (
+    FEW_SEEDS,
+    SR_INTERVAL,
+    interval95,
+    separated,
+    sr_interval95,
+)
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
            "completed", "sim_s", "wall_s", "mcap", "status", "error"]
@@ -386,8 +392,8 @@ def _schedule_label(name: str, spec: dict | None) -> str:
     if not spec:
         return name
     if spec.get("period"):
-        return f"{name}\n(toggle every {spec['period']} steps)"
-    return f"{name}\n(toggle rate {spec['rate']:g}/step)"
+        return f"{name}\n(every {spec['period']})"
+    return f"{name}\n(p={spec['rate']:g}/step)"
 
 
 def _seed_text(seeds: list[int]) -> str:
@@ -454,7 +460,7 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
         for ax, title in zip(axes, ("success rate (SR)", "pending steps (PS)")):
             ax.set_xticks(range(len(schedules)), [_schedule_label(s, specs.get(s)) for s in schedules])
             ax.set_xlim(-0.6, len(schedules) - 0.4)
-            ax.set_xlabel("non-stationarity schedule (left to right as given)")
+            ax.set_xlabel("non-stationarity schedule (a condition toggled every N skill steps)")
             ax.set_title(title)
             ax.grid(alpha=0.3)
         fig.legend(handles=handles, labels=[h.get_label() for h in handles], loc="outside right center",

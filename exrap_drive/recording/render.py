@@ -214,6 +214,7 @@ class DriveRenderer:
         view.blit(self.world, (-int(round(off[0])), -int(round(off[1]))))  # only the visible window is copied
         self._vehicles(view, poses)
         self._buildings(view, state.get("calls", {}))
+        self._ego_ring(view, poses)
         frame.blit(view, (0, 0))
         cargo = ", ".join(g.replace("goods_", "") for g in state.get("cargo", [])) or "empty"
         steps = rec.get("steps")
@@ -268,9 +269,14 @@ class DriveRenderer:
             veh = Vehicle(None, np.array([x, -y]), heading=math.atan2(-math.cos(rad), math.sin(rad)))
             veh.color = colour
             VehicleGraphics.display(veh, view, offscreen=True)
-        if poses.get("ego"):  # ring the ego so it stands out at any zoom
-            pg.draw.circle(view, EGO, view.vec2pix((poses["ego"][0], -poses["ego"][1])),
-                           max(9, int(6 * self.scale)), 2)
+
+    def _ego_ring(self, view, poses: dict) -> None:
+        """Ring the ego so it stands out at any zoom (drawn last: no label covers it)."""
+        if poses.get("ego"):
+            c = view.vec2pix((poses["ego"][0], -poses["ego"][1]))
+            if self.scale < 1.5:
+                self.pg.draw.circle(view, EGO, c, 4)
+            self.pg.draw.circle(view, EGO, c, max(9, int(6 * self.scale)), 2)
 
     def _buildings(self, view, calls: dict) -> None:
         """Squares in the buildings' colours with their names beside; a yellow frame and CALL
@@ -284,7 +290,7 @@ class DriveRenderer:
                 continue
             calling = calls.get(b.name) == "calling"
             pg.draw.rect(view, b.colour, (cx - r, cy - r, 2 * r, 2 * r))
-            pg.draw.rect(view, (0, 0, 0), (cx - r, cy - r, 2 * r, 2 * r), 1)
+            pg.draw.rect(view, (235, 235, 235), (cx - r, cy - r, 2 * r, 2 * r), 1)  # shows a black building
             if calling:  # a visible mark while it calls
                 pg.draw.rect(view, DUE, (cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8), 3)
             label = self.font.render(b.name + (" CALL" if calling else ""), True, DUE if calling else (255, 255, 255))
