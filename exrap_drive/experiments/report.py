@@ -20,9 +20,9 @@ from typing import Any
 
 from exrap_drive.errors import InputError
 
-GIF_SIZE = (360, 360)
+GIF_SIZE = (320, 320)
 GIF_FPS = 3.0
-GIF_MAX_FRAMES = 40
+GIF_MAX_FRAMES = 30
 
 CSS = """
 body { font-family: -apple-system, 'Segoe UI', Helvetica, Arial, sans-serif; margin: 0 auto; max-width: 1320px;
@@ -40,7 +40,7 @@ tr.bound td { color: #5b6470; font-style: italic; }
 .note { color: #4a5562; font-size: 0.92em; } .warn { color: #8a4b00; font-weight: 600; }
 figure { margin: 10px 0 22px; } figure img { max-width: 100%; border: 1px solid #d4d9df; background: white; }
 figcaption { color: #4a5562; font-size: 0.9em; margin-top: 4px; }
-.films { display: flex; flex-wrap: wrap; gap: 14px; } .films figure { margin: 0; width: 370px; }
+.films { display: flex; flex-wrap: wrap; gap: 14px; } .films figure { margin: 0; width: 330px; }
 ul.diffs li { font-family: Menlo, Consolas, 'DejaVu Sans Mono', monospace; font-size: 0.9em; margin: 2px 0; }
 .better { color: #0b6b2f; } .worse { color: #a3261b; }
 """
@@ -225,8 +225,10 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
                          f"SR {_pct(r.get('sr'))}; <a href='{_e(mcap)}'>{_e(Path(mcap).name)}</a></figcaption></figure>")
         parts.append("</div>")
     else:
-        parts.append("<p class='note'>" + ("No films: none could be drawn." if gifs_wanted else
-                                           "No films (made with --no-gifs).") + "</p>")
+        why = ("none could be drawn" if gifs_wanted else
+               "the sweep was interrupted; <code>exrap-drive report DIR</code> draws them" if summary.get("interrupted")
+               else "made with --no-gifs")
+        parts.append(f"<p class='note'>No films: {why}.</p>")
     parts.append("<h2>Episodes and their MCAP files</h2>")
     parts.append("<p class='note'>Each link is the episode's recording (open it in Foxglove, or "
                  "<code>exrap-drive logs info FILE</code>); paths are relative to this folder.</p>")

@@ -223,7 +223,7 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         print("matplotlib is not installed: no PNGs (pip install matplotlib)", file=sys.stderr)
     from exrap_drive.experiments.report import write_report
 
-    write_report(out, summary, rows, gifs=gifs, quiet=quiet)
+    write_report(out, summary, rows, gifs=gifs and finished, quiet=quiet)  # interrupted: no films, be quick
     return summary
 
 
@@ -409,7 +409,7 @@ def _title_name(summary: dict) -> str:
     info = summary.get("scenario_info") or {}
     name = info.get("name") or Path(summary.get("scenario", "")).stem or "compare"
     env = info.get("env")
-    return f"{name} ({env})" if env else name
+    return f"{name} ({env})" if env and env != name else name
 
 
 def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Path]:
@@ -456,7 +456,16 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
         axes[0].set_ylabel("SR [% of task instances completed]  (higher is better)")
         axes[0].set_ylim(-2, 102)
         axes[1].set_ylabel("PS [skill steps from onset to completion]  (lower is better)")
-        axes[1].set_ylim(bottom=0)
+        # A bound's huge PS interval (random: two completions) must not squash the others.
+        ps = [c for c in cells.values() if c["ps_mean"] is not None]
+        top = max([c["ps_mean"] for c in ps] + [c["ps_ci95_hi"] for c in ps
+                                                if c["ps_ci95_hi"] is not None and c["agent"] not in BOUNDS],
+                  default=1.0) * 1.12
+        axes[1].set_ylim(0, top)
+        cut = sorted({c["agent"] for c in ps if (c["ps_ci95_hi"] or 0) > top})
+        if cut:
+            axes[1].text(0.99, 0.98, "interval runs past the top: " + ", ".join(cut), transform=axes[1].transAxes,
+                         ha="right", va="top", fontsize=8, color="#555555")
         for ax, title in zip(axes, ("success rate (SR)", "pending steps (PS)")):
             ax.set_xticks(range(len(schedules)), [_schedule_label(s, specs.get(s)) for s in schedules])
             ax.set_xlim(-0.6, len(schedules) - 0.4)

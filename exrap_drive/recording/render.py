@@ -63,21 +63,26 @@ DUE = (255, 214, 40)
 WAITING = (150, 156, 165)
 
 
-def task_labels(tasks: list[dict]) -> list[tuple[str, str]]:
-    """(instruction, compact form) per task: "orange is calling -> goods_orange at purple"."""
-    out = []
-    for t in tasks:
+def task_labels(tasks: list[dict]) -> list[tuple[str, str, list[int]]]:
+    """Per instruction: (its text, a compact form "if orange is calling -> goods_orange at
+    purple", the indices of its tasks); one line even where an instruction has several tasks."""
+    out: dict[str, tuple[str, str, list[int]]] = {}
+    for i, t in enumerate(tasks):
         s, r, v, neg = (list(t.get("condition", [])) + ["", "", "", False])[:4]
         cond = f"{s} {'not ' if neg else ''}{r} {v}"
         goal = ", ".join(f"{g[0]}{' not' if len(g) > 3 and g[3] else ''} {g[1]} {g[2]}" for g in t.get("goal", []))
-        out.append((t.get("instruction", ""), f"if {cond} -> {goal}"))
-    return out
+        text = t.get("instruction", "")
+        if text in out:
+            out[text][2].append(i)
+        else:
+            out[text] = (text, f"if {cond} -> {goal}", [i])
+    return list(out.values())
 
 
 class _Panel:
     """The text panel below the picture: step, skill, what is carried or held, and the active
-    instructions with which are due (their condition holds in the world now). It never covers
-    the picture: the picture gets the rest of the frame."""
+    instructions with which are due (a condition of theirs holds in the world now). It never
+    covers the picture: the picture gets the rest of the frame."""
 
     def __init__(self, pg, size, tasks: list[dict] | None, extra_lines: int = 1):
         self.pg = pg
@@ -90,11 +95,7 @@ class _Panel:
         self.height = min(int(size[1] * 0.45), 8 + n * self.lh)
 
     def fit(self, text: str, width: int) -> str:
-        if self.font.size(text)[0] <= width:
-            return text
-        while text and self.font.size(text + "...")[0] > width:
-            text = text[:-1]
-        return text + "..."
+        return _fit(self.font, text, width)
 
     def draw(self, view, header: list[str], conditions: list[bool], text_width: int | None = None) -> None:
         pg = self.pg
@@ -109,19 +110,21 @@ class _Panel:
             y += self.lh
         if not self.labels:
             return
-        due = sum(bool(c) for c in conditions[:len(self.labels)])
-        view.blit(self.font.render(self.fit(f"instructions ({due} due now, in yellow):", tw), True, (200, 205, 212)),
-                  (8, y))
+        due = [any(i < len(conditions) and conditions[i] for i in idx) for _t, _c, idx in self.labels]
+        view.blit(self.font.render(self.fit(f"instructions ({sum(due)} of {len(due)} due now, in yellow):", tw),
+                                   True, (200, 205, 212)), (8, y))
         y += self.lh
-        for i, (text, compact) in enumerate(self.labels):
-            if y + self.lh > h:
-                break
-            is_due = bool(conditions[i]) if i < len(conditions) else False
+        room = max(0, (h - y) // self.lh)
+        shown = len(self.labels) if room >= len(self.labels) else max(0, room - 1)
+        for (text, compact, _idx), is_due in zip(self.labels[:shown], due[:shown]):
             mark = "DUE " if is_due else "      "
             body = text if self.font.size(mark + text)[0] <= tw else compact
-            colour = DUE if is_due else WAITING
-            view.blit(self.font.render(self.fit(mark + body, tw), True, colour), (8, y))
+            view.blit(self.font.render(self.fit(mark + body, tw), True, DUE if is_due else WAITING), (8, y))
             y += self.lh
+        if shown < len(self.labels):
+            rest = due[shown:]
+            view.blit(self.font.render(self.fit(f"... and {len(rest)} more ({sum(rest)} due)", tw), True,
+                                       DUE if any(rest) else WAITING), (8, y))
 
 
 class DriveRenderer:
@@ -279,11 +282,14 @@ class DriveRenderer:
             self.pg.draw.circle(view, EGO, c, max(9, int(6 * self.scale)), 2)
 
     def _buildings(self, view, calls: dict) -> None:
-        """Squares in the buildings' colours with their names beside; a yellow frame and CALL
+        """Squares in the buildings' colours with their names beside (right, left, above or
+        below: the first place that covers no other square or name); a yellow frame and CALL
         while one calls."""
         pg = self.pg
         r = max(5, min(14, int(9 * self.scale)))
         w, h = view.get_size()
+        placed = []
+        todo = []
         for b in self.net.buildings.values():
             cx, cy = view.vec2pix((b.xy[0], -b.xy[1]))
             if not (-60 < cx < w + 60 and -30 < cy < h + 30):
@@ -293,12 +299,20 @@ class DriveRenderer:
             pg.draw.rect(view, (235, 235, 235), (cx - r, cy - r, 2 * r, 2 * r), 1)  # shows a black building
             if calling:  # a visible mark while it calls
                 pg.draw.rect(view, DUE, (cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8), 3)
+            placed.append(pg.Rect(cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8))
+            todo.append((b, cx, cy, calling))
+        for b, cx, cy, calling in todo:
             label = self.font.render(b.name + (" CALL" if calling else ""), True, DUE if calling else (255, 255, 255))
             lw, lh = label.get_size()
-            x = cx + r + 6 if cx + r + 6 + lw <= w else cx - r - 6 - lw
-            y = min(max(cy - lh // 2, 0), h - lh)
-            pg.draw.rect(view, (0, 0, 0), (x - 2, y - 1, lw + 4, lh + 2))
-            view.blit(label, (x, y))
+            spots = [(cx + r + 6, cy - lh // 2), (cx - r - 6 - lw, cy - lh // 2), (cx - lw // 2, cy - r - 6 - lh),
+                     (cx - lw // 2, cy + r + 6)]
+            rects = [pg.Rect(min(max(x, 0), w - lw), min(max(y, 0), h - lh), lw, lh).inflate(4, 2) for x, y in spots]
+            own = pg.Rect(cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8)
+            free = [rc for rc in rects if rc.collidelist([p for p in placed if p != own]) < 0]
+            rc = (free or rects)[0]
+            placed.append(rc)
+            pg.draw.rect(view, (0, 0, 0), rc)
+            view.blit(label, (rc.x + 2, rc.y + 1))
 
 
 class HomeRenderer:
