@@ -24,9 +24,10 @@ if __name__ == "__main__":
         rc.env.close()
         for follow in ("ego", "none"):
             for suffix in (".gif", ".mp4"):
-                t0 = time.perf_counter()
+                t0, c0 = time.perf_counter(), time.process_time()
                 r = render_log(log, Path(d) / f"film{suffix}", size=(800, 800), follow=follow)
-                total = time.perf_counter() - t0
+                total, cpu = time.perf_counter() - t0, time.process_time() - c0
                 size = (Path(d) / f"film{suffix}").stat().st_size / 1e6
+                # CPU time as well as wall: on a shared machine only the CPU time is comparable
                 print(f"follow={follow:<4} {suffix}: {r['frames']} frames, {1e3 * r['s_per_frame']:.1f} ms "
-                      f"per frame drawn, {total:.1f} s in all with encoding, {size:.2f} MB")
+                      f"per frame drawn, {total:.1f} s in all with encoding ({cpu:.1f} s CPU), {size:.2f} MB")
