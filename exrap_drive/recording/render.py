@@ -383,7 +383,10 @@ class HomeRenderer:
             title = r + ("  (agent here)" if r == here and not near else "")
             put(font.render(_fit(font, title, rect[2] - 10), True, (240, 240, 240)), (rect[0] + 6, rect[1] + 4))
             yy = rect[1] + 4 + lh + 2
-            for f in furn_in.get(r, []):
+            furniture = furn_in.get(r, [])
+            # rows left for objects on a row of their own, so that every piece of furniture shows
+            spare = max(0, (rect[1] + rect[3] - yy) // lh - len(furniture))
+            for f in furniture:
                 if yy + lh > rect[1] + rect[3]:
                     break
                 sq = max(6, px - 4)
@@ -400,7 +403,10 @@ class HomeRenderer:
                     right = rect[0] + rect[2] - 8
                     if font.size(": " + objs)[0] <= right - used:
                         put(font.render(": " + objs, True, (120, 190, 245)), (used, yy))
-                    elif yy + 2 * lh <= rect[1] + rect[3]:
+                    elif spare == 0 and right - used > 30:  # no row to spare: as much as fits
+                        put(font.render(_fit(font, ": " + objs, right - used), True, (120, 190, 245)), (used, yy))
+                    elif spare > 0:
+                        spare -= 1
                         yy += lh
                         put(font.render(_fit(font, objs, right - fx - sq - 5), True, (120, 190, 245)),
                             (fx + sq + 5, yy))
