@@ -235,3 +235,18 @@ def test_a_delivery_is_not_a_change_of_the_world():
     s = DriveState("B1C1", before=("blue",), cargo=frozenset({"goods_green"}))
     assert model.affected(s, "unload") == {"blue", "green"}  # green's call is served by it
     assert model.affected(s, "go_straight") == set()
+
+
+@pytest.mark.slow
+def test_an_episode_on_the_irregular_network_runs_and_covers_edges(tmp_path):
+    """Dead ends, two lanes, guessed lights: a short exrap episode runs, turns around where it
+    must, and summary.json reports the edges it drove."""
+    import json
+
+    sc = tmp_path / "irr.toml"
+    sc.write_text(f'env = "drive"\nnetwork = "{IRREGULAR}"\nscale = 3\nsteps = 25\nretriever = "lexical"\n'
+                  "[traffic]\nperiod = 3.0\nhorizon_s = 3000\n")
+    r = _cli("run", str(sc), "--seed", "0", "--out", str(tmp_path / "o"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    ep = json.loads((tmp_path / "o" / "summary.json").read_text())["episodes"][0]
+    assert ep["places_total"] == 149 and 5 <= ep["places_visited"] <= 26
