@@ -50,7 +50,8 @@ def speed(seeds: int = 3) -> None:
         wall = time.perf_counter() - t0
         n = r["steps"]
         print(f"seed {seed}: {n} skills in {wall:.2f} s wall ({r['sim_s']:.0f} s simulated); "
-              f"per skill: SUMO {1e3 * r['env_s'] / n:.1f} ms, agent {1e3 * r['agent_s'] / n:.1f} ms")
+              f"per skill: SUMO {1e3 * r['env_s'] / n:.1f} ms, agent {1e3 * r['agent_s'] / n:.1f} ms (mean); "
+              f"median SUMO {r['env_ms_median']:.1f} ms, agent {r['agent_ms_median']:.1f} ms")
     rc.env.close()
 
 
