@@ -30,3 +30,7 @@ class NetworkError(InputError):
 
 class RecordingError(ExrapError):
     """An MCAP file that cannot be read or written."""
+
+
+class OutputError(ExrapError):
+    """A file that cannot be written (disk full, permissions). The CLI exits 1 with one line."""

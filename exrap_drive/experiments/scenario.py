@@ -9,14 +9,12 @@ from typing import Any
 
 from exrap_drive.core.config import ExrapConfig
 from exrap_drive.errors import InputError, ScenarioError
+from exrap_drive.experiments import schema
 from exrap_drive.experiments.schedules import Schedule, builtin_schedules
 
 ENVS = ("home", "drive")
 PROFILES = ("virtualhome", "alfred")
 RETRIEVERS = ("minilm", "lexical")
-
-_KEYS = {"env", "profile", "instructions", "scale", "steps", "seeds", "agent", "schedule",
-         "retriever", "schedules", "agent_config", "network", "traffic", "name", "description"}
 
 
 @dataclass(frozen=True)
@@ -64,14 +62,6 @@ class Scenario:
         }
 
 
-def _need(data: dict, key: str, kind: type | tuple, where: str):
-    value = data[key]
-    if not isinstance(value, kind) or isinstance(value, bool) and kind is int:
-        names = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
-        raise ScenarioError(f"{where}: field {key!r} must be {names}, got {value!r}")
-    return value
-
-
 def load_scenario(path: str | Path) -> Scenario:
     """Read and check a scenario file. Raises ScenarioError naming the file and field."""
     path = Path(path)
@@ -83,69 +73,48 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: malformed TOML: {exc}") from exc
     except (OSError, UnicodeDecodeError) as exc:
         raise ScenarioError(f"{path}: unreadable: {exc}") from exc
+    except RecursionError:
+        raise ScenarioError(f"{path}: malformed TOML: nested too deeply") from None
     return scenario_from_mapping(data, path)
 
 
 def scenario_from_mapping(data: dict[str, Any], path: Path | None = None) -> Scenario:
+    """Check `data` against the schema (experiments/schema.py) and resolve it."""
     where = str(path) if path else "scenario"
-    unknown = sorted(set(data) - _KEYS)
-    if unknown:
-        raise ScenarioError(f"{where}: unknown field(s) {unknown}; accepted: {sorted(_KEYS)}")
-    if "env" not in data:
-        raise ScenarioError(f"{where}: field 'env' is required ({' or '.join(ENVS)})")
-    env = _need(data, "env", str, where)
-    if env not in ENVS:
-        raise ScenarioError(f"{where}: field 'env' must be one of {ENVS}, got {env!r}")
+    try:
+        spec, config = schema.validate(data)
+    except schema.SchemaError as exc:
+        raise ScenarioError(f"{where}: {exc}") from None
+    env = spec.env
+    given = spec.model_fields_set
     kw: dict[str, Any] = {"path": path, "env": env}
-    if "profile" in data:
-        kw["profile"] = _need(data, "profile", str, where)
-        if kw["profile"] not in PROFILES:
-            raise ScenarioError(f"{where}: field 'profile' must be one of {PROFILES}, got {kw['profile']!r}")
-    for key in ("scale", "steps", "seeds"):
-        if key in data:
-            kw[key] = _need(data, key, int, where)
-            if kw[key] < 1:
-                raise ScenarioError(f"{where}: field {key!r} must be >= 1, got {kw[key]}")
-    for key in ("agent", "schedule", "retriever", "name"):
-        if key in data:
-            kw[key] = _need(data, key, str, where)
-    if kw.get("retriever", "minilm") not in RETRIEVERS:
-        raise ScenarioError(f"{where}: field 'retriever' must be one of {RETRIEVERS}")
-    instr = data.get("instructions", env if env == "drive" else kw.get("profile", "virtualhome"))
+    for key in ("profile", "scale", "steps", "seeds", "agent", "schedule", "retriever", "name"):
+        if key in given:
+            kw[key] = getattr(spec, key)
+    instr = spec.instructions if spec.instructions is not None else (
+        env if env == "drive" else kw.get("profile", "virtualhome"))
     if isinstance(instr, str):
         kw["instruction_set"] = instr
         kw["instructions"] = _builtin_instructions(instr, env, where)
-    elif isinstance(instr, list) and instr and all(isinstance(s, str) and s.strip() for s in instr):
-        kw["instructions"] = tuple(instr)
     else:
-        raise ScenarioError(f"{where}: field 'instructions' must be a built-in set's name or a"
-                            " non-empty list of sentences")
+        kw["instructions"] = tuple(instr)
     schedules = builtin_schedules()
-    raw = data.get("schedules", {})
-    if not isinstance(raw, dict):
-        raise ScenarioError(f"{where}: [schedules] must be a table of tables")
-    for name, spec in raw.items():
-        if not isinstance(spec, dict) or set(spec) - {"period", "rate"}:
-            raise ScenarioError(f"{where}: [schedules.{name}] takes 'period' or 'rate' only")
+    for name, sp in spec.schedules.items():
         try:
-            schedules[name] = Schedule(name, spec.get("period"), spec.get("rate"))
+            schedules[name] = Schedule(name, sp.period, sp.rate)
         except InputError as exc:
             raise ScenarioError(f"{where}: {exc}") from exc
     kw["schedules"] = schedules
-    if "agent_config" in data:
-        if not isinstance(data["agent_config"], dict):
-            raise ScenarioError(f"{where}: [agent_config] must be a table")
+    if config:
         try:
-            kw["agent_config"] = ExrapConfig.from_mapping(data["agent_config"], f"{where}: [agent_config]")
-        except (InputError, TypeError) as exc:
-            raise ScenarioError(str(exc)) from exc
-    if "network" in data:
-        net = Path(_need(data, "network", str, where))
+            kw["agent_config"] = ExrapConfig(**config)
+        except InputError as exc:
+            raise ScenarioError(f"{where}: [agent_config]: {exc}") from exc
+    if spec.network is not None:
+        net = Path(spec.network)
         kw["network"] = net if net.is_absolute() or path is None else (path.parent / net).resolve()
-    if "traffic" in data:
-        if not isinstance(data["traffic"], dict):
-            raise ScenarioError(f"{where}: [traffic] must be a table")
-        kw["traffic"] = dict(data["traffic"])
+    if spec.traffic is not None:
+        kw["traffic"] = dict(data["traffic"])  # as given: the resolved scenario records it so
     return Scenario(**kw)
 
 
