@@ -3,14 +3,20 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import hashlib
+import json
+import math
 import os
+import re
+import signal
 import sys
 import threading
 import time
 import traceback
 from pathlib import Path
 
-from exrap_drive.errors import InputError, RecordingError
+from exrap_drive.errors import ExrapError, InputError, OutputError, RecordingError
 
 
 def _default_out(scenario_path: Path, name: str) -> Path:
@@ -20,44 +26,172 @@ def _default_out(scenario_path: Path, name: str) -> Path:
     return root / "logs" / name
 
 
+def _safe(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", text).strip("_.") or "x"
+
+
+def _lm_tag(lm: str, interpreter: str | None) -> str:
+    """A file-name part for a reasoner: its kind, the model's last name and a short hash."""
+    from exrap_drive.reasoners import parse_lm, redact_lm
+
+    s = parse_lm(lm)
+    if s["kind"] == "embedded" and not interpreter:
+        return ""
+    tag = {"embedded": "embedded", "smollm2": "smollm2"}.get(s["kind"])
+    if tag is None:
+        tail = Path(s["model"].rstrip("/")).name or s["model"]
+        digest = hashlib.sha256(redact_lm(lm).encode()).hexdigest()[:6]
+        tag = f"{s['kind']}-{_safe(tail)[:24]}-{digest}"
+    return tag + (f"-{interpreter}" if interpreter else "")
+
+
+def run_folder_name(stem: str, agent: str, schedule: str, steps: int | None, seed: int | None,
+                    seeds: int | None, lm: str = "embedded", interpreter: str | None = None) -> str:
+    """`<scenario>-<agent>-<schedule>`, then what differs from the scenario's own run: steps,
+    seed(s), reasoner. Runs that differ in any of them never share a default folder."""
+    name = f"{_safe(stem)}-{agent}-{schedule}"
+    if steps is not None:
+        name += f"-steps{steps}"
+    if seed is not None:
+        name += f"-seed{seed}"
+    elif seeds is not None:
+        name += f"-seeds{seeds}"
+    tag = _lm_tag(lm, interpreter)
+    return name + (f"-{tag}" if tag else "")
+
+
+def _count(value: int | None, flag: str, lo: int, hi: int) -> int | None:
+    if value is not None and not lo <= value <= hi:
+        raise InputError(f"{flag} must be in {lo}..{hi}, got {value}")
+    return value
+
+
+def _name_flag(value: str | None, flag: str) -> str | None:
+    if value is not None and not re.fullmatch(r"[A-Za-z0-9_.-]+", value):
+        raise InputError(f"{flag} must be a name (letters, digits, '_', '.', '-'), got {value!r}")
+    return value
+
+
+def _names(value: str, flag: str) -> list[str]:
+    names = list(dict.fromkeys(x.strip() for x in value.split(",") if x.strip()))
+    if not names:
+        raise InputError(f"{flag} must name at least one, got {value!r}")
+    for n in names:
+        _name_flag(n, flag)
+    return names
+
+
+def check_gui() -> None:
+    """sumo-gui needs its binary and a display that answers: refuse at once, not after TraCI's
+    75 s of retries."""
+    from exrap_drive.envs.sumo.network import sumo_home
+
+    binary = Path(sumo_home()) / "bin" / "sumo-gui"
+    if not binary.is_file():
+        raise InputError(f"--gui needs sumo-gui, which is not at {binary}")
+    display = os.environ.get("DISPLAY", "")
+    if not display:
+        if os.environ.get("WAYLAND_DISPLAY"):
+            return
+        raise InputError("--gui needs a display, and DISPLAY is not set; run without --gui (headless libsumo)")
+    if not _display_answers(display):
+        raise InputError(f"--gui: the X display {display!r} does not answer; run without --gui (headless libsumo)")
+
+
+def _display_answers(display: str, timeout_s: float = 1.0) -> bool:
+    import socket
+
+    m = re.fullmatch(r"(?:(.*?)/)?([^:]*):(\d+)(?:\.\d+)?", display)
+    if not m:
+        return False
+    host, number = m.group(2), int(m.group(3))
+    targets = []
+    if host in ("", "unix"):
+        path = f"/tmp/.X11-unix/X{number}"
+        targets += [(socket.AF_UNIX, path), (socket.AF_UNIX, "\0" + path)]
+    else:
+        targets.append((socket.AF_INET, (host, 6000 + number)))
+    for family, addr in targets:
+        try:
+            with socket.socket(family, socket.SOCK_STREAM) as sock:
+                sock.settimeout(timeout_s)
+                sock.connect(addr)
+                return True
+        except OSError:
+            continue
+    return False
+
+
 def cmd_run(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
     from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
                                                 summarize, write_json)
     from exrap_drive.experiments.scenario import load_scenario
+    from exrap_drive.experiments.schema import MAX_SEED, MAX_SEEDS, MAX_STEPS
+    from exrap_drive.reasoners import parse_lm, redact_lm
 
+    out_arg = check_out_path(args.out, "--out")
+    _name_flag(args.agent, "--agent")
+    _name_flag(args.schedule, "--schedule")
+    _count(args.steps, "--steps", 1, MAX_STEPS)
+    _count(args.seed, "--seed", 0, MAX_SEED)
+    _count(args.seeds, "--seeds", 1, MAX_SEEDS)
+    parse_lm(args.lm)
     sc = load_scenario(args.scenario)
+    ident = scenario_identity(sc)
+    file_steps, file_seeds = sc.steps, sc.seeds
     if args.steps is not None:
-        if args.steps < 1:
-            raise InputError(f"--steps must be >= 1, got {args.steps}")
-        from dataclasses import replace
-
         sc = replace(sc, steps=args.steps)
-    agent = args.agent or sc.agent
-    schedule = args.schedule or sc.schedule
-    if args.seed is not None:
-        seeds = [args.seed]
-    else:
-        n = args.seeds if args.seeds is not None else sc.seeds
-        if n < 1:
-            raise InputError(f"--seeds must be >= 1, got {n}")
-        seeds = list(range(n))
+    agent = args.agent if args.agent is not None else sc.agent
+    schedule = args.schedule if args.schedule is not None else sc.schedule
+    seeds = [args.seed] if args.seed is not None else list(range(args.seeds if args.seeds is not None else sc.seeds))
     if args.gui:
         if sc.env != "drive":
             raise InputError("--gui is for drive scenarios (it runs sumo-gui through TraCI)")
-        from dataclasses import replace
-
+        check_gui()
         sc = replace(sc, traffic={**sc.traffic, "gui": True})
     rc = prepare(sc, agent, schedule, lm=args.lm, use_cache=not args.no_cache, interpreter=args.lm_interpreter)
-    out = Path(args.out) if args.out else _default_out(Path(args.scenario),
-                                                       f"{Path(args.scenario).stem}-{agent}-{schedule}")
-    out.mkdir(parents=True, exist_ok=True)
+    scenario_path = Path(args.scenario)
+    out = out_arg or _default_out(scenario_path, run_folder_name(
+        scenario_path.stem, agent, schedule, sc.steps if sc.steps != file_steps else None, args.seed,
+        len(seeds) if args.seed is None and len(seeds) != file_seeds else None, args.lm, args.lm_interpreter))
+    identity = {"command": "run", **ident, "agent": agent, "schedule": schedule, "steps": sc.steps,
+                "seeds": seeds, "lm": redact_lm(args.lm), "lm_interpreter": args.lm_interpreter}
+    with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force, resumable=("seeds",)) as folder:
+        return _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_printer, run_episode,
+                          summarize, write_json)
+
+
+def _previous_episodes(out: Path, folder) -> dict[int, dict]:
+    """--resume: the finished episodes of the folder's summary whose log is still there."""
+    prev = folder.previous or {}
+    if not folder.resume or prev.get("command") != "run":
+        return {}
+    try:
+        data = json.loads((out / "summary.json").read_text(encoding="utf-8"))
+        eps = {int(e["seed"]): e for e in data.get("episodes", [])}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return {}
+    return {s: e for s, e in eps.items() if e.get("mcap") and Path(e["mcap"]).is_file()}
+
+
+def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_printer, run_episode,
+               summarize, write_json) -> int:
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
     say(f"{agent} ({rc.reasoner_name}) on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
+    done_before = _previous_episodes(out, folder)
     episodes = []
     failed = 0
     interrupted = False
+    write_error: OutputError | None = None
     for seed in seeds:
+        if seed in done_before:
+            episodes.append(done_before[seed])
+            say(f"seed {seed}: done before (--resume), kept")
+            continue
         t0 = time.perf_counter()
         path = out / f"{agent}-{schedule}-seed{seed}.mcap"
         try:
@@ -69,19 +203,32 @@ def cmd_run(args: argparse.Namespace) -> int:
             break
         except InputError:
             raise
-        except Exception as exc:  # one failed episode must not lose the others
+        except OutputError as exc:  # a full disk: the other seeds would fail the same way
+            write_error = exc
+            print(f"seed {seed}: stopped: {exc}; what was flushed stays readable (logs recover)",
+                  file=sys.stderr)
+            break
+        except Exception as exc:  # noqa: BLE001 (one failed episode must not lose the others)
             failed += 1
-            print(f"seed {seed}: FAILED: {exc!r} (partial log kept: {path})", file=sys.stderr)
-            traceback.print_exc()
+            print(f"seed {seed}: FAILED: {type(exc).__name__}: {exc} (partial log kept: {path})", file=sys.stderr)
+            _debug_traceback()
             continue
         episodes.append(ep)
         say(f"seed {seed}: SR {fmt(ep['sr'], True)} ({ep['completed']}/{ep['instances']}) "
             f"PS {fmt(ep['ps'])} PS* {fmt(ep['ps_censored'])} [{time.perf_counter() - t0:.1f} s] {path.name}")
-    rc.env.close()
+    with contextlib.suppress(Exception):
+        rc.env.close()
     summary = summarize(rc, agent, schedule, episodes)
     summary["failed"] = failed
     summary["interrupted"] = interrupted
-    write_json(out / "summary.json", summary)
+    try:
+        write_json(out / "summary.json", summary)
+    except OutputError as exc:
+        if write_error is None:
+            raise
+        print(f"summary not written either: {exc}", file=sys.stderr)
+    if write_error is not None:
+        raise write_error
     ci = lambda m, c, pct=False: fmt(m, pct) + ("" if c is None else f" ± {fmt(c, pct)}")  # noqa: E731
     print(f"{agent}: SR {ci(summary['sr_mean'], summary['sr_ci95'], True)}  "
           f"PS {ci(summary['ps_mean'], summary['ps_ci95'])}  "
@@ -92,46 +239,71 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def _debug_traceback() -> None:
+    if os.environ.get("EXRAP_DRIVE_DEBUG"):
+        traceback.print_exc()
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     from exrap_drive.agents import REGISTRY
+    from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
     from exrap_drive.experiments.runner import prepare
     from exrap_drive.experiments.scenario import load_scenario
+    from exrap_drive.experiments.schema import MAX_SCALE, MAX_SEEDS, MAX_STEPS
     from exrap_drive.experiments.sweep import compare, render_table
+    from exrap_drive.reasoners import check_lm, parse_lm, redact_lm
 
-    sc = load_scenario(args.scenario)
-    agents = [a.strip() for a in args.agents.split(",") if a.strip()]
-    schedules = [s.strip() for s in args.schedules.split(",") if s.strip()]
+    out = check_out_path(args.out, "--out")
+    agents = _names(args.agents, "--agents")
+    schedules = _names(args.schedules, "--schedules")
     for a in agents:
         if a not in REGISTRY:
             raise InputError(f"unknown agent {a!r} in --agents; accepted: {', '.join(sorted(REGISTRY))}")
+    _count(args.seeds, "--seeds", 1, MAX_SEEDS)
+    _count(args.jobs, "--jobs", 1, 256)
+    _count(args.steps, "--steps", 1, MAX_STEPS)
+    if args.executor not in ("local", "dask"):
+        raise InputError(f"--executor must be local or dask, got {args.executor!r}")
+    lms = [x.strip() for x in args.lm.split(",") if x.strip()]
+    if not lms:
+        raise InputError(f"--lm must name at least one reasoner, got {args.lm!r}")
+    for lm in lms:
+        parse_lm(lm)
+    sc = load_scenario(args.scenario)
     for s in schedules:
         if s not in sc.schedules:
             raise InputError(f"unknown schedule {s!r} in --schedules; accepted: {', '.join(sorted(sc.schedules))}")
     try:
-        scales = [int(x) for x in (args.scales or str(sc.scale)).split(",")]
+        scales = list(dict.fromkeys(int(x) for x in (args.scales or str(sc.scale)).split(",")))
     except ValueError as exc:
         raise InputError(f"--scales must be integers, got {args.scales!r}") from exc
-    if args.seeds < 1 or args.jobs < 1 or any(x < 1 for x in scales) or (args.steps is not None and args.steps < 1):
-        raise InputError("--seeds, --jobs, --scales and --steps must be >= 1")
-    if args.executor not in ("local", "dask"):
-        raise InputError(f"--executor must be local or dask, got {args.executor!r}")
+    for x in scales:
+        _count(x, "--scales", 1, MAX_SCALE)
     if args.executor == "dask":
         try:
             import distributed  # noqa: F401
         except ImportError as exc:
             raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
-    lms = [x.strip() for x in args.lm.split(",") if x.strip()]
-    from exrap_drive.reasoners import parse_lm
-
+    # Every input checked here, in the parent, before any worker starts or anything is written.
+    rc = prepare(replace(sc, scale=min(scales)), "oracle", schedules[0])
+    rc.env.close()
+    too_big = [x for x in scales if x > len(rc.pool)]
+    if too_big:
+        raise InputError(f"--scales {too_big[0]} exceeds the {len(rc.pool)} instructions of {args.scenario}")
     for lm in lms:
-        parse_lm(lm)
-    prepare(sc, "oracle", schedules[0]).env.close()  # every input checked before any output
-    summary = compare(args.scenario, agents, schedules, scales, args.seeds, Path(args.out), args.jobs,
-                      args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
-                      args.steps)
+        check_lm(lm)
+    identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
+                "schedules": schedules, "scales": scales, "seeds": args.seeds, "lms": [redact_lm(x) for x in lms]}
+    with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
+                      resumable=("agents", "schedules", "scales", "seeds", "lms"), same_run_ok=False):
+        summary = compare(args.scenario, agents, schedules, scales, args.seeds, out, args.jobs,
+                          args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
+                          args.steps)
     for scale in scales:
         print(render_table(summary, scale))
-    print(f"results: {Path(args.out) / 'results.csv'}; summary: {Path(args.out) / 'summary.json'}")
+    print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}")
     if summary["interrupted"]:
         print("interrupted: run again with --resume to finish", file=sys.stderr)
         return 130
@@ -145,17 +317,38 @@ def threading_is_main() -> bool:
     return threading.current_thread() is threading.main_thread()
 
 
-def _sigterm(signum, frame):  # noqa: ARG001
+_SIGNALLED: list[int] = []
+
+
+def _on_signal(signum, frame):  # noqa: ARG001
+    """SIGINT or SIGTERM: stop as Ctrl-C does (logs finished, exit 130). Later signals are
+    ignored, so that finishing the logs is never itself interrupted (three SIGTERMs in a row
+    still give 130, not 143)."""
+    if _SIGNALLED:
+        return
+    _SIGNALLED.append(signum)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     raise KeyboardInterrupt
 
 
 def cmd_demos(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.demos import generate_demos
 
+    if args.out is not None:
+        out = Path(args.out)
+        if str(args.out).strip() == "" or out.is_dir():
+            raise InputError(f"--out must name a file, got {args.out!r}")
+        if not out.parent.is_dir():
+            raise InputError(f"--out {out}: folder {out.parent} does not exist")
     path = generate_demos(args.env, profile=args.profile, out=Path(args.out) if args.out else None,
                           network=args.network, quiet=args.quiet)
     print(f"wrote {path}")
     return 0
+
+
+MAX_RENDER_PX = 4096
+MAX_FPS = 120.0
 
 
 def cmd_logs(args: argparse.Namespace) -> int:
@@ -177,12 +370,21 @@ def cmd_logs(args: argparse.Namespace) -> int:
     if what == "render":
         from exrap_drive.recording.render import render_log
 
-        try:
-            w, h = (int(v) for v in args.size.lower().split("x"))
-        except ValueError as exc:
-            raise InputError(f"--size must be WxH, got {args.size!r}") from exc
-        if args.fps <= 0 or w < 64 or h < 64:
-            raise InputError("--fps must be > 0 and --size at least 64x64")
+        m = re.fullmatch(r"\s*(\d{1,6})\s*[xX]\s*(\d{1,6})\s*", args.size)
+        if not m:
+            raise InputError(f"--size must be WxH in pixels, got {args.size!r}")
+        w, h = int(m.group(1)), int(m.group(2))
+        if not (64 <= w <= MAX_RENDER_PX and 64 <= h <= MAX_RENDER_PX):
+            raise InputError(f"--size must be 64x64 .. {MAX_RENDER_PX}x{MAX_RENDER_PX}, got {args.size!r}")
+        if not (math.isfinite(args.fps) and 0 < args.fps <= MAX_FPS):
+            raise InputError(f"--fps must be in (0, {MAX_FPS:g}], got {args.fps}")
+        inspect.seconds_ns(args.start, "--start")
+        inspect.seconds_ns(args.end, "--end")
+        out = Path(args.output)
+        if str(args.output).strip() == "" or out.is_dir():
+            raise InputError(f"-o must name a .gif or .mp4 file, got {args.output!r}")
+        if not out.parent.is_dir():
+            raise InputError(f"-o {out}: folder {out.parent} does not exist")
         r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end)
         print(f"wrote {r['out']}: {r['frames']} frames, {1e3 * r['s_per_frame']:.1f} ms per frame")
         return 0
@@ -200,7 +402,12 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--seeds", type=int, help="run seeds 0..N-1")
     g.add_argument("--seed", type=int, help="run this one seed")
     r.add_argument("--steps", type=int, help="skill steps per episode")
-    r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>)")
+    r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>, then what differs"
+                                 " from the scenario: -steps<N>, -seed<N> or -seeds<N>, the reasoner)")
+    r.add_argument("--resume", action="store_true",
+                   help="keep the finished episodes of the same run in the folder, run the other seeds")
+    r.add_argument("--force", action="store_true",
+                   help="write into a folder that holds another run (the files runs write are removed first)")
     r.add_argument("--quiet", action="store_true", help="print the summary only")
     r.add_argument("--lm", default="embedded",
                    help="reasoner: embedded (default), smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
@@ -229,7 +436,10 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--jobs", type=int, default=1, help="worker processes")
     c.add_argument("--executor", default="local", help="local (process pool) or dask")
     c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster)")
-    c.add_argument("--resume", action="store_true", help="skip episodes already in results.csv")
+    c.add_argument("--resume", action="store_true",
+                   help="skip episodes already in results.csv (same scenario and steps)")
+    c.add_argument("--force", action="store_true",
+                   help="write into a folder that holds another run (the files runs write are removed first)")
     c.add_argument("--lm", default="embedded",
                    help="reasoner(s), comma-separated; with several, rows are labelled agent@lm")
     c.add_argument("--no-cache", action="store_true")
@@ -273,26 +483,43 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import signal
-
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    """Exit codes: 0 done, 1 a run failed (or a file could not be written), 2 bad input,
+    3 `logs recover` dropped data, 130 interrupted. No traceback reaches the user: an
+    unexpected error is one line (EXRAP_DRIVE_DEBUG=1 shows the traceback)."""
+    as_process = argv is None
+    old = {}
     if threading_is_main():
-        signal.signal(signal.SIGTERM, _sigterm)  # finish logs on SIGTERM as on Ctrl-C
+        _SIGNALLED.clear()
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            old[sig] = signal.signal(sig, _on_signal)
     try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
         return args.func(args)
-    except InputError as exc:
+    except (InputError, RecordingError) as exc:
         print(f"exrap-drive: error: {exc}", file=sys.stderr)
         return 2
-    except RecordingError as exc:
+    except OutputError as exc:
         print(f"exrap-drive: error: {exc}", file=sys.stderr)
-        return 2
+        return 1
     except KeyboardInterrupt:
         print("exrap-drive: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # `... | head`
         sys.stdout = open(os.devnull, "w")
         return 0
+    except SystemExit:
+        raise
+    except (ExrapError, Exception) as exc:  # noqa: BLE001 (a bug: one line, never a traceback)
+        print(f"exrap-drive: internal error: {type(exc).__name__}: {str(exc)[:300]}"
+              " (set EXRAP_DRIVE_DEBUG=1 for the traceback)", file=sys.stderr)
+        _debug_traceback()
+        return 1
+    finally:
+        if threading_is_main():
+            for sig, handler in old.items():
+                # A process that is ending ignores further signals (no exit 143 while it closes).
+                signal.signal(sig, signal.SIG_IGN if as_process else handler)
 
 
 if __name__ == "__main__":

@@ -42,7 +42,8 @@ def test_run_writes_summary_and_one_mcap_per_episode(lexical_scenario, tmp_path)
 def test_default_output_goes_under_logs_beside_scenarios(lexical_scenario):
     assert main(["run", str(lexical_scenario), "--seed", "1", "--steps", "5", "--agent", "random",
                  "--quiet"]) == 0
-    logs = lexical_scenario.parent.parent / "logs" / "tiny-random-medium"
+    # The name tells runs apart that differ from the scenario's own in steps, seeds or reasoner.
+    logs = lexical_scenario.parent.parent / "logs" / "tiny-random-medium-steps5-seed1"
     assert (logs / "summary.json").is_file() and (logs / "random-medium-seed1.mcap").is_file()
 
 

@@ -106,3 +106,10 @@ def metrics_from_events(events: list[dict], end_t: int, end_s: float | None = No
         "ps_censored": sum(cens) / len(cens) if cens else None,
         "ps_sim_s": sum(ps_s) / len(ps_s) if ps_s else None,
     }
+
+
+def episode_outcome(events: list[dict], steps_done: int) -> dict:
+    """An episode's figures, one definition for a run and for its log: the events of the steps
+    done (recorded whole), unfinished instances counted up to the last of those steps. An
+    interrupted episode is scored at the step it reached, not at the steps it was given."""
+    return metrics_from_events([e for e in events if e["t"] <= steps_done], steps_done)

@@ -19,8 +19,8 @@ from exrap_drive.core.demos import DemoIndex, load_demos
 from exrap_drive.core.interpreter import GrammarInterpreter
 from exrap_drive.core.retrieval import LexicalEncoder, MiniLMEncoder, TextEncoder
 from exrap_drive.core.types import Fact, Vocabulary
-from exrap_drive.envs.tasks import Task, TaskTracker, metrics_from_events
-from exrap_drive.errors import InputError
+from exrap_drive.envs.tasks import Task, TaskTracker, episode_outcome, metrics_from_events
+from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.scenario import Scenario
 from exrap_drive.experiments.stats import mean_ci95
 from exrap_drive.recording import scene, topics
@@ -240,6 +240,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     env_ms = []
     capped = 0
     last_success = True
+    done_t = -1  # the last step recorded whole (its events and metrics are in the log)
     try:
         layout = env.layout()
         painter = _painter(env, layout) if render and writer else None
@@ -249,6 +250,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                 writer.write(topics.TASK_EVENTS, 0, {**ev, "instruction": tasks[ev["task"]].instruction})
                 writer.write(topics.LOG, 0, scene.log_message(0, _describe(ev, tasks)))
             writer.end_step()
+        done_t = 0
         for t in range(1, steps + 1):
             obs = env.observe()
             truth = None
@@ -273,14 +275,21 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                 _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,
                              world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events,
                              layout, painter)
+            done_t = t
             if progress is not None:
                 progress(t, steps)
     finally:
-        result = metrics_from_events(all_events, steps)
+        # One definition with `logs metrics` and `logs info`: the steps recorded whole.
+        result = episode_outcome(all_events, max(done_t, 0))
+        pending = sys.exc_info()[1]  # an exception on its way out (an interrupt, a full disk)
         if writer:
-            writer.add_metadata("outcome", {**{k: json.dumps(v) for k, v in result.items()},
-                                            "steps_done": len(agent_ms)})
-            writer.finish()
+            try:
+                writer.add_metadata("outcome", {**{k: json.dumps(v) for k, v in result.items()},
+                                                "steps_done": max(done_t, 0)})
+                writer.finish()
+            except OutputError:
+                if pending is None:  # else the error on its way out says it (and it is often this one)
+                    raise
     result.update({
         "seed": seed, "setting": setting, "steps": steps, "mcap": str(mcap_path) if mcap_path else None,
         "sim_s": world_side.sim_s, "capped_skills": capped,
@@ -398,9 +407,11 @@ def fmt(x: float | None, pct: bool = False) -> str:
 
 
 def write_json(path: Path, data: dict) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2, sort_keys=True) + "\n")
-    tmp.replace(path)
+    """Through a temporary file and a rename: a planted link is replaced, not followed, and a
+    full disk leaves the previous file whole (OutputError names the file)."""
+    from exrap_drive.safeio import atomic_write_text
+
+    atomic_write_text(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
 
 
 def progress_printer(seed: int, quiet: bool) -> Callable[[int, int], None] | None:

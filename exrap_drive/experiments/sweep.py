@@ -8,9 +8,15 @@ loses nothing that finished.
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import io
 import json
+import os
+import re
+import signal
 import sys
+import threading
 import time
 from collections.abc import Iterable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -20,6 +26,7 @@ from typing import Any
 
 from exrap_drive.errors import InputError
 from exrap_drive.experiments.stats import mean_ci95
+from exrap_drive.safeio import atomic_write_bytes, atomic_write_text, open_append, real_folder
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
            "completed", "sim_s", "wall_s", "mcap", "status", "error"]
@@ -40,7 +47,10 @@ class Job:
 
     @property
     def label(self) -> str:
-        return self.agent if self.lm == "embedded" else f"{self.agent}@{self.lm}"
+        """The row's agent column: `agent`, or `agent@lm` with credentials and query removed."""
+        from exrap_drive.reasoners import redact_lm
+
+        return self.agent if self.lm == "embedded" else f"{self.agent}@{redact_lm(self.lm)}"
 
     @property
     def key(self) -> tuple[str, str, int, int]:
@@ -49,36 +59,133 @@ class Job:
 
 _CONTEXTS: dict[tuple[str, int], Any] = {}
 
+# Worker state. A worker stops when told (SIGINT or SIGTERM: the running episode is cut, its
+# log finished, its row returned as "interrupted") and dies with its parent (PR_SET_PDEATHSIG
+# on Linux, and a watchdog thread everywhere): a killed sweep leaves no worker behind.
+_PARENT_PID: int | None = None
+_BUSY = False
+_STOP = False
+PR_SET_PDEATHSIG = 1
+
+
+def _worker_signal(signum, frame):  # noqa: ARG001
+    global _STOP
+    first = not _STOP
+    _STOP = True
+    if _PARENT_PID is not None and os.getppid() != _PARENT_PID and not _BUSY:
+        os._exit(1)
+    if _BUSY and first:
+        raise KeyboardInterrupt
+
+
+def _watch_parent(parent: int) -> None:
+    while True:
+        time.sleep(0.5)
+        if os.getppid() != parent:
+            with contextlib.suppress(OSError):
+                os.kill(os.getpid(), signal.SIGTERM)  # cut the episode, finish its log
+            time.sleep(3.0)
+            os._exit(1)
+
+
+def worker_init(parent: int) -> None:
+    """Runs first in every worker process."""
+    global _PARENT_PID, _STOP, _BUSY
+    _PARENT_PID, _STOP, _BUSY = parent, False, False
+    signal.signal(signal.SIGINT, _worker_signal)
+    signal.signal(signal.SIGTERM, _worker_signal)
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(Exception):
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+    if os.getppid() != parent:  # the parent died before the line above
+        os._exit(1)
+    threading.Thread(target=_watch_parent, args=(parent,), daemon=True, name="exrap-watch-parent").start()
+
 
 def run_job(job: Job) -> dict[str, Any]:
     """One episode in a worker process; the shared parts are built once per process."""
+    global _BUSY
+    t0 = time.perf_counter()
+    row = {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
+    if _STOP:
+        row.update(status="interrupted", error="not started: the sweep was interrupted", wall_s=0.0)
+        return row
+    _BUSY = True
+    try:
+        _run(job, row)
+    except KeyboardInterrupt:
+        row.update(status="interrupted", error="interrupted (its log is finished)")
+    finally:
+        _BUSY = False
+    row["wall_s"] = round(time.perf_counter() - t0, 3)
+    if _PARENT_PID is not None and os.getppid() != _PARENT_PID:
+        os._exit(1)  # the parent is gone: nobody reads the row
+    return row
+
+
+def _run(job: Job, row: dict) -> None:
     from exrap_drive.experiments.runner import prepare, run_episode
     from exrap_drive.experiments.scenario import load_scenario
 
-    t0 = time.perf_counter()
-    row = {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
     try:
         key = (job.scenario, job.scale, job.lm)
         rc = _CONTEXTS.get(key)
         if rc is None:
             sc = replace(load_scenario(job.scenario), scale=job.scale)
             rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule, job.lm, job.use_cache)
-        safe = job.label.replace("/", "_").replace(":", "_").replace("@", "_")
-        mcap = Path(job.out) / "logs" / f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
+        mcap = Path(job.out) / "logs" / log_name(job)
+        row["mcap"] = str(mcap)
         ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
                                            "sim_s", "mcap")}, status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
-        row.update(status="failed", error=f"{type(exc).__name__}: {exc}"[:500])
-    row["wall_s"] = round(time.perf_counter() - t0, 3)
-    return row
+        from exrap_drive.reasoners import redact_lm
+
+        text = f"{type(exc).__name__}: {exc}"
+        if "@" in job.lm:
+            text = text.replace(job.lm, redact_lm(job.lm))
+        row.update(status="failed", error=text[:500])
 
 
-def _read_rows(path: Path) -> list[dict]:
+def log_name(job: Job) -> str:
+    safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", job.label)
+    return f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
+
+
+_STATUSES = ("ok", "failed", "interrupted")
+
+
+def read_results(path: Path) -> list[dict]:
+    """The rows of an earlier sweep's results.csv, checked (InputError names the file)."""
     if not path.is_file():
+        if path.is_symlink() or path.exists():
+            raise InputError(f"{path} is not a regular file")
         return []
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            reader = csv.DictReader(fh)
+            rows = list(reader)
+            header = reader.fieldnames or []
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a results table (not UTF-8 text); move it away or use --force") from None
+    except (csv.Error, OSError) as exc:
+        raise InputError(f"{path}: unreadable results table: {exc}; move it away or use --force") from None
+    need = {"agent", "schedule", "scale", "seed", "status"}
+    if rows and not need <= set(header):
+        raise InputError(f"{path}: not a results table of exrap-drive (columns {sorted(need - set(header))}"
+                         " missing); move it away or use --force")
+    for i, r in enumerate(rows, start=2):
+        try:
+            int(r["scale"]), int(r["seed"])
+            if r["status"] not in _STATUSES or not r["agent"] or not r["schedule"]:
+                raise ValueError
+        except (TypeError, ValueError):
+            raise InputError(f"{path}: line {i} is not a valid row (agent, schedule, integer scale and seed,"
+                             f" status one of {', '.join(_STATUSES)}); move it away or use --force") from None
+    return rows
 
 
 def _num(v):
@@ -112,40 +219,112 @@ class _Progress:
         sys.stderr.flush()
 
 
+STOP_WAIT_S = 2.0  # after Ctrl-C: how long running episodes get to finish their logs
+
+
+def _interrupted_row(job: Job, why: str) -> dict:
+    return {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed,
+            "status": "interrupted", "error": why}
+
+
 def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None, on_row) -> bool:
-    """Run the jobs; returns False if interrupted (what finished is already written)."""
+    """Run the jobs; every finished episode goes to `on_row` as it finishes. Returns False if
+    interrupted: queuing stops at once, running episodes are cut (their logs finished) and
+    recorded, and it returns within about STOP_WAIT_S."""
     if executor == "dask":
+        return _execute_dask(jobs, n_jobs, scheduler, on_row)
+    return _execute_local(jobs, n_jobs, on_row)
+
+
+def _execute_local(jobs: list[Job], n_jobs: int, on_row) -> bool:
+    from concurrent.futures.process import BrokenProcessPool
+
+    queue = list(reversed(jobs))
+    running: dict = {}
+    pool = ProcessPoolExecutor(max_workers=n_jobs, initializer=worker_init, initargs=(os.getpid(),))
+
+    def submit() -> None:
+        # Only as many tasks as workers: nothing waits in a queue that an interrupt cannot empty.
+        nonlocal pool
+        while queue and len(running) < n_jobs:
+            job = queue.pop()
+            try:
+                running[pool.submit(run_job, job)] = job
+            except BrokenProcessPool:
+                pool = ProcessPoolExecutor(max_workers=n_jobs, initializer=worker_init, initargs=(os.getpid(),))
+                running[pool.submit(run_job, job)] = job
+
+    def collect(fut) -> None:
+        job = running.pop(fut)
         try:
-            from distributed import Client, LocalCluster, as_completed
-        except ImportError as exc:
-            raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
-        cluster = None if scheduler else LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
-        client = Client(scheduler or cluster)
-        futures = client.map(run_job, jobs, pure=False)
-        try:
-            for fut in as_completed(futures):
-                on_row(fut.result())
-        except KeyboardInterrupt:
-            client.cancel(futures)
-            return False
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            on_row(fut.result())
+        except BrokenProcessPool as exc:
+            on_row({**_interrupted_row(job, ""), "status": "failed",
+                    "error": f"the worker process died: {exc}"[:500]})
+
+    try:
+        submit()
+        while running:
+            done, _ = wait(list(running), return_when=FIRST_COMPLETED)
+            for fut in done:
+                collect(fut)
+            submit()
+        pool.shutdown(wait=True)
         return True
-    with ProcessPoolExecutor(max_workers=n_jobs) as pool:
-        pending = {pool.submit(run_job, j) for j in jobs}
-        try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+    except KeyboardInterrupt:
+        queue.clear()
+        for fut in running:
+            fut.cancel()
+        procs = list(getattr(pool, "_processes", {}).values())
+        for p in procs:  # a signal sent to this process alone reaches the workers too
+            with contextlib.suppress(OSError):
+                os.kill(p.pid, signal.SIGINT)
+        deadline = time.monotonic() + STOP_WAIT_S
+        with contextlib.suppress(KeyboardInterrupt):
+            while running and time.monotonic() < deadline:
+                done, _ = wait(list(running), timeout=max(0.0, deadline - time.monotonic()),
+                               return_when=FIRST_COMPLETED)
                 for fut in done:
-                    on_row(fut.result())
-        except KeyboardInterrupt:
-            for fut in pending:
-                fut.cancel()
-            pool.shutdown(wait=False, cancel_futures=True)
-            return False
-    return True
+                    if fut.cancelled():
+                        running.pop(fut)
+                    else:
+                        collect(fut)
+        for p in procs:
+            with contextlib.suppress(Exception):
+                p.kill()
+        pool.shutdown(wait=False, cancel_futures=True)
+        return False
+
+
+def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -> bool:
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError as exc:
+        raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+    cluster = None if scheduler else LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
+    client = Client(scheduler or cluster)
+    futures = client.map(run_job, jobs, pure=False)
+    seen: set = set()
+    try:
+        for fut in as_completed(futures):
+            seen.add(fut.key)
+            on_row(fut.result())
+        return True
+    except KeyboardInterrupt:
+        with contextlib.suppress(Exception, KeyboardInterrupt):
+            pending = [f for f in futures if f.key not in seen and f.status != "finished"]
+            client.cancel(pending)
+            for f in futures:  # finished but not yet collected
+                if f.key not in seen and f.status == "finished":
+                    seen.add(f.key)
+                    on_row(f.result(timeout=1))
+        return False
+    finally:
+        with contextlib.suppress(Exception, KeyboardInterrupt):
+            client.close(timeout=2)
+        if cluster is not None:
+            with contextlib.suppress(Exception, KeyboardInterrupt):
+                cluster.close(timeout=2)
 
 
 def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int,
@@ -154,30 +333,32 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
             use_cache: bool = True, steps: int | None = None) -> dict[str, Any]:
     lms = lms or ["embedded"]
     out.mkdir(parents=True, exist_ok=True)
+    real_folder(out / "logs")  # a link planted there is refused, not written through
     results = out / "results.csv"
-    rows = _read_rows(results) if resume else []
+    rows = read_results(results) if resume else []
     done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
-    rows = [r for r in rows if r["status"] == "ok"]  # failed ones are run again
+    rows = [r for r in rows if r["status"] == "ok"]  # failed and interrupted ones are run again
     jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache, steps)
             for sc in scales for sch in schedules for lm in lms for a in agents for s in range(seeds)]
     labels = list(dict.fromkeys(j.label for j in jobs))
     todo = [j for j in jobs if j.key not in done]
-    with open(results, "w", newline="") as fh:  # rewrite the finished rows, then append
-        w = csv.DictWriter(fh, fieldnames=COLUMNS)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: r.get(k, "") for k in COLUMNS})
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, fieldnames=COLUMNS)
+    w.writeheader()
+    for r in rows:  # rewrite the finished rows, then append
+        w.writerow({k: r.get(k, "") for k in COLUMNS})
+    atomic_write_text(results, buf.getvalue())
     progress = _Progress(len(jobs), quiet)
     if len(jobs) != len(todo):  # resumed: count what is already done
         progress.tick(len(jobs) - len(todo))
-    fh = open(results, "a", newline="")
+    fh = open_append(results)
     writer = csv.DictWriter(fh, fieldnames=COLUMNS)
 
     def on_row(row: dict) -> None:
         writer.writerow({k: row.get(k, "") for k in COLUMNS})
         fh.flush()
         rows.append({k: str(row.get(k, "")) for k in COLUMNS})
-        if row["status"] != "ok":
+        if row["status"] == "failed":
             print(f"\n{row['agent']} {row['schedule']} scale {row['scale']} seed {row['seed']} failed: "
                   f"{row['error']}", file=sys.stderr)
         progress.tick()
@@ -189,11 +370,14 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
         fh.close()
     summary = summarize(rows, labels, schedules, scales)
     summary.update(scenario=str(scenario), seeds=seeds, executor=executor, jobs=n_jobs,
-                   failed=sum(r["status"] != "ok" for r in rows),
+                   failed=sum(r["status"] == "failed" for r in rows),
                    interrupted=not finished, wall_s=round(time.perf_counter() - t0, 1))
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, sort_keys=True) + "\n")
     tables = [render_table(summary, sc) for sc in scales]
-    (out / "table.md").write_text("\n\n".join(tables) + "\n")
+    atomic_write_text(out / "table.md", "\n\n".join(tables) + "\n")
+    if not finished:
+        print("interrupted: plots skipped (--resume finishes the sweep and draws them)", file=sys.stderr)
+        return summary
     try:
         plots(summary, rows, out, scenario)
     except ImportError:
@@ -289,9 +473,15 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> None:
             ax.grid(alpha=0.3)
         axes[1].legend(fontsize=7, ncol=2)
         fig.tight_layout()
-        fig.savefig(out / f"sr_ps_scale{sc}.png", dpi=110)
+        _save(fig, out / f"sr_ps_scale{sc}.png")
         plt.close(fig)
     heatmaps(rows, out, agents, scenario)
+
+
+def _save(fig, path: Path) -> None:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    atomic_write_bytes(path, buf.getvalue())
 
 
 def _visits(path: str) -> tuple[str, dict[str, int]]:
@@ -365,5 +555,5 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str) -> N
         fig.colorbar(im, ax=ax, label="share of steps in the room")
         ax.set_title("exploration: time spent per room")
     fig.tight_layout()
-    fig.savefig(out / "exploration.png", dpi=110)
+    _save(fig, out / "exploration.png")
     plt.close(fig)

@@ -42,6 +42,15 @@ class Backend(Protocol):
         """Greedy text after the prompt, with the prompt's token count."""
 
 
+def _finite(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+# What a cached answer of each kind must look like (a damaged row is dropped and asked again).
+_CHECKS = {"p_yes": lambda v: _finite(v) and 0.0 <= v <= 1.0, "loglik": _finite,
+           "generate": lambda v: isinstance(v, str)}
+
+
 def normalise(l_yes: float, l_no: float) -> float:
     """P(Yes) from the two logits (or log-probabilities), over Yes and No only."""
     m = max(l_yes, l_no)
@@ -84,7 +93,7 @@ class LMReasoner:
             if k in found or k in todo:
                 self.stats["cache_hits"] += 1
                 continue
-            hit = self.cache.get(k)
+            hit = self.cache.get(k, _CHECKS.get(kind))
             if hit is None:
                 todo[k] = i
             else:

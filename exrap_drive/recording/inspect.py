@@ -2,24 +2,29 @@
 
 from __future__ import annotations
 
+import io
 import json
+import math
 import sys
 from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from exrap_drive.envs.tasks import metrics_from_events
+from exrap_drive.envs.tasks import episode_outcome
 from exrap_drive.errors import InputError, RecordingError
 from exrap_drive.recording import topics
-from exrap_drive.recording.reader import EpisodeLog, LoggedMessage, read_log
+from exrap_drive.recording.reader import EpisodeLog, LoggedMessage, intact, read_log
 
 EXIT_DROPPED = 3
 
 
 def _summary(path: Path):
-    """The indexed summary of a finished file, or None for a file cut short."""
+    """The indexed summary of a finished file whose CRCs all match, else None (a file cut
+    short, damaged, or too old to carry a data-section CRC is read whole instead)."""
     from mcap.reader import make_reader
 
+    if intact(path) is not True:
+        return None
     try:
         with open(path, "rb") as fh:
             reader = make_reader(fh)
@@ -39,9 +44,30 @@ def _need(path: str | Path) -> Path:
     return p
 
 
+def warn_damage(path, log: EpisodeLog, err=None) -> None:
+    """The warning info, cat, events and metrics give for a damaged file."""
+    if log.damaged:
+        print(f"warning: {path} is damaged: {log.damage_text()}; figures below leave the damaged parts out"
+              " ('exrap-drive logs doctor' for details)", file=err or sys.stderr)
+
+
+def steps_done(log: EpisodeLog) -> int:
+    """The last step recorded whole: the outcome's count, else (a cut file) the last step whose
+    /task/metrics message, written last in a step, is in the file."""
+    done = log.metadata.get("outcome", {}).get("steps_done")
+    if done is not None:
+        try:
+            return int(done)
+        except ValueError:
+            pass
+    ts = [m.json().get("t", 0) for m in log.messages if m.topic == topics.METRICS]
+    return max(ts, default=0)
+
+
 def info(path: str | Path, out=sys.stdout) -> int:
     path = _need(path)
     got = _summary(path)
+    log = None
     if got is not None:
         summary, meta = got
         st = summary.statistics
@@ -49,34 +75,55 @@ def info(path: str | Path, out=sys.stdout) -> int:
         schemas = {summary.channels[cid].topic: summary.schemas[summary.channels[cid].schema_id].name
                    for cid in summary.channels}
         start, end, complete = st.message_start_time, st.message_end_time, True
+        evs = [m.json() for m in _messages(path, {topics.TASK_EVENTS}, None, None)]
+        done = meta.get("outcome", {}).get("steps_done")
+        done = int(done) if done is not None and str(done).isdigit() else None
     else:
         log = read_log(path)
-        meta, complete = log.metadata, False
+        meta, complete = log.metadata, log.complete and not log.damaged
         counts = Counter(m.topic for m in log.messages)
         schemas = {m.topic: m.schema for m in log.messages}
         times = [m.log_time for m in log.messages] or [0]
         start, end = min(times), max(times)
-        print(f"warning: {path} is unfinished (no summary/footer); figures below come from a full"
-              " read of what was flushed. 'exrap-drive logs recover' makes it whole.", file=out)
+        evs = _events(log.messages)
+        done = steps_done(log)
+        if log.damaged:
+            warn_damage(path, log, out)
+        elif not log.complete:
+            print(f"warning: {path} is unfinished (no summary/footer); figures below come from a full"
+                  " read of what was flushed. 'exrap-drive logs recover' makes it whole.", file=out)
     ep = meta.get("episode", {})
     print(f"file: {path}", file=out)
-    print(f"complete: {'yes' if complete else 'no'}", file=out)
+    print(f"complete: {'yes' if complete else 'no'}{' (damaged)' if log is not None and log.damaged else ''}",
+          file=out)
     print(f"simulated time: {start / 1e9:.1f} s .. {end / 1e9:.1f} s ({(end - start) / 1e9:.1f} s)", file=out)
     print("episode: " + ", ".join(f"{k}={ep[k]}" for k in ("env", "profile", "agent", "reasoner", "schedule",
                                                            "seed", "steps", "scale", "version") if ep.get(k)),
           file=out)
-    for i, text in enumerate(json.loads(ep.get("instructions", "[]"))):
+    try:
+        instructions = json.loads(ep.get("instructions", "[]"))
+    except ValueError:
+        instructions = []
+    for i, text in enumerate(instructions if isinstance(instructions, list) else []):
         print(f"  instruction {i}: {text}", file=out)
-    if "outcome" in meta:
-        o = {k: json.loads(v) if k != "steps_done" else v for k, v in meta["outcome"].items()}
-        print(f"outcome: SR {o.get('sr')} ({o.get('completed')}/{o.get('instances')}), PS {o.get('ps')}, "
-              f"PS* {o.get('ps_censored')}, steps done {o.get('steps_done')}", file=out)
+    if done is not None:
+        o = _outcome(evs, done, ep)
+        print(f"outcome: SR {o['sr']} ({o['completed']}/{o['instances']}), PS {o['ps']}, PS* {o['ps_censored']},"
+              f" steps done {done}" + ("" if "outcome" in meta else " (the run did not finish)"), file=out)
     else:
         print("outcome: none recorded (the run did not finish)", file=out)
     print("channels:", file=out)
     for topic in sorted(counts):
         print(f"  {topic:<22} {counts[topic]:>7} msgs  {schemas.get(topic, '')}", file=out)
     return 0
+
+
+def _outcome(evs: list[dict], done: int, ep: dict) -> dict:
+    try:
+        steps = int(ep.get("steps", 0))
+    except ValueError:
+        steps = 0
+    return episode_outcome(evs, min(done, steps) if steps else done)
 
 
 def _messages(path: Path, topic_set: set[str] | None, start_ns: int | None, end_ns: int | None):
@@ -91,7 +138,9 @@ def _messages(path: Path, topic_set: set[str] | None, start_ns: int | None, end_
                                                               log_time_order=True):
                 yield LoggedMessage(channel.topic, schema.name if schema else "", msg.log_time, msg.data)
         return
-    for m in read_log(path).messages:
+    log = read_log(path)
+    warn_damage(path, log)
+    for m in log.messages:
         if topic_set and m.topic not in topic_set:
             continue
         if start_ns is not None and m.log_time < start_ns or end_ns is not None and m.log_time >= end_ns:
@@ -109,14 +158,25 @@ def cat(path, topic_list: str | None = None, start: float | None = None, end: fl
         unknown = sorted(chosen - set(topics.SCHEMAS))
         if unknown:
             raise InputError(f"unknown topic(s) {unknown}; accepted: {', '.join(sorted(topics.SCHEMAS))}")
-    s_ns = None if start is None else int(start * 1e9)
-    e_ns = None if end is None else int(end * 1e9)
+    s_ns, e_ns = seconds_ns(start, "--start"), seconds_ns(end, "--end")
     for m in _messages(path, chosen, s_ns, e_ns):
         if fmt == "ndjson":
             out.write(json.dumps({"topic": m.topic, "log_time": m.log_time, "data": m.json()}, sort_keys=True) + "\n")
         else:
             out.write(f"{m.log_time / 1e9:10.3f} {m.topic:<18} {m.data.decode()}\n")
     return 0
+
+
+MAX_SECONDS = 9.0e9  # what nanoseconds in a 64-bit log_time can hold
+
+
+def seconds_ns(x: float | None, flag: str) -> int | None:
+    """Simulated seconds from a flag, as nanoseconds; a value no log can hold is refused."""
+    if x is None:
+        return None
+    if not math.isfinite(x) or not 0 <= x <= MAX_SECONDS:
+        raise InputError(f"{flag} must be simulated seconds in 0..{MAX_SECONDS:g}, got {x}")
+    return int(x * 1e9)
 
 
 def _events(log_msgs) -> list[dict]:
@@ -135,15 +195,15 @@ def events(path, out=sys.stdout) -> int:
     return 0
 
 
-def episode_metrics(path: Path) -> dict[str, Any]:
-    log = read_log(path)
+def episode_metrics(path: Path, log: EpisodeLog | None = None) -> dict[str, Any]:
+    """SR, PS, PS* of a logged episode from its task events (the run's own definition)."""
+    log = log or read_log(path)
     ep = log.metadata.get("episode", {})
-    steps = int(ep.get("steps", 0))
-    done = log.metadata.get("outcome", {}).get("steps_done")
-    end_t = int(done) if done is not None else max((m.json()["t"] for m in log.messages
-                                                    if m.topic == topics.SKILL), default=0)
-    m = metrics_from_events(_events(log.messages), min(end_t, steps) if steps else end_t)
-    return {"file": str(path), "seed": int(ep.get("seed", -1)), **m}
+    try:
+        seed = int(ep.get("seed", -1))
+    except ValueError:
+        seed = -1
+    return {"file": str(path), "seed": seed, **_outcome(_events(log.messages), steps_done(log), ep)}
 
 
 def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
@@ -154,7 +214,11 @@ def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
             raise InputError(f"no .mcap files in {target}")
     else:
         files = [_need(target)]
-    rows = [episode_metrics(f) for f in files]
+    rows = []
+    for f in files:
+        log = read_log(f)
+        warn_damage(f, log)
+        rows.append(episode_metrics(f, log))
     if as_json:
         out.write(json.dumps(rows[0] if len(rows) == 1 and not target.is_dir() else rows, indent=2,
                              sort_keys=True) + "\n")
@@ -166,37 +230,51 @@ def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
 
 
 def recover(src, dst, out=sys.stdout) -> int:
-    """Rewrite what a cut file holds into a valid, indexed MCAP. Exit 3 if a tail was dropped."""
+    """Rewrite what a cut or damaged file holds into a valid, indexed MCAP: damaged chunks are
+    dropped. Exit 3 if anything was lost (a cut tail, damaged chunks)."""
     from mcap.writer import CompressionType, Writer
 
+    from exrap_drive.safeio import atomic_write_bytes
+
     src = _need(src)
-    log: EpisodeLog = read_log(src)
     dst = Path(dst)
-    tmp = dst.with_suffix(dst.suffix + ".tmp")
-    with open(tmp, "wb") as fh:
-        w = Writer(fh, compression=CompressionType.ZSTD)
-        w.start(profile="", library="exrap-drive recover")
-        schema_ids: dict[str, int] = {}
-        chans: dict[str, int] = {}
-        for m in log.messages:
-            if m.topic not in chans:
-                name, schema = topics.SCHEMAS.get(m.topic, (m.schema, {}))
-                if name not in schema_ids:
-                    schema_ids[name] = w.register_schema(name, "jsonschema", json.dumps(schema).encode())
-                chans[m.topic] = w.register_channel(m.topic, "json", schema_ids[name])
-            w.add_message(chans[m.topic], log_time=m.log_time, data=m.data, publish_time=m.log_time)
-        for name, data in log.metadata.items():
-            w.add_metadata(name, data)
-        for name, data in log.attachments.items():
-            w.add_attachment(log_time=0, create_time=0, name=name, media_type="application/json", data=data)
-        w.finish()
-    tmp.replace(dst)
+    if dst.is_dir():
+        raise InputError(f"-o {dst} is a folder; give the recovered file's name, e.g. {dst / src.name}")
+    if not dst.parent.is_dir():
+        raise InputError(f"-o {dst}: folder {dst.parent} does not exist")
+    log: EpisodeLog = read_log(src)
+    buf = io.BytesIO()
+    w = Writer(buf, compression=CompressionType.ZSTD, enable_data_crcs=True)
+    w.start(profile="", library="exrap-drive recover")
+    schema_ids: dict[str, int] = {}
+    chans: dict[str, int] = {}
+    for m in log.messages:
+        if m.topic not in chans:
+            name, schema = topics.SCHEMAS.get(m.topic, (m.schema, {}))
+            if name not in schema_ids:
+                schema_ids[name] = w.register_schema(name, "jsonschema", json.dumps(schema).encode())
+            chans[m.topic] = w.register_channel(m.topic, "json", schema_ids[name])
+        w.add_message(chans[m.topic], log_time=m.log_time, data=m.data, publish_time=m.log_time)
+    for name, data in log.metadata.items():
+        w.add_metadata(name, data)
+    for name, data in log.attachments.items():
+        w.add_attachment(log_time=0, create_time=0, name=name, media_type="application/json", data=data)
+    w.finish()
+    atomic_write_bytes(dst, buf.getvalue())
     steps = {m.json().get("t") for m in log.messages if m.topic == topics.SKILL}
     print(f"recovered {len(log.messages)} messages ({len(steps)} steps) into {dst}", file=out)
+    lost_any = not log.complete
+    if log.damaged:
+        lost = "an unknown number of" if log.lost is None else str(log.lost)
+        print(f"the input is damaged: {'; '.join(log.damage)}", file=out)
+        if log.lost != 0:
+            print(f"dropped the damaged parts: {lost} message(s) lost", file=out)
+            lost_any = True
+        else:
+            print("no message was lost; the index was rebuilt", file=out)
     if not log.complete:
         print("the input was cut short: its unfinished tail was dropped", file=out)
-        return EXIT_DROPPED
-    return 0
+    return EXIT_DROPPED if lost_any else 0
 
 
 def doctor(path, sample: int = 20, out=sys.stdout) -> int:
@@ -204,10 +282,14 @@ def doctor(path, sample: int = 20, out=sys.stdout) -> int:
 
     path = _need(path)
     problems = []
-    got = _summary(path)
-    if got is None:
-        problems.append("no readable summary/footer: the file is unfinished (use 'logs recover')")
     log = read_log(path)
+    for d in log.damage:
+        problems.append(d)
+    if log.damaged and log.lost != 0:
+        problems.append(f"{'an unknown number of' if log.lost is None else log.lost} message(s) lost to the"
+                        " damage ('logs recover' keeps the rest)")
+    if not log.complete:
+        problems.append("no readable summary/footer: the file is unfinished (use 'logs recover')")
     last: dict[str, int] = {}
     checked: Counter[str] = Counter()
     for m in log.messages:

@@ -134,9 +134,8 @@ def test_unreadable_route_file_is_named(tmp_path):
     shutil.copytree(GRID4, net)
     (net / "routes").mkdir()
     (net / "routes" / "seed1000.rou.xml").write_text("<routes><vehicle")
-    e = DeliveryEnv(load_network(net))
-    with pytest.raises(NetworkError, match="seed1000.rou.xml"):
-        e.reset(0, 1000)
+    with pytest.raises(NetworkError, match="seed1000.rou.xml"):  # at load, before any output
+        load_network(net)
 
 
 def test_drive_episode_is_the_same_in_two_processes(tmp_path):

@@ -17,6 +17,7 @@ from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from exrap_drive.envs.sumo import validate
 from exrap_drive.errors import NetworkError
 
 SKILL_OF_DIRECTION = {"l": "turn_left", "L": "turn_left", "r": "turn_right", "R": "turn_right",
@@ -105,6 +106,7 @@ def load_network(folder: str | Path) -> RoadNetwork:
     add = folder / "buildings.add.xml"
     if not add.is_file():
         raise NetworkError(f"network folder {folder} has no buildings.add.xml")
+    validate.check_folder(folder, nets[0], add)  # what SUMO would execute or refuse, named
     try:
         net = sumolib.net.readNet(str(nets[0]), withInternal=False)
     except Exception as exc:  # sumolib raises bare exceptions on bad XML
@@ -194,3 +196,4 @@ def check_route_file(path: Path) -> None:
         raise NetworkError(f"route file {path} is unreadable: {exc}") from exc
     if root.tag != "routes":
         raise NetworkError(f"route file {path}: root element must be <routes>, got <{root.tag}>")
+    validate.check_route_elements(path, root)

@@ -1,0 +1,222 @@
+"""Checks of a network folder's files before SUMO sees them (called by network.py).
+
+SUMO executes what its input files say: an additional file may hold output elements
+(`<edgeData file=...>`, `<edgeData>`'s friends) that write wherever they name, and an
+`<include href=...>` pulls in another file. So `buildings.add.xml` may hold only what the
+format documents (parkingArea and poi, with their param / space children), route files only
+routes, vehicles and their types, and no file an include. References are checked too: every
+edge names junctions the network has, a parkingArea a lane it has, a poi a colour SUMO reads,
+a route only edges it has. Last, SUMO itself loads the network and the buildings with no
+output and no time simulated; what it refuses is reported with its own words.
+
+Every problem raises NetworkError naming the file, the element and the attribute.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import subprocess
+import xml.etree.ElementTree as ET
+from functools import cache
+from pathlib import Path
+
+from exrap_drive.errors import NetworkError
+
+ADDITIONAL_ELEMENTS = {"parkingArea": {"param", "space"}, "poi": {"param"}}
+ROUTE_ELEMENTS = {"vType", "vTypeDistribution", "route", "routeDistribution", "vehicle", "trip", "flow",
+                  "interval", "param"}
+ROUTE_CHILDREN = {"route", "stop", "param", "vType", "routeDistribution"}
+_NUMERIC = {"parkingArea": ("startPos", "endPos", "roadsideCapacity", "width", "length", "angle"),
+            "poi": ("x", "y", "width", "height", "layer", "angle", "pos", "posLat", "lon", "lat")}
+_COLOUR_NAMES = {"red", "green", "blue", "yellow", "cyan", "magenta", "orange", "white", "black", "grey",
+                 "gray", "invisible"}
+SUMO_CHECK_TIMEOUT_S = 30
+
+
+def _parse(path: Path, what: str) -> ET.Element:
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise NetworkError(f"{path}: malformed XML: {exc}") from None
+    except (OSError, RecursionError, ValueError) as exc:
+        raise NetworkError(f"{what} {path} is unreadable: {exc}") from None
+
+
+def _number(path: Path, el: ET.Element, attr: str) -> float | None:
+    v = el.get(attr)
+    if v is None:
+        return None
+    try:
+        x = float(v)
+    except ValueError:
+        x = math.nan
+    if not math.isfinite(x):
+        raise NetworkError(f"{path}: <{el.tag} id={el.get('id')!r}> {attr}={v!r} is not a number")
+    return x
+
+
+def colour_ok(text: str) -> bool:
+    """SUMO's colour forms: R,G,B[,A] in 0-255 (or all in 0-1), #RRGGBB[AA], or a colour name."""
+    t = text.strip()
+    if t.lower() in _COLOUR_NAMES:
+        return True
+    if re.fullmatch(r"#[0-9A-Fa-f]{6}([0-9A-Fa-f]{2})?", t):
+        return True
+    parts = t.split(",")
+    if len(parts) not in (3, 4):
+        return False
+    try:
+        vals = [float(p) for p in parts]
+    except ValueError:
+        return False
+    return all(math.isfinite(v) and 0 <= v <= 255 for v in vals)
+
+
+def _no_include(path: Path, root: ET.Element) -> None:
+    for el in root.iter():
+        if el.tag in ("include", "xi:include") or el.tag.endswith("}include"):
+            raise NetworkError(f"{path}: <{el.tag}> pulls in another file; not accepted in a network folder")
+
+
+def check_net(path: Path) -> tuple[set[str], set[str]]:
+    """Edges name junctions the file has, connections name edges it has. Returns the edge and
+    lane ids."""
+    root = _parse(path, "network")
+    if root.tag != "net":
+        raise NetworkError(f"{path}: root element must be <net>, got <{root.tag}>")
+    _no_include(path, root)
+    junctions = {j.get("id") for j in root.iter("junction")}
+    edges: set[str] = set()
+    lanes: set[str] = set()
+    for e in root.iter("edge"):
+        eid = e.get("id")
+        if not eid:
+            raise NetworkError(f"{path}: an <edge> has no id")
+        edges.add(eid)
+        if e.get("function") == "internal":
+            continue
+        for end in ("from", "to"):
+            j = e.get(end)
+            if j is None or j not in junctions:
+                raise NetworkError(f"{path}: edge {eid!r}: {end}={j!r} names no junction of the network")
+        for lane in e.iter("lane"):
+            lanes.add(lane.get("id"))
+            for attr in ("length", "speed"):
+                x = _number(path, lane, attr)
+                if x is not None and x < 0:
+                    raise NetworkError(f"{path}: lane {lane.get('id')!r}: {attr} must be >= 0, got {x:g}")
+    for c in root.iter("connection"):
+        for end in ("from", "to"):
+            if c.get(end) not in edges:
+                raise NetworkError(f"{path}: a connection's {end}={c.get(end)!r} names no edge of the network")
+    return edges, lanes
+
+
+def check_buildings(path: Path, net_path: Path, lanes: set[str]) -> None:
+    """Only parkingArea and poi elements, on lanes the network has, with colours SUMO reads."""
+    root = _parse(path, "buildings file")
+    if root.tag != "additional":
+        raise NetworkError(f"{path}: root element must be <additional>, got <{root.tag}>")
+    for el in root:
+        if not isinstance(el.tag, str):  # comments and processing instructions
+            continue
+        if el.tag not in ADDITIONAL_ELEMENTS:
+            raise NetworkError(f"{path}: <{el.tag}> is not accepted in buildings.add.xml; only"
+                               f" {' and '.join(sorted(ADDITIONAL_ELEMENTS))} elements are")
+        for child in el.iter():
+            if child is not el and isinstance(child.tag, str) and child.tag not in ADDITIONAL_ELEMENTS[el.tag]:
+                raise NetworkError(f"{path}: <{child.tag}> inside <{el.tag} id={el.get('id')!r}> is not accepted")
+        for attr in _NUMERIC[el.tag]:
+            _number(path, el, attr)
+        if el.tag == "parkingArea":
+            name, lane = el.get("id"), el.get("lane", "")
+            if not name:
+                raise NetworkError(f"{path}: a parkingArea has no id")
+            if lane not in lanes:
+                raise NetworkError(f"{path}: parkingArea {name!r} stands on lane {lane!r}, which is not in"
+                                   f" {net_path.name}")
+        else:
+            colour = el.get("color")
+            if colour is not None and not colour_ok(colour):
+                raise NetworkError(f"{path}: poi {el.get('id')!r}: color={colour!r} is not a colour"
+                                   " (R,G,B with 0-255, #RRGGBB, or a name)")
+            lane = el.get("lane")
+            if lane is not None and lane not in lanes:
+                raise NetworkError(f"{path}: poi {el.get('id')!r} names lane {lane!r}, which is not in"
+                                   f" {net_path.name}")
+
+
+def check_route_elements(path: Path, root: ET.Element) -> None:
+    """A route file holds routes, vehicles and their types, and nothing that writes or includes."""
+    _no_include(path, root)
+    for el in root:
+        if not isinstance(el.tag, str):
+            continue
+        if el.tag not in ROUTE_ELEMENTS:
+            raise NetworkError(f"route file {path}: <{el.tag}> is not accepted; a route file holds"
+                               f" {', '.join(sorted(ROUTE_ELEMENTS))}")
+        for child in el.iter():
+            if child is not el and isinstance(child.tag, str) and child.tag not in ROUTE_CHILDREN | ROUTE_ELEMENTS:
+                raise NetworkError(f"route file {path}: <{child.tag}> inside <{el.tag}> is not accepted")
+
+
+def check_route_edges(path: Path, edges: set[str]) -> None:
+    """Every edge a route, trip or flow names is an edge of the network."""
+    root = _parse(path, "route file")
+    if root.tag != "routes":
+        raise NetworkError(f"route file {path}: root element must be <routes>, got <{root.tag}>")
+    check_route_elements(path, root)
+    for el in root.iter():
+        if not isinstance(el.tag, str):
+            continue
+        names = []
+        if el.tag == "route":
+            names += (el.get("edges") or "").split()
+        if el.tag in ("trip", "flow", "vehicle"):
+            names += [el.get(a) for a in ("from", "to") if el.get(a) is not None]
+            names += (el.get("via") or "").split()
+        for n in names:
+            if n not in edges:
+                raise NetworkError(f"route file {path}: <{el.tag} id={el.get('id')!r}> names edge {n!r},"
+                                   " which is not in the network")
+
+
+@cache
+def _sumo_check(net: str, add: str, stamp: tuple) -> str | None:
+    from exrap_drive.envs.sumo.network import sumo_home
+
+    home = sumo_home()
+    binary = Path(home) / "bin" / "sumo"
+    if not binary.is_file():
+        return None
+    cmd = [str(binary), "-n", net, "-a", add, "--begin", "0", "--end", "0", "--no-step-log",
+           "--no-warnings", "--duration-log.disable", "--xml-validation", "never"]
+    try:
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=SUMO_CHECK_TIMEOUT_S,
+                           env={**os.environ, "SUMO_HOME": home}, stdin=subprocess.DEVNULL)
+    except subprocess.TimeoutExpired:
+        return f"SUMO took over {SUMO_CHECK_TIMEOUT_S} s to load it"
+    except OSError:
+        return None
+    if r.returncode == 0:
+        return None
+    lines = [ln.strip() for ln in (r.stderr + r.stdout).splitlines() if ln.strip().startswith("Error")]
+    return (lines[0] if lines else (r.stderr.strip() or r.stdout.strip())[-300:]) or f"exit {r.returncode}"
+
+
+def check_folder(folder: Path, net_path: Path, add_path: Path) -> None:
+    """Every check above on a network folder, then a load by SUMO itself (cached per file
+    version: ~0.1 s once)."""
+    edges, lanes = check_net(net_path)
+    check_buildings(add_path, net_path, lanes)
+    routes = folder / "routes"
+    if routes.is_dir():
+        for p in sorted(routes.glob("seed*.rou.xml")):
+            check_route_edges(p, edges)
+    stamp = tuple((p.stat().st_mtime_ns, p.stat().st_size) for p in (net_path, add_path))
+    problem = _sumo_check(str(net_path), str(add_path), stamp)
+    if problem:
+        raise NetworkError(f"network folder {folder}: SUMO cannot load {net_path.name} with {add_path.name}:"
+                           f" {problem}")
