@@ -138,7 +138,7 @@ def _run(job: Job, row: dict) -> None:
             rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule, job.lm, job.use_cache)
         mcap = Path(job.out) / "logs" / log_name(job)
         row["mcap"] = str(mcap)
-        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps)
+        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps, progress=_check_stop)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
                                            "sim_s", "mcap")}, status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
@@ -148,6 +148,19 @@ def _run(job: Job, row: dict) -> None:
         if "@" in job.lm:
             text = text.replace(job.lm, redact_lm(job.lm))
         row.update(status="failed", error=text[:500])
+
+
+def _check_stop(t: int, steps: int) -> None:  # noqa: ARG001
+    """After each step: a stop asked for (a signal, or `_ask_stop` from a Dask client) cuts the
+    episode here; its log is finished on the way out."""
+    if _STOP:
+        raise KeyboardInterrupt
+
+
+def _ask_stop() -> None:
+    """Run on every Dask worker at an interrupt (its tasks run in threads signals cannot reach)."""
+    global _STOP
+    _STOP = True
 
 
 def log_name(job: Job) -> str:
@@ -301,7 +314,15 @@ def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -
         from distributed import Client, LocalCluster, as_completed
     except ImportError as exc:
         raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
-    cluster = None if scheduler else LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
+    cluster = None
+    if not scheduler:
+        # The cluster's processes ignore Ctrl-C (they inherit the ignored SIGINT): this process
+        # stops them in order, so that their episodes' logs are finished and recorded.
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        try:
+            cluster = LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
+        finally:
+            signal.signal(signal.SIGINT, old)
     client = Client(scheduler or cluster)
     futures = client.map(run_job, jobs, pure=False)
     seen: set = set()
@@ -312,12 +333,14 @@ def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -
         return True
     except KeyboardInterrupt:
         with contextlib.suppress(Exception, KeyboardInterrupt):
-            pending = [f for f in futures if f.key not in seen and f.status != "finished"]
-            client.cancel(pending)
-            for f in futures:  # finished but not yet collected
-                if f.key not in seen and f.status == "finished":
-                    seen.add(f.key)
-                    on_row(f.result(timeout=1))
+            client.run(_ask_stop)  # running episodes stop after their step; queued ones do not start
+            left = [f for f in futures if f.key not in seen]
+            for fut in as_completed(left, timeout=STOP_WAIT_S):
+                seen.add(fut.key)
+                with contextlib.suppress(Exception):
+                    on_row(fut.result(timeout=0.5))
+        with contextlib.suppress(Exception, KeyboardInterrupt):
+            client.cancel([f for f in futures if f.key not in seen])
         return False
     finally:
         with contextlib.suppress(Exception, KeyboardInterrupt):
