@@ -204,9 +204,8 @@ def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_
         except InputError:
             raise
         except OutputError as exc:  # a full disk: the other seeds would fail the same way
-            write_error = exc
-            print(f"seed {seed}: stopped: {exc}; what was flushed stays readable (logs recover)",
-                  file=sys.stderr)
+            write_error = OutputError(f"{exc}; stopped at seed {seed} (what its log holds stays readable:"
+                                      " 'exrap-drive logs recover')")
             break
         except Exception as exc:  # noqa: BLE001 (one failed episode must not lose the others)
             failed += 1
@@ -223,12 +222,12 @@ def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_
     summary["interrupted"] = interrupted
     try:
         write_json(out / "summary.json", summary)
-    except OutputError as exc:
+    except OutputError:
         if write_error is None:
             raise
-        print(f"summary not written either: {exc}", file=sys.stderr)
+        raise OutputError(f"{write_error}; summary.json not written either") from None
     if write_error is not None:
-        raise write_error
+        raise OutputError(f"{write_error}; the seeds before it are in {out / 'summary.json'}")
     ci = lambda m, c, pct=False: fmt(m, pct) + ("" if c is None else f" ± {fmt(c, pct)}")  # noqa: E731
     print(f"{agent}: SR {ci(summary['sr_mean'], summary['sr_ci95'], True)}  "
           f"PS {ci(summary['ps_mean'], summary['ps_ci95'])}  "

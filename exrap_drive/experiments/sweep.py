@@ -24,9 +24,9 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from exrap_drive.errors import InputError
+from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.stats import mean_ci95
-from exrap_drive.safeio import atomic_write_bytes, atomic_write_text, open_append, real_folder
+from exrap_drive.safeio import atomic_write_bytes, atomic_write_text, failed, open_append, real_folder
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
            "completed", "sim_s", "wall_s", "mcap", "status", "error"]
@@ -275,6 +275,12 @@ def _execute_local(jobs: list[Job], n_jobs: int, on_row) -> bool:
             on_row({**_interrupted_row(job, ""), "status": "failed",
                     "error": f"the worker process died: {exc}"[:500]})
 
+    def stop_workers() -> None:
+        for p in list(getattr(pool, "_processes", {}).values()):
+            with contextlib.suppress(Exception):
+                p.kill()
+        pool.shutdown(wait=False, cancel_futures=True)
+
     try:
         submit()
         while running:
@@ -288,8 +294,8 @@ def _execute_local(jobs: list[Job], n_jobs: int, on_row) -> bool:
         queue.clear()
         for fut in running:
             fut.cancel()
-        procs = list(getattr(pool, "_processes", {}).values())
-        for p in procs:  # a signal sent to this process alone reaches the workers too
+        for p in list(getattr(pool, "_processes", {}).values()):
+            # a signal sent to this process alone reaches the workers too
             with contextlib.suppress(OSError):
                 os.kill(p.pid, signal.SIGINT)
         deadline = time.monotonic() + STOP_WAIT_S
@@ -302,11 +308,11 @@ def _execute_local(jobs: list[Job], n_jobs: int, on_row) -> bool:
                         running.pop(fut)
                     else:
                         collect(fut)
-        for p in procs:
-            with contextlib.suppress(Exception):
-                p.kill()
-        pool.shutdown(wait=False, cancel_futures=True)
+        stop_workers()
         return False
+    except BaseException:  # a results file that cannot be written: no worker may outlive this
+        stop_workers()
+        raise
 
 
 def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -> bool:
@@ -378,9 +384,16 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
     writer = csv.DictWriter(fh, fieldnames=COLUMNS)
 
     def on_row(row: dict) -> None:
-        writer.writerow({k: row.get(k, "") for k in COLUMNS})
-        fh.flush()
+        try:
+            writer.writerow({k: row.get(k, "") for k in COLUMNS})
+            fh.flush()
+        except OSError as exc:
+            raise failed(results, exc) from None
         rows.append({k: str(row.get(k, "")) for k in COLUMNS})
+        if row["status"] == "failed" and str(row.get("error", "")).startswith("OutputError: "):
+            # A log that cannot be written (a full disk): every other episode would fail alike.
+            raise OutputError(f"{row['error'][len('OutputError: '):]}; the sweep stopped ({results} holds"
+                              " the finished episodes; --resume goes on from there)")
         if row["status"] == "failed":
             print(f"\n{row['agent']} {row['schedule']} scale {row['scale']} seed {row['seed']} failed: "
                   f"{row['error']}", file=sys.stderr)
@@ -390,7 +403,8 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
     try:
         finished = _execute(todo, n_jobs, executor, scheduler, on_row)
     finally:
-        fh.close()
+        with contextlib.suppress(OSError):
+            fh.close()
     summary = summarize(rows, labels, schedules, scales)
     summary.update(scenario=str(scenario), seeds=seeds, executor=executor, jobs=n_jobs,
                    failed=sum(r["status"] == "failed" for r in rows),
