@@ -390,8 +390,15 @@ def cmd_logs(args: argparse.Namespace) -> int:
     return inspect.diff(args.a, args.b)
 
 
+class _Parser(argparse.ArgumentParser):
+    """Usage errors in one line that names the flag (exit 2), like every other bad input."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="exrap-drive", description=__doc__)
+    p = _Parser(prog="exrap-drive", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run a scenario: one agent, one schedule, one or more seeds")
     r.add_argument("scenario", help="scenario TOML file")

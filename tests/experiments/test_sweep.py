@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -105,3 +106,110 @@ def test_a_failed_episode_is_recorded_with_its_error(lexical_scenario, tmp_path)
     assert row["status"] == "failed" and "nobody" in row["error"]
     ok = run_job(Job(str(lexical_scenario), "random", "medium", 3, 0, str(tmp_path)))
     assert ok["status"] == "ok" and Path(ok["mcap"]).is_file()
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                fields = (d / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[1]) == pid and fields[0] != "Z":
+                out.append(int(d.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return (Path("/proc") / str(pid) / "stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def _start_long_sweep(scenario, out, executor="local"):
+    args = [str(scenario), "--agents", "exrap,greedy", "--schedules", "medium", "--seeds", "6", "--jobs", "2",
+            "--steps", "150", "--executor", executor, "--out", str(out), "--quiet"]
+    p = subprocess.Popen([sys.executable, "-m", "exrap_drive.cli", "compare", *args], cwd=ROOT,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    t0 = time.time()
+    while time.time() - t0 < 120:
+        if (out / "results.csv").is_file() and len(open(out / "results.csv").read().splitlines()) >= 2:
+            break
+        time.sleep(0.05)
+    return p, args
+
+
+@pytest.mark.parametrize("executor", ["local", "dask"])
+def test_ctrl_c_records_every_finished_episode_and_exits_fast(lexical_scenario, tmp_path, executor):
+    """Item 3: queuing stops, running episodes are cut, every log is in results.csv, exit < 3 s,
+    and --resume runs only what is missing."""
+    if executor == "dask":
+        pytest.importorskip("distributed")
+    out = tmp_path / "s"
+    p, args = _start_long_sweep(lexical_scenario, out, executor)
+    t = time.time()
+    p.send_signal(signal.SIGINT)
+    p.wait(timeout=60)
+    took = time.time() - t
+    assert p.returncode == 130 and took < 3.0, (took, p.stderr.read())
+    rows = list(csv.DictReader(open(out / "results.csv")))
+    logged = {Path(r["mcap"]).name for r in rows if r["mcap"]}
+    assert {m.name for m in (out / "logs").glob("*.mcap")} <= logged  # no log left unrecorded
+    ok = {(r["agent"], r["seed"]) for r in rows if r["status"] == "ok"}
+    assert ok and len(ok) < 12
+    assert "| exrap |" in p.stdout.read()  # the table holds what finished
+    kept = {Path(r["mcap"]).name: Path(r["mcap"]).stat().st_mtime_ns for r in rows if r["status"] == "ok"}
+    r = _compare(*args, "--resume")
+    assert r.returncode == 0, r.stderr
+    final = list(csv.DictReader(open(out / "results.csv")))
+    assert len(final) == 12 and all(x["status"] == "ok" for x in final)
+    for name, mtime in kept.items():  # finished episodes were not run again
+        assert (out / "logs" / name).stat().st_mtime_ns == mtime
+
+
+def test_sigkill_of_compare_takes_its_workers_with_it(lexical_scenario, tmp_path):
+    """Item 4: workers die with their parent."""
+    p, _ = _start_long_sweep(lexical_scenario, tmp_path / "k")
+    workers = _children(p.pid)
+    assert workers
+    p.kill()
+    p.wait(timeout=30)
+    t0 = time.time()
+    while any(_alive(w) for w in workers) and time.time() - t0 < 5:
+        time.sleep(0.05)
+    alive = [w for w in workers if _alive(w)]
+    for w in alive:
+        os.kill(w, signal.SIGKILL)
+    assert not alive, f"workers outlived their parent: {alive}"
+
+
+def test_compare_checks_scales_and_lm_in_the_parent_before_any_output(lexical_scenario, tmp_path):
+    """Item 14: --scales beyond the pool and an unreachable --lm server: exit 2, nothing written."""
+    import socket
+
+    out = tmp_path / "never"
+    r = _compare(str(lexical_scenario), "--agents", "exrap", "--scales", "100", "--out", str(out))
+    assert r.returncode == 2 and "--scales" in r.stderr and not out.exists()
+    r = _compare(str(lexical_scenario), "--agents", "exrap", "--scales", "3,20", "--seeds", "1", "--out", str(out))
+    assert r.returncode == 2 and "--scales 20 exceeds the 19" in r.stderr and not out.exists()
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]  # closed again: nobody listens there
+    r = _compare(str(lexical_scenario), "--agents", "exrap", "--lm", f"openai:m@http://127.0.0.1:{port}",
+                 "--out", str(out), env={**os.environ, "EXRAP_DRIVE_LM_TIMEOUT_S": "2"})
+    assert r.returncode == 2 and "unreachable" in r.stderr and not out.exists()
+
+
+@pytest.mark.parametrize("content", [b"\xff\xfe\x00garbage\n", b"agent,seed\nx,1\n",
+                                     b"agent,schedule,scale,seed,status\nexrap,medium,three,0,ok\n"])
+def test_resume_over_a_damaged_results_table_exits_2_naming_it(lexical_scenario, tmp_path, content):
+    out = tmp_path / "c"
+    base = [str(lexical_scenario), "--agents", "random", "--schedules", "medium", "--seeds", "1", "--steps", "3",
+            "--out", str(out), "--quiet"]
+    assert _compare(*base).returncode == 0
+    (out / "results.csv").write_bytes(content)
+    r = _compare(*base, "--resume")
+    assert r.returncode == 2 and "results.csv" in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1 and (out / "results.csv").read_bytes() == content

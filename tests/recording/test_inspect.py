@@ -132,3 +132,73 @@ def test_info_cat_events_doctor_diff(lexical_scenario, tmp_path):
     assert r.returncode == 1 and "first difference" in r.stdout
     r = _cli("logs", "info", str(tmp_path / "missing.mcap"))
     assert r.returncode == 2 and "missing.mcap" in r.stderr
+
+
+def _flip_inside_a_chunk(src: Path, dst: Path, which: int = 1) -> None:
+    from mcap.reader import make_reader
+
+    with open(src, "rb") as fh:
+        chunk = make_reader(fh).get_summary().chunk_indexes[which]
+    data = bytearray(src.read_bytes())
+    data[chunk.chunk_start_offset + chunk.chunk_length - 40] ^= 0x10  # inside the compressed records
+    dst.write_bytes(bytes(data))
+
+
+def test_a_flipped_bit_is_found_by_every_command(lexical_scenario, tmp_path):
+    """Item 5: CRCs are checked; doctor fails, info and metrics warn, recover drops the damaged
+    chunk, says what it lost and exits 3."""
+    assert _cli("run", str(lexical_scenario), "--seed", "3", "--steps", "20", "--out", str(tmp_path / "a"),
+                "--quiet").returncode == 0
+    good = tmp_path / "a" / "exrap-medium-seed3.mcap"
+    bad = tmp_path / "bad.mcap"
+    _flip_inside_a_chunk(good, bad, 5)
+    r = _cli("logs", "doctor", str(bad))
+    assert r.returncode != 0 and "damaged" in r.stdout and " ok" not in r.stdout
+    r = _cli("logs", "info", str(bad))
+    assert r.returncode == 0 and "complete: no (damaged)" in r.stdout and "warning" in r.stdout
+    r = _cli("logs", "metrics", str(bad))
+    assert "damaged" in r.stderr and "message(s) lost" in r.stderr
+    fixed = tmp_path / "fixed.mcap"
+    r = _cli("logs", "recover", str(bad), "-o", str(fixed))
+    assert r.returncode == 3 and "message(s) lost" in r.stdout
+    lost = int(r.stdout.split("dropped the damaged parts: ")[1].split()[0])
+    rec, full = read_log(fixed), read_log(good)
+    assert lost > 0 and len(rec.messages) == len(full.messages) - lost and not rec.damaged
+    assert _cli("logs", "doctor", str(good)).returncode == 0
+
+
+def test_info_and_metrics_agree_on_an_interrupted_episode(lexical_scenario, tmp_path):
+    """Item 7: one definition of the figures (the steps recorded whole), one code path."""
+    out = tmp_path / "i"
+    mcap = out / "exrap-medium-seed1.mcap"
+    proc = _start(lexical_scenario, out, 5000)
+    _wait_for_steps(mcap, 40)
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(timeout=60) == 130
+    info = _cli("logs", "info", str(mcap)).stdout
+    m = json.loads(_cli("logs", "metrics", str(mcap), "--json").stdout)
+    line = next(x for x in info.splitlines() if x.startswith("outcome:"))
+    assert f"SR {m['sr']} ({m['completed']}/{m['instances']}), PS {m['ps']}, PS* {m['ps_censored']}" in line
+    done = int(line.rsplit("steps done ", 1)[1].split()[0])
+    log = read_log(mcap)
+    outcome = {k: json.loads(v) for k, v in log.metadata["outcome"].items() if k != "steps_done"}
+    assert outcome["ps_censored"] == m["ps_censored"] and outcome["instances"] == m["instances"]
+    assert max(e.json()["t"] for e in log.messages if e.topic == topics.TASK_EVENTS) <= done
+
+
+def test_bad_logs_flags_exit_2_with_one_line(lexical_scenario, tmp_path):
+    """Item 12: cat --start nan|1e300, render --size/--fps, recover -o DIR."""
+    assert _cli("run", str(lexical_scenario), "--seed", "3", "--steps", "3", "--out", str(tmp_path / "a"),
+                "--quiet").returncode == 0
+    f = str(tmp_path / "a" / "exrap-medium-seed3.mcap")
+    cases = [(["cat", f, "--start", "nan"], "--start"), (["cat", f, "--start", "1e300"], "--start"),
+             (["cat", f, "--end=-inf"], "--end"), (["cat", f, "--end", "x"], "--end"),
+             (["render", f, "-o", str(tmp_path / "x.gif"), "--size", "100000x100000"], "--size"),
+             (["render", f, "-o", str(tmp_path / "x.gif"), "--fps", "nan"], "--fps"),
+             (["render", f, "-o", str(tmp_path / "x.gif"), "--fps", "inf"], "--fps"),
+             (["recover", f, "-o", str(tmp_path)], "is a folder")]
+    for args, needle in cases:
+        r = _cli("logs", *args)
+        assert r.returncode == 2 and needle in r.stderr, (args, r.stderr)
+        assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
+    assert not (tmp_path / "x.gif").exists()
