@@ -514,8 +514,8 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # `... | head`
         sys.stdout = open(os.devnull, "w")
         return 0
-    except SystemExit:
-        raise
+    except SystemExit as exc:  # argparse: --help (0) or a usage error (2, one line)
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
     except (ExrapError, Exception) as exc:  # noqa: BLE001 (a bug: one line, never a traceback)
         print(f"exrap-drive: internal error: {type(exc).__name__}: {str(exc)[:300]}"
               " (set EXRAP_DRIVE_DEBUG=1 for the traceback)", file=sys.stderr)

@@ -102,6 +102,7 @@ def test_run_with_a_local_hf_model_completes(tiny_lm, lexical_scenario, tmp_path
 class _Handler(BaseHTTPRequestHandler):
     mode = "ok"
     fails_left = 0
+    seen: list = []  # (path, Authorization header) of every request
 
     def log_message(self, *a):
         pass
@@ -109,6 +110,12 @@ class _Handler(BaseHTTPRequestHandler):
     def do_POST(self):
         body = json.loads(self.rfile.read(int(self.headers["Content-Length"])))
         cls = type(self)
+        cls.seen.append((self.path, self.headers.get("Authorization")))
+        if cls.mode == "not-json":
+            self.send_response(200)
+            self.end_headers()
+            self.wfile.write(b"<html>a proxy's error page</html>")
+            return
         if cls.fails_left > 0:
             cls.fails_left -= 1
             self.send_response(503)
@@ -150,7 +157,7 @@ def server():
     srv = HTTPServer(("127.0.0.1", 0), _Handler)
     th = threading.Thread(target=srv.serve_forever, daemon=True)
     th.start()
-    _Handler.mode, _Handler.fails_left = "ok", 0
+    _Handler.mode, _Handler.fails_left, _Handler.seen = "ok", 0, []
     yield f"http://127.0.0.1:{srv.server_address[1]}"
     srv.shutdown()
 
@@ -185,3 +192,76 @@ def test_openai_retries_with_backoff(server):
     _Handler.fails_left = 10
     with pytest.raises(InputError, match="no answer after 2 tries"):
         OpenAIBackend("tiny", server, retries=1, backoff_s=0.01)
+
+
+def test_credentials_are_sent_but_never_recorded(server, tmp_path):
+    """Item 11: a key in the URL's query, a user:password, and OPENAI_API_KEY reach the server
+    and never results.csv, summary.json, table.md, the logs or the messages."""
+    sc = tmp_path / "s.toml"
+    sc.write_text('env = "home"\ninstructions = ["If the radio is off, turn it on."]\nscale = 1\nsteps = 2\n'
+                  'seeds = 1\nretriever = "lexical"\n')
+    host = server.split("://", 1)[1]
+    spec = f"openai:tiny@http://user:PASSWORD@{host}/?api_key=SECRET"
+    out = tmp_path / "c"
+    env = {**__import__("os").environ, "XDG_CACHE_HOME": str(tmp_path / "cache"), "OPENAI_API_KEY": "ENVKEY"}
+    r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "compare", str(sc), "--agents", "exrap",
+                        "--schedules", "medium", "--seeds", "1", "--lm", f"embedded,{spec}", "--out", str(out),
+                        "--quiet"], capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
+    assert r.returncode == 0, r.stderr
+    written = [p for p in out.rglob("*") if p.is_file()]
+    assert any(p.suffix == ".mcap" for p in written)
+    for p in written:
+        data = p.read_bytes()
+        for secret in (b"SECRET", b"PASSWORD", b"ENVKEY", b"api_key"):
+            assert secret not in data, (p, secret)
+    for secret in ("SECRET", "PASSWORD", "ENVKEY"):
+        assert secret not in r.stdout + r.stderr
+    assert "exrap@openai:tiny@http://" in (out / "results.csv").read_text()
+    assert ("/v1/completions?api_key=SECRET", "Bearer ENVKEY") in _Handler.seen  # sent, as asked
+
+
+def test_a_server_that_never_answers_times_out_by_the_documented_timeout(lexical_scenario, tmp_path):
+    """Item 13: the probe gives up after EXRAP_DRIVE_LM_TIMEOUT_S in all, retries included."""
+    import os
+    import socket
+    import time
+
+    silent = socket.socket()
+    silent.bind(("127.0.0.1", 0))
+    silent.listen(8)  # accepts, never answers
+    try:
+        t0 = time.time()
+        r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(lexical_scenario), "--lm",
+                            f"openai:m@http://127.0.0.1:{silent.getsockname()[1]}", "--out", str(tmp_path / "o")],
+                           capture_output=True, text=True, cwd=ROOT, timeout=120,
+                           env={**os.environ, "EXRAP_DRIVE_LM_TIMEOUT_S": "2"})
+        took = time.time() - t0
+    finally:
+        silent.close()
+    assert r.returncode == 2 and "no answer" in r.stderr, r.stderr
+    assert took < 15 and not (tmp_path / "o").exists()
+
+
+def test_a_server_answering_something_else_than_json_is_a_clear_error(server):
+    from exrap_drive.reasoners.openai import OpenAIBackend
+
+    _Handler.mode = "not-json"
+    with pytest.raises(InputError, match="not JSON"):
+        OpenAIBackend("tiny", server, backoff_s=0.01)
+
+
+def test_a_corrupt_cache_file_or_row_is_set_aside_with_a_notice(tmp_path, capsys):
+    """Item 15."""
+    path = tmp_path / "c.sqlite"
+    path.write_bytes(b"this is not a database, just bytes" * 100)
+    cache = CallCache(path)
+    assert "moved aside" in capsys.readouterr().err
+    assert list(tmp_path.glob("c.sqlite.corrupt-*")) and not cache.disabled
+    k = cache.key("b", "m", {}, "p")
+    cache.put(k, 0.25)
+    assert cache.get(k) == 0.25
+    cache._conn().execute("UPDATE calls SET value = ? WHERE key = ?", ("{not json", k))
+    assert cache.get(k) is None and "dropped" in capsys.readouterr().err
+    cache.put(k, "a string where a probability belongs")
+    assert cache.get(k, lambda v: isinstance(v, float)) is None  # a row of the wrong kind is a miss
+    assert cache.get(k) is None  # and it is gone
