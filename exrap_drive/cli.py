@@ -126,7 +126,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
-    from exrap_drive.experiments.runner import (fmt, prepare, progress_printer, run_episode,
+    from exrap_drive.experiments.runner import (check_world, fmt, prepare, progress_printer, run_episode,
                                                 summarize, write_json)
     from exrap_drive.experiments.scenario import load_scenario
     from exrap_drive.experiments.schema import MAX_SEED, MAX_SEEDS, MAX_STEPS
@@ -153,6 +153,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         check_gui()
         sc = replace(sc, traffic={**sc.traffic, "gui": True})
     rc = prepare(sc, agent, schedule, lm=args.lm, use_cache=not args.no_cache, interpreter=args.lm_interpreter)
+    check_world(rc, seeds[0])
     scenario_path = Path(args.scenario)
     out = out_arg or _default_out(scenario_path, run_folder_name(
         scenario_path.stem, agent, schedule, sc.steps if sc.steps != file_steps else None, args.seed,
@@ -248,7 +249,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     from exrap_drive.agents import REGISTRY
     from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
-    from exrap_drive.experiments.runner import prepare
+    from exrap_drive.experiments.runner import check_world, prepare
     from exrap_drive.experiments.scenario import load_scenario
     from exrap_drive.experiments.schema import MAX_SCALE, MAX_SEEDS, MAX_STEPS
     from exrap_drive.experiments.sweep import compare, render_table
@@ -287,6 +288,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
             raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
     # Every input checked here, in the parent, before any worker starts or anything is written.
     rc = prepare(replace(sc, scale=min(scales)), "oracle", schedules[0])
+    check_world(rc, 0)
     rc.env.close()
     too_big = [x for x in scales if x > len(rc.pool)]
     if too_big:
@@ -488,6 +490,10 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())
+
+
 def main(argv: list[str] | None = None) -> int:
     """Exit codes: 0 done, 1 a run failed (or a file could not be written), 2 bad input,
     3 `logs recover` dropped data, 130 interrupted. No traceback reaches the user: an
@@ -503,10 +509,10 @@ def main(argv: list[str] | None = None) -> int:
         args = parser.parse_args(argv)
         return args.func(args)
     except (InputError, RecordingError) as exc:
-        print(f"exrap-drive: error: {exc}", file=sys.stderr)
+        print(f"exrap-drive: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except OutputError as exc:
-        print(f"exrap-drive: error: {exc}", file=sys.stderr)
+        print(f"exrap-drive: error: {_one_line(exc)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         print("exrap-drive: interrupted", file=sys.stderr)

@@ -163,6 +163,20 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
     return RunContext(scenario, env, pool, ctx, name, factory)
 
 
+def check_world(rc: RunContext, seed: int) -> None:
+    """What starting an episode needs, checked before any output: for a drive world, the first
+    seed's background traffic (generated now, cached for the episode) and SUMO's load of it."""
+    env = rc.env
+    if getattr(env, "name", "") != "drive":
+        return
+    from exrap_drive.envs.sumo.network import background_routes
+    from exrap_drive.envs.sumo.validate import check_sumo_loads
+
+    net = env.net
+    routes = background_routes(net, EVAL_SETTING_OFFSET + seed, env.horizon_s, env.traffic_period)
+    check_sumo_loads(net.folder, net.net_file, net.add_file, routes)
+
+
 class EpisodeWorld:
     """The world side of an episode: the environment, its tasks, the schedule's toggles and
     the task bookkeeping. The runner and the gymnasium environments both drive it."""

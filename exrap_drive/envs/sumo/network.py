@@ -183,7 +183,7 @@ def background_routes(net: RoadNetwork, seed: int, end_s: int, period: float) ->
            "--validate", "-o", str(tmp.with_suffix(".trips.xml"))]
     r = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "SUMO_HOME": sumo_home()})
     if r.returncode != 0 or not tmp.is_file():
-        raise NetworkError(f"randomTrips failed for {net.net_file}: {r.stderr.strip()[-400:]}")
+        raise NetworkError(f"randomTrips failed for {net.net_file}: {(r.stderr.strip().splitlines() or [''])[-1][-300:]}")
     tmp.with_suffix(".trips.xml").unlink(missing_ok=True)
     tmp.replace(out)
     return out

@@ -184,7 +184,7 @@ def check_route_edges(path: Path, edges: set[str]) -> None:
 
 
 @cache
-def _sumo_check(net: str, add: str, stamp: tuple) -> str | None:
+def _sumo_check(net: str, add: str, routes: str | None, stamp: tuple) -> str | None:
     from exrap_drive.envs.sumo.network import sumo_home
 
     home = sumo_home()
@@ -193,6 +193,8 @@ def _sumo_check(net: str, add: str, stamp: tuple) -> str | None:
         return None
     cmd = [str(binary), "-n", net, "-a", add, "--begin", "0", "--end", "0", "--no-step-log",
            "--no-warnings", "--duration-log.disable", "--xml-validation", "never"]
+    if routes:
+        cmd += ["-r", routes]
     try:
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=SUMO_CHECK_TIMEOUT_S,
                            env={**os.environ, "SUMO_HOME": home}, stdin=subprocess.DEVNULL)
@@ -215,8 +217,15 @@ def check_folder(folder: Path, net_path: Path, add_path: Path) -> None:
     if routes.is_dir():
         for p in sorted(routes.glob("seed*.rou.xml")):
             check_route_edges(p, edges)
-    stamp = tuple((p.stat().st_mtime_ns, p.stat().st_size) for p in (net_path, add_path))
-    problem = _sumo_check(str(net_path), str(add_path), stamp)
+    check_sumo_loads(folder, net_path, add_path)
+
+
+def check_sumo_loads(folder: Path, net_path: Path, add_path: Path, routes: Path | None = None) -> None:
+    """SUMO loads the network, the buildings and (given) a route file, simulating nothing."""
+    files = [p for p in (net_path, add_path, routes) if p is not None]
+    stamp = tuple((p.stat().st_mtime_ns, p.stat().st_size) for p in files)
+    problem = _sumo_check(str(net_path), str(add_path), str(routes) if routes else None, stamp)
     if problem:
-        raise NetworkError(f"network folder {folder}: SUMO cannot load {net_path.name} with {add_path.name}:"
-                           f" {problem}")
+        with_routes = f" and {routes.name}" if routes else ""
+        raise NetworkError(f"network folder {folder}: SUMO cannot load {net_path.name} with {add_path.name}"
+                           f"{with_routes}: {problem}")
