@@ -66,18 +66,24 @@ class Outcome:
 
 
 def cli(args: list[str], sandbox: Path, timeout: float = LIMIT_S, env: dict | None = None) -> tuple[int | None, str, bool]:
-    e = {**os.environ, "XDG_CACHE_HOME": str(sandbox.parent / "cache"), **(env or {})}
+    """The command in a process of its own, its working folder inside the sandbox."""
+    e = {**os.environ, "XDG_CACHE_HOME": str(sandbox.parent / "cache"), "PYTHONPATH": str(ROOT), **(env or {})}
+    cwd = sandbox / "cwd"
+    cwd.mkdir(exist_ok=True)
     try:
         r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", *args], capture_output=True, text=True,
-                           cwd=ROOT, timeout=timeout, env=e, stdin=subprocess.DEVNULL)
+                           cwd=cwd, timeout=timeout, env=e, stdin=subprocess.DEVNULL)
         return r.returncode, r.stderr, False
     except subprocess.TimeoutExpired as exc:
         return None, (exc.stderr or b"").decode(errors="replace") if isinstance(exc.stderr, bytes) else "", True
 
 
-def judge(kind, what, sandbox, out, args, ok_codes, env=None, timeout=LIMIT_S, out_made=False) -> Outcome:
+def judge(kind, what, sandbox, out, args, ok_codes, env=None, timeout=LIMIT_S, out_made=False,
+          asked: Path | None = None) -> Outcome:
+    """`asked`: an output path the user named (relative ones land in the working folder)."""
     rc, err, hang = cli(args, sandbox, timeout, env)
-    stray = allowed_writes(sandbox, [out, sandbox / "in"]) + ([sandbox / VICTIM] if (sandbox / VICTIM).exists() else [])
+    allowed = [out, sandbox / "in"] + ([sandbox / "cwd" / asked] if asked is not None else [])
+    stray = allowed_writes(sandbox, allowed) + ([sandbox / VICTIM] if (sandbox / VICTIM).exists() else [])
     o = Outcome(kind, what, rc, ok_codes, err, hang, stray)
     if rc == 2 and not out_made and out.exists():
         o.extra = "refused, yet the output folder was written"
@@ -153,7 +159,9 @@ def k_flags(rng, sandbox):
             out.mkdir(parents=True, exist_ok=True)
         flag = f"logs {sub}"
     codes = (0, 1, 2, 3) if cmd == "logs" and flag in ("logs doctor", "logs diff", "logs recover") else (0, 2)
-    return judge("flags", f"{cmd} {flag} {args[-1]!r}"[:200], sandbox, out, args, codes, out_made=cmd == "logs")
+    asked = Path(val) if flag in ("--out", "logs recover") and val.strip() else None
+    return judge("flags", f"{cmd} {flag} {args[-1]!r}"[:200], sandbox, out, args, codes, out_made=cmd == "logs",
+                 asked=asked)
 
 
 _LOG: dict[str, Path] = {}
@@ -189,6 +197,7 @@ def k_log(rng, sandbox):
         i = rng.randrange(len(data))
         data[i:i + 64] = bytes(min(64, len(data) - i))
         what = f"64 zero bytes at {i}"
+    original = log.read_bytes()
     log.write_bytes(bytes(data))
     out = sandbox / "out"
     out.mkdir()
@@ -196,7 +205,17 @@ def k_log(rng, sandbox):
     args = ["logs", sub, str(log)] + (["-o", str(out / "r.mcap")] if sub == "recover" else [])
     # Damaged or cut: doctor must fail (1), recover must say so (3); the others warn (0) or refuse (2).
     codes = {"doctor": (1, 2), "recover": (2, 3)}.get(sub, (0, 2))
+    codes = codes if sub != "recover" else (0, 2, 3)
     o = judge("logs", f"{sub}: {what}", sandbox, out, args, codes, out_made=True)
+    if sub == "recover" and o.rc == 0:  # "nothing lost": then every message and record must be there
+        from exrap_drive.recording.reader import read_log
+
+        ref = sandbox / "in" / "ref.mcap"
+        ref.write_bytes(original)
+        a, b = read_log(ref), read_log(out / "r.mcap")
+        if [(m.topic, m.log_time, m.data) for m in a.messages] != [(m.topic, m.log_time, m.data) for m in b.messages] \
+                or a.metadata != b.metadata or a.attachments != b.attachments:
+            o.extra = "recover said nothing was lost, yet the file differs"
     if sub in ("info", "metrics", "cat", "events") and o.rc == 0 and not any(
             w in o.stderr + "" for w in ("damaged", "unfinished")):
         # info prints its warning on stdout; check it there

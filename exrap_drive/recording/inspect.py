@@ -45,10 +45,13 @@ def _need(path: str | Path) -> Path:
 
 
 def warn_damage(path, log: EpisodeLog, err=None) -> None:
-    """The warning info, cat, events and metrics give for a damaged file."""
+    """The warning info, cat, events and metrics give for a damaged or unfinished file."""
     if log.damaged:
         print(f"warning: {path} is damaged: {log.damage_text()}; figures below leave the damaged parts out"
               " ('exrap-drive logs doctor' for details)", file=err or sys.stderr)
+    elif not log.complete:
+        print(f"warning: {path} is unfinished (cut short): what follows covers the steps it holds"
+              " ('exrap-drive logs recover' makes it whole)", file=err or sys.stderr)
 
 
 def steps_done(log: EpisodeLog) -> int:
@@ -270,8 +273,12 @@ def recover(src, dst, out=sys.stdout) -> int:
         if log.lost != 0:
             print(f"dropped the damaged parts: {lost} message(s) lost", file=out)
             lost_any = True
-        else:
+        elif all(d.startswith("summary-section") for d in log.damage):
             print("no message was lost; the index was rebuilt", file=out)
+        else:  # metadata or an attachment may be wrong, and nothing tells which
+            print("no message was lost, but a record outside the messages (metadata, attachments) is damaged"
+                  " and was copied as it reads", file=out)
+            lost_any = True
     if not log.complete:
         print("the input was cut short: its unfinished tail was dropped", file=out)
     return EXIT_DROPPED if lost_any else 0

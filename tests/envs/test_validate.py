@@ -10,7 +10,6 @@ from pathlib import Path
 import pytest
 
 from exrap_drive.envs.sumo.network import load_network
-from exrap_drive.envs.sumo.validate import colour_ok
 from exrap_drive.errors import NetworkError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -76,6 +75,8 @@ def test_what_sumo_itself_refuses_is_reported_in_its_words(net):
 
 
 def test_colours():
+    from exrap_drive.envs.sumo.validate import colour_ok
+
     for ok in ("0,160,0", "1,0.5,0", "255,255,255,128", "#ff00aa", "red"):
         assert colour_ok(ok), ok
     for bad in ("zz", "1,2", "300,0,0", "nan,0,0", "#12"):

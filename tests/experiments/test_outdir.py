@@ -10,7 +10,7 @@ import sys
 import time
 from pathlib import Path
 
-from exrap_drive.cli import main, run_folder_name
+from exrap_drive.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -92,6 +92,8 @@ def test_the_same_run_again_is_rerun_in_place_and_resume_keeps_finished_seeds(le
 
 
 def test_default_folder_names_tell_runs_apart():
+    from exrap_drive.cli import run_folder_name
+
     names = {run_folder_name("drive", "exrap", "medium", None, None, None),
              run_folder_name("drive", "exrap", "medium", 10, None, None),
              run_folder_name("drive", "exrap", "medium", None, 3, None),
