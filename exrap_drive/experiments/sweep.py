@@ -341,12 +341,18 @@ def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -
         with contextlib.suppress(Exception, KeyboardInterrupt):
             client.run(_ask_stop)  # running episodes stop after their step; queued ones do not start
             left = [f for f in futures if f.key not in seen]
-            for fut in as_completed(left, timeout=STOP_WAIT_S):
+            for fut in as_completed(left, timeout=STOP_WAIT_S / 2):
                 seen.add(fut.key)
                 with contextlib.suppress(Exception):
                     on_row(fut.result(timeout=0.5))
         with contextlib.suppress(Exception, KeyboardInterrupt):
             client.cancel([f for f in futures if f.key not in seen])
+        if cluster is not None:  # what is recorded is recorded: the local workers go at once
+            import multiprocessing
+
+            for proc in multiprocessing.active_children():
+                with contextlib.suppress(Exception):
+                    proc.kill()
         return False
     finally:
         with contextlib.suppress(Exception, KeyboardInterrupt):
