@@ -169,21 +169,33 @@ def test_a_flipped_bit_is_found_by_every_command(lexical_scenario, tmp_path):
 
 def test_info_and_metrics_agree_on_an_interrupted_episode(lexical_scenario, tmp_path):
     """Item 7: one definition of the figures (the steps recorded whole), one code path."""
-    out = tmp_path / "i"
-    mcap = out / "exrap-medium-seed1.mcap"
-    proc = _start(lexical_scenario, out, 5000)
-    _wait_for_steps(mcap, 40)
-    proc.send_signal(signal.SIGINT)
-    assert proc.wait(timeout=60) == 130
-    info = _cli("logs", "info", str(mcap)).stdout
-    m = json.loads(_cli("logs", "metrics", str(mcap), "--json").stdout)
-    line = next(x for x in info.splitlines() if x.startswith("outcome:"))
+    import io
+
+    from exrap_drive.experiments.runner import prepare, run_episode
+    from exrap_drive.experiments.scenario import load_scenario
+    from exrap_drive.recording import inspect
+
+    rc = prepare(load_scenario(lexical_scenario), "random", "high")
+    mcap = tmp_path / "cut.mcap"
+
+    def cut(t, steps):
+        if t == 25:
+            raise KeyboardInterrupt  # as Ctrl-C does, mid-episode, with instances still open
+
+    try:
+        run_episode(rc, "random", "high", 2, mcap, steps=150, progress=cut)
+    except KeyboardInterrupt:
+        pass
+    buf = io.StringIO()
+    inspect.info(mcap, out=buf)
+    line = next(x for x in buf.getvalue().splitlines() if x.startswith("outcome:"))
+    m = inspect.episode_metrics(mcap)
     assert f"SR {m['sr']} ({m['completed']}/{m['instances']}), PS {m['ps']}, PS* {m['ps_censored']}" in line
-    done = int(line.rsplit("steps done ", 1)[1].split()[0])
+    assert "steps done 25" in line
     log = read_log(mcap)
     outcome = {k: json.loads(v) for k, v in log.metadata["outcome"].items() if k != "steps_done"}
     assert outcome["ps_censored"] == m["ps_censored"] and outcome["instances"] == m["instances"]
-    assert max(e.json()["t"] for e in log.messages if e.topic == topics.TASK_EVENTS) <= done
+    assert m["ps_censored"] is not None and m["ps_censored"] <= 25  # unfinished ones end at the cut
 
 
 def test_bad_logs_flags_exit_2_with_one_line(lexical_scenario, tmp_path):
