@@ -520,6 +520,10 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # `... | head`
         sys.stdout = open(os.devnull, "w")
         return 0
+    except OSError as exc:  # a path the system will not take (too long, not permitted): bad input
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"exrap-drive: error: {_one_line(where)}{exc.strerror or exc}", file=sys.stderr)
+        return 2
     except SystemExit as exc:  # argparse: --help (0) or a usage error (2, one line)
         return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
     except (ExrapError, Exception) as exc:  # noqa: BLE001 (a bug: one line, never a traceback)

@@ -123,10 +123,16 @@ def home(tmp_path):
     (["--out", ""], "--out"), (["--out", "/dev/null"], "--out"), (["--out", "/proc/x"], "--out"),
     (["--lm", "openai:m@notaurl"], "--lm"), (["--lm", "openai:m@http://[::1"], "--lm"),
     (["--lm", "openai:m@ftp://host/"], "--lm"),
+    (["--out", "/tmp/" + "y" * 300], "File name too long"),
 ])
 def test_bad_run_flags(home, tmp_path, capsys, args, needle):
     _refused(capsys, ["run", str(home), *(["--out", str(tmp_path / "o")] if "--out" not in args else []), *args],
              needle, [tmp_path / "o", Path("/proc/x")])
+
+
+def test_a_path_too_long_for_the_system(capsys):
+    _refused(capsys, ["logs", "doctor", "x" * 500], "File name too long", [])
+    _refused(capsys, ["run", "x" * 500], "File name too long", [])
 
 
 def test_out_an_existing_file(home, tmp_path, capsys):

@@ -39,7 +39,11 @@ def _summary(path: Path):
 
 def _need(path: str | Path) -> Path:
     p = Path(path)
-    if not p.is_file():
+    try:
+        found = p.is_file()
+    except OSError as exc:
+        raise InputError(f"log {str(p)[:200]}: {exc.strerror or exc}") from None
+    if not found:
         raise InputError(f"log {p} not found")
     return p
 
