@@ -1,4 +1,4 @@
-"""The exrap-drive command line. Exit codes: 0 done, 1 a run failed, 2 bad input."""
+"""The exrap-drive command line: ExRAP agents on a SUMO delivery world and a household."""
 
 from __future__ import annotations
 
@@ -18,12 +18,56 @@ from pathlib import Path
 
 from exrap_drive.errors import ExrapError, InputError, OutputError, RecordingError
 
+EXIT_CODES = """exit codes:
+  0    done
+  1    an episode failed (run, compare: the others are kept), a file could not be written
+       (a full disk: one line names it), a check found problems (logs doctor) or two logs
+       differ (logs diff)
+  2    bad input: a message names the file, field, flag or instruction; nothing is written
+  3    logs recover: the input was cut short or damaged, and data was dropped
+  130  interrupted (Ctrl-C or SIGTERM): logs are finished; compare --resume goes on"""
+
 
 def _default_out(scenario_path: Path, name: str) -> Path:
     """logs/ beside the scenarios/ folder a scenario sits in, else beside the scenario."""
     parent = scenario_path.resolve().parent
     root = parent.parent if parent.name == "scenarios" else parent
     return root / "logs" / name
+
+
+def _say_tasks(say, interpretation, who: str) -> None:
+    from exrap_drive.experiments.runner import task_lines
+
+    n = len(interpretation.instructions)
+    say(f"understood {n} instruction{'s' if n != 1 else ''} as {len(interpretation.queries)} task(s) ({who}):")
+    for line in task_lines(interpretation):
+        say(line)
+
+
+def cmd_interpret(args: argparse.Namespace) -> int:
+    import json
+
+    from exrap_drive.core.interpreter import InstructionInterpreter
+    from exrap_drive.experiments.runner import scenario_vocabulary
+    from exrap_drive.experiments.scenario import load_scenario
+
+    sc = load_scenario(args.scenario)
+    texts = list(args.instruction) if args.instruction else list(sc.instructions)
+    interp = InstructionInterpreter(scenario_vocabulary(sc))
+    results = [interp.read(t) for t in texts]
+    if args.json:
+        print(json.dumps({"instructions": results}))
+    else:
+        for r in results:
+            print(r["instruction"])
+            if "error" in r:
+                print(f"  refused: {r['error']}")
+            for t in r.get("tasks", ()):
+                print(f"  task: when {t['condition']}: {t['goal']}")
+        refused = sum("error" in r for r in results)
+        print(f"{len(results) - refused} of {len(results)} instruction(s) understood"
+              + (f", {refused} refused" if refused else ""))
+    return 2 if any("error" in r for r in results) else 0
 
 
 def _safe(text: str) -> str:
@@ -128,8 +172,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
     from exrap_drive.experiments.runner import (check_world, fmt, prepare, progress_printer, run_episode,
                                                 summarize, write_json)
-    from exrap_drive.experiments.scenario import load_scenario
-    from exrap_drive.experiments.schema import MAX_SEED, MAX_SEEDS, MAX_STEPS
+    from exrap_drive.experiments.scenario import MAX_SEED, load_scenario, parse_seeds
+    from exrap_drive.experiments.schema import MAX_STEPS
     from exrap_drive.reasoners import parse_lm, redact_lm
 
     out_arg = check_out_path(args.out, "--out")
@@ -137,7 +181,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     _name_flag(args.schedule, "--schedule")
     _count(args.steps, "--steps", 1, MAX_STEPS)
     _count(args.seed, "--seed", 0, MAX_SEED)
-    _count(args.seeds, "--seeds", 1, MAX_SEEDS)
+    given_seeds = parse_seeds(args.seeds) if args.seeds is not None else None
     parse_lm(args.lm)
     sc = load_scenario(args.scenario)
     ident = scenario_identity(sc)
@@ -146,7 +190,7 @@ def cmd_run(args: argparse.Namespace) -> int:
         sc = replace(sc, steps=args.steps)
     agent = args.agent if args.agent is not None else sc.agent
     schedule = args.schedule if args.schedule is not None else sc.schedule
-    seeds = [args.seed] if args.seed is not None else list(range(args.seeds if args.seeds is not None else sc.seeds))
+    seeds = [args.seed] if args.seed is not None else (given_seeds or parse_seeds(sc.seeds))
     if args.gui:
         if sc.env != "drive":
             raise InputError("--gui is for drive scenarios (it runs sumo-gui through TraCI)")
@@ -155,9 +199,13 @@ def cmd_run(args: argparse.Namespace) -> int:
     rc = prepare(sc, agent, schedule, lm=args.lm, use_cache=not args.no_cache, interpreter=args.lm_interpreter)
     check_world(rc, seeds[0])
     scenario_path = Path(args.scenario)
+    count_only = args.seeds is not None and str(args.seeds).strip().isdigit()
+    seeds_tag = (str(len(seeds)) if count_only else _safe(str(args.seeds))[:40]) if args.seeds is not None else None
+    if seeds_tag is not None and count_only and len(seeds) == file_seeds:
+        seeds_tag = None
     out = out_arg or _default_out(scenario_path, run_folder_name(
         scenario_path.stem, agent, schedule, sc.steps if sc.steps != file_steps else None, args.seed,
-        len(seeds) if args.seed is None and len(seeds) != file_seeds else None, args.lm, args.lm_interpreter))
+        seeds_tag, args.lm, args.lm_interpreter))
     identity = {"command": "run", **ident, "agent": agent, "schedule": schedule, "steps": sc.steps,
                 "seeds": seeds, "lm": redact_lm(args.lm), "lm_interpreter": args.lm_interpreter}
     with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force, resumable=("seeds",)) as folder:
@@ -181,8 +229,15 @@ def _previous_episodes(out: Path, folder) -> dict[int, dict]:
 def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_printer, run_episode,
                summarize, write_json) -> int:
     say = (lambda *a: None) if args.quiet else (lambda *a: print(*a, flush=True))
+    for notice in getattr(rc.env, "notices", ()):
+        print(f"note: {notice}", file=sys.stderr)
+    from exrap_drive.experiments.runner import METRICS_LEGEND
+
+    say(f"legend: {METRICS_LEGEND}")
     say(f"{agent} ({rc.reasoner_name}) on {sc.env}{'/' + sc.profile if sc.env == 'home' else ''}, schedule {schedule}, "
         f"scale {sc.scale}, {sc.steps} steps, seeds {seeds[0]}..{seeds[-1]} -> {out}")
+    _say_tasks(say, rc.interpretation, f"{rc.reasoner_name} interpreter" if rc.reasoner_name != "embedded"
+               else "embedded interpreter")
     done_before = _previous_episodes(out, folder)
     episodes = []
     failed = 0
@@ -229,11 +284,12 @@ def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_
         raise OutputError(f"{write_error}; summary.json not written either") from None
     if write_error is not None:
         raise OutputError(f"{write_error}; the seeds before it are in {out / 'summary.json'}")
-    ci = lambda m, c, pct=False: fmt(m, pct) + ("" if c is None else f" ± {fmt(c, pct)}")  # noqa: E731
-    print(f"{agent}: SR {ci(summary['sr_mean'], summary['sr_ci95'], True)}  "
-          f"PS {ci(summary['ps_mean'], summary['ps_ci95'])}  "
-          f"PS* {ci(summary['ps_censored_mean'], summary['ps_censored_ci95'])}  "
-          f"over {len(episodes)} seed(s); summary: {out / 'summary.json'}")
+    from exrap_drive.experiments.runner import fmt_interval
+
+    iv = lambda k, pct=False: fmt_interval(summary[f"{k}_mean"], summary[f"{k}_ci95_lo"],  # noqa: E731
+                                           summary[f"{k}_ci95_hi"], pct)
+    print(f"{agent}: SR {iv('sr', True)}  PS {iv('ps')}  PS* {iv('ps_censored')}  "
+          f"over {len(episodes)} seed(s) (mean [95% interval]); summary: {out / 'summary.json'}")
     if interrupted:
         return 130
     return 1 if failed else 0
@@ -244,15 +300,26 @@ def _debug_traceback() -> None:
         traceback.print_exc()
 
 
+def _redact_arg(arg: str) -> str:
+    """A command-line word as it may be recorded: every reasoner spec in it without credentials."""
+    from exrap_drive.reasoners import redact_lm
+
+    if "@" not in arg:
+        return arg
+    flag, eq, value = arg.partition("=") if arg.startswith("--") else ("", "", arg)
+    return flag + eq + ",".join(redact_lm(x) for x in value.split(","))
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
+    import shlex
     from dataclasses import replace
 
     from exrap_drive.agents import REGISTRY
     from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
-    from exrap_drive.experiments.runner import check_world, prepare
-    from exrap_drive.experiments.scenario import load_scenario
-    from exrap_drive.experiments.schema import MAX_SCALE, MAX_SEEDS, MAX_STEPS
-    from exrap_drive.experiments.sweep import compare, render_table
+    from exrap_drive.experiments.runner import METRICS_LEGEND, check_world, prepare
+    from exrap_drive.experiments.scenario import load_scenario, parse_seeds
+    from exrap_drive.experiments.schema import MAX_SCALE, MAX_STEPS
+    from exrap_drive.experiments.sweep import compare, paired_differences, render_table
     from exrap_drive.reasoners import check_lm, parse_lm, redact_lm
 
     out = check_out_path(args.out, "--out")
@@ -261,7 +328,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     for a in agents:
         if a not in REGISTRY:
             raise InputError(f"unknown agent {a!r} in --agents; accepted: {', '.join(sorted(REGISTRY))}")
-    _count(args.seeds, "--seeds", 1, MAX_SEEDS)
+    seeds = parse_seeds(args.seeds)
     _count(args.jobs, "--jobs", 1, 256)
     _count(args.steps, "--steps", 1, MAX_STEPS)
     if args.executor not in ("local", "dask"):
@@ -288,29 +355,52 @@ def cmd_compare(args: argparse.Namespace) -> int:
             raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
     # Every input checked here, in the parent, before any worker starts or anything is written.
     rc = prepare(replace(sc, scale=min(scales)), "oracle", schedules[0])
-    check_world(rc, 0)
+    for notice in getattr(rc.env, "notices", ()):
+        print(f"note: {notice}", file=sys.stderr)
+    check_world(rc, seeds[0])
     rc.env.close()
     too_big = [x for x in scales if x > len(rc.pool)]
     if too_big:
         raise InputError(f"--scales {too_big[0]} exceeds the {len(rc.pool)} instructions of {args.scenario}")
     for lm in lms:
         check_lm(lm)
+    if not args.quiet:
+        who = "embedded interpreter" + ("; language-model reasoners read them in their workers"
+                                        if any(lm != "embedded" for lm in lms) else "")
+        _say_tasks(lambda *a: print(*a, flush=True), rc.interpretation, who)
+    argv = [_redact_arg(a) for a in (getattr(args, "argv", None) or sys.argv[1:])]
+    command = "exrap-drive " + " ".join(shlex.quote(a) for a in argv)
     identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
-                "schedules": schedules, "scales": scales, "seeds": args.seeds, "lms": [redact_lm(x) for x in lms]}
+                "schedules": schedules, "scales": scales, "seeds": seeds, "lms": [redact_lm(x) for x in lms]}
     with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
                       resumable=("agents", "schedules", "scales", "seeds", "lms"), same_run_ok=False):
-        summary = compare(args.scenario, agents, schedules, scales, args.seeds, out, args.jobs,
+        summary = compare(args.scenario, agents, schedules, scales, seeds, out, args.jobs,
                           args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
-                          args.steps)
+                          args.steps, command=command, gifs=not args.no_gifs)
     for scale in scales:
         print(render_table(summary, scale))
-    print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}")
+        print()
+    diffs = paired_differences(summary)
+    if diffs:
+        print("Paired differences of SR against exrap (points of %, mean [95% interval] over paired seeds):")
+        for d in diffs:
+            print("  " + d)
+    print(f"legend: {METRICS_LEGEND}")
+    print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; report: {out / 'report.html'}")
     if summary["interrupted"]:
         print("interrupted: run again with --resume to finish", file=sys.stderr)
         return 130
     if summary["failed"]:
         print(f"{summary['failed']} episode(s) failed; see the 'error' column of results.csv", file=sys.stderr)
         return 1
+    return 0
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from exrap_drive.experiments.report import rebuild
+
+    path = rebuild(args.folder, gifs=not args.no_gifs, quiet=True)
+    print(f"wrote {path}")
     return 0
 
 
@@ -386,10 +476,38 @@ def cmd_logs(args: argparse.Namespace) -> int:
             raise InputError(f"-o must name a .gif or .mp4 file, got {args.output!r}")
         if not out.parent.is_dir():
             raise InputError(f"-o {out}: folder {out.parent} does not exist")
-        r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end)
+        if args.max_frames is not None and args.max_frames < 1:
+            raise InputError(f"--max-frames must be >= 1, got {args.max_frames}")
+        r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end,
+                       args.max_frames)
         print(f"wrote {r['out']}: {r['frames']} frames, {1e3 * r['s_per_frame']:.1f} ms per frame")
         return 0
     return inspect.diff(args.a, args.b)
+
+
+def _agents_help() -> str:
+    import textwrap
+
+    from exrap_drive.agents import REGISTRY
+
+    width = max(len(a) for a in REGISTRY)
+    lines = ["agents (--agent / --agents):"]
+    for a, (_f, d) in REGISTRY.items():
+        wrapped = textwrap.wrap(d, 96 - width - 4) or [""]
+        lines.append(f"  {a:<{width}}  {wrapped[0]}")
+        lines += [" " * (width + 4) + w for w in wrapped[1:]]
+    return "\n".join(lines)
+
+
+class _Help(argparse.RawDescriptionHelpFormatter):
+    """Each option's default after its help text (unless the text says it); epilogs (agents,
+    exit codes) kept as written."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if "default" in text or action.default in (None, False, argparse.SUPPRESS) or not action.option_strings:
+            return text
+        return text + " (default: %(default)s)"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -400,16 +518,24 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="exrap-drive", description=__doc__)
-    sub = p.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("run", help="run a scenario: one agent, one schedule, one or more seeds")
+    agents = _agents_help()
+    p = _Parser(prog="exrap-drive", description=__doc__, formatter_class=_Help,
+                                epilog="Each command has --help. " + EXIT_CODES)
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    kw = {"formatter_class": _Help}
+    r = sub.add_parser("run", help="run a scenario: one agent, one schedule, one or more seeds",
+                       description="Run a scenario: one agent, one schedule, one or more seeds; one MCAP per\n"
+                                   "episode and summary.json in the output folder.",
+                       epilog=agents + "\n\n" + EXIT_CODES, **kw)
     r.add_argument("scenario", help="scenario TOML file")
-    r.add_argument("--agent", help="agent name (default: the scenario's)")
-    r.add_argument("--schedule", help="schedule name: low, medium, high or one from the scenario")
+    r.add_argument("--agent", help="agent name, see the list below (default: the scenario's, usually exrap)")
+    r.add_argument("--schedule", help="schedule name: low, medium, high or one from the scenario "
+                                      "(default: the scenario's)")
     g = r.add_mutually_exclusive_group()
-    g.add_argument("--seeds", type=int, help="run seeds 0..N-1")
+    g.add_argument("--seeds", help="seeds: a count N (0..N-1), a range A-B or a list a,b,c "
+                                   "(default: the scenario's count)")
     g.add_argument("--seed", type=int, help="run this one seed")
-    r.add_argument("--steps", type=int, help="skill steps per episode")
+    r.add_argument("--steps", type=int, help="skill steps per episode (default: the scenario's)")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>, then what differs"
                                  " from the scenario: -steps<N>, -seed<N> or -seeds<N>, the reasoner)")
     r.add_argument("--resume", action="store_true",
@@ -418,74 +544,101 @@ def build_parser() -> argparse.ArgumentParser:
                    help="write into a folder that holds another run (the files runs write are removed first)")
     r.add_argument("--quiet", action="store_true", help="print the summary only")
     r.add_argument("--lm", default="embedded",
-                   help="reasoner: embedded (default), smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
+                   help="reasoner: embedded, smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
     r.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
-    r.add_argument("--lm-interpreter", choices=["lm", "grammar", "lm+grammar"],
-                   help="who reads the instructions for a language-model reasoner (default: lm;"
-                        " smollm2: lm+grammar)")
+    r.add_argument("--lm-interpreter", choices=["lm+embedded", "lm", "embedded", "grammar", "lm+grammar"],
+                   help="who reads the instructions for a language-model reasoner: lm+embedded (default:"
+                        " the model, and the embedded interpreter where its answer does not ground), lm"
+                        " (the model only; an answer that does not ground stops the run), embedded"
+                        " (grammar and lm+grammar are older names)")
     r.add_argument("--render", action="store_true",
                    help="also write rendered frames into each MCAP (foxglove.CompressedImage)")
     r.add_argument("--gui", action="store_true",
                    help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
-    d = sub.add_parser("demos", help="(re)generate the expert dataset from the oracle")
-    d.add_argument("--env", choices=["home", "drive"], required=True)
-    d.add_argument("--profile", default="virtualhome", choices=["virtualhome", "alfred"])
+    it = sub.add_parser("interpret", help="show how instructions are understood (tasks), or why not")
+    it.add_argument("scenario", help="scenario TOML file (its world, network and instructions)")
+    it.add_argument("--instruction", action="append", metavar="TEXT",
+                    help="an instruction to interpret (repeatable; default: the scenario's own)")
+    it.add_argument("--json", action="store_true", help="print one JSON object")
+    it.set_defaults(func=cmd_interpret)
+    d = sub.add_parser("demos", help="(re)generate the expert dataset from the oracle",
+                       epilog=EXIT_CODES, **kw)
+    d.add_argument("--env", choices=["home", "drive"], required=True, help="which world")
+    d.add_argument("--profile", default="virtualhome", choices=["virtualhome", "alfred"], help="home: profile")
     d.add_argument("--network", help="drive: network folder (default: networks/grid5x5)")
     d.add_argument("--out", help="output file (default: the packaged dataset)")
-    d.add_argument("--quiet", action="store_true")
+    d.add_argument("--quiet", action="store_true", help="no progress output")
     d.set_defaults(func=cmd_demos)
-    c = sub.add_parser("compare", help="agents x schedules x scales x seeds: the paper's tables")
-    c.add_argument("scenario")
-    c.add_argument("--agents", required=True, help="comma-separated agent names")
-    c.add_argument("--schedules", default="low,medium,high")
-    c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's)")
-    c.add_argument("--seeds", type=int, default=10)
+    c = sub.add_parser("compare", help="agents x schedules x scales x seeds: the paper's tables and report.html",
+                       description="Agents x schedules x scales x seeds, one episode per task. Writes into --out:\n"
+                                   "results.csv, summary.json, table.md, sr_ps_scale<S>.png, exploration.png,\n"
+                                   "report.html (one self-contained page) and logs/*.mcap.",
+                       epilog=agents + "\n\n" + EXIT_CODES, **kw)
+    c.add_argument("scenario", help="scenario TOML file")
+    c.add_argument("--agents", required=True, help="comma-separated agent names, see the list below")
+    c.add_argument("--schedules", default="low,medium,high",
+                   help="comma-separated schedule names (built in: low, medium, high; or the scenario's own)")
+    c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's `scale`)")
+    c.add_argument("--seeds", default="10",
+                   help="seeds per agent, schedule and scale: a count N (0..N-1), a range A-B or a list a,b,c"
+                        " (default: 10)")
     c.add_argument("--jobs", type=int, default=1, help="worker processes")
-    c.add_argument("--executor", default="local", help="local (process pool) or dask")
-    c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster)")
+    c.add_argument("--executor", default="local", choices=["local", "dask"],
+                   help="local: a process pool; dask: Dask distributed (pip install 'exrap-drive[dask]')")
+    c.add_argument("--scheduler", help="dask: scheduler address (default: a local cluster of --jobs workers)")
     c.add_argument("--resume", action="store_true",
                    help="skip episodes already in results.csv (same scenario and steps)")
     c.add_argument("--force", action="store_true",
                    help="write into a folder that holds another run (the files runs write are removed first)")
     c.add_argument("--lm", default="embedded",
                    help="reasoner(s), comma-separated; with several, rows are labelled agent@lm")
-    c.add_argument("--no-cache", action="store_true")
+    c.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
     c.add_argument("--steps", type=int, help="skill steps per episode (default: the scenario's)")
-    c.add_argument("--out", required=True)
-    c.add_argument("--quiet", action="store_true")
+    c.add_argument("--out", required=True, help="output folder (created; --resume reads it)")
+    c.add_argument("--no-gifs", action="store_true",
+                   help="report.html without the films (one GIF per agent, first episode, highest schedule)")
+    c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=cmd_compare)
-    lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)")
-    ls = lg.add_subparsers(dest="logs_command", required=True)
-    x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome")
-    x.add_argument("file")
-    x = ls.add_parser("cat", help="print messages")
-    x.add_argument("file")
-    x.add_argument("--topics", help="comma-separated topics")
-    x.add_argument("--start", type=float, help="simulated seconds, inclusive")
-    x.add_argument("--end", type=float, help="simulated seconds, exclusive")
-    x.add_argument("--format", default="text", choices=["text", "ndjson"])
-    x = ls.add_parser("events", help="the timeline of task events")
-    x.add_argument("file")
-    x = ls.add_parser("metrics", help="SR, PS and censored PS recomputed from the task events")
-    x.add_argument("target", help="an .mcap file or a folder of them")
-    x.add_argument("--json", action="store_true")
-    x = ls.add_parser("recover", help="make a crashed file whole (exit 3 if a tail was dropped)")
-    x.add_argument("input")
-    x.add_argument("-o", "--output", required=True)
-    x = ls.add_parser("doctor", help="structure, schema validation of a sample, log_time order")
-    x.add_argument("file")
-    x = ls.add_parser("render", help="draw an episode to OUT.gif or OUT.mp4 (no display needed)")
-    x.add_argument("file")
+    rp = sub.add_parser("report", help="rebuild report.html (and the plots) from an existing compare folder",
+                        epilog=EXIT_CODES, **kw)
+    rp.add_argument("folder", help="a folder written by `exrap-drive compare --out`")
+    rp.add_argument("--no-gifs", action="store_true", help="leave the films out")
+    rp.set_defaults(func=cmd_report)
+    lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)", epilog=EXIT_CODES, **kw)
+    ls = lg.add_subparsers(dest="logs_command", required=True, metavar="SUBCOMMAND")
+    x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x = ls.add_parser("cat", help="print messages", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x.add_argument("--topics", help="comma-separated topics (default: all)")
+    x.add_argument("--start", type=float, help="simulated seconds, inclusive (default: the start)")
+    x.add_argument("--end", type=float, help="simulated seconds, exclusive (default: the end)")
+    x.add_argument("--format", default="text", choices=["text", "ndjson"], help="output format")
+    x = ls.add_parser("events", help="the timeline of task events", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x = ls.add_parser("metrics", help="SR, PS and censored PS recomputed from the task events", **kw)
+    x.add_argument("target", help="an .mcap file, or a folder searched recursively (a run's or a compare's)")
+    x.add_argument("--json", action="store_true", help="JSON: one object for a file, a list for a folder")
+    x = ls.add_parser("recover", help="make a crashed file whole (exit 3 if a tail was dropped)", **kw)
+    x.add_argument("input", help="the cut .mcap file")
+    x.add_argument("-o", "--output", required=True, help="where the whole file goes")
+    x = ls.add_parser("doctor", help="structure, schema validation of a sample, log_time order", **kw)
+    x.add_argument("file", help="an .mcap file")
+    x = ls.add_parser("render", help="draw an episode to OUT.gif or OUT.mp4 (no display needed)", **kw)
+    x.add_argument("file", help="an .mcap file")
     x.add_argument("-o", "--output", required=True, help="OUT.gif or OUT.mp4")
-    x.add_argument("--fps", type=float, default=4.0)
-    x.add_argument("--size", default="800x800", help="WxH in pixels")
-    x.add_argument("--follow", default="ego", choices=["ego", "none"])
-    x.add_argument("--start", type=float, help="simulated seconds, inclusive")
-    x.add_argument("--end", type=float, help="simulated seconds, inclusive")
-    x = ls.add_parser("diff", help="the first message where two episodes differ")
-    x.add_argument("a")
-    x.add_argument("b")
+    x.add_argument("--fps", type=float, default=4.0, help="frames (skill steps) per second")
+    x.add_argument("--size", default="800x800", help="WxH in pixels (the text panel takes the bottom rows)")
+    x.add_argument("--follow", default="auto", choices=["auto", "ego", "none"],
+                   help="drive: none = the whole network; ego = centred on the ego with a minimap; "
+                        "auto = the whole network when it fits legibly, else ego")
+    x.add_argument("--start", type=float, help="simulated seconds, inclusive (default: the start)")
+    x.add_argument("--end", type=float, help="simulated seconds, exclusive, as in logs cat (default: the end)")
+    x.add_argument("--max-frames", type=int, help="stop after this many frames (default: no limit)")
+    x = ls.add_parser("diff", help="the first message where two episodes differ (exit 1 if they do)", **kw)
+    x.add_argument("a", help="an .mcap file")
+    x.add_argument("b", help="another .mcap file")
     lg.set_defaults(func=cmd_logs)
     return p
 
@@ -507,6 +660,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         parser = build_parser()
         args = parser.parse_args(argv)
+        args.argv = list(sys.argv[1:] if argv is None else argv)
         return args.func(args)
     except (InputError, RecordingError) as exc:
         print(f"exrap-drive: error: {_one_line(exc)}", file=sys.stderr)

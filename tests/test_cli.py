@@ -24,15 +24,39 @@ def test_help_starts_fast():
     assert r.returncode == 0 and "run" in r.stdout and "demos" in r.stdout
 
 
+def test_help_lists_defaults_agents_and_every_exit_code():
+    from exrap_drive.agents import REGISTRY
+
+    top = _run("--help").stdout
+    for code in ("0 ", "1 ", "2 ", "3 ", "130 "):
+        assert f"\n  {code}" in top, code
+    comp = _run("compare", "--help").stdout
+    flat = " ".join(comp.split())
+    assert "(default: low,medium,high)" in flat and "(default: 10)" in flat and "(default: local)" in flat
+    assert "--out OUT output folder" in flat and "--no-gifs" in flat
+    run = _run("run", "--help").stdout
+    for text in (comp, run):
+        assert all(f"\n  {a} " in text for a in REGISTRY), "every agent is listed"
+        assert "130" in text
+    render = _run("logs", "render", "--help").stdout
+    cat = _run("logs", "cat", "--help").stdout
+    assert "exclusive" in " ".join(render.split()) and "exclusive" in " ".join(cat.split())
+
+
 def test_run_writes_summary_and_one_mcap_per_episode(lexical_scenario, tmp_path):
     out = tmp_path / "out"
     r = _run("run", str(lexical_scenario), "--seeds", "2", "--out", str(out))
     assert r.returncode == 0, r.stderr
     assert "seed 0:" in r.stdout and "seed 1:" in r.stdout and "SR" in r.stdout
+    first = r.stdout.splitlines()[0]
+    assert first.startswith("legend: SR = ") and "PS = " in first and "PS* = " in first
     s = json.loads((out / "summary.json").read_text())
     for key in ("env", "agent", "reasoner", "schedule", "scale", "seeds", "sr_mean", "sr_ci95",
-                "ps_mean", "ps_ci95", "episodes"):
+                "sr_ci95_lo", "sr_ci95_hi", "ps_mean", "ps_ci95", "episodes"):
         assert key in s
+    assert 0.0 <= s["sr_ci95_lo"] <= s["sr_mean"] <= s["sr_ci95_hi"] <= 1.0
+    last = r.stdout.splitlines()[-1]
+    assert f"SR {100 * s['sr_mean']:.1f}% [{100 * s['sr_ci95_lo']:.1f}, {100 * s['sr_ci95_hi']:.1f}]" in last
     assert s["agent"] == "exrap" and s["reasoner"] == "embedded" and s["seeds"] == [0, 1]
     for ep in s["episodes"]:
         assert set(("seed", "sr", "ps", "ps_censored", "instances", "completed", "steps", "mcap")) <= set(ep)
@@ -110,7 +134,7 @@ def test_network_regeneration_is_deterministic(tmp_path):
     from exrap_drive.envs.sumo.netgen import main as netgen
 
     netgen(["--out", str(tmp_path)])
-    for name in ("grid5x5", "grid4x4"):
+    for name in ("grid5x5", "grid4x4", "irregular"):
         for f in (f"{name}.net.xml", "buildings.add.xml"):
             assert (tmp_path / name / f).read_bytes() == (ROOT / "networks" / name / f).read_bytes(), f
 
@@ -120,6 +144,7 @@ def test_readme_main_job_shortened(tmp_path):
     out = tmp_path / "main"
     r = _run("run", "scenarios/drive.toml", "--seed", "0", "--steps", "8", "--out", str(out))
     assert r.returncode == 0, r.stderr
+    assert "Loading weights" not in r.stderr + r.stdout  # the encoder loads silently
     s = json.loads((out / "summary.json").read_text())
     assert s["env"] == "drive" and s["agent"] == "exrap" and len(s["episodes"]) == 1
     assert Path(s["episodes"][0]["mcap"]).is_file()
@@ -134,3 +159,59 @@ def test_drive_demos_regenerate_byte_for_byte(tmp_path):
 def test_bad_lm_spec_exits_2(lexical_scenario, tmp_path):
     r = _run("run", str(lexical_scenario), "--lm", "gpt-9000", "--out", str(tmp_path / "o"))
     assert r.returncode == 2 and "gpt-9000" in r.stderr and not (tmp_path / "o").exists()
+
+
+def test_run_takes_a_seed_list_or_range(lexical_scenario, tmp_path):
+    r = _run("run", str(lexical_scenario), "--seeds", "3,5", "--steps", "3", "--out", str(tmp_path / "a"), "--quiet")
+    assert r.returncode == 0, r.stderr
+    assert json.loads((tmp_path / "a" / "summary.json").read_text())["seeds"] == [3, 5]
+    r = _run("run", str(lexical_scenario), "--seeds", "7-8", "--steps", "3", "--out", str(tmp_path / "b"), "--quiet")
+    assert r.returncode == 0 and sorted(p.name for p in (tmp_path / "b").glob("*.mcap")) == \
+        ["exrap-medium-seed7.mcap", "exrap-medium-seed8.mcap"]
+    r = _run("run", str(lexical_scenario), "--seeds", "8-7", "--out", str(tmp_path / "c"))
+    assert r.returncode == 2 and "--seeds" in r.stderr and not (tmp_path / "c").exists()
+
+
+@pytest.mark.slow
+def test_interpret_prints_one_json_object_and_exits_2_on_a_refusal(lexical_scenario):
+    r = _run("interpret", str(lexical_scenario), "--json", "--instruction", "Don't ever turn the TV on.",
+             "--instruction", "If the TV is on, ignore it.", "--instruction", "Put the mugs in the sink.")
+    assert r.returncode == 2, r.stderr
+    data = json.loads(r.stdout)  # exactly one object: anything else on stdout would not parse
+    assert list(data) == ["instructions"]
+    ok, refused, loc = data["instructions"]
+    assert ok == {"instruction": "Don't ever turn the TV on.", "tasks": [{"condition": "tv is on", "goal": "tv is off"}]}
+    assert set(refused) == {"instruction", "error"} and "did you mean" in refused["error"]
+    assert loc["tasks"] == [{"condition": "mug not inside sink", "goal": "mug inside sink"}]
+
+
+def test_interpret_reads_the_scenarios_own_instructions(lexical_scenario):
+    r = _run("interpret", str(lexical_scenario), "--json")
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(r.stdout)["instructions"]
+    pinned = json.loads((ROOT / "tests" / "core" / "data" / "pinned_interpretations.json").read_text())
+    assert rows == pinned["virtualhome"]
+    plain = _run("interpret", str(lexical_scenario))
+    assert plain.returncode == 0 and "task: when tv is off: tv is on" in plain.stdout
+    assert "19 of 19 instruction(s) understood" in plain.stdout
+
+
+@pytest.mark.slow
+def test_interpret_uses_the_scenarios_network(tmp_path):
+    sc = tmp_path / "d.toml"
+    sc.write_text(f'env = "drive"\nnetwork = "{ROOT / "networks" / "grid4x4"}"\n'
+                  'instructions = ["If the blue building calls, take its goods to the green building."]\n')
+    r = _run("interpret", str(sc), "--json", "--instruction", "If the purple building calls, take its goods to red.",
+             "--instruction", "Whenever yellow rings, bring yellow's goods over to red.")
+    assert r.returncode == 2
+    purple, yellow = json.loads(r.stdout)["instructions"]
+    assert "error" in purple and yellow["tasks"] == [{"condition": "yellow is calling", "goal": "goods_yellow at red"}]
+    assert json.loads(_run("interpret", str(sc), "--json").stdout)["instructions"][0]["tasks"] == \
+        [{"condition": "blue is calling", "goal": "goods_blue at green"}]
+
+
+def test_run_prints_the_understood_tasks_once(lexical_scenario, tmp_path):
+    r = _run("run", str(lexical_scenario), "--seeds", "2", "--steps", "3", "--out", str(tmp_path / "o"))
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("understood 19 instructions as 19 task(s)") == 1
+    assert "  tv is off -> tv is on   <- If no one is watching the TV, turn it on." in r.stdout

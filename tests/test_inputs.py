@@ -67,7 +67,7 @@ FIELDS = [
 ]
 TOP = [  # replacing a top-level line
     ("steps = 4", "steps = 100001", "field 'steps'"),
-    ("seeds = 1", "seeds = 1001", "field 'seeds'"),
+    ("seeds = 1", "seeds = 10001", "field 'seeds'"),
     ("scale = 3", "scale = 51", "field 'scale'"),
     ("scale = 3", "scale = true", "field 'scale'"),
     ("seeds = 1", 'seeds = 1\nschedule = "/../../../../elsewhere/victim"', "field 'schedule'"),

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields, replace
 from functools import cache
-from typing import Annotated, Any, get_args, get_origin, get_type_hints
+from typing import Annotated, Any, Literal, get_args, get_origin, get_type_hints
 
 from annotated_types import Ge, GroupedMetadata, Gt, Interval
 
@@ -50,6 +50,14 @@ class ExrapConfig:
     # unclipped form explores better, so scenarios/drive.toml turns the clip off. Measured
     # figures for both worlds are in the README.
     explore_clip: bool = True
+    # Not in the paper: the form of v_R. "reach" (default): eq. 10-11 over observability-anchored
+    # distances, discounted, with a short lookahead (planner.reach_exploration); "eq11": the
+    # paper's literal one-step form over TEKG hop counts (the exrap-eq11 variant).
+    explore_form: Literal["reach", "eq11"] = "reach"
+    # Not in the paper: the discount per skill of the "reach" form (information sooner is worth
+    # more; 0.6 halves a query's worth in about 1.4 skills) and its lookahead depth in skills.
+    explore_gamma: Annotated[float, Interval(gt=0.0, lt=1.0)] = 0.6
+    explore_depth: Annotated[int, Interval(ge=1, le=6)] = 3
     temporal_consistency: bool = True  # off in the exrap-tc ablation
     exploration: bool = True  # off in the exrap-exp ablation
     memory: bool = True  # off in the exrap-ma ablation
@@ -90,6 +98,8 @@ def field_problem(name: str, value: Any) -> str | None:
     kinds = [a for a in get_args(base)] or [base]
     if value is None:
         return None if type(None) in kinds else "must not be empty"
+    if get_origin(base) is Literal:
+        return None if value in get_args(base) else f"must be one of {', '.join(map(repr, get_args(base)))}"
     if bool in kinds:
         if not isinstance(value, bool):
             return "must be true or false"

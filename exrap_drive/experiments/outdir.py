@@ -28,7 +28,7 @@ MANIFEST = ".exrap-run.json"
 OWN = {LOCK, MANIFEST}
 # What `--force` removes: the files runs and sweeps write, nothing else.
 OUTPUT_GLOBS = ("*.mcap", "summary.json", "results.csv", "table.md", "report.html", "sr_ps_scale*.png",
-                "exploration.png", "logs/*.mcap", ".*.tmp")
+                "exploration.png", "logs/*.mcap", "films/*.gif", ".*.tmp")
 SYSTEM_ROOTS = ("/proc", "/sys", "/dev")
 
 

@@ -16,32 +16,23 @@ import exrap_drive
 from exrap_drive.agents import AgentContext, make_agent
 from exrap_drive.core.agent import EpisodeInfo, StepInput
 from exrap_drive.core.demos import DemoIndex, load_demos
-from exrap_drive.core.interpreter import GrammarInterpreter
 from exrap_drive.core.retrieval import LexicalEncoder, MiniLMEncoder, TextEncoder
 from exrap_drive.core.types import Fact, Vocabulary
-from exrap_drive.envs.tasks import Task, TaskTracker, episode_outcome, metrics_from_events
+from exrap_drive.envs.episode import (  # noqa: F401
+    EVAL_SETTING_OFFSET,
+    EpisodeWorld,
+    _fact_tuple,
+    compile_pool,
+    draw_tasks,
+)
+from exrap_drive.envs.tasks import Task, episode_outcome, metrics_from_events
 from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.scenario import Scenario
-from exrap_drive.experiments.stats import mean_ci95
+from exrap_drive.experiments.stats import SR_INTERVAL, interval95, sr_interval95
 from exrap_drive.recording import scene, topics
 from exrap_drive.recording.writer import EpisodeWriter
 
 DATA = Path(exrap_drive.__file__).parent / "data"
-EVAL_SETTING_OFFSET = 1000  # evaluation settings never overlap the training settings 0..99
-
-
-class LazyEncoder:
-    """MiniLM loaded on first use (grounding a vague mention is rare; loading costs ~8 s)."""
-
-    name = "minilm"
-
-    def __init__(self) -> None:
-        self._enc: MiniLMEncoder | None = None
-
-    def encode(self, texts):
-        if self._enc is None:
-            self._enc = MiniLMEncoder()
-        return self._enc.encode(texts)
 
 
 def build_env(scenario: Scenario):
@@ -52,6 +43,20 @@ def build_env(scenario: Scenario):
     from exrap_drive.envs.sumo.delivery import DeliveryEnv
 
     return DeliveryEnv.from_scenario(scenario)
+
+
+def scenario_vocabulary(scenario: Scenario) -> Vocabulary:
+    """The vocabulary of a scenario's world (its network's buildings for drive), without
+    starting a simulator or checking the scenario's instructions."""
+    if scenario.env == "home":
+        from exrap_drive.envs.home import home_vocabulary
+
+        return home_vocabulary()
+    from exrap_drive.envs.sumo.delivery import drive_vocabulary
+    from exrap_drive.envs.sumo.network import load_network
+
+    folder = scenario.network or (Path(exrap_drive.__file__).resolve().parents[1] / "networks" / "grid5x5")
+    return drive_vocabulary(load_network(folder))
 
 
 def build_encoder(scenario: Scenario, vocab: Vocabulary) -> TextEncoder:
@@ -74,55 +79,6 @@ def load_demo_index(scenario: Scenario) -> DemoIndex | None:
     return DemoIndex([d for traj in trajs for d in traj])
 
 
-def _fact_tuple(f: Fact) -> tuple[str, str, str, bool]:
-    return (f.subject, f.relation, f.value, f.negated)
-
-
-def compile_pool(instructions: tuple[str, ...], vocab: Vocabulary) -> list[list[Task]]:
-    """The world's reading of each instruction (raises GroundingError naming the culprit)."""
-    interp = GrammarInterpreter(vocab, LazyEncoder())
-    pool = []
-    for text in instructions:
-        pool.append([Task(-1, text, _fact_tuple(c), tuple(_fact_tuple(g) for g in goal))
-                     for c, goal in interp.parse(text)])
-    return pool
-
-
-def _keys(tasks: list[Task], vocab: Vocabulary) -> dict[tuple[str, str], tuple]:
-    out = {}
-    for task in tasks:
-        for g in task.goal:
-            kind = "place" if g[1] in vocab.location_relations or g[1] in vocab.place_relation.values() \
-                else str(sorted(vocab.group_of(g[2]) or [g[2]]))
-            out[(g[0], kind)] = g
-    return out
-
-
-def draw_tasks(pool: list[list[Task]], scale: int, seed: int, vocab: Vocabulary) -> list[Task]:
-    """`scale` instructions drawn by seed, skipping ones whose goals fight an earlier pick
-    (two places for one towel), so that completing one task never undoes another."""
-    if scale > len(pool):
-        raise InputError(f"scale {scale} exceeds the {len(pool)} instructions in the scenario")
-    rng = np.random.default_rng([seed, 31])
-    order = [int(i) for i in rng.permutation(len(pool))]
-    chosen, taken, rest = [], {}, []
-    for i in order:
-        keys = _keys(pool[i], vocab)
-        if any(k in taken and taken[k] != g for k, g in keys.items()):
-            rest.append(i)
-            continue
-        chosen.append(i)
-        taken.update(keys)
-        if len(chosen) == scale:
-            break
-    chosen += rest[: scale - len(chosen)]
-    tasks = []
-    for i in chosen:
-        for t in pool[i]:
-            tasks.append(Task(len(tasks), t.instruction, t.condition, t.goal))
-    return tasks
-
-
 @dataclass
 class RunContext:
     """Everything validated and built once per run (reused across seeds)."""
@@ -133,6 +89,7 @@ class RunContext:
     agent_ctx: AgentContext
     reasoner_name: str
     new_reasoner: Callable[[], Any] | None = None
+    interpretation: Any = None  # the agent's reading of the scenario's instructions
 
 
 def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embedded",
@@ -157,10 +114,10 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
                                      max_new_tokens=scenario.agent_config.max_new_tokens)
     reasoner = factory()
     # The agent's own interpreter must ground every instruction it may be given.
-    reasoner.interpret(scenario.instructions)
+    interpretation = reasoner.interpret(scenario.instructions)
     demos = load_demo_index(scenario) if needs_encoder else None
     ctx = AgentContext(reasoner, encoder, demos, scenario.agent_config)
-    return RunContext(scenario, env, pool, ctx, name, factory)
+    return RunContext(scenario, env, pool, ctx, name, factory, interpretation)
 
 
 def check_world(rc: RunContext, seed: int) -> None:
@@ -177,44 +134,13 @@ def check_world(rc: RunContext, seed: int) -> None:
     check_sumo_loads(net.folder, net.net_file, net.add_file, routes)
 
 
-class EpisodeWorld:
-    """The world side of an episode: the environment, its tasks, the schedule's toggles and
-    the task bookkeeping. The runner and the gymnasium environments both drive it."""
-
-    def __init__(self, env, tasks: list[Task], schedule, seed: int, setting: int):
-        self.env, self.tasks, self.schedule = env, tasks, schedule
-        self.seed, self.setting = seed, setting
-        self.rng = np.random.default_rng([seed, 17])
-        self.sim_s = 0.0
-        self.t = 0
-
-    def reset(self) -> list[dict]:
-        env = self.env
-        env.reset(self.seed, self.setting)
-        env.set_tasks(self.tasks)
-        for task in self.tasks:  # initial conditions: each true with probability 1/2
-            env.set_condition(task, bool(self.rng.random() < 0.5), self.rng)
-        self.tracker = TaskTracker(len(self.tasks))
-        self.truths = [env.holds(t.condition) for t in self.tasks]
-        return self.tracker.start(self.truths, self.sim_s)
-
-    def open_goals(self) -> list[Fact]:
-        return [Fact(*g) for task, tr in zip(self.tasks, self.truths) if tr for g in task.goal]
-
-    def step(self, skill: str, believed: set[tuple] = frozenset()) -> tuple[Any, list[dict]]:
-        """Run one skill, then the schedule; returns the outcome and the task events."""
-        self.t += 1
-        t, env, tasks = self.t, self.env, self.tasks
-        outcome = env.step(skill)
-        self.sim_s += outcome.duration_s
-        events = self.tracker.detect(t, {i for i, task in enumerate(tasks) if task.condition in believed})
-        self.truths = [env.holds(task.condition) for task in tasks]
-        events += self.tracker.observe(t, self.truths, "agent", self.sim_s)
-        if self.schedule.fires(t, self.rng):
-            _toggle(env, tasks, self.rng)
-            self.truths = [env.holds(task.condition) for task in tasks]
-            events += self.tracker.observe(t, self.truths, "world", self.sim_s)
-        return outcome, events
+def task_lines(interpretation) -> list[str]:
+    """One line per understood task: 'condition -> goal   <- instruction'."""
+    out = []
+    for q, e in zip(interpretation.queries, interpretation.executions):
+        src = interpretation.instructions[interpretation.sources[q.index]] if interpretation.sources else ""
+        out.append(f"  {q.text} -> {e.text}" + (f"   <- {src}" if src else ""))
+    return out
 
 
 def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
@@ -240,6 +166,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     agent.reset(EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab,
                             env.static(), env.skills, world))
     all_goals = [Fact(*g) for t in tasks for g in t.goal]
+    conditions = [Fact(*t.condition) for t in tasks]
     meta = {"env": sc.env, "profile": sc.profile if sc.env == "home" else "", "agent": agent_name,
             "reasoner": rc.reasoner_name, "schedule": schedule_name, "seed": seed,
             "setting": setting, "steps": steps, "scale": sc.scale,
@@ -252,12 +179,13 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     all_events = list(events)
     agent_ms = []
     env_ms = []
+    visited: set[str] = set()  # edge coverage (drive) or rooms (home): the agent's places
     capped = 0
     last_success = True
     done_t = -1  # the last step recorded whole (its events and metrics are in the log)
     try:
         layout = env.layout()
-        painter = _painter(env, layout) if render and writer else None
+        painter = _painter(env, layout, tasks) if render and writer else None
         if writer:
             writer.write(topics.SCENE, 0, scene.scene_static(layout))
             for ev in events:
@@ -267,9 +195,11 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
         done_t = 0
         for t in range(1, steps + 1):
             obs = env.observe()
+            visited.update(_places(obs.triples, env.vocab))
             truth = None
             if agent.needs_truth:
-                truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals()}
+                truth = {"state": env.truth(), "all_goals": all_goals, "open_goals": world_side.open_goals(),
+                         "conditions": conditions}
             step_in = StepInput(t, obs.triples, obs.covers, obs.admissible, last_success, truth)
             a0 = time.perf_counter()
             decision = agent.act(step_in)
@@ -307,6 +237,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     result.update({
         "seed": seed, "setting": setting, "steps": steps, "mcap": str(mcap_path) if mcap_path else None,
         "sim_s": world_side.sim_s, "capped_skills": capped,
+        "places_visited": len(visited), "places_total": _place_count(env),
         "agent_ms_median": float(np.median(agent_ms)) if agent_ms else None,
         "env_ms_median": float(np.median(env_ms)) if env_ms else None,
         "agent_s": sum(agent_ms) / 1e3, "env_s": sum(env_ms) / 1e3,
@@ -316,23 +247,29 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     return result
 
 
-def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
-    """The world toggles one active instruction's condition, chosen uniformly; a condition the
-    world cannot toggle now (the agent holds the object) passes the turn to another."""
-    for i in rng.permutation(len(tasks)):
-        task = tasks[int(i)]
-        if env.set_condition(task, not env.holds(task.condition), rng):
-            return
+def _places(triples, vocab: Vocabulary) -> list[str]:
+    """Where the agent is, from its own location triples ((ego, on, edge), (agent, in, room))."""
+    return [tr.target for tr in triples if tr.source == vocab.agent and tr.relation in ("on", "in")]
 
 
-def _painter(env, layout: dict):
+def _place_count(env) -> int | None:
+    net = getattr(env, "net", None)
+    if net is not None:
+        return len(net.edges)
+    house = getattr(env, "house", None)
+    return len(house.rooms) if house is not None else None
+
+
+def _painter(env, layout: dict, tasks: list[Task]):
     """A frame renderer for `run --render` (pictures cost time: off unless asked for)."""
     from exrap_drive.recording.render import DriveRenderer, HomeRenderer
 
+    meta = [{"instruction": t.instruction, "condition": list(t.condition), "goal": [list(g) for g in t.goal]}
+            for t in tasks]
     if layout["kind"] == "roads":
-        r = DriveRenderer(layout["network"], (480, 480), "ego")
+        r = DriveRenderer(layout["network"], (480, 480), "auto", meta)
         return r.frame
-    h = HomeRenderer((480, 480))
+    h = HomeRenderer((480, 480), meta)
     return lambda rec: h.frame(rec, layout)
 
 
@@ -374,7 +311,7 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
     if painter is not None:
         import base64
 
-        rec = {"t": t, "sim_s": sim_s, topics.POSES: poses, topics.TRUTH: {"state": snap},
+        rec = {"t": t, "sim_s": sim_s, topics.POSES: poses, topics.TRUTH: {"state": snap, "conditions": truths},
                topics.SKILL: {"skill": decision.skill}}
         from exrap_drive.recording.render import png_bytes
 
@@ -394,24 +331,50 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
 
 
 def summarize(rc: RunContext, agent: str, schedule: str, episodes: list[dict]) -> dict[str, Any]:
+    """The run's summary: means over seeds and 95% intervals (half-width `*_ci95`, ends
+    `*_ci95_lo` / `*_ci95_hi`; SR's as fractions in [0, 1], see `experiments.stats`)."""
     sc = rc.scenario
-    sr_m, sr_ci = mean_ci95([e["sr"] for e in episodes])
-    ps_m, ps_ci = mean_ci95([e["ps"] for e in episodes])
-    pc_m, pc_ci = mean_ci95([e["ps_censored"] for e in episodes])
-    pss_m, pss_ci = mean_ci95([e.get("ps_sim_s") for e in episodes])
-    return {
+    out = {
         "env": sc.env, "profile": sc.profile if sc.env == "home" else None, "agent": agent,
         "reasoner": rc.reasoner_name, "schedule": schedule,
         "schedule_spec": sc.schedules[schedule].describe(), "scale": sc.scale, "steps": sc.steps,
         "seeds": [e["seed"] for e in episodes],
-        "sr_mean": sr_m, "sr_ci95": sr_ci, "ps_mean": ps_m, "ps_ci95": ps_ci,
-        "ps_censored_mean": pc_m, "ps_censored_ci95": pc_ci,
-        "ps_sim_s_mean": pss_m, "ps_sim_s_ci95": pss_ci,
-        "episodes": [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
-                                            "completed", "steps", "sim_s", "capped_skills", "mcap",
-                                            "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
-                     for e in episodes],
+        "sr_interval": SR_INTERVAL, "ps_interval": "Student-t over seeds, low end clipped at 0",
+        "places_visited_mean": _mean([e.get("places_visited") for e in episodes]),
     }
+    m, half, lo, hi = sr_interval95([e["sr"] for e in episodes], [e.get("completed") for e in episodes],
+                                    [e.get("instances") for e in episodes])
+    out.update(sr_mean=m, sr_ci95=half, sr_ci95_lo=lo, sr_ci95_hi=hi)
+    for k in ("ps", "ps_censored", "ps_sim_s"):
+        m, half, lo, hi = interval95([e.get(k) for e in episodes], lo=0.0)
+        out.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
+    out["episodes"] = [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
+                                              "completed", "steps", "sim_s", "capped_skills", "mcap",
+                                              "places_visited", "places_total",
+                                              "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
+                       for e in episodes]
+    return out
+
+
+def fmt_interval(m: float | None, lo: float | None, hi: float | None, pct: bool = False) -> str:
+    """`mean [lo, hi]` (SR in %, the ends in points of %); the mean alone without an interval."""
+    if m is None:
+        return "n/a"
+    if lo is None:
+        return fmt(m, pct)
+    if pct:
+        return f"{100 * m:.1f}% [{100 * lo:.1f}, {100 * hi:.1f}]"
+    return f"{m:.2f} [{lo:.2f}, {hi:.2f}]"
+
+
+METRICS_LEGEND = ("SR = share of the task instances (a condition became true in the world) completed in time; "
+                  "PS = skill steps from onset to completion, completed instances only; PS* = PS with the "
+                  "unfinished ones counted at their elapsed steps; [lo, hi] = 95% interval over seeds")
+
+
+def _mean(xs: list) -> float | None:
+    xs = [x for x in xs if x is not None]
+    return float(np.mean(xs)) if xs else None
 
 
 def fmt(x: float | None, pct: bool = False) -> str:

@@ -22,7 +22,7 @@ from pydantic import (BaseModel, ConfigDict, Field, StringConstraints, Validatio
 from exrap_drive.core.config import ExrapConfig
 
 MAX_STEPS = 100_000  # skill steps per episode
-MAX_SEEDS = 1_000  # episodes per run (seeds 0..N-1)
+MAX_SEEDS = 10_000  # episodes per run (seeds 0..N-1)
 MAX_SEED = 1_000_000_000  # a seed's value (the setting is 1000 + seed, a 32-bit SUMO seed)
 MAX_SCALE = 50  # active instructions per episode
 MIN_TRAFFIC_PERIOD_S = 0.5  # randomTrips -p: at most 2 background vehicles a second
