@@ -284,7 +284,7 @@ def write_report(out: Path, summary: dict, rows: list[dict], gifs: bool = True, 
 def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
     """`exrap-drive report DIR`: the cells again from results.csv (so an older summary.json gets
     today's intervals), the plots again where the scenario can still be read, then the page."""
-    from exrap_drive.experiments.sweep import _read_rows, plots, render_table, summarize
+    from exrap_drive.experiments.sweep import plots, read_results, render_table, summarize
 
     out = Path(folder)
     if not (out / "results.csv").is_file() or not (out / "summary.json").is_file():
@@ -293,7 +293,7 @@ def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
         old = json.loads((out / "summary.json").read_text())
     except ValueError as exc:
         raise InputError(f"{out / 'summary.json'}: not JSON: {exc}") from exc
-    rows = _read_rows(out / "results.csv")
+    rows = read_results(out / "results.csv")
     for r in rows:  # a folder moved or unpacked elsewhere: its logs are in logs/
         if r.get("mcap") and not Path(r["mcap"]).is_file() and (out / "logs" / Path(r["mcap"]).name).is_file():
             r["mcap"] = str(out / "logs" / Path(r["mcap"]).name)

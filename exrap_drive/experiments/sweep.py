@@ -8,9 +8,15 @@ loses nothing that finished.
 
 from __future__ import annotations
 
+import contextlib
 import csv
+import io
 import json
+import os
+import re
+import signal
 import sys
+import threading
 import time
 from collections.abc import Iterable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -18,7 +24,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from exrap_drive.errors import InputError
+from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.stats import (
     FEW_SEEDS,
     SR_INTERVAL,
@@ -26,6 +32,8 @@ from exrap_drive.experiments.stats import (
     separated,
     sr_interval95,
 )
+from exrap_drive.reasoners import redact_lm
+from exrap_drive.safeio import atomic_write_bytes, atomic_write_text, failed, open_append, real_folder
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
            "completed", "sim_s", "wall_s", "places_visited", "mcap", "status", "error"]
@@ -46,7 +54,10 @@ class Job:
 
     @property
     def label(self) -> str:
-        return self.agent if self.lm == "embedded" else f"{self.agent}@{self.lm}"
+        """The row's agent column: `agent`, or `agent@lm` with credentials and query removed."""
+        from exrap_drive.reasoners import redact_lm
+
+        return self.agent if self.lm == "embedded" else f"{self.agent}@{redact_lm(self.lm)}"
 
     @property
     def key(self) -> tuple[str, str, int, int]:
@@ -55,36 +66,146 @@ class Job:
 
 _CONTEXTS: dict[tuple[str, int], Any] = {}
 
+# Worker state. A worker stops when told (SIGINT or SIGTERM: the running episode is cut, its
+# log finished, its row returned as "interrupted") and dies with its parent (PR_SET_PDEATHSIG
+# on Linux, and a watchdog thread everywhere): a killed sweep leaves no worker behind.
+_PARENT_PID: int | None = None
+_BUSY = False
+_STOP = False
+PR_SET_PDEATHSIG = 1
+
+
+def _worker_signal(signum, frame):  # noqa: ARG001
+    global _STOP
+    first = not _STOP
+    _STOP = True
+    if _PARENT_PID is not None and os.getppid() != _PARENT_PID and not _BUSY:
+        os._exit(1)
+    if _BUSY and first:
+        raise KeyboardInterrupt
+
+
+def _watch_parent(parent: int) -> None:
+    while True:
+        time.sleep(0.5)
+        if os.getppid() != parent:
+            with contextlib.suppress(OSError):
+                os.kill(os.getpid(), signal.SIGTERM)  # cut the episode, finish its log
+            time.sleep(3.0)
+            os._exit(1)
+
+
+def worker_init(parent: int) -> None:
+    """Runs first in every worker process."""
+    global _PARENT_PID, _STOP, _BUSY
+    _PARENT_PID, _STOP, _BUSY = parent, False, False
+    signal.signal(signal.SIGINT, _worker_signal)
+    signal.signal(signal.SIGTERM, _worker_signal)
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(Exception):
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+    if os.getppid() != parent:  # the parent died before the line above
+        os._exit(1)
+    threading.Thread(target=_watch_parent, args=(parent,), daemon=True, name="exrap-watch-parent").start()
+
 
 def run_job(job: Job) -> dict[str, Any]:
     """One episode in a worker process; the shared parts are built once per process."""
+    global _BUSY
+    t0 = time.perf_counter()
+    row = {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
+    if _STOP:
+        row.update(status="interrupted", error="not started: the sweep was interrupted", wall_s=0.0)
+        return row
+    _BUSY = True
+    try:
+        _run(job, row)
+    except KeyboardInterrupt:
+        row.update(status="interrupted", error="interrupted (its log is finished)")
+    finally:
+        _BUSY = False
+    row["wall_s"] = round(time.perf_counter() - t0, 3)
+    if _PARENT_PID is not None and os.getppid() != _PARENT_PID:
+        os._exit(1)  # the parent is gone: nobody reads the row
+    return row
+
+
+def _run(job: Job, row: dict) -> None:
     from exrap_drive.experiments.runner import prepare, run_episode
     from exrap_drive.experiments.scenario import load_scenario
 
-    t0 = time.perf_counter()
-    row = {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed}
     try:
         key = (job.scenario, job.scale, job.lm)
         rc = _CONTEXTS.get(key)
         if rc is None:
             sc = replace(load_scenario(job.scenario), scale=job.scale)
             rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule, job.lm, job.use_cache)
-        safe = job.label.replace("/", "_").replace(":", "_").replace("@", "_")
-        mcap = Path(job.out) / "logs" / f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
-        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps)
+        mcap = Path(job.out) / "logs" / log_name(job)
+        row["mcap"] = str(mcap)
+        ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps, progress=_check_stop)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
                                            "sim_s", "places_visited", "mcap")}, status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
-        row.update(status="failed", error=f"{type(exc).__name__}: {exc}"[:500])
-    row["wall_s"] = round(time.perf_counter() - t0, 3)
-    return row
+        from exrap_drive.reasoners import redact_lm
+
+        text = f"{type(exc).__name__}: {exc}"
+        if "@" in job.lm:
+            text = text.replace(job.lm, redact_lm(job.lm))
+        row.update(status="failed", error=text[:500])
 
 
-def _read_rows(path: Path) -> list[dict]:
+def _check_stop(t: int, steps: int) -> None:  # noqa: ARG001
+    """After each step: a stop asked for (a signal, or `_ask_stop` from a Dask client) cuts the
+    episode here; its log is finished on the way out."""
+    if _STOP:
+        raise KeyboardInterrupt
+
+
+def _ask_stop() -> None:
+    """Run on every Dask worker at an interrupt (its tasks run in threads signals cannot reach)."""
+    global _STOP
+    _STOP = True
+
+
+def log_name(job: Job) -> str:
+    safe = re.sub(r"[^A-Za-z0-9_.-]+", "_", job.label)
+    return f"{safe}-{job.schedule}-scale{job.scale}-seed{job.seed}.mcap"
+
+
+_STATUSES = ("ok", "failed", "interrupted")
+
+
+def read_results(path: Path) -> list[dict]:
+    """The rows of an earlier sweep's results.csv, checked (InputError names the file)."""
     if not path.is_file():
+        if path.is_symlink() or path.exists():
+            raise InputError(f"{path} is not a regular file")
         return []
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
+    try:
+        with open(path, newline="", encoding="utf-8") as fh:
+            reader = csv.DictReader(fh)
+            rows = list(reader)
+            header = reader.fieldnames or []
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a results table (not UTF-8 text); move it away or use --force") from None
+    except (csv.Error, OSError) as exc:
+        raise InputError(f"{path}: unreadable results table: {exc}; move it away or use --force") from None
+    need = {"agent", "schedule", "scale", "seed", "status"}
+    if rows and not need <= set(header):
+        raise InputError(f"{path}: not a results table of exrap-drive (columns {sorted(need - set(header))}"
+                         " missing); move it away or use --force")
+    for i, r in enumerate(rows, start=2):
+        try:
+            int(r["scale"]), int(r["seed"])
+            if r["status"] not in _STATUSES or not r["agent"] or not r["schedule"]:
+                raise ValueError
+        except (TypeError, ValueError):
+            raise InputError(f"{path}: line {i} is not a valid row (agent, schedule, integer scale and seed,"
+                             f" status one of {', '.join(_STATUSES)}); move it away or use --force") from None
+    return rows
 
 
 def _num(v):
@@ -111,6 +232,14 @@ class _Lines:
         sys.stderr.flush()
 
 
+STOP_WAIT_S = 2.0  # after Ctrl-C: how long running episodes get to finish their logs
+
+
+def _interrupted_row(job: Job, why: str) -> dict:
+    return {"agent": job.label, "schedule": job.schedule, "scale": job.scale, "seed": job.seed,
+            "status": "interrupted", "error": why}
+
+
 def _progress(total: int, done: int, quiet: bool):
     """tqdm's bar on stderr with elapsed time and ETA (on a log, a line every 10%)."""
     from tqdm import tqdm
@@ -124,39 +253,125 @@ def _progress(total: int, done: int, quiet: bool):
 
 
 def _execute(jobs: list[Job], n_jobs: int, executor: str, scheduler: str | None, on_row) -> bool:
-    """Run the jobs; returns False if interrupted (what finished is already written)."""
+    """Run the jobs; every finished episode goes to `on_row` as it finishes. Returns False if
+    interrupted: queuing stops at once, running episodes are cut (their logs finished) and
+    recorded, and it returns within about STOP_WAIT_S."""
     if executor == "dask":
+        return _execute_dask(jobs, n_jobs, scheduler, on_row)
+    return _execute_local(jobs, n_jobs, on_row)
+
+
+def _execute_local(jobs: list[Job], n_jobs: int, on_row) -> bool:
+    from concurrent.futures.process import BrokenProcessPool
+
+    queue = list(reversed(jobs))
+    running: dict = {}
+    pool = ProcessPoolExecutor(max_workers=n_jobs, initializer=worker_init, initargs=(os.getpid(),))
+
+    def submit() -> None:
+        # Only as many tasks as workers: nothing waits in a queue that an interrupt cannot empty.
+        nonlocal pool
+        while queue and len(running) < n_jobs:
+            job = queue.pop()
+            try:
+                running[pool.submit(run_job, job)] = job
+            except BrokenProcessPool:
+                pool = ProcessPoolExecutor(max_workers=n_jobs, initializer=worker_init, initargs=(os.getpid(),))
+                running[pool.submit(run_job, job)] = job
+
+    def collect(fut) -> None:
+        job = running.pop(fut)
         try:
-            from distributed import Client, LocalCluster, as_completed
-        except ImportError as exc:
-            raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
-        cluster = None if scheduler else LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
-        client = Client(scheduler or cluster)
-        futures = client.map(run_job, jobs, pure=False)
-        try:
-            for fut in as_completed(futures):
-                on_row(fut.result())
-        except KeyboardInterrupt:
-            client.cancel(futures)
-            return False
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            on_row(fut.result())
+        except BrokenProcessPool as exc:
+            on_row({**_interrupted_row(job, ""), "status": "failed",
+                    "error": f"the worker process died: {exc}"[:500]})
+
+    def stop_workers() -> None:
+        for p in list(getattr(pool, "_processes", {}).values()):
+            with contextlib.suppress(Exception):
+                p.kill()
+        pool.shutdown(wait=False, cancel_futures=True)
+
+    try:
+        submit()
+        while running:
+            done, _ = wait(list(running), return_when=FIRST_COMPLETED)
+            for fut in done:
+                collect(fut)
+            submit()
+        pool.shutdown(wait=True)
         return True
-    with ProcessPoolExecutor(max_workers=n_jobs) as pool:
-        pending = {pool.submit(run_job, j) for j in jobs}
-        try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+    except KeyboardInterrupt:
+        queue.clear()
+        for fut in running:
+            fut.cancel()
+        for p in list(getattr(pool, "_processes", {}).values()):
+            # a signal sent to this process alone reaches the workers too
+            with contextlib.suppress(OSError):
+                os.kill(p.pid, signal.SIGINT)
+        deadline = time.monotonic() + STOP_WAIT_S
+        with contextlib.suppress(KeyboardInterrupt):
+            while running and time.monotonic() < deadline:
+                done, _ = wait(list(running), timeout=max(0.0, deadline - time.monotonic()),
+                               return_when=FIRST_COMPLETED)
                 for fut in done:
-                    on_row(fut.result())
-        except KeyboardInterrupt:
-            for fut in pending:
-                fut.cancel()
-            pool.shutdown(wait=False, cancel_futures=True)
-            return False
-    return True
+                    if fut.cancelled():
+                        running.pop(fut)
+                    else:
+                        collect(fut)
+        stop_workers()
+        return False
+    except BaseException:  # a results file that cannot be written: no worker may outlive this
+        stop_workers()
+        raise
+
+
+def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -> bool:
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError as exc:
+        raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+    cluster = None
+    if not scheduler:
+        # The cluster's processes ignore Ctrl-C (they inherit the ignored SIGINT): this process
+        # stops them in order, so that their episodes' logs are finished and recorded.
+        old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        try:
+            cluster = LocalCluster(n_workers=n_jobs, threads_per_worker=1, processes=True)
+        finally:
+            signal.signal(signal.SIGINT, old)
+    client = Client(scheduler or cluster)
+    futures = client.map(run_job, jobs, pure=False)
+    seen: set = set()
+    try:
+        for fut in as_completed(futures):
+            seen.add(fut.key)
+            on_row(fut.result())
+        return True
+    except KeyboardInterrupt:
+        with contextlib.suppress(Exception, KeyboardInterrupt):
+            client.run(_ask_stop)  # running episodes stop after their step; queued ones do not start
+            left = [f for f in futures if f.key not in seen]
+            for fut in as_completed(left, timeout=STOP_WAIT_S / 2):
+                seen.add(fut.key)
+                with contextlib.suppress(Exception):
+                    on_row(fut.result(timeout=0.5))
+        with contextlib.suppress(Exception, KeyboardInterrupt):
+            client.cancel([f for f in futures if f.key not in seen])
+        if cluster is not None:  # what is recorded is recorded: the local workers go at once
+            import multiprocessing
+
+            for proc in multiprocessing.active_children():
+                with contextlib.suppress(Exception):
+                    proc.kill()
+        return False
+    finally:
+        with contextlib.suppress(Exception, KeyboardInterrupt):
+            client.close(timeout=2)
+        if cluster is not None:
+            with contextlib.suppress(Exception, KeyboardInterrupt):
+                cluster.close(timeout=2)
 
 
 def compare(scenario: str, agents: list[str], schedules: list[str], scales: list[int], seeds: int | list[int],
@@ -172,28 +387,37 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
     started = time.time()
     sc_obj = load_scenario(scenario)
     out.mkdir(parents=True, exist_ok=True)
+    real_folder(out / "logs")  # a link planted there is refused, not written through
     results = out / "results.csv"
-    rows = _read_rows(results) if resume else []
+    rows = read_results(results) if resume else []
     done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
-    rows = [r for r in rows if r["status"] == "ok"]  # failed ones are run again
+    rows = [r for r in rows if r["status"] == "ok"]  # failed and interrupted ones are run again
     jobs = [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache, steps)
             for sc in scales for sch in schedules for lm in lms for a in agents for s in seeds]
     labels = list(dict.fromkeys(j.label for j in jobs))
     todo = [j for j in jobs if j.key not in done]
-    with open(results, "w", newline="") as fh:  # rewrite the finished rows, then append
-        w = csv.DictWriter(fh, fieldnames=COLUMNS)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: r.get(k, "") for k in COLUMNS})
+    buf = io.StringIO(newline="")
+    w = csv.DictWriter(buf, fieldnames=COLUMNS)
+    w.writeheader()
+    for r in rows:  # rewrite the finished rows, then append
+        w.writerow({k: r.get(k, "") for k in COLUMNS})
+    atomic_write_text(results, buf.getvalue())
     progress = _progress(len(jobs), len(jobs) - len(todo), quiet)
-    fh = open(results, "a", newline="")
+    fh = open_append(results)
     writer = csv.DictWriter(fh, fieldnames=COLUMNS)
 
     def on_row(row: dict) -> None:
-        writer.writerow({k: row.get(k, "") for k in COLUMNS})
-        fh.flush()
+        try:
+            writer.writerow({k: row.get(k, "") for k in COLUMNS})
+            fh.flush()
+        except OSError as exc:
+            raise failed(results, exc) from None
         rows.append({k: str(row.get(k, "")) for k in COLUMNS})
-        if row["status"] != "ok":
+        if row["status"] == "failed" and str(row.get("error", "")).startswith("OutputError: "):
+            # A log that cannot be written (a full disk): every other episode would fail alike.
+            raise OutputError(f"{row['error'][len('OutputError: '):]}; the sweep stopped ({results} holds"
+                              " the finished episodes; --resume goes on from there)")
+        if row["status"] == "failed":
             progress.write(f"{row['agent']} {row['schedule']} scale {row['scale']} seed {row['seed']} failed: "
                            f"{row['error']}", file=sys.stderr)
         progress.update()
@@ -202,22 +426,27 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
     try:
         finished = _execute(todo, n_jobs, executor, scheduler, on_row)
     finally:
-        fh.close()
+        with contextlib.suppress(OSError):
+            fh.close()
         progress.close()
     summary = summarize(rows, labels, schedules, scales)
     summary.update(scenario=str(scenario), seeds=seeds, executor=executor, jobs=n_jobs,
-                   failed=sum(r["status"] != "ok" for r in rows),
+                   failed=sum(r["status"] == "failed" for r in rows),
                    interrupted=not finished, wall_s=round(time.perf_counter() - t0, 1),
-                   steps=steps or sc_obj.steps, lms=lms,
+                   steps=steps or sc_obj.steps, lms=[redact_lm(x) for x in lms],
                    scenario_info={"name": sc_obj.name or Path(scenario).stem, "env": sc_obj.env,
                                   "profile": sc_obj.profile if sc_obj.env == "home" else None,
                                   "network": str(sc_obj.network) if sc_obj.network else None,
                                   "retriever": sc_obj.retriever, "steps": sc_obj.steps},
                    schedule_specs={s: sc_obj.schedules[s].describe() for s in schedules},
                    provenance=provenance(command, started))
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, sort_keys=True) + "\n")
+    atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, sort_keys=True) + "\n")
     tables = [render_table(summary, sc) for sc in scales]
-    (out / "table.md").write_text("\n\n".join(tables) + "\n")
+    atomic_write_text(out / "table.md", "\n\n".join(tables) + "\n")
+    if not finished:
+        print("interrupted: plots and report.html skipped (--resume finishes the sweep and makes them)",
+              file=sys.stderr)
+        return summary
     try:
         plots(summary, rows, out, scenario)
     except ImportError:
@@ -481,11 +710,17 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
                      "mean and 95% interval (SR: t over seeds clipped to [0, 100] %, at least Wilson)",
                      fontsize=10.5)
         path = out / f"sr_ps_scale{sc}.png"
-        fig.savefig(path, dpi=110)
+        _save(fig, path)
         plt.close(fig)
         written.append(path)
     got = heatmaps(rows, out, agents, scenario, summary)
     return written + ([got] if got else [])
+
+
+def _save(fig, path: Path) -> None:
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    atomic_write_bytes(path, buf.getvalue())
 
 
 def _visits(path: str) -> tuple[str, dict[str, int]]:
@@ -635,6 +870,6 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
         fig.colorbar(im, ax=ax, label="share of steps [%]")
         ax.set_title(f"{_title_name(summary or {})}: time spent per room\n{what}", fontsize=10)
     path = out / "exploration.png"
-    fig.savefig(path, dpi=110)
+    _save(fig, path)
     plt.close(fig)
     return path

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from exrap_drive.envs.sumo import validate
 from exrap_drive.errors import NetworkError
 
 SKILL_OF_DIRECTION = {"l": "turn_left", "L": "turn_left", "r": "turn_right", "R": "turn_right",
@@ -158,6 +159,7 @@ def load_network(folder: str | Path) -> RoadNetwork:
     add = folder / "buildings.add.xml"
     if not add.is_file():
         raise NetworkError(f"network folder {folder} has no buildings.add.xml")
+    validate.check_folder(folder, nets[0], add)  # what SUMO would execute or refuse, named
     try:
         net = sumolib.net.readNet(str(nets[0]), withInternal=False)
     except Exception as exc:  # sumolib raises bare exceptions on bad XML
@@ -257,7 +259,7 @@ def background_routes(net: RoadNetwork, seed: int, end_s: int, period: float) ->
            "--validate", "-o", str(tmp.with_suffix(".trips.xml"))]
     r = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "SUMO_HOME": sumo_home()})
     if r.returncode != 0 or not tmp.is_file():
-        raise NetworkError(f"randomTrips failed for {net.net_file}: {r.stderr.strip()[-400:]}")
+        raise NetworkError(f"randomTrips failed for {net.net_file}: {(r.stderr.strip().splitlines() or [''])[-1][-300:]}")
     tmp.with_suffix(".trips.xml").unlink(missing_ok=True)
     tmp.replace(out)
     return out
@@ -270,3 +272,4 @@ def check_route_file(path: Path) -> None:
         raise NetworkError(f"route file {path} is unreadable: {exc}") from exc
     if root.tag != "routes":
         raise NetworkError(f"route file {path}: root element must be <routes>, got <{root.tag}>")
+    validate.check_route_elements(path, root)
