@@ -156,7 +156,7 @@ def reach_exploration(world: Any, belief: Any, skills: Sequence[str], targets: M
         best = None
         for z in table:
             nxt = world.predict(state, z)
-            if tuple(world.agent_triples(nxt)) != here:  # moves only: a stop reveals nothing new
+            if tuple(world.agent_triples(nxt)) != here:  # skills that change nothing are passed over
                 v = value(nxt, rest, left - 1)
                 best = v if best is None else max(best, v)
         return gain + gamma * (potential(state, rest) if best is None else best)

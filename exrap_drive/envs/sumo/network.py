@@ -14,6 +14,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -78,10 +79,14 @@ class RoadNetwork:
         self.building_on: dict[str, str] = {b.edge: b.name for b in self.buildings.values()}
         self.index = {e: i for i, e in enumerate(self.edges)}
         self.skills_table = self._table(lambda e: 1.0)
-        self.seconds_table = self._table(lambda e: self.length_m[e] / max(self.speed_mps.get(e, 13.89), 0.1))
         self.seen_from = {b: sorted({e for e in self.edges if self.sees(e, b)}) for b in self.buildings}
         self.visibility_skills = self._visibility(self.skills_table)
-        self.visibility_seconds = self._visibility(self.seconds_table)
+
+    @cached_property
+    def seconds_table(self) -> np.ndarray:
+        """Like skills_table, in seconds at the speed limits (built on first use: the planners
+        count skills, so a run that never asks for seconds never pays for the table)."""
+        return self._table(lambda e: self.length_m[e] / max(self.speed_mps.get(e, 13.89), 0.1))
 
     def _table(self, cost) -> np.ndarray:
         """[i, j]: the cost of entering edge j from the start of edge i, a skill at a time
