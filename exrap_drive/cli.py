@@ -16,6 +16,7 @@ import time
 import traceback
 from pathlib import Path
 
+from exrap_drive import interrupts
 from exrap_drive.errors import ExrapError, InputError, OutputError, RecordingError
 
 EXIT_CODES = """exit codes:
@@ -420,7 +421,7 @@ def _on_signal(signum, frame):  # noqa: ARG001
     _SIGNALLED.append(signum)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
-    raise KeyboardInterrupt
+    interrupts.interrupt()  # now, or once the log write under way has ended
 
 
 def cmd_demos(args: argparse.Namespace) -> int:
@@ -655,6 +656,7 @@ def main(argv: list[str] | None = None) -> int:
     old = {}
     if threading_is_main():
         _SIGNALLED.clear()
+        interrupts.reset()
         for sig in (signal.SIGINT, signal.SIGTERM):
             old[sig] = signal.signal(sig, _on_signal)
     try:

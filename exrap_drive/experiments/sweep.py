@@ -24,6 +24,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+from exrap_drive import interrupts
 from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.stats import (
     FEW_SEEDS,
@@ -82,7 +83,7 @@ def _worker_signal(signum, frame):  # noqa: ARG001
     if _PARENT_PID is not None and os.getppid() != _PARENT_PID and not _BUSY:
         os._exit(1)
     if _BUSY and first:
-        raise KeyboardInterrupt
+        interrupts.interrupt()  # now, or once the log write under way has ended
 
 
 def _watch_parent(parent: int) -> None:
@@ -99,6 +100,7 @@ def worker_init(parent: int) -> None:
     """Runs first in every worker process."""
     global _PARENT_PID, _STOP, _BUSY
     _PARENT_PID, _STOP, _BUSY = parent, False, False
+    interrupts.reset()
     signal.signal(signal.SIGINT, _worker_signal)
     signal.signal(signal.SIGTERM, _worker_signal)
     if sys.platform.startswith("linux"):

@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any, BinaryIO
 
 from exrap_drive.errors import OutputError
+from exrap_drive.interrupts import shielded
 from exrap_drive.recording import topics
 from exrap_drive.safeio import create_new, failed
 
@@ -60,11 +61,13 @@ class EpisodeWriter:
     @contextlib.contextmanager
     def _guard(self):
         """An OSError (disk full) becomes one OutputError naming the file; after it the writer
-        only closes its file: what was flushed stays readable (`logs recover`)."""
+        only closes its file: what was flushed stays readable (`logs recover`). A signal that
+        arrives inside waits for the write to end (`interrupts.shielded`): no torn chunk."""
         if self._failed is not None:
             raise self._failed
         try:
-            yield
+            with shielded():
+                yield
         except OSError as exc:
             self._failed = failed(self.path or "the log", exc)
             self._close_quietly()

@@ -56,3 +56,42 @@ def test_a_cut_file_gives_back_what_was_flushed(tmp_path):
     path.write_bytes(data + b"\x05garbage")
     log = read_log(path)
     assert not log.complete and [m.json()["t"] for m in log.messages] == [1, 2, 3, 4, 5]
+
+
+def test_a_signal_in_the_middle_of_a_write_waits_for_the_write_to_end(tmp_path, monkeypatch):
+    """A KeyboardInterrupt raised half-way through a chunk once left a torn chunk in a finished
+    log. A handler's `interrupts.interrupt()` inside the writer is held until the write ends."""
+    import io
+
+    import pytest
+
+    from exrap_drive import interrupts
+
+    path = tmp_path / "signalled.mcap"
+    w = EpisodeWriter(path, {"env": "home"}, {})
+    w.write(topics.MEMORY, 10**9, {"t": 1, "current": 1})
+    w.end_step()
+    real_write = w._fh.write
+    torn = []
+
+    def write_with_a_signal_half_way(data):
+        half = len(data) // 2
+        n = real_write(data[:half])
+        if not torn:
+            torn.append(True)
+            interrupts.interrupt()  # what the SIGTERM handler calls
+        return n + real_write(data[half:])
+
+    monkeypatch.setattr(w._fh, "write", write_with_a_signal_half_way)
+    w.write(topics.MEMORY, 2 * 10**9, {"t": 2, "current": 2})
+    with pytest.raises(KeyboardInterrupt):
+        w.end_step()  # the chunk is written whole, then the interrupt is raised
+    assert torn
+    w.finish()
+    log = read_log(path)
+    assert log.complete and not log.damaged and [m.json()["t"] for m in log.messages] == [1, 2]
+    with pytest.raises(KeyboardInterrupt):  # outside a write it is raised at once
+        interrupts.interrupt()
+    buf = io.BytesIO()  # and nothing is left pending for the next writer
+    with EpisodeWriter(buf, {"env": "home"}, {}) as w2:
+        w2.end_step()
