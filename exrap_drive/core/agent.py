@@ -164,7 +164,8 @@ class ExrapAgent:
         demos = self.demos.retrieve(step.observation, cfg.demonstrations) if self.demos else ()
         others = tuple(e for e in self.interpretation.executions if e.index not in set(active))
         v_t = self.reasoner.skill_values(SkillRequest(t, executions, retrieved, demos, skills,
-                                                      belief, self.world, others, self.aggregate))
+                                                      belief, self.world, others, self.aggregate,
+                                                      tuple(evals[i].p for i in active)))
         t3 = time.perf_counter()
 
         if self.explore == "value" and cfg.exploration:

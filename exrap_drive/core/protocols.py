@@ -50,6 +50,9 @@ class SkillRequest:
     world: WorldModel
     others: tuple[Execution, ...] = ()  # executions not in E_t (a skill must not undo them)
     aggregate: str = "nearest"  # "nearest": serve the nearest task; "sum": all of E_t equally
+    # P(q | G_t) of each execution's query, in the order of `executions` (Phi_M's belief that
+    # its condition holds); empty: every condition is taken as certain.
+    confidence: tuple[float, ...] = ()
 
 
 class WorldModel(Protocol):

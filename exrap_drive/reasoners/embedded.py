@@ -9,8 +9,12 @@ answered as follows.
   P = 1/2 + (a - 1/2) exp(-2 lambda dt), a = 1 - eps or eps. Lambda is estimated online from
   the changes the agent itself observed: (changes + 1) / (entity-steps of exposure + 40).
   With nothing bearing on the query, the previous estimate decays one step.
-- Exploitation value: goal progress over the believed state: for the execution in E_t
-  nearest to done (plus a tenth of the help to all of E_t), the drop in the world model's cost-to-go (shortest paths to the goal's entities over the
+- Exploitation value: expected goal progress over the believed state. Each execution of E_t
+  counts with the evidence that its condition holds, w = 2 P(q|G_t) - 1 (0 for a coin flip,
+  1 for a condition just seen); the target is the execution of highest expected discounted
+  completion, w * gamma_T^(cost-to-go). v_T is the target's weighted progress (plus a tenth
+  of the weighted progress over all of E_t): the drop in the world model's cost-to-go
+  (shortest paths to the goal's entities over the
   memory graph, admissible skills only) that the skill brings, minus what the skill would
   undo of other executions believed done (switching off a TV another instruction wants on),
   plus a small bonus for each of the retrieved demonstrations that took the same skill in a
@@ -42,6 +46,7 @@ class EmbeddedReasoner:
     RATE_PRIOR = (1.0, 40.0)  # pseudo-counts (changes, entity-steps): lambda_0 = 0.025/step
     DEMO_BONUS = 0.25  # v_T bonus when every retrieved demonstration took this skill
     SHARED = 0.1  # weight of the summed progress over all of E_t (see skill_values)
+    EXPLOIT_GAMMA = 0.85  # gamma_T: discount per skill of cost-to-go when picking the target
 
     def __init__(self, vocab: Vocabulary, encoder: TextEncoder | None = None):
         self.vocab = vocab
@@ -61,7 +66,8 @@ class EmbeddedReasoner:
 
     def describe(self) -> dict[str, Any]:
         return {"name": self.name, "w_t": self.W_T, "eps": self.EPS,
-                "rate_prior": list(self.RATE_PRIOR), "demo_bonus": self.DEMO_BONUS}
+                "rate_prior": list(self.RATE_PRIOR), "demo_bonus": self.DEMO_BONUS,
+                "exploit_gamma": self.EXPLOIT_GAMMA}
 
     def interpret(self, instructions: Sequence[str]) -> Interpretation:
         return self._interpreter.interpret(instructions)
@@ -115,7 +121,11 @@ class EmbeddedReasoner:
         world, belief = request.world, request.belief
         goals = [f for e in request.executions for f in e.goal]
         base = [world.cost_to_go(belief, f) for f in goals]
-        target = min(range(len(base)), key=lambda i: base[i]) if base else 0
+        weights = evidence_weights(request)
+        # The target: the most likely completion, sooner counting more. A remembered call far
+        # away (its P decayed toward 1/2) yields to one just seen nearby; v_R drives the check.
+        target = max(range(len(base)), key=lambda i: (weights[i] * self.EXPLOIT_GAMMA ** base[i], -i)) \
+            if base else 0
         done = [f for e in request.others for f in e.goal if world.cost_to_go(belief, f) == 0.0]
         # Demonstrations inform v_T only for the executions of E_t: a demonstration counts
         # when the expert was serving one of them (with E_t empty there is nothing to exploit).
@@ -132,15 +142,27 @@ class EmbeddedReasoner:
                 after = world.predict(belief, skill)
                 progress = [b - world.cost_to_go(after, f) for b, f in zip(base, goals)]
                 if progress:
-                    # Progress toward the nearest task (least cost-to-go), plus a tenth of the
+                    # Weighted progress toward the target, plus a tenth of the weighted
                     # progress over all of E_t so skills that serve several tasks win ties.
                     # A plain sum deadlocks (grabbing one of two objects to deliver fills the
                     # hand the other needs) and a max cycles (put one down, pick it up again).
                     if request.aggregate == "sum":
                         value = sum(progress)
                     else:
-                        value = progress[target] + self.SHARED * sum(progress)
+                        value = weights[target] * progress[target] \
+                            + self.SHARED * sum(w * p for w, p in zip(weights, progress))
                 value -= sum(world.cost_to_go(after, f) for f in done)
             value += self.DEMO_BONUS * demo_votes.get(skill, 0) / n_demo
             out.append(value)
         return out
+
+
+def evidence_weights(request: SkillRequest) -> list[float]:
+    """Per goal of E_t: w = 2 P - 1, clipped to [0, 1], with P its execution's P(q | G_t).
+
+    The margin of the belief over a coin flip: a condition just observed weighs 1 - 2 eps, one
+    remembered dt steps ago exp(-2 lambda dt) of that, one nothing bears on 0 (there is nothing
+    to exploit in it; the exploration value goes and looks). No confidence given: 1.
+    """
+    conf = request.confidence or (1.0,) * len(request.executions)
+    return [min(max(2.0 * p - 1.0, 0.0), 1.0) for e, p in zip(request.executions, conf) for _ in e.goal]
