@@ -128,6 +128,13 @@ class ExrapAgent:
                                         carry=not self.stateless)
         self.memory = TEKG(self.vocab, episode.static)
         self.retriever.prepare(list(self.memory.current))
+        # A finite triple vocabulary (roads): its vectors are cached now, once per process;
+        # triple ids are still given out as triples appear, so the draws are those of a
+        # lazy start, bit for bit.
+        vocabulary = getattr(self.world, "triple_vocabulary", None)
+        warm = getattr(self.encoder, "warm", None)
+        if vocabulary is not None and warm is not None:
+            warm([tr.text() for tr in vocabulary()])
         self.subjects = {q.fact.subject for q in queries}
         self.rng = np.random.default_rng([episode.seed, 7])
         self.last_skill_args: set[str] = set()

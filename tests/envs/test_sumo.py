@@ -249,3 +249,33 @@ def test_an_episode_on_the_irregular_network_runs_and_covers_edges(tmp_path):
     assert r.returncode == 0, r.stderr
     ep = json.loads((tmp_path / "o" / "summary.json").read_text())["episodes"][0]
     assert ep["places_total"] == 149 and 5 <= ep["places_visited"] <= 26
+
+
+def test_the_drive_vocabulary_holds_every_triple_an_episode_observes_or_remembers(tmp_path):
+    """What `triple_vocabulary` lists is embedded at reset; an episode (random skills, calls
+    toggled often) must meet nothing outside it and the static facts, or decisions would
+    again wait for the encoder."""
+    from dataclasses import replace
+
+    from exrap_drive.core.memory import TEKG
+    from exrap_drive.experiments.runner import prepare, run_episode
+    from exrap_drive.experiments.scenario import load_scenario
+
+    sc = load_scenario(ROOT / "scenarios" / "drive-grid4x4.toml")
+    sc = replace(sc, retriever="lexical", steps=60, traffic={**sc.traffic, "period": 3.0, "horizon_s": 3000})
+    rc = prepare(sc, "random", "high")
+    vocabulary = set(rc.env.world_model().triple_vocabulary()) | set(rc.env.static())
+    memory = TEKG(rc.env.vocab, rc.env.static())
+    met: set = set()
+
+    def on_step(step, decision, tasks, truths):
+        met.update(step.observation)
+        memory.update(step.observation, step.t, step.covers)
+        met.update(memory.history)
+
+    try:
+        run_episode(rc, "random", "high", 3, None, on_step=on_step)
+    finally:
+        rc.env.close()
+    assert len(met) > 30 and met <= vocabulary, sorted(map(str, met - vocabulary))[:5]
+    assert any(tr.relation == "not at" for tr in met)  # absences are remembered too

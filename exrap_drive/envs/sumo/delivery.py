@@ -201,6 +201,20 @@ class DriveWorldModel:
         via.edge, via.before = self.net.buildings[src].edge, ()
         return self._reach(state, src) + 1.0 + self._reach(via, dest) + 1.0
 
+    def triple_vocabulary(self) -> list[Triple]:
+        """Every non-static triple an observation or the memory can hold on this network (the
+        ego's edge, stops and cargo; calls; goods at, or missing from, a building): a finite
+        set, embedded once per process at the first reset instead of one text at a time in
+        the middle of decisions."""
+        names = sorted(self.net.buildings)
+        out = [Triple(EGO, "on", e) for e in self.net.edges]
+        for b in names:
+            out += [Triple(EGO, "before", b), Triple(EGO, "carries", goods_of(b)),
+                    Triple(b, "is", "calling"), Triple(b, "is", "idle")]
+            for c in names:
+                out += [Triple(goods_of(b), "at", c), Triple(goods_of(b), "not at", c)]
+        return out
+
     def agent_triples(self, state: DriveState) -> list[Triple]:
         out = [Triple(EGO, "on", state.edge)]
         out += [Triple(EGO, "before", b) for b in state.before]
