@@ -70,6 +70,11 @@ class TEKG:
         self.static: frozenset[Triple] = frozenset(ordered)
         self.current: dict[Triple, int] = {tr: 0 for tr in ordered}
         self.history: dict[Triple, int] = dict(self.current)
+        # G_1:t as quadruples in the history's order, kept up to date as it changes (rebuilding
+        # one Quad per remembered triple every step grew with the map's static facts).
+        self._history_quads: list[Quad] = [Quad(*tr, 0) for tr in ordered]
+        self._history_pos: dict[Triple, int] = {tr: i for i, tr in enumerate(ordered)}
+        self._current_quads: dict[Triple, Quad] = {tr: Quad(*tr, 0) for tr in ordered}  # G_t, same order
         self._entity_seen: dict[str, int] = {}
         self._by_source: dict[str, set[Triple]] = {}
         self._by_located: dict[str, set[Triple]] = {}
@@ -82,11 +87,11 @@ class TEKG:
     # -- views -----------------------------------------------------------------------------
     def quads(self) -> list[Quad]:
         """G_t as quadruples."""
-        return [Quad(*tr, t) for tr, t in self.current.items()]
+        return list(self._current_quads.values())
 
     def history_quads(self) -> list[Quad]:
         """G_1:t as quadruples (one per distinct triple, its latest observation)."""
-        return [Quad(*tr, t) for tr, t in self.history.items()]
+        return list(self._history_quads)
 
     def agent_triples(self) -> list[Triple]:
         return sorted(self._agent)
@@ -144,11 +149,22 @@ class TEKG:
             if new not in self.current:
                 self._index(new)
             self.current[new] = t
-            self.history[new] = t
+            self._current_quads[new] = Quad(*new, t)
+            self._remember(new, t)
         for gone in report.absences:
-            self.history[gone] = t
+            self._remember(gone, t)
         self.t = t
         return report
+
+    def _remember(self, tr: Triple, t: int) -> None:
+        """history[tr] = t, and the same in the quadruple view (a dict keeps a key's place)."""
+        self.history[tr] = t
+        pos = self._history_pos.get(tr)
+        if pos is None:
+            self._history_pos[tr] = len(self._history_quads)
+            self._history_quads.append(Quad(*tr, t))
+        elif self._history_quads[pos].t != t:
+            self._history_quads[pos] = Quad(*tr, t)
 
     def _candidates(self, new: Triple) -> set[Triple]:
         out = set(self._by_source.get(new.source, ()))
@@ -181,6 +197,7 @@ class TEKG:
 
     def _drop(self, tr: Triple, report: UpdateReport) -> None:
         t = self.current.pop(tr, None)
+        self._current_quads.pop(tr, None)
         if t is None:
             return
         report.dropped.append(Quad(*tr, t))

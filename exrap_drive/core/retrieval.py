@@ -155,6 +155,7 @@ class Candidates:
         if missing:
             retriever.prepare(missing)
         self.ids = np.fromiter((known[k] for k in keys), dtype=np.int64, count=len(keys))
+        self.max_id = int(self.ids.max()) if len(keys) else -1
         self._retriever = retriever
         self._scores: dict[tuple[int, ...], np.ndarray] = {}
 
@@ -188,8 +189,9 @@ class Retriever:
         self.directives = list(directives)
         self._dir_vecs = encoder.encode(self.directives)
         self._ids: dict[Triple, int] = {}
-        self._rows: list[np.ndarray] = []
-        self._matrix: np.ndarray | None = None
+        # Similarity rows by triple id, grown by doubling (not re-stacked at every new triple).
+        self._matrix = np.zeros((0, len(self.directives)))
+        self._n = 0
         self.embedded = 0
 
     def triple_id(self, tr: Triple) -> int:
@@ -206,16 +208,19 @@ class Retriever:
             return
         vecs = self.encoder.encode([tr.text() for tr in new])
         sims = vecs @ self._dir_vecs.T if len(self.directives) else np.zeros((len(new), 0))
-        for tr, row in zip(new, sims):
-            self._ids[tr] = len(self._rows)
-            self._rows.append(np.asarray(row, dtype=np.float64))
-        self._matrix = None
+        need = self._n + len(new)
+        if need > len(self._matrix):
+            grown = np.zeros((max(need, 2 * len(self._matrix), 64), len(self.directives)))
+            grown[: self._n] = self._matrix[: self._n]
+            self._matrix = grown
+        self._matrix[self._n:need] = np.asarray(sims, dtype=np.float64)
+        for i, tr in enumerate(new):
+            self._ids[tr] = self._n + i
+        self._n = need
         self.embedded += len(new)
 
     def matrix(self) -> np.ndarray:
-        if self._matrix is None:
-            self._matrix = np.vstack(self._rows) if self._rows else np.zeros((0, len(self.directives)))
-        return self._matrix
+        return self._matrix[: self._n]
 
     def candidates(self, quads: Sequence[Quad]) -> Candidates:
         return quads if isinstance(quads, Candidates) else Candidates(self, quads)
@@ -235,7 +240,7 @@ class Retriever:
         if not len(cands):
             return ()
         score = cands.scores(directive_idx) / self.temperature
-        noise = np.random.default_rng(list(key)).gumbel(size=int(cands.ids.max()) + 1)[cands.ids]
+        noise = np.random.default_rng(list(key)).gumbel(size=cands.max_id + 1)[cands.ids]
         keyed = score + noise
         n = len(cands)
         k = min(self.k, n)

@@ -51,3 +51,23 @@ def test_change_and_exposure_report(vocab):
     rep = g.update([T("tv", "is", "on")], t=12)
     assert rep.changes == {"tv"}
     assert rep.exposure == {"tv": 10}
+
+
+def test_history_quadruples_follow_the_history_as_it_changes(vocab):
+    """The quadruple view is kept up to date, not rebuilt: after random observations (moves,
+    states, absences) it is the history, in the history's order, with each latest time."""
+    import random
+
+    from exrap_drive.core.types import Quad
+
+    rng = random.Random(4)
+    g = TEKG(vocab, static=[T("desk", "in", "office"), T("tv", "in", "livingroom")])
+    rooms, states = ["office", "kitchen", "livingroom"], ["on", "off"]
+    for t in range(1, 80):
+        obs = [T("agent", "in", rng.choice(rooms)), T("tv", "is", rng.choice(states))]
+        if rng.random() < 0.5:
+            obs.append(T("apple", "on", "desk"))
+        g.update(obs, t, covers=["desk"] if rng.random() < 0.5 else [])
+        assert g.history_quads() == [Quad(*tr, when) for tr, when in g.history.items()]
+        assert g.quads() == [Quad(*tr, when) for tr, when in g.current.items()]
+    assert any(tr.relation.startswith(NOT) for tr in g.history)
