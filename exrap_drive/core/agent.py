@@ -172,7 +172,7 @@ class ExrapAgent:
         others = tuple(e for e in self.interpretation.executions if e.index not in set(active))
         v_t = self.reasoner.skill_values(SkillRequest(t, executions, retrieved, demos, skills,
                                                       belief, self.world, others, self.aggregate,
-                                                      tuple(evals[i].p for i in active)))
+                                                      self._confidence(evals, active)))
         t3 = time.perf_counter()
 
         if self.explore == "value" and cfg.exploration:
@@ -247,6 +247,14 @@ class ExrapAgent:
                 value += exploration_term(e.entropy, base[e.query], d_z, self.config.explore_clip)
             out.append(value)
         return out
+
+    def _confidence(self, evals: Sequence[QueryEvaluation], active: list[int]) -> tuple[float, ...]:
+        """P(q|G_t) of each execution of E_t, for v_T. A stateless planner's plan is its memory:
+        the tasks it keeps count as certain (it sees only the current observation, so a task
+        it started out of view would otherwise weigh nothing)."""
+        if self.stateless:
+            return ()
+        return tuple(evals[i].p for i in active)
 
     def _keep_plan(self, active: list[int], evals: Sequence[QueryEvaluation], belief: Any) -> list[int]:
         """A step-wise planner that sees only the current observation still keeps the plan it
