@@ -197,6 +197,23 @@ def test_network_without_turnarounds_keeps_its_strongly_connected_part(tmp_path)
         load_network(folder)
 
 
+def test_spread_buildings_stand_where_the_loader_lets_the_ego_drive(tmp_path):
+    """netgen's building sampler reads skills as the loader does (a left and a partial left
+    to two edges: the first by id), so a made network always loads; it once picked an edge the
+    loader dropped (seed 11, 80 iterations, one lane)."""
+    from exrap_drive.envs.sumo.netgen import _netgenerate, _spread_edges, _write_buildings
+
+    folder = tmp_path / "rand"
+    folder.mkdir()
+    net_file = folder / "rand.net.xml"
+    _netgenerate(net_file, ["--rand", "--rand.iterations", "80", "-L", "1", "--tls.guess", "true",
+                            "--no-turnarounds.except-deadend", "--seed", "11"])
+    names = ("green", "red", "blue", "yellow", "white")
+    _write_buildings(folder, net_file, dict(zip(names, _spread_edges(net_file, 5))))
+    net = load_network(folder)
+    assert sorted(net.buildings) == sorted(names) and all(b.edge in net.index for b in net.buildings.values())
+
+
 def test_observation_cost_and_distance_tables():
     net = load_network(GRID4)
     model = DriveWorldModel(net)

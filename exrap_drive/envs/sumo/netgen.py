@@ -31,9 +31,11 @@ NETWORKS = {
 }
 
 # An irregular network: netgenerate --rand, two lanes, guessed traffic lights, turnarounds only
-# at dead ends (as on real streets), six buildings spread over it by farthest-point sampling.
-IRREGULAR = {"irregular": dict(seed=3, iterations=60, buildings=("green", "red", "blue", "yellow",
-                                                                 "orange", "purple"))}
+# at dead ends (as on real streets), six buildings. They were spread by farthest-point sampling
+# (`_spread_edges`) when the network was made; the edges are pinned here so the folder
+# regenerates byte for byte whatever the sampler does since.
+IRREGULAR = {"irregular": dict(seed=3, iterations=60, buildings={
+    "green": "-10", "red": "507", "blue": "-440", "yellow": "481", "orange": "-107", "purple": "614"})}
 
 
 def _netgenerate(net: Path, args: list[str]) -> None:
@@ -53,7 +55,7 @@ def make_network(name: str, out: Path) -> Path:
         spec = IRREGULAR[name]
         _netgenerate(net, ["--rand", "--rand.iterations", str(spec["iterations"]), "-L", "2", "-S", "13.89",
                            "--tls.guess", "true", "--no-turnarounds.except-deadend", "--seed", str(spec["seed"])])
-        buildings = dict(zip(spec["buildings"], _spread_edges(net, len(spec["buildings"]))))
+        buildings = dict(spec["buildings"])
     else:
         n, tls, buildings = NETWORKS[name]
         _netgenerate(net, ["--grid", "--grid.number", str(n), "--grid.length", "200", "-L", "1", "-S",
@@ -67,14 +69,11 @@ def _spread_edges(net: Path, n: int, min_length_m: float = 60.0) -> list[str]:
     from the smallest edge id; one building per edge, edges long enough for a parking bay."""
     import sumolib
 
-    from exrap_drive.envs.sumo.network import SKILL_OF_DIRECTION, drivable_part
+    from exrap_drive.envs.sumo.network import drivable_part, edge_skills
 
     netobj = sumolib.net.readNet(str(net))
-    turns = {}
-    for e in netobj.getEdges():
-        turns[e.getID()] = {SKILL_OF_DIRECTION[c.getDirection()]: nxt.getID()
-                            for nxt, conns in e.getOutgoing().items() for c in conns
-                            if c.getDirection() in SKILL_OF_DIRECTION}
+    # The skills exactly as load_network reads them, so every pick is in the part the ego drives.
+    turns = {e.getID(): edge_skills(e) for e in netobj.getEdges() if e.getFunction() != "internal"}
     kept = drivable_part(turns)
     cands = sorted(e for e in kept if netobj.getEdge(e).getLength() >= min_length_m)
     import networkx as nx

@@ -151,6 +151,18 @@ class RoadNetwork:
         return out
 
 
+def edge_skills(edge) -> dict[str, str]:
+    """A sumolib edge's drive skills: skill -> the next edge it enters. Where two connections
+    give the same skill (a left and a partial left), the next edge first by id wins."""
+    t: dict[str, str] = {}
+    for nxt, conns in sorted(edge.getOutgoing().items(), key=lambda kv: kv[0].getID()):
+        for c in conns:
+            skill = SKILL_OF_DIRECTION.get(c.getDirection())
+            if skill and skill not in t:
+                t[skill] = nxt.getID()
+    return t
+
+
 def load_network(folder: str | Path) -> RoadNetwork:
     """Read and check a network folder; NetworkError names what is missing or wrong."""
     import sumolib
@@ -182,13 +194,7 @@ def load_network(folder: str | Path) -> RoadNetwork:
         lengths[e.getID()] = e.getLength()
         speeds[e.getID()] = e.getSpeed()
         shapes[e.getID()] = [tuple(p) for p in e.getShape()]
-        t: dict[str, str] = {}
-        for nxt, conns in sorted(e.getOutgoing().items(), key=lambda kv: kv[0].getID()):
-            for c in conns:
-                skill = SKILL_OF_DIRECTION.get(c.getDirection())
-                if skill and skill not in t:
-                    t[skill] = nxt.getID()
-        turns[e.getID()] = t
+        turns[e.getID()] = edge_skills(e)
     pois = {p.get("id"): p for p in root.iter("poi")}
     buildings: dict[str, Building] = {}
     for pa in root.iter("parkingArea"):
