@@ -282,12 +282,15 @@ def _execute_local(jobs: list[Job], n_jobs: int, on_row) -> bool:
                 running[pool.submit(run_job, job)] = job
 
     def collect(fut) -> None:
-        job = running.pop(fut)
-        try:
-            on_row(fut.result())
-        except BrokenProcessPool as exc:
-            on_row({**_interrupted_row(job, ""), "status": "failed",
-                    "error": f"the worker process died: {exc}"[:500]})
+        # Taken off `running` and written down as one step: a Ctrl-C in between would lose the
+        # row of an episode whose log is on disk (it waits for the row to be written).
+        with interrupts.shielded():
+            job = running.pop(fut)
+            try:
+                on_row(fut.result())
+            except BrokenProcessPool as exc:
+                on_row({**_interrupted_row(job, ""), "status": "failed",
+                        "error": f"the worker process died: {exc}"[:500]})
 
     def stop_workers() -> None:
         for p in list(getattr(pool, "_processes", {}).values()):
@@ -348,8 +351,10 @@ def _execute_dask(jobs: list[Job], n_jobs: int, scheduler: str | None, on_row) -
     seen: set = set()
     try:
         for fut in as_completed(futures):
-            seen.add(fut.key)
-            on_row(fut.result())
+            with interrupts.shielded():  # fetched, marked and written down as one step (see collect)
+                row = fut.result()
+                seen.add(fut.key)
+                on_row(row)
         return True
     except KeyboardInterrupt:
         with contextlib.suppress(Exception, KeyboardInterrupt):
