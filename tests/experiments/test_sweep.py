@@ -249,3 +249,26 @@ def test_resume_over_a_damaged_results_table_exits_2_naming_it(lexical_scenario,
     r = _compare(*base, "--resume")
     assert r.returncode == 2 and "results.csv" in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1 and (out / "results.csv").read_bytes() == content
+
+
+def _instant_job(job):
+    return {"agent": job.agent, "schedule": job.schedule, "scale": job.scale, "seed": job.seed,
+            "status": "ok", "mcap": f"{job.agent}-seed{job.seed}.mcap"}
+
+
+def test_a_ctrl_c_while_a_row_is_taken_in_does_not_lose_it(monkeypatch, tmp_path):
+    """A Ctrl-C that lands while a finished episode's row is being taken in (CI once saw a log
+    without its row) waits for the row to be written, then stops the sweep."""
+    from exrap_drive import interrupts
+    from exrap_drive.experiments import sweep
+
+    monkeypatch.setattr(sweep, "run_job", _instant_job)  # the forked workers inherit it
+    jobs = [sweep.Job("s.toml", "exrap", "medium", 5, s, str(tmp_path)) for s in range(4)]
+    rows = []
+
+    def on_row(row):
+        interrupts.interrupt()  # what the SIGINT handler calls, half-way through the write
+        rows.append(row)
+
+    assert sweep._execute_local(jobs, 1, on_row) is False  # stopped by the interrupt
+    assert rows and rows[0]["seed"] == 0 and rows[0]["status"] == "ok"
