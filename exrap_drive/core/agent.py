@@ -128,6 +128,7 @@ class ExrapAgent:
                                         carry=not self.stateless)
         self.memory = TEKG(self.vocab, episode.static)
         self.retriever.prepare(list(self.memory.current))
+        self.retriever.fix_prefix(self.memory.static_quads())
         # A finite triple vocabulary (roads): its vectors are cached now, once per process;
         # triple ids are still given out as triples appear, so the draws are those of a
         # lazy start, bit for bit.

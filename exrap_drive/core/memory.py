@@ -72,9 +72,12 @@ class TEKG:
         self.history: dict[Triple, int] = dict(self.current)
         # G_1:t as quadruples in the history's order, kept up to date as it changes (rebuilding
         # one Quad per remembered triple every step grew with the map's static facts).
-        self._history_quads: list[Quad] = [Quad(*tr, 0) for tr in ordered]
+        # The static quadruples are one set of objects, at the front of both views: a retriever
+        # given them (Retriever.fix_prefix) recognises that prefix by identity and skips it.
+        self._static_quads: list[Quad] = [Quad(*tr, 0) for tr in ordered]
+        self._history_quads: list[Quad] = list(self._static_quads)
         self._history_pos: dict[Triple, int] = {tr: i for i, tr in enumerate(ordered)}
-        self._current_quads: dict[Triple, Quad] = {tr: Quad(*tr, 0) for tr in ordered}  # G_t, same order
+        self._current_quads: dict[Triple, Quad] = dict(zip(ordered, self._static_quads))  # G_t, same order
         self._entity_seen: dict[str, int] = {}
         self._by_source: dict[str, set[Triple]] = {}
         self._by_located: dict[str, set[Triple]] = {}
@@ -92,6 +95,11 @@ class TEKG:
     def history_quads(self) -> list[Quad]:
         """G_1:t as quadruples (one per distinct triple, its latest observation)."""
         return list(self._history_quads)
+
+    def static_quads(self) -> list[Quad]:
+        """The static facts as quadruples (t = 0): the front of both views until one of them
+        is observed again."""
+        return list(self._static_quads)
 
     def agent_triples(self) -> list[Triple]:
         return sorted(self._agent)

@@ -138,6 +138,13 @@ def make_encoder(name: str, corpus: Sequence[str] = ()) -> TextEncoder:
     raise InputError(f"unknown retriever {name!r}; accepted: 'minilm', 'lexical'")
 
 
+def _top(keyed: np.ndarray, k: int) -> np.ndarray:
+    """Indices of the k largest values, largest first."""
+    n = len(keyed)
+    top = np.argpartition(-keyed, k - 1)[:k] if k < n else np.arange(n)
+    return top[np.argsort(-keyed[top], kind="stable")]
+
+
 class Candidates:
     """A memory prepared for retrieval: its quadruples, their triple ids and cached scores.
 
@@ -147,15 +154,22 @@ class Candidates:
 
     def __init__(self, retriever: Retriever, quads: Sequence[Quad]):
         self.quads = list(quads)
+        # The memory's static prefix (Retriever.fix_prefix): its ids are known. Lists compare
+        # identical objects without looking inside, so this check costs a pointer per fact.
+        fixed, fixed_ids = retriever._prefix
+        s = len(fixed)
+        if not s or len(self.quads) < s or self.quads[:s] != fixed:
+            s, fixed_ids = 0, None
         # A plain (source, relation, target) tuple hashes and compares like its Triple, so the
         # id table is read without building a Triple per quadruple (the hot path of a step).
-        keys = [q[:3] for q in self.quads]
+        keys = [q[:3] for q in self.quads[s:]]
         known = retriever._ids
         missing = [Triple(*k) for k in keys if k not in known]
         if missing:
             retriever.prepare(missing)
-        self.ids = np.fromiter((known[k] for k in keys), dtype=np.int64, count=len(keys))
-        self.max_id = int(self.ids.max()) if len(keys) else -1
+        rest = np.fromiter((known[k] for k in keys), dtype=np.int64, count=len(keys))
+        self.ids = np.concatenate((fixed_ids, rest)) if s else rest
+        self.max_id = int(self.ids.max()) if len(self.ids) else -1
         self._retriever = retriever
         self._scores: dict[tuple[int, ...], np.ndarray] = {}
 
@@ -193,6 +207,7 @@ class Retriever:
         self._matrix = np.zeros((0, len(self.directives)))
         self._n = 0
         self.embedded = 0
+        self._prefix: tuple[list[Quad], np.ndarray | None] = ([], None)
 
     def triple_id(self, tr: Triple) -> int:
         i = self._ids.get(tr)
@@ -219,6 +234,15 @@ class Retriever:
         self._n = need
         self.embedded += len(new)
 
+    def fix_prefix(self, quads: Sequence[Quad]) -> None:
+        """Remember quadruples that lead most memories handed to `candidates` (a TEKG's static
+        facts): their ids are looked up once, and a memory that starts with these very quadruples
+        skips them. A memory that does not start with them is read whole: slower, not wrong."""
+        quads = list(quads)
+        self.prepare([Triple(*q[:3]) for q in quads])
+        self._prefix = (quads, np.fromiter((self._ids[q[:3]] for q in quads), dtype=np.int64,
+                                           count=len(quads)))
+
     def matrix(self) -> np.ndarray:
         return self._matrix[: self._n]
 
@@ -241,11 +265,7 @@ class Retriever:
             return ()
         score = cands.scores(directive_idx) / self.temperature
         noise = np.random.default_rng(list(key)).gumbel(size=cands.max_id + 1)[cands.ids]
-        keyed = score + noise
-        n = len(cands)
-        k = min(self.k, n)
-        top = np.argpartition(-keyed, k - 1)[:k] if k < n else np.arange(n)
-        top = top[np.argsort(-keyed[top], kind="stable")]
+        top = _top(score + noise, min(self.k, len(cands)))
         return tuple(cands.quads[i] for i in top)
 
     def softmax(self, quads: Sequence[Quad], directive_idx: Sequence[int]) -> np.ndarray:

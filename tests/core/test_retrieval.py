@@ -88,3 +88,30 @@ def test_minilm_loads_offline_and_grounds_vague_mentions(vocab):
     assert float(v[0] @ v[2]) < 0.6
     ((_, goal),) = GrammarInterpreter(vocab, enc).parse("Put something to read on the sofa.")
     assert goal[0].subject == "book"
+
+
+
+def test_a_memory_led_by_the_fixed_prefix_gets_the_ids_it_would_get_read_whole():
+    """Retriever.fix_prefix skips a TEKG's static facts when building candidates; the ids (so
+    every draw) must be those of reading the memory whole, also once a static fact has been
+    observed again (its quadruple is no longer the prefix's, so the memory is read whole)."""
+    from exrap_drive.core.memory import TEKG
+    from exrap_drive.core.types import Triple, Vocabulary
+
+    vocab = Vocabulary(agent="me", entities=("tv", "radio", "desk", "apple"),
+                       exclusive_groups=(frozenset({"on", "off"}),), state_relation="is",
+                       location_relations={"on": "source"}, graph_relations=frozenset({"on"}))
+    static = [Triple("radio", "is", "off"), Triple("apple", "on", "desk")]
+    whole, fixed = _retriever(k=3), _retriever(k=3)
+    g = TEKG(vocab, static)
+    for r in (whole, fixed):
+        r.prepare(list(g.current))
+    fixed.fix_prefix(g.static_quads())
+    g.update([Triple("tv", "is", "on")], 1)
+    for quads in (g.quads(), g.history_quads()):
+        assert fixed.candidates(quads).quads[:2] == fixed._prefix[0]  # the prefix is used
+        assert list(fixed.candidates(quads).ids) == list(whole.candidates(quads).ids)
+        assert fixed.sample(quads, [0], (4,)) == whole.sample(quads, [0], (4,))
+    g.update([Triple("apple", "on", "desk")], 2)  # a static fact seen again: t = 2 now
+    for quads in (g.quads(), g.history_quads()):
+        assert list(fixed.candidates(quads).ids) == list(whole.candidates(quads).ids)
