@@ -161,7 +161,9 @@ class ExrapAgent:
 
         skills = step.admissible
         current = self.memory.quads()
-        belief = self.world.belief(self.memory.current)
+        # A world whose belief reads no static fact gets G_t without them (see WorldModel).
+        reads_static = getattr(self.world, "belief_reads_static", True)
+        belief = self.world.belief(self.memory.current if reads_static else self.memory.observed)
         if self.stateless:
             active = self._keep_plan(active, evals, belief)
         n_q = len(self.interpretation.queries)

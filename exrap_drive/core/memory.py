@@ -70,6 +70,9 @@ class TEKG:
         self.static: frozenset[Triple] = frozenset(ordered)
         self.current: dict[Triple, int] = {tr: 0 for tr in ordered}
         self.history: dict[Triple, int] = dict(self.current)
+        # G_t without the static facts (same order, same steps), for world models whose belief
+        # reads none of them (roads: a map of thousands of leads_to facts).
+        self.observed: dict[Triple, int] = {}
         # G_1:t as quadruples in the history's order, kept up to date as it changes (rebuilding
         # one Quad per remembered triple every step grew with the map's static facts).
         # The static quadruples are one set of objects, at the front of both views: a retriever
@@ -157,6 +160,8 @@ class TEKG:
             if new not in self.current:
                 self._index(new)
             self.current[new] = t
+            if new not in self.static:
+                self.observed[new] = t
             self._current_quads[new] = Quad(*new, t)
             self._remember(new, t)
         for gone in report.absences:
@@ -206,6 +211,7 @@ class TEKG:
     def _drop(self, tr: Triple, report: UpdateReport) -> None:
         t = self.current.pop(tr, None)
         self._current_quads.pop(tr, None)
+        self.observed.pop(tr, None)
         if t is None:
             return
         report.dropped.append(Quad(*tr, t))

@@ -60,7 +60,8 @@ class WorldModel(Protocol):
 
     def belief(self, triples: Mapping[Triple, int]) -> Any:
         """A state built from G_t: remembered triples -> the step each was last observed
-        (unknowns stay unknown)."""
+        (unknowns stay unknown). A world model with `belief_reads_static = False` says its
+        belief reads no static fact, and is handed G_t without them (TEKG.observed)."""
 
     def predict(self, state: Any, skill: str) -> Any:
         """The state after `skill`, assuming it succeeds."""

@@ -181,7 +181,10 @@ class Candidates:
         hit = self._scores.get(key)
         if hit is None:
             if len(self.ids):
-                hit = self._retriever.matrix()[self.ids][:, list(key)].max(axis=1)
+                m = self._retriever.matrix()
+                # One column (a single query's draws, the common case) is read straight;
+                # several: only their columns are gathered before the rows.
+                hit = m[self.ids, key[0]] if len(key) == 1 else m[:, list(key)][self.ids].max(axis=1)
             else:
                 hit = np.zeros(0)
             self._scores[key] = hit

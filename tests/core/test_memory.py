@@ -67,7 +67,11 @@ def test_history_quadruples_follow_the_history_as_it_changes(vocab):
         obs = [T("agent", "in", rng.choice(rooms)), T("tv", "is", rng.choice(states))]
         if rng.random() < 0.5:
             obs.append(T("apple", "on", "desk"))
+        if rng.random() < 0.2:
+            obs.append(T("desk", "in", "office"))  # a static fact seen again
         g.update(obs, t, covers=["desk"] if rng.random() < 0.5 else [])
         assert g.history_quads() == [Quad(*tr, when) for tr, when in g.history.items()]
         assert g.quads() == [Quad(*tr, when) for tr, when in g.current.items()]
+        # G_t without the static facts, in G_t's order
+        assert list(g.observed.items()) == [(tr, w) for tr, w in g.current.items() if tr not in g.static]
     assert any(tr.relation.startswith(NOT) for tr in g.history)

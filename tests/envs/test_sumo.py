@@ -244,6 +244,27 @@ def test_goods_left_at_a_wrong_building_cannot_be_loaded():
     assert model.cost_to_go(stranded, goal) == 40.0  # `load` at blue takes blue's own goods only
 
 
+def test_the_drive_belief_is_the_same_without_the_static_facts():
+    """DriveWorldModel.belief_reads_static is False: the agent hands it TEKG.observed (G_t
+    without the map) instead of G_t; the believed state must be the same."""
+    from exrap_drive.core.memory import TEKG
+    from exrap_drive.core.types import Triple
+    from exrap_drive.envs.sumo.delivery import drive_vocabulary
+
+    net = load_network(GRID4)
+    model = DriveWorldModel(net)
+    assert model.belief_reads_static is False
+    static = [Triple(e, "leads_to", n) for e in net.edges for n in sorted(net.turns[e].values())]
+    static += [Triple(b.name, "on", b.edge) for b in net.buildings.values()]
+    g = TEKG(drive_vocabulary(net), static)
+    b = sorted(net.buildings)[0]
+    g.update([Triple("ego", "on", net.buildings[b].edge), Triple("ego", "before", b),
+              Triple(b, "is", "calling"), Triple(f"goods_{b}", "at", b)], 1)
+    g.update([Triple("ego", "on", net.edges[3]), Triple("ego", "carries", f"goods_{b}")], 2)
+    assert model.belief(g.observed) == model.belief(g.current)
+    assert model.belief(g.observed).cargo == frozenset({f"goods_{b}"})
+
+
 def test_a_delivery_is_not_a_change_of_the_world():
     from exrap_drive.envs.sumo.delivery import DriveState
 

@@ -123,6 +123,10 @@ def transfer(s: DriveState, skill: str, building: str) -> list[str]:
 class DriveWorldModel:
     """Skill dynamics over the road topology (for the core's planners and the oracle)."""
 
+    # The map's leads_to and building facts carry no state: belief() reads the ego, goods and
+    # calls only, so the agent hands it G_t without the static facts.
+    belief_reads_static = False
+
     def __init__(self, net: RoadNetwork):
         self.net = net
 
