@@ -20,7 +20,7 @@ import numpy as np
 from gymnasium import spaces
 
 from exrap_drive.envs.episode import EVAL_SETTING_OFFSET, EpisodeWorld, compile_pool, draw_tasks
-from exrap_drive.experiments.schedules import builtin_schedules
+from exrap_drive.envs.schedules import builtin_schedules
 
 
 class _ExrapEnv(gym.Env):

@@ -10,7 +10,7 @@ from typing import Any
 from exrap_drive.core.config import ExrapConfig
 from exrap_drive.errors import InputError, ScenarioError
 from exrap_drive.experiments import schema
-from exrap_drive.experiments.schedules import Schedule, builtin_schedules
+from exrap_drive.envs.schedules import Schedule, builtin_schedules
 
 ENVS = ("home", "drive")
 PROFILES = ("virtualhome", "alfred")
