@@ -145,6 +145,36 @@ def _top(keyed: np.ndarray, k: int) -> np.ndarray:
     return top[np.argsort(-keyed[top], kind="stable")]
 
 
+# From this many triple ids on (a city's map: every leads_to fact has one) the noise is
+# computed over the whole array at once; below, Generator.gumbel is as fast.
+FAST_NOISE_FROM = 768
+# That noise may differ from Generator.gumbel's in the last bits (numpy's vectorised log
+# against the C library's, a few ulp); a draw is taken from it only where every gap that
+# decides the draw is wider than this, so it is the exact draw, bit for bit.
+SETTLED = 1e-9
+
+
+def _fast_top(score: np.ndarray, cands: Candidates, key: Sequence[int], k: int) -> np.ndarray | None:
+    """`Retriever.sample`'s Gumbel-top-k positions from vectorised noise, or None where only
+    the exact noise can decide (the caller then draws it).
+
+    Generator.gumbel(size) is -log(-log(1 - u)) over the uniform doubles that
+    Generator.random(size) returns from the same stream, one element at a time (it draws again
+    after a u of exactly 0, which shifts the stream: handed back). The k + 1 best keyed values
+    decide which k are drawn and in what order; if no two of them lie within SETTLED, the
+    exact noise puts the same k first in the same order.
+    """
+    u = np.random.default_rng(list(key)).random(cands.max_id + 1)
+    if not u.all():
+        return None
+    keyed = score + cands.noise_at(-np.log(-np.log(1.0 - u)))
+    top = _top(keyed, min(k + 1, len(keyed)))
+    vals = keyed[top]
+    if len(vals) > 1 and float(np.min(vals[:-1] - vals[1:])) <= SETTLED:
+        return None
+    return top[:k]
+
+
 class Candidates:
     """A memory prepared for retrieval: its quadruples, their triple ids and cached scores.
 
@@ -170,11 +200,27 @@ class Candidates:
         rest = np.fromiter((known[k] for k in keys), dtype=np.int64, count=len(keys))
         self.ids = np.concatenate((fixed_ids, rest)) if s else rest
         self.max_id = int(self.ids.max()) if len(self.ids) else -1
+        # Ids 0..n-1 in order (a history read in the order its triples got their ids): the
+        # noise of position i is the stream's element i, no gather needed.
+        self.dense = self.max_id + 1 == len(self.ids) and bool(np.array_equal(self.ids, np.arange(len(self.ids))))
+        self._scaled: dict[tuple[tuple[int, ...], float], np.ndarray] = {}
         self._retriever = retriever
         self._scores: dict[tuple[int, ...], np.ndarray] = {}
 
     def __len__(self) -> int:
         return len(self.quads)
+
+    def noise_at(self, noise: np.ndarray) -> np.ndarray:
+        """Per-id noise (one value per triple id) read at this memory's quadruples."""
+        return noise if self.dense else noise[self.ids]
+
+    def scaled(self, directive_idx: Sequence[int], temperature: float) -> np.ndarray:
+        """scores / temperature, computed once per directive set."""
+        key = (tuple(directive_idx), temperature)
+        hit = self._scaled.get(key)
+        if hit is None:
+            hit = self._scaled[key] = self.scores(directive_idx) / temperature
+        return hit
 
     def scores(self, directive_idx: Sequence[int]) -> np.ndarray:
         key = tuple(directive_idx)
@@ -266,9 +312,12 @@ class Retriever:
         cands = self.candidates(quads)
         if not len(cands):
             return ()
-        score = cands.scores(directive_idx) / self.temperature
-        noise = np.random.default_rng(list(key)).gumbel(size=cands.max_id + 1)[cands.ids]
-        top = _top(score + noise, min(self.k, len(cands)))
+        score = cands.scaled(directive_idx, self.temperature)
+        k = min(self.k, len(cands))
+        top = _fast_top(score, cands, key, k) if cands.max_id + 1 >= FAST_NOISE_FROM else None
+        if top is None:
+            noise = np.random.default_rng(list(key)).gumbel(size=cands.max_id + 1)
+            top = _top(score + cands.noise_at(noise), k)
         return tuple(cands.quads[i] for i in top)
 
     def softmax(self, quads: Sequence[Quad], directive_idx: Sequence[int]) -> np.ndarray:

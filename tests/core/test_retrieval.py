@@ -115,3 +115,58 @@ def test_a_memory_led_by_the_fixed_prefix_gets_the_ids_it_would_get_read_whole()
     g.update([Triple("apple", "on", "desk")], 2)  # a static fact seen again: t = 2 now
     for quads in (g.quads(), g.history_quads()):
         assert list(fixed.candidates(quads).ids) == list(whole.candidates(quads).ids)
+
+
+def _exact_draw(r, quads, directive, key):
+    """The draw as the module docstring defines it: Generator.gumbel noise on every triple id."""
+    cands = r.candidates(quads)
+    score = cands.scores(directive) / r.temperature
+    keyed = score + np.random.default_rng(list(key)).gumbel(size=cands.max_id + 1)[cands.ids]
+    order = sorted(range(len(keyed)), key=lambda i: -keyed[i])[: min(r.k, len(keyed))]
+    return tuple(cands.quads[i] for i in order)
+
+
+@pytest.mark.parametrize("temperature", [0.05, 1.0, 50.0])
+def test_the_vectorised_noise_draws_what_the_gumbel_noise_draws(temperature):
+    """Beyond FAST_NOISE_FROM triple ids, Retriever.sample computes the Gumbel noise over the
+    whole array at once (retrieval._fast_top); it must draw the same k quadruples in the same
+    order as Generator.gumbel noise, for peaked and flat scores and memories that skip ids."""
+    from exrap_drive.core import retrieval
+
+    rng = np.random.default_rng(3)
+    n_all = 3 * retrieval.FAST_NOISE_FROM
+    texts = {f"thing{i} is state{i % 7}": v / np.linalg.norm(v)
+             for i, v in enumerate(rng.normal(size=(n_all, 6)))}
+    texts |= {f"goal {j}": v / np.linalg.norm(v) for j, v in enumerate(rng.normal(size=(3, 6)))}
+    r = Retriever(FixedEncoder(texts), [f"goal {j}" for j in range(3)], k=12, temperature=temperature)
+    quads_all = [Quad(f"thing{i}", "is", f"state{i % 7}", i % 11) for i in range(n_all)]
+    r.prepare([q.triple for q in quads_all])
+    for trial in range(300):
+        n = int(rng.integers(1, n_all))
+        quads = [quads_all[i] for i in sorted(rng.choice(n_all, size=n, replace=False))]
+        if trial % 10 == 0:
+            quads = list(quads_all)  # every id, in id order: the noise needs no gather
+            assert r.candidates(quads).dense
+        directive = [int(rng.integers(3))] if trial % 3 else [0, 2]
+        assert r.sample(quads, directive, (trial, 5, 1)) == _exact_draw(r, quads, directive, (trial, 5, 1))
+
+
+def test_a_near_tie_is_left_to_the_exact_noise():
+    """Two keyed values closer than SETTLED: the fast path declines, the exact noise decides."""
+    from exrap_drive.core import retrieval
+
+    class Dense:  # the Candidates a memory of ids 0..n-1 gives
+        max_id = retrieval.FAST_NOISE_FROM - 1
+
+        @staticmethod
+        def noise_at(noise):
+            return noise
+
+    n = Dense.max_id + 1
+    u = np.random.default_rng([1]).random(n)
+    g = -np.log(-np.log(1.0 - u))
+    a, b = np.argsort(-g)[:2]
+    score = np.zeros(n)
+    score[b] = g[a] - g[b]  # a and b now tie, to the last bit or nearly
+    assert retrieval._fast_top(score, Dense, (1,), 1) is None
+    assert retrieval._fast_top(np.zeros(n), Dense, (1,), 1) is not None
