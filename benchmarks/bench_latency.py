@@ -29,9 +29,9 @@ from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from exrap_drive.agents import register  # noqa: E402
-from exrap_drive.agents.bounds import OracleAgent  # noqa: E402
-from exrap_drive.core.agent import StepInput  # noqa: E402
+from exrap_drive.agents import register
+from exrap_drive.agents.bounds import OracleAgent
+from exrap_drive.core.agent import StepInput
 
 ROOT = Path(__file__).resolve().parents[1]
 
