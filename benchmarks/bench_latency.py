@@ -6,10 +6,9 @@
 A drive agent learns of a call only from near the building (its edge and the edges out of the
 junction before it). Two figures say what that costs any such agent, whatever its method:
 
-- **The oracle told late.** `oracle` with its knowledge of each call held back until the call
-  is d skills old or its building is in view (goods waiting at a caller, which would betray the
-  call, are hidden with it). SR against d: what a detection latency of d skills costs an agent
-  that serves as well as the oracle does.
+- **The oracle told late.** `oracle`, told of each call's start and end only d skills after
+  it happens or once its building is in view (see LateOracle). SR against d: what a latency of
+  d skills costs an agent that serves as well as the oracle does.
 - **The shortest patrol.** Per seed, the fewest skills of a closed drive that brings every one
   of the episode's calling buildings into view (a BFS over edge x buildings-seen). An agent
   that only patrols sees a building once per lap, so half a lap, less the skills it stays in
@@ -37,8 +36,13 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 class LateOracle(OracleAgent):
-    """The oracle, told of each call `delay` skills after it began, or as soon as the
-    building is in view; a call it serves or carries the goods of stays known."""
+    """The oracle, told of each call's start and of its end `delay` skills after it happens,
+    or as soon as the building is in view; its own deliveries it knows at once.
+
+    Until it is told, it believes what it last knew: a call that ended still looks open, with
+    the goods waiting at the caller (so it may drive there for nothing), and one that began
+    is hidden, goods included (goods waiting at a caller would betray the call).
+    """
 
     def __init__(self, delay: int):
         self.delay = delay
@@ -46,28 +50,46 @@ class LateOracle(OracleAgent):
 
     def reset(self, episode) -> None:
         super().reset(episode)
-        self.since: dict = {}  # open goal -> the step it was first open
-        self.known: set = set()
+        self.since: dict = {}  # truly open goal -> the step it opened
+        self.ended: dict = {}  # believed goal whose call truly ended -> the step it ended
+        self.believed: set = set()
 
     def act(self, step: StepInput):
         truth = dict(step.truth)
-        state = truth["state"]
+        state, t = truth["state"], step.t
         opened = set(truth["open_goals"])
-        self.since = {g: t for g, t in self.since.items() if g in opened}
-        self.known &= opened
         in_view = set(step.covers)
-        for g in truth["open_goals"]:
-            self.since.setdefault(g, step.t)
-            source = g.subject[len("goods_"):]
-            if step.t - self.since[g] >= self.delay or source in in_view or g.subject in state.cargo:
-                self.known.add(g)
-        truth["open_goals"] = [g for g in truth["open_goals"] if g in self.known]
-        told = {g.subject[len("goods_"):] for g in self.known} | in_view
+
+        def source(goal) -> str:
+            return goal.subject[len("goods_"):]
+
+        for g in list(self.since):
+            if g not in opened:  # its call ended (lapsed, or served by this agent)
+                del self.since[g]
+                if g in self.believed:
+                    self.ended.setdefault(g, t)
+        for g in opened:
+            self.since.setdefault(g, t)
+            self.ended.pop(g, None)  # open again
+            if t - self.since[g] >= self.delay or source(g) in in_view:
+                self.believed.add(g)
+        for g, t_end in list(self.ended.items()):
+            delivered = state.goods_at.get(g.subject) == g.value
+            if delivered or t - t_end >= self.delay or source(g) in in_view:
+                self.believed.discard(g)
+                del self.ended[g]
+        believed = sorted(self.believed, key=lambda g: g.text())
+        told = {source(g) for g in believed} | in_view
         hidden = state.copy()
         for goods, at in list(hidden.goods_at.items()):
             if at == goods[len("goods_"):] and at not in told:
-                del hidden.goods_at[goods]  # goods waiting at their caller betray the call
+                del hidden.goods_at[goods]
         hidden.calls = {b: c for b, c in hidden.calls.items() if b in told}
+        for g in self.ended:  # believed still open: as last known
+            if g.subject not in hidden.cargo:
+                hidden.goods_at[g.subject] = source(g)
+            hidden.calls[source(g)] = "calling"
+        truth["open_goals"] = believed
         truth["state"] = hidden
         return super().act(StepInput(step.t, step.observation, step.covers, step.admissible,
                                      step.last_success, truth))

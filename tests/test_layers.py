@@ -12,19 +12,43 @@ ALLOWED = {
     "envs": {"core", "envs"},
     "reasoners": {"core", "reasoners"},
 }
-SHARED = {"errors", "safeio", "interrupts"}
+SHARED = {"errors", "safeio", "interrupts", ""}  # "": the package root (exrap_drive/__init__.py)
+SUBMODULES = {p.stem if p.is_file() else p.name for p in PKG.iterdir()
+              if (p.suffix == ".py" and p.stem != "__init__") or (p / "__init__.py").is_file()}
 
 
-def _imports(path: Path) -> set[str]:
-    """The exrap_drive subpackages a module imports, at any depth (lazy imports too)."""
+def _layer(dotted: str) -> str | None:
+    parts = dotted.split(".")
+    if parts[0] != "exrap_drive":
+        return None
+    return parts[1] if len(parts) > 1 else ""
+
+
+def _imports(path: Path, package: list[str] | None = None) -> set[str]:
+    """The exrap_drive layers a module imports, at any depth (lazy imports in functions too):
+    `import exrap_drive.x`, `from exrap_drive.x import y`, `from exrap_drive import x`,
+    relative imports and `importlib.import_module("exrap_drive.x")` with a literal name."""
+    package = package or ["exrap_drive", *path.parent.relative_to(PKG).parts]
     out = set()
     for node in ast.walk(ast.parse(path.read_text())):
-        names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
-            [node.module or ""] if isinstance(node, ast.ImportFrom) and node.level == 0 else []
-        for name in names:
-            parts = name.split(".")
-            if parts[0] == "exrap_drive" and len(parts) > 1:
-                out.add(parts[1])
+        found = []
+        if isinstance(node, ast.Import):
+            found = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                up = package[: len(package) - (node.level - 1)]
+                base = ".".join(up + ([base] if base else []))
+            found = [base]
+            if base == "exrap_drive":  # from exrap_drive import experiments
+                found += [f"exrap_drive.{a.name}" for a in node.names if a.name in SUBMODULES]
+        elif isinstance(node, ast.Call) and getattr(node.func, "attr", getattr(node.func, "id", "")) \
+                == "import_module" and node.args and isinstance(node.args[0], ast.Constant):
+            found = [str(node.args[0].value)]
+        for name in found:
+            layer = _layer(name)
+            if layer is not None:
+                out.add(layer)
     return out
 
 
@@ -36,3 +60,19 @@ def test_a_layer_imports_only_the_layers_below_it(layer):
         if up:
             bad[str(path.relative_to(PKG))] = sorted(up)
     assert not bad, f"imports up the layers: {bad}"
+
+
+@pytest.mark.parametrize("line", [
+    "import exrap_drive.experiments.runner",
+    "from exrap_drive.experiments.schedules import builtin_schedules",
+    "from exrap_drive import experiments",
+    "from ...experiments import runner",
+    "from ... import agents",
+    "from ...agents import bounds",
+    "def f():\n    import importlib\n    importlib.import_module('exrap_drive.recording.writer')",
+])
+def test_every_form_of_an_upward_import_is_caught(tmp_path, line):
+    """The checker itself: each form, in a module read as if it stood in envs/sumo/, is seen."""
+    module = tmp_path / "probe.py"
+    module.write_text(line + "\n")
+    assert _imports(module, ["exrap_drive", "envs", "sumo"]) - ALLOWED["envs"] - SHARED

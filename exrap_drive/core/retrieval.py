@@ -148,9 +148,11 @@ def _top(keyed: np.ndarray, k: int) -> np.ndarray:
 # From this many triple ids on (a city's map: every leads_to fact has one) the noise is
 # computed over the whole array at once; below, Generator.gumbel is as fast.
 FAST_NOISE_FROM = 768
-# That noise may differ from Generator.gumbel's in the last bits (numpy's vectorised log
-# against the C library's, a few ulp); a draw is taken from it only where every gap that
-# decides the draw is wider than this, so it is the exact draw, bit for bit.
+# That noise may differ from Generator.gumbel's: numpy's vectorised log against the C
+# library's, by at most ~2e-15 (measured; thousands of ulp where the noise is near 0, so the
+# bound is absolute), and the sum with the score may round one way in one and the other way in
+# the other. A draw is taken from it only where every gap that decides the draw is wider than
+# SETTLED plus four ulp of the largest value, so it is the exact draw, bit for bit.
 SETTLED = 1e-9
 
 
@@ -161,8 +163,8 @@ def _fast_top(score: np.ndarray, cands: Candidates, key: Sequence[int], k: int) 
     Generator.gumbel(size) is -log(-log(1 - u)) over the uniform doubles that
     Generator.random(size) returns from the same stream, one element at a time (it draws again
     after a u of exactly 0, which shifts the stream: handed back). The k + 1 best keyed values
-    decide which k are drawn and in what order; if no two of them lie within SETTLED, the
-    exact noise puts the same k first in the same order.
+    decide which k are drawn and in what order; if all are finite and no two of them lie
+    within the tolerance above, the exact noise puts the same k first in the same order.
     """
     u = np.random.default_rng(list(key)).random(cands.max_id + 1)
     if not u.all():
@@ -170,8 +172,12 @@ def _fast_top(score: np.ndarray, cands: Candidates, key: Sequence[int], k: int) 
     keyed = score + cands.noise_at(-np.log(-np.log(1.0 - u)))
     top = _top(keyed, min(k + 1, len(keyed)))
     vals = keyed[top]
-    if len(vals) > 1 and float(np.min(vals[:-1] - vals[1:])) <= SETTLED:
+    if not np.isfinite(vals).all():
         return None
+    if len(vals) > 1:
+        tolerance = SETTLED + 4.0 * float(np.spacing(np.abs(vals).max()))
+        if not float(np.min(vals[:-1] - vals[1:])) > tolerance:
+            return None
     return top[:k]
 
 

@@ -170,3 +170,29 @@ def test_a_near_tie_is_left_to_the_exact_noise():
     score[b] = g[a] - g[b]  # a and b now tie, to the last bit or nearly
     assert retrieval._fast_top(score, Dense, (1,), 1) is None
     assert retrieval._fast_top(np.zeros(n), Dense, (1,), 1) is not None
+
+
+def test_the_fast_path_declines_what_its_gap_check_cannot_vouch_for():
+    """Found in review: a NaN made the gap check pass (NaN <= x is False), and at huge keyed
+    values (a tiny retrieval temperature) one ulp of the sum exceeds any fixed tolerance. Both
+    must go to the exact noise."""
+    from exrap_drive.core import retrieval
+
+    class Dense:
+        max_id = retrieval.FAST_NOISE_FROM - 1
+
+        @staticmethod
+        def noise_at(noise):
+            return noise
+
+    n = Dense.max_id + 1
+    nan = np.full(n, np.nan)
+    nan[:2] = 0.0
+    assert retrieval._fast_top(nan, Dense, (1,), 2) is None
+    u = np.random.default_rng([1]).random(n)
+    g = -np.log(-np.log(1.0 - u))
+    a, b = np.argsort(-g)[:2]
+    huge = np.full(n, -1e300)
+    huge[a], huge[b] = 2.0**30, 2.0**30 - g[b] + g[a] + 2 * np.spacing(2.0**30)  # 2 ulps apart
+    assert retrieval._fast_top(huge, Dense, (1,), 1) is None
+    assert retrieval._fast_top(np.zeros(n), Dense, (1,), 1) is not None
