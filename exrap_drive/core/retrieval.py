@@ -171,12 +171,10 @@ def _fast_top(score: np.ndarray, cands: Candidates, key: Sequence[int], k: int) 
         return None
     keyed = score + cands.noise_at(-np.log(-np.log(1.0 - u)))
     top = _top(keyed, min(k + 1, len(keyed)))
-    vals = keyed[top]
-    if not np.isfinite(vals).all():
-        return None
+    vals = keyed[top]  # best first; a NaN sorts last and makes the smallest gap NaN
     if len(vals) > 1:
-        tolerance = SETTLED + 4.0 * float(np.spacing(np.abs(vals).max()))
-        if not float(np.min(vals[:-1] - vals[1:])) > tolerance:
+        tolerance = SETTLED + 4.0 * math.ulp(max(abs(float(vals[0])), abs(float(vals[-1]))))
+        if not float((vals[:-1] - vals[1:]).min()) > tolerance:  # NaN or inf: declined
             return None
     return top[:k]
 
