@@ -129,6 +129,8 @@ class ExrapAgent:
         self.memory = TEKG(self.vocab, episode.static)
         self.retriever.prepare(list(self.memory.current))
         self.retriever.fix_prefix(self.memory.static_quads())
+        # A world whose belief reads no static fact gets G_t without them (see WorldModel).
+        self._belief_reads_static = getattr(self.world, "belief_reads_static", True)
         # A finite triple vocabulary (roads): its vectors are cached now, once per process;
         # triple ids are still given out as triples appear, so the draws are those of a
         # lazy start, bit for bit.
@@ -161,9 +163,8 @@ class ExrapAgent:
 
         skills = step.admissible
         current = self.memory.quads()
-        # A world whose belief reads no static fact gets G_t without them (see WorldModel).
-        reads_static = getattr(self.world, "belief_reads_static", True)
-        belief = self.world.belief(self.memory.current if reads_static else self.memory.observed)
+        g_t = self.memory.current if self._belief_reads_static else self.memory.observed
+        belief = self.world.belief(g_t)
         if self.stateless:
             active = self._keep_plan(active, evals, belief)
         n_q = len(self.interpretation.queries)

@@ -76,11 +76,13 @@ class TEKG:
         # G_1:t as quadruples in the history's order, kept up to date as it changes (rebuilding
         # one Quad per remembered triple every step grew with the map's static facts).
         # The static quadruples are one set of objects, at the front of both views: a retriever
-        # given them (Retriever.fix_prefix) recognises that prefix by identity and skips it.
+        # given them (Retriever.fix_prefix) recognises that prefix (identical objects compare in
+        # a pointer each) and skips their id lookups.
         self._static_quads: list[Quad] = [Quad(*tr, 0) for tr in ordered]
         self._history_quads: list[Quad] = list(self._static_quads)
         self._history_pos: dict[Triple, int] = {tr: i for i, tr in enumerate(ordered)}
-        self._current_quads: dict[Triple, Quad] = dict(zip(ordered, self._static_quads))  # G_t, same order
+        # G_t as quadruples, in G_t's order
+        self._current_quads: dict[Triple, Quad] = dict(zip(ordered, self._static_quads))
         self._entity_seen: dict[str, int] = {}
         self._by_source: dict[str, set[Triple]] = {}
         self._by_located: dict[str, set[Triple]] = {}

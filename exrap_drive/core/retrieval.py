@@ -156,7 +156,8 @@ FAST_NOISE_FROM = 768
 SETTLED = 1e-9
 
 
-def _fast_top(score: np.ndarray, cands: Candidates, key: Sequence[int], k: int) -> np.ndarray | None:
+def _fast_top(score: np.ndarray, cands: Candidates, key: Sequence[int],
+              k: int) -> np.ndarray | None:
     """`Retriever.sample`'s Gumbel-top-k positions from vectorised noise, or None where only
     the exact noise can decide (the caller then draws it).
 
@@ -206,7 +207,8 @@ class Candidates:
         self.max_id = int(self.ids.max()) if len(self.ids) else -1
         # Ids 0..n-1 in order (a history read in the order its triples got their ids): the
         # noise of position i is the stream's element i, no gather needed.
-        self.dense = self.max_id + 1 == len(self.ids) and bool(np.array_equal(self.ids, np.arange(len(self.ids))))
+        n = len(self.ids)
+        self.dense = self.max_id + 1 == n and bool(np.array_equal(self.ids, np.arange(n)))
         self._scaled: dict[tuple[tuple[int, ...], float], np.ndarray] = {}
         self._retriever = retriever
         self._scores: dict[tuple[int, ...], np.ndarray] = {}
@@ -234,7 +236,10 @@ class Candidates:
                 m = self._retriever.matrix()
                 # One column (a single query's draws, the common case) is read straight;
                 # several: only their columns are gathered before the rows.
-                hit = m[self.ids, key[0]] if len(key) == 1 else m[:, list(key)][self.ids].max(axis=1)
+                if len(key) == 1:
+                    hit = m[self.ids, key[0]]
+                else:
+                    hit = m[:, list(key)][self.ids].max(axis=1)
             else:
                 hit = np.zeros(0)
             self._scores[key] = hit
