@@ -129,42 +129,9 @@ def _names(value: str, flag: str) -> list[str]:
 def check_gui() -> None:
     """sumo-gui needs its binary and a display that answers: refuse at once, not after TraCI's
     75 s of retries."""
-    from exrap_drive.envs.sumo.network import sumo_home
+    from exrap_drive.envs.sumo.network import check_display
 
-    binary = Path(sumo_home()) / "bin" / "sumo-gui"
-    if not binary.is_file():
-        raise InputError(f"--gui needs sumo-gui, which is not at {binary}")
-    display = os.environ.get("DISPLAY", "")
-    if not display:
-        if os.environ.get("WAYLAND_DISPLAY"):
-            return
-        raise InputError("--gui needs a display, and DISPLAY is not set; run without --gui (headless libsumo)")
-    if not _display_answers(display):
-        raise InputError(f"--gui: the X display {display!r} does not answer; run without --gui (headless libsumo)")
-
-
-def _display_answers(display: str, timeout_s: float = 1.0) -> bool:
-    import socket
-
-    m = re.fullmatch(r"(?:(.*?)/)?([^:]*):(\d+)(?:\.\d+)?", display)
-    if not m:
-        return False
-    host, number = m.group(2), int(m.group(3))
-    targets = []
-    if host in ("", "unix"):
-        path = f"/tmp/.X11-unix/X{number}"
-        targets += [(socket.AF_UNIX, path), (socket.AF_UNIX, "\0" + path)]
-    else:
-        targets.append((socket.AF_INET, (host, 6000 + number)))
-    for family, addr in targets:
-        try:
-            with socket.socket(family, socket.SOCK_STREAM) as sock:
-                sock.settimeout(timeout_s)
-                sock.connect(addr)
-                return True
-        except OSError:
-            continue
-    return False
+    check_display("--gui")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -443,6 +410,58 @@ MAX_RENDER_PX = 4096
 MAX_FPS = 120.0
 
 
+def cmd_network(args: argparse.Namespace) -> int:
+    """Make a network folder from an OSM extract, a .net.xml or a .sumocfg; or regenerate the
+    shipped ones (--builtin)."""
+    import shlex
+
+    from exrap_drive.envs.sumo import netgen
+
+    if args.builtin is not None:
+        if args.source is not None:
+            raise InputError("give a SOURCE or --builtin, not both")
+        names = netgen.BUILTIN if args.builtin == "all" else (args.builtin,)
+        out = Path(args.out) if args.out else Path(__file__).resolve().parents[1] / "networks"
+        for name in names:
+            print(f"wrote {netgen.make_builtin(name, out)}")
+        return 0
+    if args.source is None:
+        raise InputError("network: give a SOURCE (.osm, .osm.gz, .net.xml, .sumocfg) or --builtin NAME")
+    if args.out is None:
+        raise InputError("network: --out DIR is required with a SOURCE")
+    center = None
+    if args.center is not None:
+        parts = args.center.split(",")
+        try:
+            center = (float(parts[0]), float(parts[1]))
+            if len(parts) != 2 or not all(math.isfinite(v) for v in center):
+                raise ValueError
+        except (ValueError, IndexError):
+            raise InputError(f"--center must be X,Y in the network's metres, got {args.center!r}") from None
+    if args.radius is not None and not (math.isfinite(args.radius) and args.radius > 0):
+        raise InputError(f"--radius must be a positive number of metres, got {args.radius}")
+    if args.max_skills is not None and not 1 <= args.max_skills <= 1000:
+        raise InputError(f"--max-skills must be in 1..1000, got {args.max_skills}")
+    if not 2 <= args.buildings <= 64:
+        raise InputError(f"--buildings must be in 2..64, got {args.buildings}")
+    command = "exrap-drive network " + " ".join(shlex.quote(a) for a in args.argv[1:])
+    made = netgen.make_folder(args.source, args.out, args.buildings, args.names, center, args.radius,
+                              args.max_skills, args.seed, args.licence, command)
+    prov = made.provenance
+    e = prov["edges"]
+    apart = prov["buildings"]["_policy"]["skills_apart"]
+    print(f"wrote {made.folder}: {e['driven']} edges driven of {e['in_network']} ({e['through_inside_skills']} short "
+          f"ones driven through inside skills, {e['closed_to_cars']} closed to cars); buildings "
+          + ", ".join(f"{b} on {x}" for b, x in made.buildings.items())
+          + f" ({apart[0]:g}-{apart[1]:g} skills apart); provenance.json says what was left out and why")
+    traffic = prov.get("traffic")
+    if traffic:
+        print("its own traffic, for a scenario's [traffic] table (paths from the scenario file):")
+        print(f"  routes = {json.dumps([str(made.folder / r) for r in traffic['routes']])}")
+        print(f"  additional = {json.dumps([str(made.folder / a) for a in traffic['additional']])}")
+    return 0
+
+
 def cmd_logs(args: argparse.Namespace) -> int:
     from exrap_drive.recording import inspect
 
@@ -475,8 +494,11 @@ def cmd_logs(args: argparse.Namespace) -> int:
         out = Path(args.output)
         if str(args.output).strip() == "" or out.is_dir():
             raise InputError(f"-o must name a .gif or .mp4 file, got {args.output!r}")
-        if not out.parent.is_dir():
-            raise InputError(f"-o {out}: folder {out.parent} does not exist")
+        up = out.parent
+        while not up.exists() and up != up.parent:  # the folder is made when the film is written
+            up = up.parent
+        if not up.is_dir():
+            raise InputError(f"-o {out}: {up} is not a folder")
         if args.max_frames is not None and args.max_frames < 1:
             raise InputError(f"--max-frames must be >= 1, got {args.max_frames}")
         r = render_log(args.file, args.output, args.fps, (w, h), args.follow, args.start, args.end,
@@ -606,6 +628,30 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("folder", help="a folder written by `exrap-drive compare --out`")
     rp.add_argument("--no-gifs", action="store_true", help="leave the films out")
     rp.set_defaults(func=cmd_report)
+    nw = sub.add_parser("network", help="make a network folder from an OSM extract, a .net.xml or a .sumocfg",
+                        description="Make a network folder (a drive world) from an OpenStreetMap extract (.osm,"
+                                    " .osm.xml, .osm.gz), a SUMO network (.net.xml[.gz]) or a SUMO scenario"
+                                    " (.sumocfg: with its routes and signal programs); or regenerate the shipped"
+                                    " ones (--builtin). See README, 'Network folders'.",
+                        epilog=EXIT_CODES, **kw)
+    nw.add_argument("source", nargs="?", help="the OSM extract, .net.xml or .sumocfg")
+    nw.add_argument("--out", help="the folder to make (must not exist, or be empty); with --builtin the folder "
+                                  "the networks go into (default: the repository's networks/)")
+    nw.add_argument("--builtin", choices=["grid5x5", "grid4x4", "irregular", "all"],
+                    help="regenerate a shipped network with netgenerate, byte for byte")
+    nw.add_argument("--buildings", type=int, default=5, help="how many buildings")
+    nw.add_argument("--names", default="colours",
+                    help="building names: colours, osm (the kinds of the extract's shops and amenities), or a "
+                         "comma-separated list of words")
+    nw.add_argument("--center", help="district centre X,Y [m, the network's coordinates]; with --radius")
+    nw.add_argument("--radius", type=float, help="district radius [m] around --center")
+    nw.add_argument("--max-skills", type=int,
+                    help="district: at most this many drive skills between any two buildings, both ways "
+                         "(default when no --center: 10)")
+    nw.add_argument("--seed", type=int, default=0, help="seed of the search over district starts on large networks")
+    nw.add_argument("--licence", help="the source's licence: a file (copied into the folder) or its name "
+                                      "(default: a LICENSE* file beside the source)")
+    nw.set_defaults(func=cmd_network)
     lg = sub.add_parser("logs", help="inspect recorded episodes (MCAP)", epilog=EXIT_CODES, **kw)
     ls = lg.add_subparsers(dest="logs_command", required=True, metavar="SUBCOMMAND")
     x = ls.add_parser("info", help="duration, channels, schemas, episode metadata and outcome", **kw)

@@ -64,7 +64,7 @@ class _ExrapEnv(gym.Env):
         outcome, events = self._world.step(skill)
         obs, info = self._obs()
         info.update(success=outcome.success, duration_s=outcome.duration_s, capped=outcome.capped,
-                    events=events)
+                    off_table=outcome.off_table, events=events)
         reward = float(sum(e["kind"] == "completion" for e in events))
         truncated = self._world.t >= self.steps
         return obs, reward, False, truncated, info

@@ -24,6 +24,10 @@ class StepOutcome:
     success: bool
     duration_s: float  # simulated seconds the skill took
     capped: bool = False  # the skill hit its time cap
+    # Why the skill did not end where the world model's skill table says (SUMO forced another
+    # edge: a teleport, a refused route), or None; the observation then says where it ended.
+    off_table: str | None = None
+    teleports: int = 0  # SUMO teleported the agent this many times during the skill
 
 
 class Environment(Protocol):

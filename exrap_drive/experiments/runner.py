@@ -126,12 +126,11 @@ def check_world(rc: RunContext, seed: int) -> None:
     env = rc.env
     if getattr(env, "name", "") != "drive":
         return
-    from exrap_drive.envs.sumo.network import background_routes
     from exrap_drive.envs.sumo.validate import check_sumo_loads
 
     net = env.net
-    routes = background_routes(net, EVAL_SETTING_OFFSET + seed, env.horizon_s, env.traffic_period)
-    check_sumo_loads(net.folder, net.net_file, net.add_file, routes)
+    routes, adds = env.traffic_files(EVAL_SETTING_OFFSET + seed)
+    check_sumo_loads(net.folder, net.net_file, net.add_file, routes, adds[1:])
 
 
 def task_lines(interpretation) -> list[str]:
@@ -180,7 +179,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     agent_ms = []
     env_ms = []
     visited: set[str] = set()  # edge coverage (drive) or rooms (home): the agent's places
-    capped = 0
+    capped = off_table = teleports = 0
     last_success = True
     done_t = -1  # the last step recorded whole (its events and metrics are in the log)
     try:
@@ -213,7 +212,9 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             agent_ms.append((a1 - a0) * 1e3)
             env_ms.append((a2 - a1) * 1e3)
             capped += outcome.capped
-            last_success = outcome.success and not outcome.capped
+            off_table += outcome.off_table is not None
+            teleports += outcome.teleports
+            last_success = outcome.success and not outcome.capped and outcome.off_table is None
             all_events += step_events
             if writer:
                 _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,
@@ -229,14 +230,16 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
         if writer:
             try:
                 writer.add_metadata("outcome", {**{k: json.dumps(v) for k, v in result.items()},
-                                                "steps_done": max(done_t, 0)})
+                                                "steps_done": max(done_t, 0), "skills_off_table": off_table,
+                                                "teleports": teleports})
                 writer.finish()
             except OutputError:
                 if pending is None:  # else the error on its way out says it (and it is often this one)
                     raise
     result.update({
         "seed": seed, "setting": setting, "steps": steps, "mcap": str(mcap_path) if mcap_path else None,
-        "sim_s": world_side.sim_s, "capped_skills": capped,
+        "sim_s": world_side.sim_s, "capped_skills": capped, "skills_off_table": off_table,
+        "teleports": teleports,
         "places_visited": len(visited), "places_total": _place_count(env),
         "agent_ms_median": float(np.median(agent_ms)) if agent_ms else None,
         "env_ms_median": float(np.median(env_ms)) if env_ms else None,
@@ -294,10 +297,15 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
             {"query": q.query, "text": q.text, "p": q.p, "entropy": q.entropy, "prior": q.prior,
              "kept": q.kept, "samples": q.samples, "projected": q.projected, "refined": q.refined,
              "retrieved": [list(x) for x in q.retrieved]} for q in decision.queries]})
-    writer.write(topics.SKILL, ns1, {
+    skill_msg = {
         "t": t, "skill": decision.skill, "success": outcome.success, "duration_s": outcome.duration_s,
         "capped": outcome.capped, "admissible": list(obs.admissible),
-        "values": {z: {"v_t": v[0], "v_r": v[1], "total": v[2]} for z, v in decision.values.items()}})
+        "values": {z: {"v_t": v[0], "v_r": v[1], "total": v[2]} for z, v in decision.values.items()}}
+    if outcome.off_table is not None:  # only where it happened: other logs read as before
+        skill_msg["off_table"] = outcome.off_table
+    if outcome.teleports:
+        skill_msg["teleports"] = outcome.teleports
+    writer.write(topics.SKILL, ns1, skill_msg)
     if decision.memory:
         writer.write(topics.MEMORY, ns1, {"t": t, **decision.memory})
     writer.write(topics.TIMING, ns1, {"t": t, "agent_ms": agent_ms, "env_ms": env_ms,
@@ -321,6 +329,11 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
     if not outcome.success or outcome.capped:
         why = "failed" if not outcome.success else "hit its time cap"
         writer.write(topics.LOG, ns1, scene.log_message(ns1, f"skill {decision.skill} {why}", scene.LOG_WARNING))
+    if outcome.off_table is not None or outcome.teleports:
+        where = f"ended off its skill table: {outcome.off_table}" if outcome.off_table else "ended as planned"
+        tele = f" ({outcome.teleports} teleport(s))" if outcome.teleports else ""
+        writer.write(topics.LOG, ns1, scene.log_message(ns1, f"skill {decision.skill} {where}{tele}",
+                                                        scene.LOG_WARNING))
     for ev in events:
         writer.write(topics.TASK_EVENTS, ns1, {**ev, "instruction": tasks[ev["task"]].instruction})
         writer.write(topics.LOG, ns1, scene.log_message(ns1, _describe(ev, tasks)))
@@ -349,7 +362,8 @@ def summarize(rc: RunContext, agent: str, schedule: str, episodes: list[dict]) -
         m, half, lo, hi = interval95([e.get(k) for e in episodes], lo=0.0)
         out.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
     out["episodes"] = [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
-                                              "completed", "steps", "sim_s", "capped_skills", "mcap",
+                                              "completed", "steps", "sim_s", "capped_skills", "skills_off_table",
+                                              "teleports", "mcap",
                                               "places_visited", "places_total",
                                               "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
                        for e in episodes]

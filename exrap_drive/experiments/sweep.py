@@ -37,7 +37,8 @@ from exrap_drive.reasoners import redact_lm
 from exrap_drive.safeio import atomic_write_bytes, atomic_write_text, failed, open_append, real_folder
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
-           "completed", "sim_s", "wall_s", "places_visited", "mcap", "status", "error"]
+           "completed", "sim_s", "wall_s", "places_visited", "skills_off_table", "teleports", "mcap", "status",
+           "error"]
 BOUNDS = ("oracle", "random")
 
 
@@ -149,7 +150,8 @@ def _run(job: Job, row: dict) -> None:
         row["mcap"] = str(mcap)
         ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps, progress=_check_stop)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
-                                           "sim_s", "places_visited", "mcap")}, status="ok", error="")
+                                           "sim_s", "places_visited", "skills_off_table", "teleports", "mcap")},
+                   status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
         from exrap_drive.reasoners import redact_lm
 
@@ -523,6 +525,10 @@ def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]
                     cell.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
                 m, half, lo, hi = interval95([_num(e.get("places_visited")) for e in eps.values()], lo=0.0)
                 cell.update(places_visited_mean=m, places_visited_ci95=half)
+                for k in ("skills_off_table", "teleports"):  # drive: summed over the cell's episodes
+                    vals = [_num(e.get(k)) for e in eps.values()]
+                    if any(v is not None for v in vals):
+                        cell[k] = int(sum(v or 0 for v in vals))
                 if a != "exrap" and base:
                     common = sorted(set(eps) & set(base))
                     for k, bound in (("sr", 1.0), ("ps_censored", None)):

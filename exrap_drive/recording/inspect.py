@@ -214,8 +214,13 @@ def episode_metrics(path: Path, log: EpisodeLog | None = None) -> dict[str, Any]
         scale = int(ep.get("scale", 0) or 0)
     except ValueError:
         scale = 0
+    skills = [m.json() for m in log.messages if m.topic == topics.SKILL]
     return {"file": str(path), "seed": seed, "agent": ep.get("agent", "?"),
             "reasoner": ep.get("reasoner", "embedded"), "schedule": ep.get("schedule", "?"), "scale": scale,
+            "env": ep.get("env", "?"),
+            # drive: skills that ended where SUMO forced them, not where the skill table says
+            "skills_off_table": sum("off_table" in d for d in skills),
+            "teleports": sum(int(d.get("teleports", 0) or 0) for d in skills),
             **_outcome(_events(log.messages), steps_done(log), ep)}
 
 def _pct(x) -> str:
@@ -239,6 +244,7 @@ def aggregate(rows: list[dict]) -> list[dict]:
     for (agent, schedule, scale), eps in groups.items():
         g = {"agent": agent, "schedule": schedule, "scale": scale, "episodes": len(eps),
              "seeds": sorted(e["seed"] for e in eps),
+             "skills_off_table": sum(e.get("skills_off_table", 0) for e in eps),
              "instances": sum(e["instances"] for e in eps), "completed": sum(e["completed"] for e in eps)}
         m, _h, lo, hi = sr_interval95([e["sr"] for e in eps], [e["completed"] for e in eps],
                                       [e["instances"] for e in eps])
@@ -281,17 +287,21 @@ def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
     base = target if target.is_dir() else target.parent
     for r in rows:
         name = Path(r["file"]).relative_to(base).as_posix() if Path(r["file"]).is_relative_to(base) else r["file"]
+        road = (f"  off-table skills {r['skills_off_table']}  teleports {r['teleports']}"
+                if r.get("env") == "drive" else "")
         print(f"{name}: {r['agent']} {r['schedule']} scale {r['scale']} seed {r['seed']}: "
               f"SR {_pct(r['sr'])} ({r['completed']}/{r['instances']})  PS {_f2(r['ps'])}  "
-              f"PS* {_f2(r['ps_censored'])}", file=out)
+              f"PS* {_f2(r['ps_censored'])}{road}", file=out)
     if target.is_dir():
         groups = aggregate(rows)
-        table = [("agent", "schedule", "scale", "episodes", "SR", "PS", "PS*")]
+        road = any(r.get("env") == "drive" for r in rows)
+        table = [("agent", "schedule", "scale", "episodes", "SR", "PS", "PS*") + (("off-table skills",) if road else ())]
         for g in groups:
             table.append((g["agent"], g["schedule"], str(g["scale"]), str(g["episodes"]),
                           _iv(g["sr_mean"], g["sr_ci95_lo"], g["sr_ci95_hi"], True) + f" ({g['completed']}/{g['instances']})",
                           _iv(g["ps_mean"], g["ps_ci95_lo"], g["ps_ci95_hi"]),
-                          _iv(g["ps_censored_mean"], g["ps_censored_ci95_lo"], g["ps_censored_ci95_hi"])))
+                          _iv(g["ps_censored_mean"], g["ps_censored_ci95_lo"], g["ps_censored_ci95_hi"]))
+                         + ((str(g["skills_off_table"]),) if road else ()))
         widths = [max(len(row[i]) for row in table) for i in range(len(table[0]))]
         print(f"\nper agent, schedule and scale: mean [95% interval] over episodes (seeds); "
               f"{len(rows)} episodes in {len(groups)} group(s)", file=out)

@@ -162,25 +162,13 @@ class DriveRenderer:
         self.scale = min(self.map_size) / 220.0 if follow == "ego" else fit
         rn = RoadNetwork()
         for e, pts in self.net.shapes.items():
-            rn.add_lane(f"{e}:0", f"{e}:1", PolyLaneFixedWidth(
-                [(x, -y) for x, y in pts], width=3.2, line_types=(LineType.CONTINUOUS, LineType.NONE)))
+            lane = _lane(PolyLaneFixedWidth, LineType, pts)
+            if lane is not None:  # a lane under a metre is tarmac only (highway-env refuses it)
+                rn.add_lane(f"{e}:0", f"{e}:1", lane)
         self.road = Road(rn, vehicles=[], np_random=np.random.default_rng(0))
-        ww, wh = int(span_x * self.scale) + 1, int(span_y * self.scale) + 1
-        self.world = WorldSurface((ww, wh), 0, pg.Surface((ww, wh)))
-        self.world.scaling = self.scale
-        self.world.origin = np.array([self.x0, self.y0])
-        self.world.fill(BG)
-        asphalt = max(2, int(6.4 * self.scale))
-        for pts in self.net.shapes.values():  # the tarmac, then highway-env's lane markings
-            pg.draw.lines(self.world, (78, 78, 84), False, [self.world.vec2pix((x, -y)) for x, y in pts], asphalt)
-        for pts in self.net.shapes.values():  # junction areas (internal lanes are not drawn)
-            for x, y in (pts[0], pts[-1]):
-                pg.draw.circle(self.world, (78, 78, 84), self.world.vec2pix((x, -y)), asphalt)
-        if self.scale >= 1.0:  # markings are noise when a lane is a pixel wide
-            for lanes in rn.graph.values():  # highway-env's lane markings (RoadGraphics would fill)
-                for lane_list in lanes.values():
-                    for lane in lane_list:
-                        LaneGraphics.display(lane, self.world)
+        self.world = _RoadLayer(pg, self.net.shapes, rn, (self.x0, self.y0), self.scale,
+                                (int(span_x * self.scale) + 1, int(span_y * self.scale) + 1),
+                                LaneGraphics, WorldSurface)
         self.font = pg.font.Font(None, int(max(14, min(20, min(size) / 36))) + 2)
         self.minimap = self._minimap() if self.follow == "ego" else None
 
@@ -214,7 +202,7 @@ class DriveRenderer:
         view.origin = self.view_origin(poses)
         view.fill(BG)
         off = (view.origin - np.array([self.x0, self.y0])) * self.scale
-        view.blit(self.world, (-int(round(off[0])), -int(round(off[1]))))  # only the visible window is copied
+        self.world.blit_onto(view, int(round(off[0])), int(round(off[1])))  # only the visible window
         self._vehicles(view, poses)
         self._buildings(view, state.get("calls", {}))
         self._ego_ring(view, poses)
@@ -258,7 +246,11 @@ class DriveRenderer:
         from highway_env.vehicle.kinematics import Vehicle
 
         pg = self.pg
-        drawn = [("", *v[1:]) for v in poses.get("vehicles", [])]
+        w, h = view.get_size()
+        ox, oy = view.origin
+        m = 10.0  # [m] a car partly in view is drawn
+        x_lo, x_hi, y_lo, y_hi = ox - m, ox + w / self.scale + m, oy - m, oy + h / self.scale + m
+        drawn = [("", *v[1:]) for v in poses.get("vehicles", []) if x_lo <= v[1] <= x_hi and y_lo <= -v[2] <= y_hi]
         if poses.get("ego"):
             drawn.append(("ego", *poses["ego"]))
         for vid, x, y, a in drawn:
@@ -313,6 +305,90 @@ class DriveRenderer:
             placed.append(rc)
             pg.draw.rect(view, (0, 0, 0), rc)
             view.blit(label, (rc.x + 2, rc.y + 1))
+
+
+MAX_LAYER_PX = 4096  # a road layer larger than this a side is drawn in tiles, as the view needs them
+TILE_PX = 1024
+MAX_TILES = 48  # tiles kept (~200 MB at most): the ego's neighbourhood over a film
+
+
+def _lane(poly_lane, line_type, pts):
+    """A highway-env lane along a SUMO shape, or None where highway-env cannot make one (shorter
+    than its 1 m sample distance, or a shape of one point)."""
+    clean = [pts[0]] + [q for p, q in zip(pts, pts[1:]) if math.dist(p, q) > 1e-3] if pts else []
+    if len(clean) < 2 or sum(math.dist(p, q) for p, q in zip(clean, clean[1:])) < 1.5:
+        return None
+    try:
+        return poly_lane([(x, -y) for x, y in clean], width=3.2, line_types=(line_type.CONTINUOUS, line_type.NONE))
+    except (ValueError, ZeroDivisionError, IndexError):
+        return None
+
+
+class _RoadLayer:
+    """The static roads at the view's scale: one surface when it is small enough, else tiles of
+    TILE_PX drawn when a frame first needs them (a city at 3.6 px/m would be a surface of
+    tens of thousands of pixels a side, more than SDL allows or memory holds)."""
+
+    def __init__(self, pg, shapes, rn, origin, scale, size, lane_graphics, world_surface):
+        self.pg, self.shapes, self.rn, self.origin, self.scale = pg, shapes, rn, origin, scale
+        self.size = size
+        self.lane_graphics, self.world_surface = lane_graphics, world_surface
+        self.tiled = max(size) > MAX_LAYER_PX
+        self.asphalt = max(2, int(6.4 * scale))
+        self._tiles: dict[tuple[int, int], Any] = {}
+        # which edges touch which tile: boxes in layer pixels
+        self._lanes = {f"{e}": [ln for lanes in rn.graph.get(f"{e}:0", {}).values() for ln in lanes]
+                       for e in shapes}
+        self._boxes = {}
+        for e, pts in shapes.items():
+            xs = [(x - origin[0]) * scale for x, _ in pts]
+            ys = [(-y - origin[1]) * scale for _, y in pts]
+            pad = self.asphalt + 4
+            self._boxes[e] = (min(xs) - pad, min(ys) - pad, max(xs) + pad, max(ys) + pad)
+        if not self.tiled:
+            self.whole = self._draw(0, 0, size)
+
+    def _draw(self, px: int, py: int, size: tuple[int, int]):
+        """The roads inside the layer rectangle (px, py, size)."""
+        pg = self.pg
+        surf = self.world_surface(size, 0, pg.Surface(size))
+        surf.scaling = self.scale
+        surf.origin = np.array([self.origin[0] + px / self.scale, self.origin[1] + py / self.scale])
+        surf.fill(BG)
+        x1, y1 = px + size[0], py + size[1]
+        edges = [e for e, (a, b, c, d) in self._boxes.items() if c >= px and a <= x1 and d >= py and b <= y1]
+        for e in edges:  # the tarmac, then highway-env's lane markings
+            pg.draw.lines(surf, (78, 78, 84), False, [surf.vec2pix((x, -y)) for x, y in self.shapes[e]]
+                          if len(self.shapes[e]) > 1 else [surf.vec2pix((x, -y)) for x, y in self.shapes[e] * 2],
+                          self.asphalt)
+        for e in edges:  # junction areas (internal lanes are not drawn)
+            pts = self.shapes[e]
+            for x, y in (pts[0], pts[-1]):
+                pg.draw.circle(surf, (78, 78, 84), surf.vec2pix((x, -y)), self.asphalt)
+        if self.scale >= 1.0:  # markings are noise when a lane is a pixel wide
+            for e in edges:
+                for lane in self._lanes.get(e, ()):
+                    self.lane_graphics.display(lane, surf)
+        return surf
+
+    def _tile(self, i: int, j: int):
+        key = (i, j)
+        if key not in self._tiles:
+            if len(self._tiles) >= MAX_TILES:
+                self._tiles.pop(next(iter(self._tiles)))
+            self._tiles[key] = self._draw(i * TILE_PX, j * TILE_PX, (TILE_PX, TILE_PX))
+        return self._tiles[key]
+
+    def blit_onto(self, view, ox: int, oy: int) -> None:
+        """Copy the layer window whose top-left is (ox, oy) [layer px] onto the view."""
+        if not self.tiled:
+            view.blit(self.whole, (-ox, -oy))
+            return
+        w, h = view.get_size()
+        for j in range(max(0, oy // TILE_PX), (oy + h) // TILE_PX + 1):
+            for i in range(max(0, ox // TILE_PX), (ox + w) // TILE_PX + 1):
+                if i * TILE_PX <= self.size[0] and j * TILE_PX <= self.size[1]:
+                    view.blit(self._tile(i, j), (i * TILE_PX - ox, j * TILE_PX - oy))
 
 
 class HomeRenderer:

@@ -63,6 +63,7 @@ SCHEMAS: dict[str, tuple[str, dict]] = {
         "properties": {
             "t": _int, "skill": _str, "success": {"type": "boolean"}, "duration_s": _num,
             "capped": {"type": "boolean"}, "admissible": {"type": "array", "items": _str},
+            "off_table": _str, "teleports": _int,
             "values": {"type": "object", "additionalProperties": {
                 "type": "object", "properties": {"v_t": _num, "v_r": _num, "total": _num}}},
         },

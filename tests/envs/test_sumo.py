@@ -165,12 +165,13 @@ def test_irregular_network_turns_around_at_dead_ends():
     from exrap_drive.envs.sumo.delivery import skill_table
 
     net = load_network(IRREGULAR)
-    # 154 edges; five are entered only by a second connection of one direction (the skill
-    # table keeps one edge per direction), so the ego cannot reach them: dropped, and said so
-    assert len(net.edges) + len(net.dropped) == 154 and len(net.dropped) == 5 and len(net.buildings) == 6
+    # 154 edges, all driven: the five entered only by a second connection of one direction
+    # (once dropped, when the skill table kept one edge per direction) are keep_left / keep_right
+    assert len(net.edges) == 154 and not net.dropped and not net.lost and len(net.buildings) == 6
     dead_ends = [e for e, t in net.turns.items() if set(t) == {"turn_around"}]
     assert dead_ends  # a dead end offers only the U-turn SUMO builds there
-    assert skill_table(net)[-1] == "turn_around" and "turn_around" not in skill_table(load_network(GRID4))
+    assert skill_table(net)[5:] == ("turn_around", "keep_left", "keep_right")
+    assert skill_table(load_network(GRID4)) == ("turn_left", "turn_right", "go_straight", "load", "unload")
     # every drivable edge has a skill, and every building is reachable from everywhere
     assert all(net.turns[e] for e in net.edges)
     assert max(net.skills_to(e, b.edge) for e in net.edges for b in net.buildings.values()) < 60
@@ -180,36 +181,32 @@ def test_network_without_turnarounds_keeps_its_strongly_connected_part(tmp_path)
     """netgenerate --rand --no-turnarounds leaves dead ends from which no skill leads out: the
     loader keeps the largest strongly connected part, says what it dropped, and refuses a
     building the ego could never leave."""
-    from exrap_drive.envs.sumo.netgen import _netgenerate, _spread_edges, _write_buildings
+    from exrap_drive.envs.sumo.netgen import make_folder, netgenerate
 
-    folder = tmp_path / "rand"
-    folder.mkdir()
-    net_file = folder / "rand.net.xml"
-    _netgenerate(net_file, ["--rand", "--rand.iterations", "40", "-L", "1", "--no-turnarounds", "--seed", "11"])
-    _write_buildings(folder, net_file, dict(zip(("green", "red", "blue"), _spread_edges(net_file, 3))))
+    net_file = tmp_path / "rand.net.xml"
+    netgenerate(net_file, ["--rand", "--rand.iterations", "40", "-L", "1", "--no-turnarounds", "--seed", "11"])
+    folder = make_folder(net_file, tmp_path / "rand", buildings=3).folder
     net = load_network(folder)
     assert net.dropped and set(net.dropped).isdisjoint(net.edges)
     assert all(net.turns[e] and set(net.turns[e].values()) <= set(net.edges) for e in net.edges)
     text = (folder / "buildings.add.xml").read_text()
     lane = next(e for e in net.dropped if net.length_m[e] > 30) + "_0"
     (folder / "buildings.add.xml").write_text(text.replace('lane="' + net.buildings["red"].lane + '"', f'lane="{lane}"'))
-    with pytest.raises(NetworkError, match="red stand on edges the ego cannot reach"):
+    with pytest.raises(NetworkError, match="red .edge .* cannot be reached and left again"):
         load_network(folder)
 
 
-def test_spread_buildings_stand_where_the_loader_lets_the_ego_drive(tmp_path):
-    """netgen's building sampler reads skills as the loader does (a left and a partial left
-    to two edges: the first by id), so a made network always loads; it once picked an edge the
-    loader dropped (seed 11, 80 iterations, one lane)."""
-    from exrap_drive.envs.sumo.netgen import _netgenerate, _spread_edges, _write_buildings
+def test_placed_buildings_stand_where_the_loader_lets_the_ego_drive(tmp_path):
+    """The building policy reads skills as the loader does (one skill graph), so a made
+    network always loads; the old sampler once picked an edge the loader dropped (seed 11, 80
+    iterations, one lane)."""
+    from exrap_drive.envs.sumo.netgen import make_folder, netgenerate
 
-    folder = tmp_path / "rand"
-    folder.mkdir()
-    net_file = folder / "rand.net.xml"
-    _netgenerate(net_file, ["--rand", "--rand.iterations", "80", "-L", "1", "--tls.guess", "true",
-                            "--no-turnarounds.except-deadend", "--seed", "11"])
-    names = ("green", "red", "blue", "yellow", "white")
-    _write_buildings(folder, net_file, dict(zip(names, _spread_edges(net_file, 5))))
+    net_file = tmp_path / "rand.net.xml"
+    netgenerate(net_file, ["--rand", "--rand.iterations", "80", "-L", "1", "--tls.guess", "true",
+                           "--no-turnarounds.except-deadend", "--seed", "11"])
+    names = ["green", "red", "blue", "yellow", "white"]
+    folder = make_folder(net_file, tmp_path / "rand", buildings=5, names=names).folder
     net = load_network(folder)
     assert sorted(net.buildings) == sorted(names) and all(b.edge in net.index for b in net.buildings.values())
 
@@ -228,8 +225,9 @@ def test_observation_cost_and_distance_tables():
     assert model.observation_cost(DriveState("A1A2"), "green") == expect > 0
     assert model.observation_cost(DriveState("A1A2"), "goods_green") is None
     # seconds: the drive along each edge left, at its speed limit
-    i, j = net.index["A0A1"], net.index["A1B1"]
-    assert net.seconds_table[i, j] == pytest.approx(net.length_m["A0A1"] / net.speed_mps["A0A1"])
+    assert net.seconds_to("A0A1", "A1B1") == pytest.approx(net.length_m["A0A1"] / net.speed_mps["A0A1"])
+    assert net.seconds_to("A0A1", "A1A2") + net.length_m["A1A2"] / net.speed_mps["A1A2"] == pytest.approx(
+        net.seconds_to("A0A1", "A2A3"))
 
 
 def test_goods_left_at_a_wrong_building_cannot_be_loaded():
@@ -286,7 +284,7 @@ def test_an_episode_on_the_irregular_network_runs_and_covers_edges(tmp_path):
     r = _cli("run", str(sc), "--seed", "0", "--out", str(tmp_path / "o"), "--quiet")
     assert r.returncode == 0, r.stderr
     ep = json.loads((tmp_path / "o" / "summary.json").read_text())["episodes"][0]
-    assert ep["places_total"] == 149 and 5 <= ep["places_visited"] <= 26
+    assert ep["places_total"] == 154 and 5 <= ep["places_visited"] <= 26
 
 
 def test_the_drive_vocabulary_holds_every_triple_an_episode_observes_or_remembers(tmp_path):
@@ -317,3 +315,24 @@ def test_the_drive_vocabulary_holds_every_triple_an_episode_observes_or_remember
         rc.env.close()
     assert len(met) > 30 and met <= vocabulary, sorted(map(str, met - vocabulary))[:5]
     assert any(tr.relation == "not at" for tr in met)  # absences are remembered too
+
+
+def test_distance_columns_equal_a_breadth_first_search_from_every_edge():
+    """The planners' distances come from one reverse Dijkstra per target (RoadNetwork.columns),
+    not a table of all pairs: they must equal skills counted by a plain BFS over the skill graph
+    (the first skill out of an edge, then one per edge entered; an edge back to itself: the way
+    round)."""
+    from collections import deque
+
+    net = load_network(IRREGULAR)
+    for src in net.edges[::7]:
+        dist = {}
+        todo = deque((n, 1) for n in net.turns[src].values())
+        while todo:
+            e, d = todo.popleft()
+            if e in dist:
+                continue
+            dist[e] = d
+            todo.extend((n, d + 1) for n in net.turns[e].values())
+        for dst in net.edges:
+            assert net.skills_to(src, dst) == dist[dst], (src, dst)

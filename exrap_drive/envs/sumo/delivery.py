@@ -22,8 +22,9 @@ import numpy as np
 
 from exrap_drive.core.types import Fact, Triple, Vocabulary
 from exrap_drive.envs.protocol import Observation, StepOutcome
-from exrap_drive.envs.sumo.network import (TURN_AROUND, RoadNetwork, background_routes, load_network,
-                                           sumo_home)
+from exrap_drive.envs.sumo import validate
+from exrap_drive.envs.sumo.network import (TURN_AROUND, VCLASS, RoadNetwork, background_routes,
+                                           check_display, load_network, sumo_home)
 from exrap_drive.envs.tasks import Task
 from exrap_drive.errors import NetworkError
 
@@ -31,12 +32,23 @@ EGO = "ego"
 SKILLS = ("turn_left", "turn_right", "go_straight", "load", "unload")
 
 
+EXTRA_SKILLS = (TURN_AROUND, "keep_left", "keep_right")
+
+
 def skill_table(net: RoadNetwork) -> tuple[str, ...]:
-    """The drive skills, plus `turn_around` where the network has turnarounds (dead ends)."""
-    if any(TURN_AROUND in t for t in net.turns.values()):
-        return SKILLS + (TURN_AROUND,)
-    return SKILLS
-DRIVE_CAP_S = 180.0  # a drive skill that has not entered its edge by then is reported capped
+    """The drive skills, plus `turn_around` where the network has turnarounds (dead ends) and
+    `keep_left` / `keep_right` where a junction has two exits on one side (skills.py)."""
+    used = {z for t in net.turns.values() for z in t}
+    return SKILLS + tuple(z for z in EXTRA_SKILLS if z in used)
+
+
+# A drive skill waits for its edge as long as it takes: a turn across heavy traffic can wait
+# minutes, and a vehicle that has stood still for --time-to-teleport (300 s) is moved on by
+# SUMO along its route, onto the skill's edge. Only past this safety cap does the skill end
+# where it stands (capped, and off its table).
+DRIVE_CAP_S = 900.0
+TELEPORT_S = 300  # SUMO's --time-to-teleport
+SETTLE_CAP_S = 600.0  # an ego off its skill's path has this long to reach a decision edge
 STOP_CAP_S = 120.0
 STOP_S = 20  # parking stop duration of load / unload [s]
 WARMUP_S = 60  # background traffic fills the network before the ego departs [s]
@@ -235,18 +247,36 @@ class DeliveryEnv:
             grid5x5.
         horizon_s: simulated seconds of background traffic to generate.
         gui: run sumo-gui through TraCI instead of libsumo (needs a display).
+        routes: the scenario's own route files instead of randomTrips (checked).
+        additional: its additional files: signal programs, vehicle types, bus stops (checked).
+        depart_jitter_s: with `routes`, each vehicle departs up to this much later, drawn per
+            seed (SUMO's --random-depart-offset).
+        demand_scale: with `routes`, SUMO's --scale: below 1 a seed drops that share of the
+            vehicles at random, above 1 it adds copies.
+        warmup_s: simulated seconds of traffic before the ego departs.
     """
 
     name = "drive"
 
     def __init__(self, network: RoadNetwork, traffic_period: float = 1.5, horizon_s: int = 7200,
-                 gui: bool = False):
+                 gui: bool = False, routes: Iterable[Path] | None = None, additional: Iterable[Path] = (),
+                 depart_jitter_s: float = 0.0, demand_scale: float = 1.0, warmup_s: int = WARMUP_S):
         self.net = network
         self.vocab = drive_vocabulary(network)
         self.skills = skill_table(network)
         self.traffic_period = traffic_period
         self.horizon_s = horizon_s
         self.gui = gui
+        self.routes = [Path(r) for r in routes] if routes is not None else None
+        self.additional = [Path(a) for a in additional]
+        self.depart_jitter_s = depart_jitter_s
+        self.demand_scale = demand_scale
+        self.warmup_s = warmup_s
+        edges = set(network.length_m)
+        for r in self.routes or ():
+            validate.check_route_edges(r, edges)
+        for a in self.additional:
+            validate.check_traffic_additional(a)
         self._sumo = None
         self.state: DriveState | None = None
         self.deliveries: dict[str, str] = {}
@@ -263,8 +293,11 @@ class DeliveryEnv:
     @classmethod
     def from_scenario(cls, scenario) -> DeliveryEnv:
         folder = scenario.network or (Path(__file__).resolve().parents[3] / "networks" / "grid5x5")
+        options = _traffic_options(scenario.traffic, scenario.path)
+        if options.get("gui"):
+            check_display("[traffic] gui = true")
         net = load_network(folder)
-        env = cls(net, **_traffic_options(scenario.traffic, scenario.path))
+        env = cls(net, **options)
         env.check_instructions(scenario.instructions, where=str(scenario.path or "scenario"))
         return env
 
@@ -281,25 +314,40 @@ class DeliveryEnv:
     def set_tasks(self, tasks: list[Task]) -> None:
         self.deliveries = {g[0]: g[2] for t in tasks for g in t.goal}
 
+    def traffic_files(self, setting: int) -> tuple[list[Path], list[Path]]:
+        """The route files and additional files SUMO loads for a setting: the scenario's own,
+        or the setting's randomTrips file (generated once, then cached)."""
+        if self.routes is not None:
+            return list(self.routes), [self.net.add_file, *self.additional]
+        return ([background_routes(self.net, setting, self.horizon_s, self.traffic_period)],
+                [self.net.add_file, *self.additional])
+
     def reset(self, seed: int, setting: int) -> None:
         self.close()
-        routes = background_routes(self.net, setting, self.horizon_s, self.traffic_period)
+        routes, adds = self.traffic_files(setting)
         self._sumo = importlib.import_module("traci" if self.gui else "libsumo")
         binary = str(Path(sumo_home()) / "bin" / ("sumo-gui" if self.gui else "sumo"))
-        cmd = [binary, "-n", str(self.net.net_file), "-r", str(routes), "-a", str(self.net.add_file),
+        cmd = [binary, "-n", str(self.net.net_file), "-r", ",".join(map(str, routes)),
+               "-a", ",".join(map(str, adds)),
                "--no-step-log", "--no-warnings", "--duration-log.disable", "--seed", str(setting),
-               "--step-length", "1", "--time-to-teleport", "300"]
+               "--step-length", "1", "--time-to-teleport", str(TELEPORT_S)]
+        if self.routes is not None:
+            if self.depart_jitter_s:
+                cmd += ["--random-depart-offset", f"{self.depart_jitter_s:g}"]
+            if self.demand_scale != 1.0:
+                cmd += ["--scale", f"{self.demand_scale:g}"]
+            cmd += ["--ignore-route-errors"]  # a published demand may hold a route SUMO rejects today
         if self.gui:
             cmd += ["--start", "--quit-on-end"]
         self._sumo.start(cmd)
         sim = self._sumo
-        for _ in range(WARMUP_S):
+        for _ in range(self.warmup_s):
             sim.simulationStep()
         rng = np.random.default_rng([setting, 5])
         starts = [e for e in self.net.edges if self.net.turns.get(e)]
         start = starts[int(rng.integers(len(starts)))]
-        nxt = sorted(self.net.turns[start].values())[0]
-        sim.route.add("ego_route", [start, nxt])
+        self._route = list(self.net.paths[start][self.net.continuation(start)])
+        sim.route.add("ego_route", self._route)
         sim.vehicle.add(EGO, "ego_route", departPos="0", departSpeed="0")
         sim.vehicle.setColor(EGO, (255, 0, 255, 255))
         for _ in range(300):
@@ -310,6 +358,10 @@ class DeliveryEnv:
             raise RuntimeError(f"the ego could not enter the network on edge {start}")
         self._notices = set()
         self._t0 = sim.simulation.getTime()
+        self._teleports = self._reinserted = 0
+        self._off: list[str] = []  # why the skill under way left its path, if it did
+        self._base: int | None = 0  # route edges dropped from the front since the skill began
+        self._start = 0  # SUMO's route index of _route[0]
         edge = self._edge()
         self.state = DriveState(edge, self._ahead(edge))
 
@@ -333,9 +385,82 @@ class DeliveryEnv:
         return (b,) if pos + 10.0 < self.net.buildings[b].start_m else ()
 
     def _tick(self) -> None:
-        self._sumo.simulationStep()
-        if EGO not in self._sumo.vehicle.getIDList():
-            raise RuntimeError("the ego left the simulation (teleported off or route ended)")
+        """One simulation step; the ego's route never runs out (its last edge, a decision edge,
+        gets that edge's continuation as soon as the ego enters it), a teleport is counted, and
+        an ego SUMO removed anyway is put back where it last chose."""
+        sim = self._sumo
+        sim.simulationStep()
+        try:
+            idx = sim.vehicle.getRouteIndex(EGO) - self._start
+        except Exception:  # noqa: BLE001 (libsumo: "Vehicle 'ego' is not known")
+            self._reinsert()
+            return
+        if EGO in sim.simulation.getStartingTeleportIDList():
+            self._teleports += 1
+        last = self._route[-1]
+        if idx >= len(self._route) - 1 and last in self.net.paths:
+            base = None if self._base is None else self._base + idx
+            if self._set_route(self._route[idx:] + list(self.net.paths[last][self.net.continuation(last)][1:])):
+                self._base = base
+
+    def _set_route(self, edges: list[str]) -> bool:
+        """Give SUMO the ego's route from the edge it is on; False, and the old route kept, if
+        SUMO refuses it. SUMO keeps the edges already passed in front of the new ones: `_start`
+        is the route index of `edges[0]`, and `_base` = 0 counts the skill's edges from here."""
+        sim = self._sumo
+        try:
+            sim.vehicle.setRoute(EGO, edges)
+        except Exception as exc:  # noqa: BLE001 (libsumo raises TraCIException)
+            self._off.append(f"SUMO refused the route {' '.join(edges[:4])}: {str(exc)[:120]}")
+            return False
+        self._route, self._base, self._start = list(edges), 0, sim.vehicle.getRouteIndex(EGO)
+        return True
+
+    def _reinsert(self) -> None:
+        """SUMO removed the ego (a teleport past its route's end, an arrival): add it again at
+        the start of the last decision edge it chose on, so the episode goes on."""
+        sim, s = self._sumo, self.state
+        self._reinserted += 1
+        self._off.append(f"SUMO removed the ego; put back on edge {s.edge}")
+        rid = f"ego_back{self._reinserted}"
+        self._route, self._base = list(self.net.paths[s.edge][self.net.continuation(s.edge)]), None
+        self._start = 0
+        sim.route.add(rid, self._route)
+        sim.vehicle.add(EGO, rid, departPos="0", departSpeed="0", departLane="best")
+        sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+        for _ in range(int(SETTLE_CAP_S)):
+            sim.simulationStep()
+            if EGO in sim.vehicle.getIDList():
+                return
+        raise RuntimeError(f"the ego could not re-enter the network on edge {s.edge}")
+
+    def _land(self, target: str, teleport: bool) -> None:
+        """Put the ego at the start of `target`, the edge its skill ends on, and wait until SUMO
+        has room to insert it there. For an ego SUMO has taken off the road and cannot place
+        (a jam teleport that found no room on the next edge would carry it past the skill's
+        edge), and for an ego that has stood TELEPORT_S in a building's bay after its stop
+        unable to find a gap to re-enter the road (SUMO lets a parked car wait for ever and
+        never teleports it): SUMO's own rule, a vehicle stuck that long is moved on along its
+        route, but never past the skill's edge. A bay exit counts as a teleport."""
+        sim = self._sumo
+        k = self._route.index(target, max(0, sim.vehicle.getRouteIndex(EGO) - self._start))
+        factor = sim.vehicle.getSpeedFactor(EGO)
+        sim.vehicle.remove(EGO)
+        rest = self._route[k:]
+        self._reinserted += 1
+        rid = f"ego_moved{self._reinserted}"
+        sim.route.add(rid, rest)
+        sim.vehicle.add(EGO, rid, departPos="0", departSpeed="0", departLane="best")
+        self._base = None if self._base is None else self._base + k
+        self._route, self._start = rest, 0
+        self._teleports += teleport
+        for _ in range(int(SETTLE_CAP_S)):
+            sim.simulationStep()
+            if EGO in sim.vehicle.getIDList():
+                sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+                sim.vehicle.setSpeedFactor(EGO, factor)
+                return
+        raise RuntimeError(f"SUMO found no room for the ego on edge {target} in {SETTLE_CAP_S:.0f} s")
 
     def _now(self) -> float:
         return self._sumo.simulation.getTime() - self._t0
@@ -382,31 +507,84 @@ class DeliveryEnv:
         if not self._admissible(skill):
             return StepOutcome(False, 0.0)
         start = self._now()
+        self._teleports, self._off = 0, []
         capped = self._stop(skill) if skill in ("load", "unload") else self._drive(skill)
-        return StepOutcome(True, self._now() - start, capped)
+        return StepOutcome(True, self._now() - start, capped, "; ".join(self._off) or None, self._teleports)
 
     def _drive(self, skill: str) -> bool:
-        sim, s = self._sumo, self.state
-        nxt = self.net.turns[s.edge][skill]
-        cont = sorted(self.net.turns.get(nxt, {}).values()) or [nxt]
-        sim.vehicle.setRoute(EGO, [s.edge, nxt] + ([cont[0]] if cont[0] != nxt else []))
+        """Drive the skill's path (through any short edges) and end on the decision edge it
+        names. Progress is SUMO's route index, so no edge is missed however short; the path
+        ends on an edge the ego cannot cross within one step, so the skill ends on it. Where
+        SUMO forces otherwise (a teleport past it, a refused route, a removed ego) the skill
+        ends on the next decision edge the ego reaches, and the reason is kept (`off_table`)."""
+        s = self.state
+        path = self.net.paths[s.edge][skill]
+        target, goal = path[-1], len(path) - 1
+        if not self._set_route(list(path) + list(self.net.paths[target][self.net.continuation(target)][1:])):
+            return self._settle(capped=False)
         t0 = self._now()
-        capped = False
+        off_road_since = None
         while True:
             self._tick()
-            road = self._edge()
-            if road == nxt:
-                break
-            if not road.startswith(":") and road not in (s.edge, nxt):  # teleported on
-                nxt = road
-                break
+            idx, road = self._where()
+            if idx >= 0 and self._base is not None and self._base + idx <= goal \
+                    and not self._sumo.vehicle.getLaneID(EGO):
+                if not road:  # SUMO is teleporting it (a jam) and found no room on the next edge
+                    self._land(target, teleport=False)
+                    continue
+                off_road_since = self._now() if off_road_since is None else off_road_since
+                if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it
+                    self._land(target, teleport=True)
+                    off_road_since = None
+                    continue
+            else:
+                off_road_since = None
+            if self._base is None:  # the ego was put back: the path is void
+                return self._settle(capped=False)
+            done = self._base + idx
+            if done >= goal:
+                if done == goal and road == target:
+                    break
+                self._off.append(f"the ego passed {target} and is on {road or 'no edge'}"
+                                 + (f" after {self._teleports} teleport(s)" if self._teleports else ""))
+                return self._settle(capped=False)
             if self._now() - t0 >= DRIVE_CAP_S:
-                capped = True
-                break
-        s.edge = self._edge() if not self._edge().startswith(":") else s.edge
-        if s.edge not in self.net.index:
-            self._rejoin()
+                if done == 0 and road == s.edge:  # still on the edge it started on
+                    self._off.append(f"capped after {DRIVE_CAP_S:.0f} s, still on {road}")
+                    s.before = self._ahead(road)
+                    return True
+                return self._settle(capped=True)
+        s.edge = target
         s.before = self._ahead(s.edge)
+        return False
+
+    def _where(self) -> tuple[int, str]:
+        """(position in `_route`, the road the ego is on: an edge, an internal lane ':...')."""
+        try:
+            return self._sumo.vehicle.getRouteIndex(EGO) - self._start, self._sumo.vehicle.getRoadID(EGO)
+        except Exception:  # noqa: BLE001 (not known: removed this step; _tick puts it back)
+            return -1, ""
+
+    def _settle(self, capped: bool) -> bool:
+        """Off its skill's path: drive on (the route always goes on) until the ego is on a
+        decision edge, and make that the edge it is on."""
+        s = self.state
+        t0 = self._now()
+        while True:
+            _idx, road = self._where()
+            if road in self.net.index:
+                break
+            if road and not road.startswith(":") and road not in self._route:
+                self._rejoin()  # teleported onto an edge outside the drivable part
+                road = self._edge()
+                break
+            if self._now() - t0 >= SETTLE_CAP_S:
+                raise RuntimeError(f"the ego could not reach a decision edge from {road or s.edge}")
+            self._tick()
+        if not self._off:
+            self._off.append(f"capped after {DRIVE_CAP_S:.0f} s between edges; ended on {road}")
+        s.edge = road
+        s.before = self._ahead(road)
         return capped
 
     def _rejoin(self) -> None:
@@ -424,8 +602,11 @@ class DeliveryEnv:
             except Exception:  # noqa: BLE001 (libsumo raises TraCIException: no route there)
                 continue
         else:
-            raise RuntimeError(f"the ego was teleported onto edge {s.edge}, from which no drivable "
+            raise RuntimeError(f"the ego was teleported onto edge {self._edge()}, from which no drivable "
                                "edge can be reached")
+        self._start = sim.vehicle.getRouteIndex(EGO)
+        self._route, self._base = list(sim.vehicle.getRoute(EGO))[self._start:], None
+        self._off.append(f"teleported onto {self._edge()}, outside the drivable part; routed back to {target}")
         t0 = self._now()
         while self._edge() not in self.net.index:
             self._tick()
@@ -436,9 +617,7 @@ class DeliveryEnv:
     def _stop(self, skill: str) -> bool:
         sim, s = self._sumo, self.state
         b = self.net.building_on[s.edge]
-        cont = sorted(self.net.turns.get(s.edge, {}).values())
-        if cont:
-            sim.vehicle.setRoute(EGO, [s.edge, cont[0]])
+        self._set_route(list(self.net.paths[s.edge][self.net.continuation(s.edge)]))
         sim.vehicle.setParkingAreaStop(EGO, b, duration=STOP_S)
         t0 = self._now()
         stopped = capped = False
@@ -459,8 +638,10 @@ class DeliveryEnv:
                     s.calls[src] = "idle"  # the call is served, and the driver is told so
                     self._notices.add(src)
         s.before = tuple(x for x in s.before if x != b)
-        if not self._edge().startswith(":"):
-            s.edge = self._edge()
+        road = self._edge()
+        if road != s.edge and not road.startswith(":"):
+            self._off.append(f"the ego left {s.edge} during the stop and is on {road}")
+            self._settle(capped)
         return capped or not stopped
 
     def world_model(self) -> DriveWorldModel:
@@ -520,8 +701,20 @@ class DeliveryEnv:
 
 
 def _traffic_options(traffic: dict, path) -> dict:
-    allowed = {"period": "traffic_period", "horizon_s": "horizon_s", "gui": "gui"}
+    """The [traffic] table as DeliveryEnv's arguments; file paths relative to the scenario."""
+    allowed = {"period": "traffic_period", "horizon_s": "horizon_s", "gui": "gui", "routes": "routes",
+               "additional": "additional", "depart_jitter_s": "depart_jitter_s",
+               "demand_scale": "demand_scale", "warmup_s": "warmup_s"}
     unknown = sorted(set(traffic) - set(allowed))
     if unknown:
         raise NetworkError(f"{path}: [traffic] unknown key(s) {unknown}; accepted: {sorted(allowed)}")
-    return {allowed[k]: v for k, v in traffic.items()}
+    out = {allowed[k]: v for k, v in traffic.items()}
+    base = Path(path).parent if path else Path.cwd()
+    for key in ("routes", "additional"):
+        if out.get(key) is not None:
+            files = [(base / f).resolve() if not Path(f).is_absolute() else Path(f) for f in out[key]]
+            for f, given in zip(files, out[key]):
+                if not f.is_file():
+                    raise NetworkError(f"{path}: [traffic] {key}: {given!r} not found (looked at {f})")
+            out[key] = files
+    return out

@@ -1,9 +1,10 @@
 """Network folders: reading, validating and the road topology the skills drive on.
 
-A folder holds exactly one `*.net.xml`, a `buildings.add.xml` with one `parkingArea` per
-building (its `id` is the building's name; at most one building per edge) and a `poi` per
-building for display, and optionally `routes/seed<N>.rou.xml` background-traffic files.
-Nothing here assumes grid ids or a fixed set of buildings.
+A folder holds exactly one `*.net.xml` (or `*.net.xml.gz`), a `buildings.add.xml` with one
+`parkingArea` per building (its `id` is the building's name; at most one building per edge)
+and a `poi` per building for display, optionally `routes/seed<N>.rou.xml` background-traffic
+files, and, when `exrap-drive network` made it, `provenance.json`. Nothing here assumes grid
+ids or a fixed set of buildings; the skill graph comes from `skills.build_skill_graph`.
 """
 
 from __future__ import annotations
@@ -20,11 +21,10 @@ from pathlib import Path
 import numpy as np
 
 from exrap_drive.envs.sumo import validate
+from exrap_drive.envs.sumo.skills import TURN_AROUND, VCLASS, build_skill_graph
 from exrap_drive.errors import NetworkError
 
-SKILL_OF_DIRECTION = {"l": "turn_left", "L": "turn_left", "r": "turn_right", "R": "turn_right",
-                      "s": "go_straight", "t": "turn_around"}
-TURN_AROUND = "turn_around"
+__all__ = ["TURN_AROUND", "VCLASS", "Building", "RoadNetwork", "load_network", "net_files"]
 UNREACHABLE = 10_000  # skills, in the distance tables: "cannot get there"
 
 
@@ -44,6 +44,46 @@ def sumo_home() -> str:
     return sumo.SUMO_HOME
 
 
+def check_display(what: str) -> None:
+    """sumo-gui needs its binary and a display that answers: InputError at once (for `--gui`
+    and a scenario's `[traffic] gui = true` alike), not after TraCI's 75 s of retries."""
+    binary = Path(sumo_home()) / "bin" / "sumo-gui"
+    if not binary.is_file():
+        raise NetworkError(f"{what} needs sumo-gui, which is not at {binary}")
+    display = os.environ.get("DISPLAY", "")
+    if not display:
+        if os.environ.get("WAYLAND_DISPLAY"):
+            return
+        raise NetworkError(f"{what} needs a display, and DISPLAY is not set; run without it (headless libsumo)")
+    if not _display_answers(display):
+        raise NetworkError(f"{what}: the X display {display!r} does not answer; run without it (headless libsumo)")
+
+
+def _display_answers(display: str, timeout_s: float = 1.0) -> bool:
+    import re
+    import socket
+
+    m = re.fullmatch(r"(?:(.*?)/)?([^:]*):(\d+)(?:\.\d+)?", display)
+    if not m:
+        return False
+    host, number = m.group(2), int(m.group(3))
+    targets = []
+    if host in ("", "unix"):
+        path = f"/tmp/.X11-unix/X{number}"
+        targets += [(socket.AF_UNIX, path), (socket.AF_UNIX, "\0" + path)]
+    else:
+        targets.append((socket.AF_INET, (host, 6000 + number)))
+    for family, addr in targets:
+        try:
+            with socket.socket(family, socket.SOCK_STREAM) as sock:
+                sock.settimeout(timeout_s)
+                sock.connect(addr)
+                return True
+        except OSError:
+            continue
+    return False
+
+
 @dataclass(frozen=True)
 class Building:
     name: str
@@ -59,9 +99,13 @@ class Building:
 class RoadNetwork:
     """The drivable part of a network and the distance tables the planners read.
 
-    `edges` and `turns` are the largest strongly connected part of the skill graph (every edge
-    the ego can reach and come back from); `dropped` lists the edges left out (dead ends
-    without a turnaround, one-way exits), which background traffic still uses.
+    `edges` are the decision edges (`skills.py`) of the largest strongly connected part of the
+    skill graph (every edge the ego can reach and come back from); `turns[e][z]` is the
+    decision edge skill z ends on and `paths[e][z]` the SUMO edges it drives there (both ends
+    included; more than two where it drives through short edges, `through`). `dropped` lists
+    the edges the ego's vehicle class may drive that are left out (dead ends without a
+    turnaround, one-way exits), `closed` those it may not drive (bus lanes, rails, footpaths);
+    background traffic still uses both. `shapes` holds every road edge, for pictures.
     """
 
     folder: Path
@@ -74,70 +118,110 @@ class RoadNetwork:
     shapes: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
     speed_mps: dict[str, float] = field(default_factory=dict)
     dropped: list[str] = field(default_factory=list)
+    paths: dict[str, dict[str, tuple[str, ...]]] = field(default_factory=dict)
+    through: list[str] = field(default_factory=list)
+    closed: list[str] = field(default_factory=list)
+    lost: list[tuple[str, str]] = field(default_factory=list)
 
     def __post_init__(self) -> None:
+        if not self.paths:  # a network built by hand (tests): every skill is one connection
+            self.paths = {e: {z: (e, n) for z, n in t.items()} for e, t in self.turns.items()}
         self.building_on: dict[str, str] = {b.edge: b.name for b in self.buildings.values()}
         self.index = {e: i for i, e in enumerate(self.edges)}
-        self.skills_table = self._table(lambda e: 1.0)
+        self.through_set = set(self.through)
+        self._columns: dict[tuple[str, str], np.ndarray] = {}
         self.seen_from = {b: sorted({e for e in self.edges if self.sees(e, b)}) for b in self.buildings}
-        self.visibility_skills = self._visibility(self.skills_table)
+        self.visibility_skills = self._visibility()
+
+    # -- distances ---------------------------------------------------------------------------
+    def _cost(self, kind: str) -> np.ndarray:
+        if kind == "skills":
+            return np.ones(len(self.edges))
+        return np.array([self.length_m[e] / max(self.speed_mps.get(e, 13.89), 0.1) for e in self.edges])
 
     @cached_property
-    def seconds_table(self) -> np.ndarray:
-        """Like skills_table, in seconds at the speed limits (built on first use: the planners
-        count skills, so a run that never asks for seconds never pays for the table)."""
-        return self._table(lambda e: self.length_m[e] / max(self.speed_mps.get(e, 13.89), 0.1))
+    def _successors(self) -> tuple[np.ndarray, np.ndarray]:
+        """(i, j) for every skill from edge i to edge j, in one pair of arrays."""
+        pairs = [(self.index[e], self.index[n]) for e in self.edges for n in self.turns[e].values()]
+        a = np.array(pairs, dtype=np.int64).reshape(-1, 2)
+        return a[:, 0], a[:, 1]
 
-    def _table(self, cost) -> np.ndarray:
-        """[i, j]: the cost of entering edge j from the start of edge i, a skill at a time
-        (a skill from e costs cost(e), the drive along e; [i, i] is the way round back to i).
+    def columns(self, targets: list[str], kind: str = "skills") -> dict[str, np.ndarray]:
+        """target -> [i]: the cost of entering the target edge from the start of edge i, a skill
+        at a time (a skill from e costs cost(e), the drive along e; [t, t] is the way round back
+        to t); "skills" counts skills, "seconds" drives at the speed limits.
 
-        The skill graph is a networkx DiGraph; its all-pairs shortest paths come from scipy's
-        compiled Dijkstra (one table per network, ~0.1 s for a 20x20 grid), then the first
-        skill out of each edge is added in front.
+        One reverse Dijkstra per target over the skill graph (scipy's compiled csgraph), then
+        the first skill out of each edge in front: the cost grows with the buildings and the
+        edges they are seen from, not with the square of the network (a city's table of all
+        pairs would not fit in memory). Cached per target.
         """
-        import networkx as nx
-        from scipy.sparse.csgraph import shortest_path
+        todo = [t for t in dict.fromkeys(targets) if (t, kind) not in self._columns]
+        if todo:
+            from scipy.sparse import csr_matrix
+            from scipy.sparse.csgraph import dijkstra
 
-        g = nx.DiGraph()
-        g.add_nodes_from(self.edges)
-        g.add_weighted_edges_from((e, nxt, cost(nxt)) for e in self.edges for nxt in self.turns[e].values())
-        # between[a, b]: entering a, then skills to enter b, paying each entered edge's drive
-        # except the last; shifted to "pay the edge you leave" below.
-        between = shortest_path(nx.to_scipy_sparse_array(g, nodelist=self.edges, weight="weight"),
-                                method="D", directed=True)
-        w = np.array([cost(e) for e in self.edges])
-        between = between - w[None, :] + w[:, None]  # pay the edge left, not the edge entered
-        np.fill_diagonal(between, 0.0)
-        table = np.full((len(self.edges), len(self.edges)), np.inf)
-        for e in self.edges:
-            i = self.index[e]
-            for nxt in self.turns[e].values():
-                np.minimum(table[i], w[i] + between[self.index[nxt]], out=table[i])
-        table[~np.isfinite(table)] = UNREACHABLE
-        return table
+            w = self._cost(kind)
+            src, dst = self._successors
+            n = len(self.edges)
+            # reversed: an arc j -> i for each skill i -> j, weighted by the cost of entering j
+            rev = csr_matrix((w[dst], (dst, src)), shape=(n, n))
+            idx = [self.index[t] for t in todo]
+            dist = np.atleast_2d(dijkstra(rev, directed=True, indices=idx))  # dist[k, a] = cost a -> t_k
+            for k, (t, j) in enumerate(zip(todo, idx)):
+                # between[a] = dist(a, t) - w[t] + w[a]: pay the edge left, not the edge entered
+                between = dist[k] - w[j] + w
+                between[j] = 0.0
+                col = np.full(n, np.inf)
+                np.minimum.at(col, src, w[src] + between[dst])
+                col[~np.isfinite(col)] = UNREACHABLE
+                self._columns[(t, kind)] = col
+        return {t: self._columns[(t, kind)] for t in targets}
 
     def sees(self, edge: str, building: str) -> bool:
-        """A call is seen from the building's own edge and from the edges leading into the
-        junction before it (the driver sees the edges out of the junction ahead)."""
+        """A call is seen from the building's own edge and from the edges whose skills lead
+        onto it (the driver sees the edges out of the junction ahead)."""
         b_edge = self.buildings[building].edge
         return b_edge == edge or b_edge in self.turns.get(edge, {}).values()
 
-    def _visibility(self, table: np.ndarray) -> dict[str, np.ndarray]:
-        """building -> [i]: cost from the start of edge i until the building is in view (0 when
-        it is in view from edge i)."""
+    def _visibility(self) -> dict[str, np.ndarray]:
+        """building -> [i]: skills from the start of edge i until the building is in view (0
+        when it is in view from edge i)."""
         out = {}
+        cols_of = self.columns([e for edges in self.seen_from.values() for e in edges]
+                               + [b.edge for b in self.buildings.values()])
         for b, edges in self.seen_from.items():
             cols = [self.index[e] for e in edges]
-            v = table[:, cols].min(axis=1) if cols else np.full(len(self.edges), float(UNREACHABLE))
+            if cols:
+                v = np.min(np.stack([cols_of[e] for e in edges], axis=1), axis=1)
+            else:
+                v = np.full(len(self.edges), float(UNREACHABLE))
             v[cols] = 0.0
             out[b] = v
         return out
 
     def skills_to(self, src: str, dst: str) -> float:
         """Drive skills needed to enter `dst` from the start of `src` (src itself: a loop)."""
-        i, j = self.index.get(src), self.index.get(dst)
-        return float(UNREACHABLE) if i is None or j is None else float(self.skills_table[i, j])
+        i = self.index.get(src)
+        if i is None or dst not in self.index:
+            return float(UNREACHABLE)
+        col = self._columns.get((dst, "skills"))
+        if col is None:
+            col = self.columns([dst])[dst]
+        return float(col[i])
+
+    def seconds_to(self, src: str, dst: str) -> float:
+        """Like skills_to, in seconds driven at the speed limits (the planners count skills)."""
+        i = self.index.get(src)
+        if i is None or dst not in self.index:
+            return float(UNREACHABLE)
+        return float(self.columns([dst], "seconds")[dst][i])
+
+    def continuation(self, edge: str) -> str:
+        """The skill a route goes on with past `edge` while no skill has been chosen there yet:
+        the one onto the next edge first by id."""
+        t = self.turns[edge]
+        return min(t, key=lambda z: (t[z], z))
 
     def route_files(self) -> dict[int, Path]:
         d = self.folder / "routes"
@@ -151,16 +235,12 @@ class RoadNetwork:
         return out
 
 
-def edge_skills(edge) -> dict[str, str]:
-    """A sumolib edge's drive skills: skill -> the next edge it enters. Where two connections
-    give the same skill (a left and a partial left), the next edge first by id wins."""
-    t: dict[str, str] = {}
-    for nxt, conns in sorted(edge.getOutgoing().items(), key=lambda kv: kv[0].getID()):
-        for c in conns:
-            skill = SKILL_OF_DIRECTION.get(c.getDirection())
-            if skill and skill not in t:
-                t[skill] = nxt.getID()
-    return t
+def net_files(folder: Path) -> list[Path]:
+    """The network files of a folder: `*.net.xml` and `*.net.xml.gz`."""
+    return sorted([*folder.glob("*.net.xml"), *folder.glob("*.net.xml.gz")])
+
+
+ROAD_CLASSES = ("passenger", "bus", "truck", "delivery", "taxi", "motorcycle", "emergency")
 
 
 def load_network(folder: str | Path) -> RoadNetwork:
@@ -170,9 +250,10 @@ def load_network(folder: str | Path) -> RoadNetwork:
     folder = Path(folder)
     if not folder.is_dir():
         raise NetworkError(f"network folder {folder} not found")
-    nets = sorted(folder.glob("*.net.xml"))
+    nets = net_files(folder)
     if len(nets) != 1:
-        raise NetworkError(f"network folder {folder} must hold exactly one *.net.xml, found {len(nets)}")
+        raise NetworkError(f"network folder {folder} must hold exactly one *.net.xml (or *.net.xml.gz),"
+                           f" found {len(nets)}")
     add = folder / "buildings.add.xml"
     if not add.is_file():
         raise NetworkError(f"network folder {folder} has no buildings.add.xml")
@@ -185,16 +266,44 @@ def load_network(folder: str | Path) -> RoadNetwork:
         root = ET.parse(add).getroot()
     except ET.ParseError as exc:
         raise NetworkError(f"{add}: malformed XML: {exc}") from exc
-    edges = sorted(e.getID() for e in net.getEdges() if e.getFunction() != "internal")
-    turns: dict[str, dict[str, str]] = {}
+    graph = build_skill_graph(net, VCLASS)
     lengths, shapes, speeds = {}, {}, {}
     for e in net.getEdges():
         if e.getFunction() == "internal":
             continue
         lengths[e.getID()] = e.getLength()
         speeds[e.getID()] = e.getSpeed()
-        shapes[e.getID()] = [tuple(p) for p in e.getShape()]
-        turns[e.getID()] = edge_skills(e)
+        if any(e.allows(v) for v in ROAD_CLASSES):  # no rails, waterways or footpaths in pictures
+            shapes[e.getID()] = [tuple(p) for p in e.getShape()]
+    buildings = _read_buildings(add, root, nets[0], lengths)
+    kept = drivable_part(graph.turns)
+    outside = sorted(b.name for b in buildings.values() if b.edge not in kept)
+    if outside:
+        where = {b.name: _why_not(b.edge, graph, kept) for b in buildings.values() if b.name in outside}
+        raise NetworkError(
+            f"{add}: building(s) {', '.join(f'{n} ({where[n]})' for n in outside)} stand where the ego cannot "
+            f"stop and leave again with its skills: move them onto one of the {len(kept)} edges of the "
+            f"network's largest strongly connected part (`exrap-drive network` places buildings there)")
+    edges = sorted(kept)
+    dropped = sorted(e for e in graph.turns if e not in kept)
+    drive_turns = {e: {z: n for z, n in graph.turns[e].items() if n in kept} for e in edges}
+    drive_paths = {e: {z: graph.paths[e][z] for z in drive_turns[e]} for e in edges}
+    through = sorted({x for t in drive_paths.values() for p in t.values() for x in p[1:-1]})
+    return RoadNetwork(folder, nets[0], add, edges, drive_turns, buildings, lengths, shapes, speeds, dropped,
+                       drive_paths, through, sorted(graph.closed), [x for x in graph.lost if x[0] in kept])
+
+
+def _why_not(edge: str, graph, kept: set[str]) -> str:
+    if edge in graph.closed:
+        return f"edge {edge!r} is closed to {VCLASS} cars"
+    if edge in graph.through:
+        return f"edge {edge!r} is too short to stop on: skills drive through it"
+    if edge not in graph.turns:
+        return f"edge {edge!r} is shorter than a stop needs"
+    return f"edge {edge!r} cannot be reached and left again"
+
+
+def _read_buildings(add: Path, root, net_path: Path, lengths: dict[str, float]) -> dict[str, Building]:
     pois = {p.get("id"): p for p in root.iter("poi")}
     buildings: dict[str, Building] = {}
     for pa in root.iter("parkingArea"):
@@ -203,7 +312,7 @@ def load_network(folder: str | Path) -> RoadNetwork:
             raise NetworkError(f"{add}: a parkingArea has no id")
         edge = lane.rsplit("_", 1)[0]
         if edge not in lengths:
-            raise NetworkError(f"{add}: parkingArea {name!r} stands on lane {lane!r}, which is not in {nets[0].name}")
+            raise NetworkError(f"{add}: parkingArea {name!r} stands on lane {lane!r}, which is not in {net_path.name}")
         if any(b.edge == edge for b in buildings.values()):
             other = next(b.name for b in buildings.values() if b.edge == edge)
             raise NetworkError(f"{add}: buildings {other!r} and {name!r} share edge {edge!r}; one per edge")
@@ -222,17 +331,7 @@ def load_network(folder: str | Path) -> RoadNetwork:
         buildings[name] = Building(name, edge, lane, start, end, colour, xy)
     if len(buildings) < 2:
         raise NetworkError(f"{add}: needs at least two buildings (parkingArea elements), found {len(buildings)}")
-    kept = drivable_part(turns)
-    outside = sorted(b.name for b in buildings.values() if b.edge not in kept)
-    if outside:
-        raise NetworkError(
-            f"{add}: building(s) {', '.join(outside)} stand on edges the ego cannot reach and leave "
-            f"again with its skills (dead ends without a turnaround, one-way exits): move them onto "
-            f"one of the {len(kept)} edges of the network's largest strongly connected part")
-    dropped = [e for e in edges if e not in kept]
-    drive_turns = {e: {z: n for z, n in turns[e].items() if n in kept} for e in edges if e in kept}
-    return RoadNetwork(folder, nets[0], add, [e for e in edges if e in kept], drive_turns, buildings,
-                       lengths, shapes, speeds, dropped)
+    return buildings
 
 
 def drivable_part(turns: dict[str, dict[str, str]]) -> set[str]:

@@ -33,14 +33,26 @@ _NUMERIC = {"parkingArea": ("startPos", "endPos", "roadsideCapacity", "width", "
 _COLOUR_NAMES = {"red", "green", "blue", "yellow", "cyan", "magenta", "orange", "white", "black", "grey",
                  "gray", "invisible"}
 SUMO_CHECK_TIMEOUT_S = 30
+# A scenario's own traffic additional files: signal programs, vehicle types, stops, shapes.
+TRAFFIC_ADDITIONAL = {"tlLogic": {"phase", "param", "condition", "assignment", "function"},
+                      "vType": {"param", "carFollowing-Krauss", "carFollowing-IDM"},
+                      "vTypeDistribution": {"vType", "param"},
+                      "busStop": {"access", "param"}, "trainStop": {"access", "param"},
+                      "containerStop": {"param"}, "parkingArea": {"param", "space"},
+                      "route": {"stop", "param"}, "poi": {"param"}, "poly": {"param"}}
 
 
 def _parse(path: Path, what: str) -> ET.Element:
     try:
+        if path.name.endswith(".gz"):
+            import gzip
+
+            with gzip.open(path, "rb") as f:
+                return ET.parse(f).getroot()
         return ET.parse(path).getroot()
     except ET.ParseError as exc:
         raise NetworkError(f"{path}: malformed XML: {exc}") from None
-    except (OSError, RecursionError, ValueError) as exc:
+    except (OSError, EOFError, RecursionError, ValueError) as exc:
         raise NetworkError(f"{what} {path} is unreadable: {exc}") from None
 
 
@@ -183,8 +195,31 @@ def check_route_edges(path: Path, edges: set[str]) -> None:
                                    " which is not in the network")
 
 
+def check_traffic_additional(path: Path, root: ET.Element | None = None) -> None:
+    """An additional file for traffic holds only signal programs, vehicle types, stops and
+    shapes (TRAFFIC_ADDITIONAL), and nothing that writes a file or includes another."""
+    root = _parse(path, "additional file") if root is None else root
+    if root.tag not in ("additional", "add", "routes"):
+        raise NetworkError(f"{path}: root element must be <additional>, got <{root.tag}>")
+    _no_include(path, root)
+    for el in root:
+        if not isinstance(el.tag, str):
+            continue
+        if el.tag not in TRAFFIC_ADDITIONAL:
+            raise NetworkError(f"{path}: <{el.tag}> is not accepted in a traffic additional file; accepted:"
+                               f" {', '.join(sorted(TRAFFIC_ADDITIONAL))}")
+        for child in el.iter():
+            if child is not el and isinstance(child.tag, str) and child.tag not in TRAFFIC_ADDITIONAL[el.tag] \
+                    and child.tag not in TRAFFIC_ADDITIONAL:
+                raise NetworkError(f"{path}: <{child.tag}> inside <{el.tag} id={el.get('id')!r}> is not accepted")
+        for attr in ("file", "output"):
+            if el.get(attr) is not None:
+                raise NetworkError(f"{path}: <{el.tag} id={el.get('id')!r}> {attr}= writes a file; not accepted")
+
+
 @cache
 def _sumo_check(net: str, add: str, routes: str | None, stamp: tuple) -> str | None:
+    """SUMO's own load of the files (comma lists for `add` and `routes`), or None if it loads."""
     from exrap_drive.envs.sumo.network import sumo_home
 
     home = sumo_home()
@@ -220,12 +255,19 @@ def check_folder(folder: Path, net_path: Path, add_path: Path) -> None:
     check_sumo_loads(folder, net_path, add_path)
 
 
-def check_sumo_loads(folder: Path, net_path: Path, add_path: Path, routes: Path | None = None) -> None:
-    """SUMO loads the network, the buildings and (given) a route file, simulating nothing."""
-    files = [p for p in (net_path, add_path, routes) if p is not None]
+def check_sumo_loads(folder: Path, net_path: Path, add_path: Path, routes=None, additional=()) -> None:
+    """SUMO loads the network, the buildings, any traffic additional files and (given) route
+    files, simulating nothing. `routes`: a path or a list of them."""
+    routes = [] if routes is None else [routes] if isinstance(routes, Path) else list(routes)
+    adds = [add_path, *additional]
+    for p in [*adds, *routes]:
+        if "," in str(p):
+            raise NetworkError(f"{p}: a path with a comma cannot be given to SUMO (it splits file lists at"
+                               " commas); rename or move it")
+    files = [net_path, *adds, *routes]
     stamp = tuple((p.stat().st_mtime_ns, p.stat().st_size) for p in files)
-    problem = _sumo_check(str(net_path), str(add_path), str(routes) if routes else None, stamp)
+    problem = _sumo_check(str(net_path), ",".join(map(str, adds)), ",".join(map(str, routes)) or None, stamp)
     if problem:
-        with_routes = f" and {routes.name}" if routes else ""
+        with_routes = "".join(f" and {p.name}" for p in [*adds[1:], *routes])
         raise NetworkError(f"network folder {folder}: SUMO cannot load {net_path.name} with {add_path.name}"
                            f"{with_routes}: {problem}")
