@@ -30,16 +30,21 @@ NAMES16 = ("green", "red", "blue", "yellow", "white", "black", "orange", "purple
 
 
 def _grid(n: int) -> Path:
-    from exrap_drive.envs.sumo.netgen import _netgenerate, _spread_edges, _write_buildings
+    """An n x n grid with 16 buildings spread over all of it (no district: max 1000 skills)."""
+    import shutil
+    import tempfile
+
+    from exrap_drive.envs.sumo.netgen import make_folder, netgenerate
 
     base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "exrap-drive" / "bench-networks"
     folder = base / f"grid{n}x{n}"
     if not (folder / "buildings.add.xml").is_file():
-        folder.mkdir(parents=True, exist_ok=True)
-        net = folder / f"grid{n}x{n}.net.xml"
-        _netgenerate(net, ["--grid", "--grid.number", str(n), "--grid.length", "200", "-L", "1", "-S", "13.89",
-                           "-j", "priority", "--tls.guess", "true", "--no-turnarounds", "--seed", "1"])
-        _write_buildings(folder, net, dict(zip(NAMES16, _spread_edges(net, 16))))
+        shutil.rmtree(folder, ignore_errors=True)
+        with tempfile.TemporaryDirectory() as tmp:
+            net = Path(tmp) / f"grid{n}x{n}.net.xml"
+            netgenerate(net, ["--grid", "--grid.number", str(n), "--grid.length", "200", "-L", "1", "-S", "13.89",
+                              "-j", "priority", "--tls.guess", "true", "--no-turnarounds", "--seed", "1"])
+            make_folder(net, folder, buildings=16, names=list(NAMES16), max_skills=1000)
     return folder
 
 

@@ -429,6 +429,9 @@ def cmd_network(args: argparse.Namespace) -> int:
         raise InputError("network: give a SOURCE (.osm, .osm.gz, .net.xml, .sumocfg) or --builtin NAME")
     if args.out is None:
         raise InputError("network: --out DIR is required with a SOURCE")
+    from exrap_drive.experiments.outdir import check_out_path
+
+    check_out_path(args.out, "--out")
     center = None
     if args.center is not None:
         parts = args.center.split(",")

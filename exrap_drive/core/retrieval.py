@@ -59,12 +59,43 @@ class MiniLMEncoder:
         self._model = _MINILM
 
     def warm(self, texts: Sequence[str]) -> int:
-        """Embed the texts not yet cached (one at a time, as `encode` would: the same bits);
+        """Embed the texts not yet cached, with the same bits as `encode` gives one at a time;
         returns how many were new. A world with a finite triple vocabulary calls this at reset
-        so that decisions never wait for the encoder."""
+        so that decisions never wait for the encoder.
+
+        Texts of one token count are embedded together, WARM_BATCH at a time: no padding, and
+        on this CPU the same bits as alone (a city's few thousand map facts take a third of the
+        time). Each batch is checked: its first text is embedded alone too, and a batch whose
+        bits differ is embedded one text at a time, as is everything after it in the process.
+        """
+        global _BATCH_OK
         new = [t for t in dict.fromkeys(texts) if t not in _VECTORS]
-        if new:
+        if not new:
+            return 0
+        if not _BATCH_OK or len(new) < 2 * WARM_BATCH:
             self.encode(new)
+            return len(new)
+        by_length: dict[int, list[str]] = {}
+        for t in new:
+            by_length.setdefault(len(self._model.tokenizer(t)["input_ids"]), []).append(t)
+        for _n, group in sorted(by_length.items()):
+            for k in range(0, len(group), WARM_BATCH):
+                chunk = group[k:k + WARM_BATCH]
+                if not _BATCH_OK or len(chunk) < 2:
+                    self.encode(chunk)
+                    continue
+                vecs = np.asarray(self._model.encode(chunk, normalize_embeddings=True, show_progress_bar=False,
+                                                     batch_size=len(chunk)), dtype=np.float32)
+                alone = np.asarray(self._model.encode(chunk[:1], normalize_embeddings=True,
+                                                      show_progress_bar=False)[0], dtype=np.float32)
+                if not np.array_equal(vecs[0], alone):
+                    _BATCH_OK = False
+                    self.encode(chunk)
+                    continue
+                if len(_VECTORS) + len(chunk) >= _MAX_CACHED:
+                    _VECTORS.clear()
+                for t, v in zip(chunk, vecs):
+                    _VECTORS[t] = v
         return len(new)
 
     def encode(self, texts: Sequence[str]) -> np.ndarray:
@@ -78,6 +109,9 @@ class MiniLMEncoder:
                 _VECTORS[text] = np.asarray(vec[0], dtype=np.float32)
         return np.stack([_VECTORS[t] for t in texts])
 
+
+WARM_BATCH = 32
+_BATCH_OK = True  # batches of one token count give the same bits as one text alone
 
 _TOKEN = re.compile(r"[a-z0-9]+")
 

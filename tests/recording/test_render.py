@@ -145,3 +145,45 @@ def test_home_floor_plan(lexical_scenario, tmp_path):
         # no wasted area: the rooms fill the picture above the panel (ground shows only between rooms)
         plan = img[: h.map_size[1]]
         assert (np.abs(plan.astype(int) - np.array(BG)).sum(axis=2) < 10).mean() < 0.06
+
+
+def test_a_map_larger_than_one_surface_is_drawn_in_tiles_the_same_as_whole(drive_log, monkeypatch):
+    """A city at the ego view's scale would be a surface of tens of thousands of pixels a side
+    (SDL stops near 32,767): the road layer is then drawn in tiles as the view needs them. The
+    tiled picture equals the whole one but for seams of a pixel."""
+    from exrap_drive.recording import render
+
+    steps = _Steps(drive_log)
+    rec = {**steps.steps[5], "t": 5}
+    whole = DriveRenderer(GRID4, (400, 400), follow="ego")
+    assert not whole.world.tiled
+    monkeypatch.setattr(render, "MAX_LAYER_PX", 300)
+    monkeypatch.setattr(render, "TILE_PX", 128)
+    tiled = DriveRenderer(GRID4, (400, 400), follow="ego")
+    assert tiled.world.tiled and not tiled.world._tiles
+    a, b = whole.frame(rec), tiled.frame(rec)
+    assert 0 < len(tiled.world._tiles) <= 16  # only the tiles the view needed
+    differ = (np.abs(a.astype(int) - b.astype(int)).sum(axis=2) > 30).mean()
+    assert differ < 0.02, differ
+
+
+def test_lanes_under_a_metre_are_tarmac_only():
+    from highway_env.road.lane import LineType, PolyLaneFixedWidth
+
+    from exrap_drive.recording.render import _lane
+
+    assert _lane(PolyLaneFixedWidth, LineType, [(0.0, 0.0), (0.2, 0.0)]) is None  # 0.2 m: highway-env refuses it
+    assert _lane(PolyLaneFixedWidth, LineType, [(0.0, 0.0), (0.0, 0.0)]) is None
+    assert _lane(PolyLaneFixedWidth, LineType, [(0.0, 0.0), (10.0, 0.0)]) is not None
+
+
+def test_render_makes_the_output_folder(drive_log, tmp_path):
+    out = tmp_path / "films" / "new" / "x.gif"
+    r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "logs", "render", str(drive_log), "-o", str(out),
+                        "--max-frames", "2", "--size", "160x160"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert out.is_file()
+    (tmp_path / "afile").write_text("x")
+    r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "logs", "render", str(drive_log), "-o",
+                        str(tmp_path / "afile" / "x.gif")], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 2 and "is not a folder" in r.stderr

@@ -48,7 +48,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from exrap_drive.envs.sumo import validate
-from exrap_drive.envs.sumo.network import net_files, sumo_home
+from exrap_drive.envs.sumo.network import drivable_part, net_files, sumo_home
+from exrap_drive.envs.sumo.skills import VCLASS, build_skill_graph, is_road
 from exrap_drive.errors import NetworkError
 
 COLOURS = {"green": "0,160,0", "red": "220,0,0", "blue": "0,0,220", "yellow": "230,200,0",
@@ -199,8 +200,6 @@ def candidates(net_obj, kept: set[str]) -> list[Candidate]:
     """Edges a building may stand on: decision edges the ego can reach and leave, long enough
     for a bay (MIN_BUILDING_EDGE_M), with a lane a car may park from."""
     import sumolib
-
-    from exrap_drive.envs.sumo.skills import VCLASS
 
     out = []
     for eid in sorted(kept):
@@ -382,8 +381,6 @@ def write_buildings(folder: Path, net_obj, placed: dict[str, str | Candidate]) -
     before it to be entered and after it to leave."""
     import sumolib
 
-    from exrap_drive.envs.sumo.skills import VCLASS
-
     lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<additional>"]
     for b, where in placed.items():
         edge = where if isinstance(where, str) else where.edge
@@ -425,14 +422,12 @@ def make_folder(source: str | Path, out: str | Path, buildings: int = DEFAULT_BU
                 netconvert_options: list[str] | None = None) -> Made:
     """Make a network folder at `out` (which must not exist, or be empty) from `source`.
     NetworkError (exit 2) for what cannot become a delivery world, with nothing left at `out`."""
-    import sumolib
-
-    from exrap_drive.envs.sumo.network import drivable_part
-    from exrap_drive.envs.sumo.skills import build_skill_graph
 
     source, out = Path(source), Path(out)
-    if not source.is_file():
+    if not source.exists():
         raise NetworkError(f"{source}: not found")
+    if not source.is_file():
+        raise NetworkError(f"{source}: not a file")
     kind = kind_of(source)
     if buildings < 2:
         raise NetworkError(f"--buildings must be at least 2, got {buildings}")
@@ -451,15 +446,22 @@ def make_folder(source: str | Path, out: str | Path, buildings: int = DEFAULT_BU
             raise NetworkError(f"--names gives {len(given_names)} names for {buildings} buildings")
     if names == "osm" and kind != "osm":
         raise NetworkError("--names osm needs an OpenStreetMap extract as SOURCE")
+    if out.is_symlink():
+        raise NetworkError(f"--out {out} is a link; give a folder of your own")
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         raise NetworkError(f"{out} exists and is not an empty folder; choose another --out")
-    tmp = out.with_name(f".{out.name}.making")
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    tmp.mkdir(parents=True)
+    tmp = out.with_name(f".{out.name}.making")  # written whole, then renamed into place
+    try:
+        if tmp.is_symlink() or tmp.is_file():
+            tmp.unlink()
+        elif tmp.exists():
+            shutil.rmtree(tmp)
+        tmp.mkdir(parents=True)
+    except OSError as exc:
+        raise NetworkError(f"--out {out}: cannot write there ({exc.strerror or exc})") from None
     try:
         made = _make(source, kind, tmp, out.name, buildings, names, given_names, center, radius_m, max_skills,
-                     seed, licence, command, netconvert_options or [], sumolib, build_skill_graph, drivable_part)
+                     seed, licence, command, netconvert_options or [])
         if out.exists():
             out.rmdir()
         tmp.rename(out)
@@ -471,7 +473,9 @@ def make_folder(source: str | Path, out: str | Path, buildings: int = DEFAULT_BU
 
 
 def _make(source, kind, tmp, name, n, names, given_names, center, radius_m, max_skills, seed, licence,
-          command, nc_extra, sumolib, build_skill_graph, drivable_part) -> Made:
+          command, nc_extra) -> Made:
+    import sumolib
+
     dropped_files: list[dict] = []
     net = tmp / f"{name}.net.xml"
     prov: dict = {"source": {"file": source.name, "kind": kind, "sha256": sha256(source)},
@@ -490,13 +494,14 @@ def _make(source, kind, tmp, name, n, names, given_names, center, radius_m, max_
                                                                                    *add_files]]
         if net_src.name.endswith(".gz"):
             net = tmp / f"{name}.net.xml.gz"
+        validate.check_net(net_src)  # errors name the file the user gave, not the copy
         shutil.copyfile(net_src, net)
     edges, _lanes = validate.check_net(net)
     try:
         net_obj = sumolib.net.readNet(str(net), withInternal=False)
     except Exception as exc:  # noqa: BLE001 (sumolib raises bare exceptions on bad XML)
         raise NetworkError(f"{source}: unreadable network: {exc}") from None
-    normal = [e.getID() for e in net_obj.getEdges() if e.getFunction() != "internal"]
+    normal = [e.getID() for e in net_obj.getEdges() if is_road(e)]
     graph = build_skill_graph(net_obj)
     kept = drivable_part(graph.turns)
     if not graph.turns or not kept:

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from exrap_drive.envs.sumo import validate
-from exrap_drive.envs.sumo.skills import TURN_AROUND, VCLASS, build_skill_graph
+from exrap_drive.envs.sumo.skills import TURN_AROUND, VCLASS, build_skill_graph, is_road
 from exrap_drive.errors import NetworkError
 
 __all__ = ["TURN_AROUND", "VCLASS", "Building", "RoadNetwork", "load_network", "net_files"]
@@ -269,7 +269,7 @@ def load_network(folder: str | Path) -> RoadNetwork:
     graph = build_skill_graph(net, VCLASS)
     lengths, shapes, speeds = {}, {}, {}
     for e in net.getEdges():
-        if e.getFunction() == "internal":
+        if not is_road(e):
             continue
         lengths[e.getID()] = e.getLength()
         speeds[e.getID()] = e.getSpeed()

@@ -99,6 +99,11 @@ class SkillGraph:
     stand_m: dict[str, float] = field(default_factory=dict)
 
 
+def is_road(edge) -> bool:
+    """A normal edge: not inside a junction (internal lanes, crossings, walking areas)."""
+    return edge.getFunction() in ("", "normal")
+
+
 def _allowed_conns(edge, vclass: str):
     """(next edge, connection) for the connections the class may take, next edge by id."""
     for nxt, conns in sorted(edge.getOutgoing().items(), key=lambda kv: kv[0].getID()):
@@ -109,7 +114,7 @@ def _allowed_conns(edge, vclass: str):
 
 def build_skill_graph(net, vclass: str = VCLASS) -> SkillGraph:
     """The skill graph of a sumolib network (read without internal edges) for `vclass`."""
-    edges = [e for e in net.getEdges() if e.getFunction() != "internal"]
+    edges = [e for e in net.getEdges() if is_road(e)]
     closed = {e.getID() for e in edges if not e.allows(vclass)}
     drivable = [e for e in edges if e.getID() not in closed]
     fastest_in = {e.getID(): e.getSpeed() for e in drivable}

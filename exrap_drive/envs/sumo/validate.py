@@ -107,7 +107,7 @@ def check_net(path: Path) -> tuple[set[str], set[str]]:
         if not eid:
             raise NetworkError(f"{path}: an <edge> has no id")
         edges.add(eid)
-        if e.get("function") == "internal":
+        if e.get("function") in ("internal", "crossing", "walkingarea"):  # junction inside: no from/to
             continue
         for end in ("from", "to"):
             j = e.get(end)
