@@ -65,8 +65,8 @@ class MiniLMEncoder:
 
         Texts of one token count are embedded together, WARM_BATCH at a time: no padding, and
         on this CPU the same bits as alone (a city's few thousand map facts take a third of the
-        time). Each batch is checked: its first text is embedded alone too, and a batch whose
-        bits differ is embedded one text at a time, as is everything after it in the process.
+        time). Each batch is checked: its first and last texts are embedded alone too, and a batch
+        whose bits differ is embedded one text at a time, as is everything after it in the process.
         """
         global _BATCH_OK
         new = [t for t in dict.fromkeys(texts) if t not in _VECTORS]
@@ -86,9 +86,9 @@ class MiniLMEncoder:
                     continue
                 vecs = np.asarray(self._model.encode(chunk, normalize_embeddings=True, show_progress_bar=False,
                                                      batch_size=len(chunk)), dtype=np.float32)
-                alone = np.asarray(self._model.encode(chunk[:1], normalize_embeddings=True,
-                                                      show_progress_bar=False)[0], dtype=np.float32)
-                if not np.array_equal(vecs[0], alone):
+                alone = [np.asarray(self._model.encode([chunk[i]], normalize_embeddings=True,
+                                                       show_progress_bar=False)[0], dtype=np.float32) for i in (0, -1)]
+                if not (np.array_equal(vecs[0], alone[0]) and np.array_equal(vecs[-1], alone[1])):
                     _BATCH_OK = False
                     self.encode(chunk)
                     continue

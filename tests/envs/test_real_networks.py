@@ -219,9 +219,9 @@ def test_network_command_from_a_sumocfg_keeps_its_traffic_and_drops_what_writes(
     assert "routes =" in r.stdout
     # the scenario's own traffic drives an episode; a seed jitters the departures
     sc = tmp_path / "own.toml"
-    sc.write_text(f'env = "drive"\nnetwork = "made"\nscale = 2\nsteps = 6\nretriever = "lexical"\n'
-                  f'[traffic]\nroutes = ["made/demand/cars.rou.xml"]\nadditional = ["made/demand/tls.add.xml"]\n'
-                  f"depart_jitter_s = 20\n")
+    sc.write_text('env = "drive"\nnetwork = "made"\nscale = 2\nsteps = 6\nretriever = "lexical"\n'
+                  '[traffic]\nroutes = ["made/demand/cars.rou.xml"]\nadditional = ["made/demand/tls.add.xml"]\n'
+                  "depart_jitter_s = 20\n")
     r = _cli("run", str(sc), "--agent", "oracle", "--seeds", "0,1", "--out", str(tmp_path / "o"), "--quiet")
     assert r.returncode == 0, r.stderr
     eps = json.loads((tmp_path / "o" / "summary.json").read_text())["episodes"]
@@ -323,3 +323,39 @@ def test_a_building_where_the_ego_cannot_stop_is_refused_with_the_reason(short_n
     (folder / "buildings.add.xml").write_text(text.replace(f'lane="{first[name].lane}"', 'lane="s1_0"'))
     with pytest.raises(NetworkError, match="too short to stop on"):
         load_network(folder)
+
+
+def test_a_stop_the_ego_cannot_brake_for_fails_without_ending_the_episode(tmp_path):
+    """On a fast road the bay can be nearer than the braking distance when the ego enters its
+    edge; SUMO then refuses the stop ("too close to brake"). The load fails, the episode goes on."""
+    import sumolib
+
+    from exrap_drive.envs.sumo.delivery import DeliveryEnv
+    from exrap_drive.envs.sumo.netgen import make_folder, netgenerate, write_buildings
+
+    net_file = tmp_path / "fast.net.xml"
+    netgenerate(net_file, ["--grid", "--grid.number", "5", "--grid.length", "150", "-L", "1", "-S", "27",
+                           "-j", "priority", "--no-turnarounds", "--seed", "1"])
+    folder = make_folder(net_file, tmp_path / "fast", buildings=2).folder
+    # green mid-grid on B2B3, entered straight from B1B2 at speed
+    write_buildings(folder, sumolib.net.readNet(str(next(folder.glob("*.net.xml")))), {"green": "B2B3", "red": "D3D2"})
+    net = load_network(folder)
+    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    try:
+        env.reset(0, 1000)
+        refused = 0
+        goal = net.buildings["green"].edge
+        for _ in range(120):
+            s = env.state
+            if s.edge == goal and s.before:
+                speed = env._sumo.vehicle.getSpeed("ego")
+                out = env._stop("load")  # as if admissible: what matters is SUMO's answer
+                refused += out and speed > 20
+                assert "ego" in env._sumo.vehicle.getIDList() and not env.state.before
+            lane = {"B0B1": "B1B2", "B1B2": "B2B3"}.get(s.edge)  # straight up column B, gathering speed
+            drives = sorted(net.turns[s.edge], key=lambda z: (net.turns[s.edge][z] != lane,
+                                                              net.skills_to(net.turns[s.edge][z], "B0B1"), z))
+            assert env.step(drives[0]).success
+        assert refused  # the case was met, and survived
+    finally:
+        env.close()

@@ -23,8 +23,14 @@ import numpy as np
 from exrap_drive.core.types import Fact, Triple, Vocabulary
 from exrap_drive.envs.protocol import Observation, StepOutcome
 from exrap_drive.envs.sumo import validate
-from exrap_drive.envs.sumo.network import (TURN_AROUND, VCLASS, RoadNetwork, background_routes,
-                                           check_display, load_network, sumo_home)
+from exrap_drive.envs.sumo.network import (
+    TURN_AROUND,
+    RoadNetwork,
+    background_routes,
+    check_display,
+    load_network,
+    sumo_home,
+)
 from exrap_drive.envs.tasks import Task
 from exrap_drive.errors import NetworkError
 
@@ -434,16 +440,17 @@ class DeliveryEnv:
                 return
         raise RuntimeError(f"the ego could not re-enter the network on edge {s.edge}")
 
-    def _land(self, target: str, teleport: bool) -> None:
+    def _land(self, k: int, teleport: bool) -> None:
         """Put the ego at the start of `target`, the edge its skill ends on, and wait until SUMO
         has room to insert it there. For an ego SUMO has taken off the road and cannot place
         (a jam teleport that found no room on the next edge would carry it past the skill's
         edge), and for an ego that has stood TELEPORT_S in a building's bay after its stop
         unable to find a gap to re-enter the road (SUMO lets a parked car wait for ever and
         never teleports it): SUMO's own rule, a vehicle stuck that long is moved on along its
-        route, but never past the skill's edge. A bay exit counts as a teleport."""
+        route, but never past the skill's edge. `k`: the skill's edge's place in `_route` (a
+        path may pass its own first edge again). A bay exit counts as a teleport."""
         sim = self._sumo
-        k = self._route.index(target, max(0, sim.vehicle.getRouteIndex(EGO) - self._start))
+        target = self._route[k]
         factor = sim.vehicle.getSpeedFactor(EGO)
         sim.vehicle.remove(EGO)
         rest = self._route[k:]
@@ -521,7 +528,7 @@ class DeliveryEnv:
         path = self.net.paths[s.edge][skill]
         target, goal = path[-1], len(path) - 1
         if not self._set_route(list(path) + list(self.net.paths[target][self.net.continuation(target)][1:])):
-            return self._settle(capped=False)
+            return self._settle(capped=False, leaving=s.edge)
         t0 = self._now()
         off_road_since = None
         while True:
@@ -530,11 +537,11 @@ class DeliveryEnv:
             if idx >= 0 and self._base is not None and self._base + idx <= goal \
                     and not self._sumo.vehicle.getLaneID(EGO):
                 if not road:  # SUMO is teleporting it (a jam) and found no room on the next edge
-                    self._land(target, teleport=False)
+                    self._land(goal - self._base, teleport=False)
                     continue
                 off_road_since = self._now() if off_road_since is None else off_road_since
                 if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it
-                    self._land(target, teleport=True)
+                    self._land(goal - self._base, teleport=True)
                     off_road_since = None
                     continue
             else:
@@ -565,14 +572,15 @@ class DeliveryEnv:
         except Exception:  # noqa: BLE001 (not known: removed this step; _tick puts it back)
             return -1, ""
 
-    def _settle(self, capped: bool) -> bool:
+    def _settle(self, capped: bool, leaving: str | None = None) -> bool:
         """Off its skill's path: drive on (the route always goes on) until the ego is on a
-        decision edge, and make that the edge it is on."""
+        decision edge (another than `leaving`: a skill whose route SUMO refused still moves the
+        ego on, never stands for no time), and make that the edge it is on."""
         s = self.state
         t0 = self._now()
         while True:
             _idx, road = self._where()
-            if road in self.net.index:
+            if road in self.net.index and road != leaving:
                 break
             if road and not road.startswith(":") and road not in self._route:
                 self._rejoin()  # teleported onto an edge outside the drivable part
@@ -615,10 +623,17 @@ class DeliveryEnv:
         s.edge = self._edge()
 
     def _stop(self, skill: str) -> bool:
+        """A timed stop in the building's bay; True if it could not be made (the skill's cap,
+        or SUMO's refusal: a bay the ego cannot brake for from its speed)."""
         sim, s = self._sumo, self.state
         b = self.net.building_on[s.edge]
-        self._set_route(list(self.net.paths[s.edge][self.net.continuation(s.edge)]))
-        sim.vehicle.setParkingAreaStop(EGO, b, duration=STOP_S)
+        if not self._set_route(list(self.net.paths[s.edge][self.net.continuation(s.edge)])):
+            self._off.pop()  # the route past the building is only the way on: the stop can still be made
+        try:
+            sim.vehicle.setParkingAreaStop(EGO, b, duration=STOP_S)
+        except Exception:  # noqa: BLE001 (libsumo: "... too close to brake"): no stop this time
+            s.before = tuple(x for x in s.before if x != b)
+            return True
         t0 = self._now()
         stopped = capped = False
         while True:
@@ -639,9 +654,9 @@ class DeliveryEnv:
                     self._notices.add(src)
         s.before = tuple(x for x in s.before if x != b)
         road = self._edge()
-        if road != s.edge and not road.startswith(":"):
-            self._off.append(f"the ego left {s.edge} during the stop and is on {road}")
-            self._settle(capped)
+        if road != s.edge:  # past the end of the building's edge already (a bay near its end)
+            self._off.append(f"the ego left {s.edge} during the stop and is on {road or 'no edge'}")
+            self._settle(capped, leaving=s.edge)
         return capped or not stopped
 
     def world_model(self) -> DriveWorldModel:
@@ -714,7 +729,9 @@ def _traffic_options(traffic: dict, path) -> dict:
         if out.get(key) is not None:
             files = [(base / f).resolve() if not Path(f).is_absolute() else Path(f) for f in out[key]]
             for f, given in zip(files, out[key]):
-                if not f.is_file():
+                if not f.exists():
                     raise NetworkError(f"{path}: [traffic] {key}: {given!r} not found (looked at {f})")
+                if not f.is_file():
+                    raise NetworkError(f"{path}: [traffic] {key}: {given!r} is not a regular file ({f})")
             out[key] = files
     return out

@@ -34,6 +34,7 @@ out and why (edges the car may not drive, edges it could not leave again, files 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gzip
 import hashlib
 import json
@@ -43,6 +44,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -51,6 +53,7 @@ from exrap_drive.envs.sumo import validate
 from exrap_drive.envs.sumo.network import drivable_part, net_files, sumo_home
 from exrap_drive.envs.sumo.skills import VCLASS, build_skill_graph, is_road
 from exrap_drive.errors import NetworkError
+from exrap_drive.safeio import TMP_SUFFIX
 
 COLOURS = {"green": "0,160,0", "red": "220,0,0", "blue": "0,0,220", "yellow": "230,200,0",
            "white": "255,255,255", "black": "20,20,20", "orange": "255,140,0",
@@ -137,14 +140,14 @@ def _read_sumocfg(cfg: Path) -> tuple[Path, list[Path], list[Path], list[dict]]:
     except (ET.ParseError, OSError) as exc:
         raise NetworkError(f"{cfg}: not a readable SUMO configuration: {exc}") from None
 
-    def values(tag: str) -> list[str]:
+    def values(tag: str, many: bool = True) -> list[str]:
         out = []
-        for el in root.iter(tag):
-            v = el.get("value") or ""
-            out += [x.strip() for x in re.split(r"[,\s]+", v) if x.strip()]
+        for el in root.iter(tag):  # SUMO splits file lists at commas; one file name may hold a space
+            v = (el.get("value") or "").strip()
+            out += [x.strip() for x in v.split(",") if x.strip()] if many else ([v] if v else [])
         return out
 
-    nets = values("net-file")
+    nets = values("net-file", many=False)
     if len(nets) != 1:
         raise NetworkError(f"{cfg}: <net-file> must name one network, found {len(nets)}")
     dropped = []
@@ -177,6 +180,11 @@ def _copy_traffic(files: list[Path], kind: str, into: Path, edges: set[str], dro
         if "," in name:
             dropped.append({"file": src.name, "why": "its name holds a comma, which SUMO's file lists split at"})
             continue
+        k = 2
+        while (into / name).exists():  # two files of one name from different folders
+            stem = src.name[:-3] if src.name.endswith(".gz") else src.name
+            name = f"{k}-{stem}"
+            k += 1
         into.mkdir(parents=True, exist_ok=True)
         if src.name.endswith(".gz"):
             with gzip.open(src, "rb") as f:
@@ -216,7 +224,8 @@ def candidates(net_obj, kept: set[str]) -> list[Candidate]:
 
 
 def skill_distances(turns: dict[str, dict[str, str]], cands: list[str]):
-    """[a, b]: skills from the start of candidate a until b's edge is entered (numpy)."""
+    """[a, b]: drive skills from candidate edge a until edge b is entered (numpy), the planners'
+    count (`RoadNetwork.skills_to`): each arc of the skill graph is one skill."""
     import numpy as np
     from scipy.sparse import csr_matrix
     from scipy.sparse.csgraph import dijkstra
@@ -227,8 +236,8 @@ def skill_distances(turns: dict[str, dict[str, str]], cands: list[str]):
     dst = [index[n] for e in nodes for n in turns[e].values() if n in index]
     g = csr_matrix((np.ones(len(src)), (src, dst)), shape=(len(nodes), len(nodes)))
     idx = [index[c] for c in cands]
-    d = dijkstra(g, directed=True, indices=idx)[:, idx]  # hops from a to b (0 on the diagonal)
-    return d + 1.0 - np.eye(len(idx))  # a skill enters a's successor first; a to a: 0 for spreading
+    return dijkstra(g, directed=True, indices=idx)[:, idx]  # skills from a to b, as RoadNetwork.skills_to
+    # counts them (0 on the diagonal: a building is no distance from itself)
 
 
 def spread(dist, n: int, allowed=None, max_pair: float | None = None, starts: list[int] | None = None):
@@ -403,15 +412,25 @@ def write_buildings(folder: Path, net_obj, placed: dict[str, str | Candidate]) -
 
 
 def _licence_of(source: Path, given: str | None) -> dict | None:
+    """The licence: a file given or found beside the source (copied as LICENSE*, never under a
+    name the folder uses itself), or a name."""
+
+    def found(p: Path) -> dict:
+        name = p.name if p.name.upper().startswith(("LICEN", "COPYING")) and not p.name.endswith(
+            (".xml", ".gz", ".json")) else f"LICENSE-{re.sub(r'[^A-Za-z0-9_.-]', '_', p.stem)}.txt"
+        return {"file": name, "from": p.name, "text_sha256": sha256(p), "_copy": str(p)}
+
     if given:
         p = Path(given)
         if p.is_file():
-            return {"file": p.name, "text_sha256": sha256(p), "_copy": str(p)}
+            return found(p)
+        if p.exists():
+            raise NetworkError(f"--licence {given}: not a regular file")
         return {"name": given}
     for d in (source.parent, source.parent.parent):
         for p in sorted(d.glob("LICEN[CS]E*")):
             if p.is_file():
-                return {"file": p.name, "text_sha256": sha256(p), "_copy": str(p)}
+                return found(p)
     return None
 
 
@@ -423,7 +442,7 @@ def make_folder(source: str | Path, out: str | Path, buildings: int = DEFAULT_BU
     """Make a network folder at `out` (which must not exist, or be empty) from `source`.
     NetworkError (exit 2) for what cannot become a delivery world, with nothing left at `out`."""
 
-    source, out = Path(source), Path(out)
+    source, out = Path(source), Path(os.path.normpath(os.path.abspath(out)))
     if not source.exists():
         raise NetworkError(f"{source}: not found")
     if not source.is_file():
@@ -450,23 +469,37 @@ def make_folder(source: str | Path, out: str | Path, buildings: int = DEFAULT_BU
         raise NetworkError(f"--out {out} is a link; give a folder of your own")
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
         raise NetworkError(f"{out} exists and is not an empty folder; choose another --out")
-    tmp = out.with_name(f".{out.name}.making")  # written whole, then renamed into place
+    if "," in str(out.resolve()):
+        raise NetworkError(f"--out {out}: a path with a comma cannot be given to SUMO (it splits file lists at"
+                           " commas); choose another")
+    name = out.resolve().name
+    made_dirs = []  # folders made here for --out, removed again if the command fails
+    up = out.resolve().parent
+    while not up.exists():
+        made_dirs.append(up)
+        up = up.parent
     try:
-        if tmp.is_symlink() or tmp.is_file():
-            tmp.unlink()
-        elif tmp.exists():
-            shutil.rmtree(tmp)
-        tmp.mkdir(parents=True)
+        out.resolve().parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(dir=out.resolve().parent, prefix=f".{name}.", suffix=TMP_SUFFIX))
     except OSError as exc:
         raise NetworkError(f"--out {out}: cannot write there ({exc.strerror or exc})") from None
     try:
-        made = _make(source, kind, tmp, out.name, buildings, names, given_names, center, radius_m, max_skills,
-                     seed, licence, command, netconvert_options or [])
-        if out.exists():
-            out.rmdir()
-        tmp.rename(out)
+        try:
+            made = _make(source, kind, tmp, name, buildings, names, given_names, center, radius_m, max_skills,
+                         seed, licence, command, netconvert_options or [])
+        except NetworkError as exc:  # say --out, never the folder being made beside it
+            raise NetworkError(str(exc).replace(str(tmp), str(out))) from None
+        if out.exists():  # an empty folder given (`.` included): the files move in
+            for p in sorted(tmp.iterdir()):
+                p.rename(out / p.name)
+            tmp.rmdir()
+        else:
+            tmp.rename(out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
+        for d in made_dirs:
+            with contextlib.suppress(OSError):
+                d.rmdir()
         raise
     made.folder = out
     return made
@@ -502,7 +535,10 @@ def _make(source, kind, tmp, name, n, names, given_names, center, radius_m, max_
     except Exception as exc:  # noqa: BLE001 (sumolib raises bare exceptions on bad XML)
         raise NetworkError(f"{source}: unreadable network: {exc}") from None
     normal = [e.getID() for e in net_obj.getEdges() if is_road(e)]
-    graph = build_skill_graph(net_obj)
+    try:
+        graph = build_skill_graph(net_obj)
+    except (IndexError, KeyError, ValueError, TypeError, AttributeError) as exc:
+        raise NetworkError(f"{source}: not a network SUMO can drive ({type(exc).__name__}: {exc})") from None
     kept = drivable_part(graph.turns)
     if not graph.turns or not kept:
         raise NetworkError(f"{source}: no drivable edges for a passenger car (of {len(normal)} edges, "
@@ -511,8 +547,13 @@ def _make(source, kind, tmp, name, n, names, given_names, center, radius_m, max_
         routes = _copy_traffic(route_files, "route", tmp / "demand", edges, dropped_files)
         adds = _copy_traffic(add_files, "additional", tmp / "demand", edges, dropped_files)
     drive_turns = {e: {z: x for z, x in graph.turns[e].items() if x in kept} for e in kept}
+    through = {x for e in kept for z, path in graph.paths[e].items() if path[-1] in kept for x in path[1:-1]}
     amen = osm_amenities(source, net) if names == "osm" else None
-    placed, decided = place_buildings(net_obj, drive_turns, n, given_names, center, radius_m, max_skills, amen, seed)
+    try:
+        placed, decided = place_buildings(net_obj, drive_turns, n, given_names, center, radius_m, max_skills,
+                                          amen, seed)
+    except NetworkError as exc:
+        raise NetworkError(f"{source}: {exc}") from None
     write_buildings(tmp, net_obj, placed)
     lic = _licence_of(source, licence)
     if lic and "_copy" in lic:
@@ -520,7 +561,7 @@ def _make(source, kind, tmp, name, n, names, given_names, center, radius_m, max_
     prov["licence"] = lic or "unknown: say where the source came from and under what terms before sharing"
     prov["buildings"] = {b: c.edge for b, c in placed.items()} | {"_policy": decided}
     prov["edges"] = {"in_network": len(normal), "decision": len(graph.turns), "driven": len(kept),
-                     "through_inside_skills": len(graph.through), "closed_to_cars": len(graph.closed)}
+                     "through_inside_skills": len(through), "closed_to_cars": len(graph.closed)}
     prov["left_out"] = {
         "closed_to_cars": {"count": len(graph.closed), "why": "no lane a passenger car may use (bus lanes, "
                            "rails, footpaths, waterways)", "edges": sorted(graph.closed)[:50]},
@@ -568,26 +609,45 @@ BUILTIN = (*NETWORKS, *IRREGULAR)
 
 
 def netgenerate(net: Path, args: list[str]) -> None:
-    subprocess.run([_bin("netgenerate"), *args, "-o", str(net), "--no-warnings"], check=True, capture_output=True)
+    r = subprocess.run([_bin("netgenerate"), *args, "-o", str(net), "--no-warnings"], capture_output=True, text=True,
+                       stdin=subprocess.DEVNULL, env=_tool_env())
+    if r.returncode != 0 or not net.is_file():
+        last = [ln for ln in (r.stderr + r.stdout).splitlines() if ln.strip()]
+        raise NetworkError(f"netgenerate could not write {net}: {(last or ['no output'])[-1][:300]}")
     _strip_header(net)
 
 
 def make_builtin(name: str, out: Path) -> Path:
+    """Regenerate a shipped network into out/NAME: made in a fresh folder beside it, then each
+    file renamed over its old one (a link at a file's name is replaced, never written through;
+    nothing else in the folder is touched)."""
     import sumolib
 
     folder = out / name
-    folder.mkdir(parents=True, exist_ok=True)
-    net = folder / f"{name}.net.xml"
-    if name in IRREGULAR:
-        spec = IRREGULAR[name]
-        netgenerate(net, ["--rand", "--rand.iterations", str(spec["iterations"]), "-L", "2", "-S", "13.89",
-                          "--tls.guess", "true", "--no-turnarounds.except-deadend", "--seed", str(spec["seed"])])
-        buildings = dict(spec["buildings"])
-    else:
-        n, tls, buildings = NETWORKS[name]
-        netgenerate(net, ["--grid", "--grid.number", str(n), "--grid.length", "200", "-L", "1", "-S",
-                          "13.89", "-j", "priority", "--tls.set", tls, "--no-turnarounds", "--seed", "1"])
-    write_buildings(folder, sumolib.net.readNet(str(net)), buildings)
+    for p in (out, folder):
+        if p.is_symlink() or (p.exists() and not p.is_dir()):
+            raise NetworkError(f"--out: {p} is not a folder of its own (a file or a link)")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(dir=folder, prefix=".builtin.", suffix=TMP_SUFFIX))
+    except OSError as exc:
+        raise NetworkError(f"--out {out}: cannot write there ({exc.strerror or exc})") from None
+    try:
+        net = tmp / f"{name}.net.xml"
+        if name in IRREGULAR:
+            spec = IRREGULAR[name]
+            netgenerate(net, ["--rand", "--rand.iterations", str(spec["iterations"]), "-L", "2", "-S", "13.89",
+                              "--tls.guess", "true", "--no-turnarounds.except-deadend", "--seed", str(spec["seed"])])
+            buildings = dict(spec["buildings"])
+        else:
+            n, tls, buildings = NETWORKS[name]
+            netgenerate(net, ["--grid", "--grid.number", str(n), "--grid.length", "200", "-L", "1", "-S",
+                              "13.89", "-j", "priority", "--tls.set", tls, "--no-turnarounds", "--seed", "1"])
+        write_buildings(tmp, sumolib.net.readNet(str(net)), buildings)
+        for p in sorted(tmp.iterdir()):
+            os.replace(p, folder / p.name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     return folder
 
 

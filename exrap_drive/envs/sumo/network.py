@@ -142,7 +142,9 @@ class RoadNetwork:
     @cached_property
     def _successors(self) -> tuple[np.ndarray, np.ndarray]:
         """(i, j) for every skill from edge i to edge j, in one pair of arrays."""
-        pairs = [(self.index[e], self.index[n]) for e in self.edges for n in self.turns[e].values()]
+        # one arc per (edge, next edge): two skills onto one edge are one way there (a sparse
+        # matrix would add their weights)
+        pairs = sorted({(self.index[e], self.index[n]) for e in self.edges for n in self.turns[e].values()})
         a = np.array(pairs, dtype=np.int64).reshape(-1, 2)
         return a[:, 0], a[:, 1]
 

@@ -18,8 +18,10 @@ last (`direction_of_turn`). Where two exits share a skill, a direct connection c
 closest to the skill's; the other exit is left out (`SkillGraph.lost`).
 
 On networks with no short edges (SUMO's generated grids and `--rand` networks) every edge is a
-decision edge and every path is one connection: the graph is the one read straight off the
-connections.
+decision edge and every path is one connection. Where no two exits of an edge share a
+direction (the generated grids) the graph is the one read straight off the connections; where
+they do (junctions of `--rand` networks with a left and a partial left), the second exit is
+now a keep_left / keep_right skill instead of being left out.
 """
 
 from __future__ import annotations
@@ -181,9 +183,11 @@ def _skills_from(edge, decision: set[str], vclass: str):
     exits += sorted(composite)
     holder: dict[str, tuple] = {}  # skill -> the exit that has it
     spare = []
-    for ex in exits:  # each exit its own skill, first come first served
-        if ex[1][-1] in {h[1][-1] for h in holder.values()}:
+    seen_ends: set[str] = set()
+    for ex in exits:  # each exit its own skill, first come first served; one skill per exit
+        if ex[1][-1] in seen_ends:
             continue
+        seen_ends.add(ex[1][-1])
         if ex[2] in holder:
             spare.append(ex)
         else:

@@ -43,6 +43,8 @@ TRAFFIC_ADDITIONAL = {"tlLogic": {"phase", "param", "condition", "assignment", "
 
 
 def _parse(path: Path, what: str) -> ET.Element:
+    if not path.is_file():  # a FIFO or a device would block the reader: regular files only
+        raise NetworkError(f"{what} {path} is not a regular file")
     try:
         if path.name.endswith(".gz"):
             import gzip
@@ -160,6 +162,36 @@ def check_buildings(path: Path, net_path: Path, lanes: set[str]) -> None:
                                    f" {net_path.name}")
 
 
+def _no_output(path: Path, root: ET.Element) -> None:
+    """Nothing in a traffic file may make SUMO write: an attribute naming an output file, or a
+    device switched on or given a file through a `param` (`has.ssm.device` writes ssm_*.xml,
+    `device.ssm.file` writes where it says). Rerouting, which writes nothing, is kept."""
+    for el in root.iter():
+        if not isinstance(el.tag, str):
+            continue
+        for attr in el.attrib:
+            low = attr.lower()
+            if low in ("file", "output") or low.endswith(("file", "output")):
+                raise NetworkError(f"{path}: <{el.tag} id={el.get('id')!r}> {attr}= would make SUMO write a file;"
+                                   " not accepted")
+        if el.tag == "param":
+            key = (el.get("key") or "").lower()
+            device = key.startswith("device.") or (key.startswith("has.") and key.endswith(".device"))
+            if device and not key.startswith(("device.rerouting.", "has.rerouting.")) \
+                    or key.endswith(("file", "output")):
+                raise NetworkError(f"{path}: <param key={el.get('key')!r}> switches on a device or an output that"
+                                   " writes files; not accepted (rerouting is)")
+
+
+def _no_ego_type(path: Path, root: ET.Element) -> None:
+    """The ego drives SUMO's default vehicle type, a passenger car, for which the skill graph is
+    built: a file that redefines it would change the ego's class under that graph."""
+    for el in root.iter("vType"):
+        if el.get("id") == "DEFAULT_VEHTYPE":
+            raise NetworkError(f"{path}: <vType id='DEFAULT_VEHTYPE'> redefines the ego's vehicle type; give the"
+                               " type another id")
+
+
 def check_route_elements(path: Path, root: ET.Element) -> None:
     """A route file holds routes, vehicles and their types, and nothing that writes or includes."""
     _no_include(path, root)
@@ -172,6 +204,8 @@ def check_route_elements(path: Path, root: ET.Element) -> None:
         for child in el.iter():
             if child is not el and isinstance(child.tag, str) and child.tag not in ROUTE_CHILDREN | ROUTE_ELEMENTS:
                 raise NetworkError(f"route file {path}: <{child.tag}> inside <{el.tag}> is not accepted")
+    _no_output(path, root)
+    _no_ego_type(path, root)
 
 
 def check_route_edges(path: Path, edges: set[str]) -> None:
@@ -202,6 +236,8 @@ def check_traffic_additional(path: Path, root: ET.Element | None = None) -> None
     if root.tag not in ("additional", "add", "routes"):
         raise NetworkError(f"{path}: root element must be <additional>, got <{root.tag}>")
     _no_include(path, root)
+    _no_output(path, root)
+    _no_ego_type(path, root)
     for el in root:
         if not isinstance(el.tag, str):
             continue
