@@ -17,7 +17,7 @@ import traceback
 from pathlib import Path
 
 from exrap_drive import interrupts
-from exrap_drive.errors import ExrapError, InputError, OutputError, RecordingError
+from exrap_drive.errors import ExrapError, InputError, OutputError, RecordingError, ServiceError
 
 EXIT_CODES = """exit codes:
   0    done
@@ -138,8 +138,15 @@ def cmd_run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
-    from exrap_drive.experiments.runner import (check_world, fmt, prepare, progress_printer, run_episode,
-                                                summarize, write_json)
+    from exrap_drive.experiments.runner import (
+        check_world,
+        fmt,
+        prepare,
+        progress_printer,
+        run_episode,
+        summarize,
+        write_json,
+    )
     from exrap_drive.experiments.scenario import MAX_SEED, load_scenario, parse_seeds
     from exrap_drive.experiments.schema import MAX_STEPS
     from exrap_drive.reasoners import parse_lm, redact_lm
@@ -167,7 +174,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     rc = prepare(sc, agent, schedule, lm=args.lm, use_cache=not args.no_cache, interpreter=args.lm_interpreter)
     check_world(rc, seeds[0])
     scenario_path = Path(args.scenario)
-    count_only = args.seeds is not None and str(args.seeds).strip().isdigit()
+    count_only = args.seeds is not None and re.fullmatch(r"[0-9]+", str(args.seeds).strip()) is not None
     seeds_tag = (str(len(seeds)) if count_only else _safe(str(args.seeds))[:40]) if args.seeds is not None else None
     if seeds_tag is not None and count_only and len(seeds) == file_seeds:
         seeds_tag = None
@@ -421,7 +428,9 @@ def cmd_network(args: argparse.Namespace) -> int:
         if args.source is not None:
             raise InputError("give a SOURCE or --builtin, not both")
         names = netgen.BUILTIN if args.builtin == "all" else (args.builtin,)
-        out = Path(args.out) if args.out else Path(__file__).resolve().parents[1] / "networks"
+        from exrap_drive.experiments.outdir import check_out_path
+
+        out = check_out_path(args.out, "--out") if args.out else Path(__file__).resolve().parents[1] / "networks"
         for name in names:
             print(f"wrote {netgen.make_builtin(name, out)}")
         return 0
@@ -447,6 +456,8 @@ def cmd_network(args: argparse.Namespace) -> int:
         raise InputError(f"--max-skills must be in 1..1000, got {args.max_skills}")
     if not 2 <= args.buildings <= 64:
         raise InputError(f"--buildings must be in 2..64, got {args.buildings}")
+    if not 0 <= args.seed <= 2**31 - 1:
+        raise InputError(f"--seed must be in 0..{2**31 - 1}, got {args.seed}")
     command = "exrap-drive network " + " ".join(shlex.quote(a) for a in args.argv[1:])
     made = netgen.make_folder(args.source, args.out, args.buildings, args.names, center, args.radius,
                               args.max_skills, args.seed, args.licence, command)
@@ -716,7 +727,7 @@ def main(argv: list[str] | None = None) -> int:
     except (InputError, RecordingError) as exc:
         print(f"exrap-drive: error: {_one_line(exc)}", file=sys.stderr)
         return 2
-    except OutputError as exc:
+    except (OutputError, ServiceError) as exc:
         print(f"exrap-drive: error: {_one_line(exc)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

@@ -35,3 +35,8 @@ class RecordingError(ExrapError):
 
 class OutputError(ExrapError):
     """A file that cannot be written (disk full, permissions). The CLI exits 1 with one line."""
+
+
+class ServiceError(ExrapError, RuntimeError):
+    """A service a run depends on failed or answered what it must not (an LM server). The CLI
+    exits 1 with one line naming the service."""

@@ -27,6 +27,7 @@ def _umask() -> int:
 
 
 _MODE = 0o666 & ~_umask()
+TMP_SUFFIX = ".exrap-tmp"  # marks this tool's temporary files (`--force` removes these, and no other)
 
 
 def failed(path: str | Path, exc: OSError) -> OutputError:
@@ -42,7 +43,7 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     """
     path = Path(path)
     try:
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=TMP_SUFFIX)
     except OSError as exc:
         raise failed(path, exc) from exc
     try:
@@ -60,6 +61,31 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
 
 def atomic_write_text(path: str | Path, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
+
+
+@contextlib.contextmanager
+def atomic_path(path: str | Path, suffix: str = ""):
+    """A fresh temporary path in `path`'s folder for a library that writes a file by name (an
+    image, a film), renamed over `path` when the block ends, removed if it fails: the library
+    never writes through a link at `path`, and a failure leaves no half-written file."""
+    path = Path(path)
+    try:
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=TMP_SUFFIX + suffix)
+        os.close(fd)
+    except OSError as exc:
+        raise failed(path, exc) from exc
+    try:
+        yield Path(tmp)
+        os.chmod(tmp, _MODE)
+        os.replace(tmp, path)
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise failed(path, exc) from exc
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
 
 
 def create_new(path: str | Path) -> BinaryIO:

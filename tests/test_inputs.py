@@ -205,7 +205,7 @@ def test_a_full_disk_is_one_clear_message_and_what_was_written_stays_readable(ho
     assert r.returncode == 1 and "Traceback" not in r.stderr
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and "cannot write" in lines[0] and "seed0.mcap" in lines[0], r.stderr
-    assert not [p for p in out.iterdir() if p.name.endswith(".tmp")]
+    assert not [p for p in out.iterdir() if ".exrap-tmp" in p.name or p.name.endswith(".tmp")]
     log = read_log(out / "exrap-medium-seed0.mcap")
     assert len(log.messages) > 100 and "episode" in log.metadata  # flushed steps are readable
     assert json.loads((out / "summary.json").read_text())["episodes"] == []

@@ -20,7 +20,16 @@ import numpy as np
 from gymnasium import spaces
 
 from exrap_drive.envs.episode import EVAL_SETTING_OFFSET, EpisodeWorld, compile_pool, draw_tasks
+from exrap_drive.envs.limits import MAX_SCALE, MAX_STEPS
 from exrap_drive.envs.schedules import builtin_schedules
+from exrap_drive.errors import InputError
+
+
+def _count(value: Any, name: str, lo: int, hi: int) -> int:
+    """An integer argument in [lo, hi] (no bool, no float): the CLI's checks, in its words."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= int(value) <= hi:
+        raise InputError(f"{name} must be an integer in {lo}..{hi}, got {value!r}")
+    return int(value)
 
 
 class _ExrapEnv(gym.Env):
@@ -29,8 +38,12 @@ class _ExrapEnv(gym.Env):
     def __init__(self, env, instructions, scale: int = 5, steps: int = 150, schedule: str = "medium"):
         self.env = env
         self.pool = compile_pool(tuple(instructions), env.vocab)
-        self.scale, self.steps = scale, steps
-        self.schedule = builtin_schedules()[schedule]
+        self.scale = _count(scale, "scale", 1, min(MAX_SCALE, len(self.pool)))
+        self.steps = _count(steps, "steps", 1, MAX_STEPS)
+        schedules = builtin_schedules()
+        if schedule not in schedules:
+            raise InputError(f"schedule must be one of {', '.join(sorted(schedules))}, got {schedule!r}")
+        self.schedule = schedules[schedule]
         self.skills = tuple(env.skills)
         self.action_space = spaces.Discrete(len(self.skills))
         self.observation_space = spaces.Dict({
@@ -60,6 +73,12 @@ class _ExrapEnv(gym.Env):
         return obs, info
 
     def step(self, action):
+        if isinstance(action, (bool, np.bool_)) or not isinstance(action, (int, np.integer)) \
+                or not self.action_space.contains(int(action)):
+            raise InputError(f"action must be an integer skill index in 0..{len(self.skills) - 1}"
+                             f" ({', '.join(self.skills)}), got {action!r}")
+        if self._world is None:
+            raise InputError("step() before reset(): call reset() first")
         skill = self.skills[int(action)]
         outcome, events = self._world.step(skill)
         obs, info = self._obs()
@@ -91,9 +110,17 @@ class SumoDeliveryEnv(_ExrapEnv):
                  schedule: str = "medium", traffic_period: float = 1.5):
         from pathlib import Path
 
+        from pydantic import ValidationError
+
+        from exrap_drive.envs.limits import TrafficSpec
         from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS, DeliveryEnv
         from exrap_drive.envs.sumo.network import load_network
 
+        try:  # the scenario file's [traffic] checks
+            TrafficSpec(period=traffic_period)
+        except ValidationError as exc:
+            err = exc.errors(include_url=False)[0]
+            raise InputError(f"traffic_period: {err['msg'][0].lower() + err['msg'][1:]}, got {traffic_period!r}") from None
         folder = network or Path(__file__).resolve().parents[2] / "networks" / "grid5x5"
         world = DeliveryEnv(load_network(folder), traffic_period=traffic_period)
         world.check_instructions(DRIVE_INSTRUCTION_SETS["drive"], where="exrap/SumoDelivery-v0")

@@ -1,7 +1,8 @@
 """Output folders: one run at a time, and never over another run's results.
 
 A run takes an exclusive lock on its folder (`.exrap-lock`, flock: released when the process
-ends, however it ends) and records what it is in `.exrap-run.json`: the command, the scenario
+ends, however it ends; the file is removed when the run ends normally) and records what it is
+in `.exrap-run.json`: the command, the scenario
 (its absolute path and a hash of its resolved content) and everything that changes the results
 (agents, schedules, seeds, steps, scales, reasoner). A folder is written into when it is empty,
 when it holds the same run (a rerun gives the same files: episodes are deterministic), or on
@@ -21,14 +22,17 @@ from pathlib import Path
 from typing import Any
 
 from exrap_drive.errors import InputError, OutputError
-from exrap_drive.safeio import atomic_write_text, failed
+from exrap_drive.safeio import TMP_SUFFIX, atomic_write_text, failed
 
 LOCK = ".exrap-lock"
 MANIFEST = ".exrap-run.json"
 OWN = {LOCK, MANIFEST}
-# What `--force` removes: the files runs and sweeps write, nothing else.
+# What `--force` removes: the files runs and sweeps write, nothing else (temporary files by
+# safeio's suffix only: a user's `.draft.tmp` is not ours). In logs/ and films/ only when they
+# are folders of this folder: a link planted at either name is removed itself, never followed.
 OUTPUT_GLOBS = ("*.mcap", "summary.json", "results.csv", "table.md", "report.html", "sr_ps_scale*.png",
-                "exploration.png", "logs/*.mcap", "films/*.gif", ".*.tmp")
+                "exploration.png", f".*{TMP_SUFFIX}*")
+SUBFOLDER_GLOBS = {"logs": ("*.mcap", f".*{TMP_SUFFIX}*"), "films": ("*.gif", f".*{TMP_SUFFIX}*")}
 SYSTEM_ROOTS = ("/proc", "/sys", "/dev")
 
 
@@ -81,6 +85,9 @@ class OutputFolder:
 
     def __init__(self, path: Path, identity: dict[str, Any], flag: str = "--out", resume: bool = False,
                  force: bool = False, resumable: tuple[str, ...] = (), same_run_ok: bool = True):
+        if resume and force:
+            raise InputError("--resume and --force exclude each other: --resume keeps what the folder holds,"
+                             " --force removes it")
         self.path = Path(path)
         self.identity = identity
         self.flag, self.resume, self.force = flag, resume, force
@@ -97,29 +104,57 @@ class OutputFolder:
         self.close()
 
     def open(self) -> None:
+        """Check, lock, check again, record. A folder that is refused is left exactly as it was
+        (checked before anything is written, its lock file included), and a folder made here
+        for a refused run is removed again."""
         check_out_path(self.path, self.flag)
         if self.path.is_symlink() and not self.path.is_dir():
             raise InputError(f"{self.flag} {self.path} is a link to nothing")
+        existed = self.path.exists()
+        if existed:
+            self._not_in_use()
+            self._check(dry=True)
         try:
             self.path.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise InputError(f"{self.flag} {self.path}: cannot create the folder: {exc.strerror or exc}") from exc
-        self._lock()
         try:
+            self._lock()
             self._check()
             atomic_write_text(self.path / MANIFEST, json.dumps(self.identity, indent=2, sort_keys=True) + "\n")
         except BaseException:
             self.close()
+            if not existed:
+                with contextlib.suppress(OSError):
+                    self.path.rmdir()  # only when still empty
             raise
 
     def close(self) -> None:
+        """Release the lock and remove its file (a finished run leaves only its record)."""
         if self._fd is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(self.path / LOCK)  # while still held: no other run can be inside
             with contextlib.suppress(OSError):
                 fcntl.flock(self._fd, fcntl.LOCK_UN)
                 os.close(self._fd)
             self._fd = None
 
     # -- parts -----------------------------------------------------------------------------
+    def _not_in_use(self) -> None:
+        """Refuse a folder another run holds, writing nothing (its lock file opened read-only)."""
+        try:
+            fd = os.open(self.path / LOCK, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_CLOEXEC", 0))
+        except OSError:
+            return  # no lock file (or not one to read): nobody holds the folder
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as exc:
+            if exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
+                raise InputError(f"{self.flag} {self.path} is in use by another run (process {_lock_holder(fd)});"
+                                 " wait for it to end or choose another folder") from None
+        finally:
+            os.close(fd)
+
     def _lock(self) -> None:
         lock = self.path / LOCK
         try:
@@ -150,7 +185,9 @@ class OutputFolder:
     def contents(self) -> list[str]:
         return sorted(p.name for p in self.path.iterdir() if p.name not in OWN)
 
-    def _check(self) -> None:
+    def _check(self, dry: bool = False) -> None:
+        """Refuse what the folder may not take; with --force, clear it (not when `dry`: the
+        look before anything is written)."""
         rest = self.contents()
         self.previous = None
         manifest = self.path / MANIFEST
@@ -162,7 +199,8 @@ class OutputFolder:
         if not rest:
             return
         if self.force:
-            self.clear()
+            if not dry:
+                self.clear()
             return
         prev = self.previous if isinstance(self.previous, dict) else None
         if prev is None:
@@ -183,20 +221,29 @@ class OutputFolder:
                          f" or choose another {self.flag}")
 
     def clear(self) -> None:
-        """Remove what runs write (links themselves, never their targets)."""
+        """Remove what runs write (links themselves, never their targets; nothing inside a
+        linked subfolder)."""
+
+        def remove(p: Path) -> None:
+            if p.is_symlink() or p.is_file():
+                try:
+                    p.unlink()
+                except OSError as exc:
+                    raise OutputError(f"--force: cannot remove {p}: {exc.strerror or exc}") from exc
+
         for pattern in OUTPUT_GLOBS:
             for p in self.path.glob(pattern):
-                if p.is_symlink() or p.is_file():
-                    try:
-                        p.unlink()
-                    except OSError as exc:
-                        raise OutputError(f"--force: cannot remove {p}: {exc.strerror or exc}") from exc
-        logs = self.path / "logs"
-        if logs.is_symlink():
-            logs.unlink()
-        elif logs.is_dir():
-            with contextlib.suppress(OSError):
-                logs.rmdir()  # only when empty
+                remove(p)
+        for sub, patterns in SUBFOLDER_GLOBS.items():
+            d = self.path / sub
+            if d.is_symlink():
+                remove(d)
+            elif d.is_dir():
+                for pattern in patterns:
+                    for p in d.glob(pattern):
+                        remove(p)
+                with contextlib.suppress(OSError):
+                    d.rmdir()  # only when empty
 
 
 def _short(v: Any) -> str:

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from exrap_drive.errors import InputError
+from exrap_drive.safeio import atomic_write_text, failed, real_folder
 
 GIF_SIZE = (320, 320)
 GIF_FPS = 3.0
@@ -104,8 +105,20 @@ def _rel(path: str, out: Path) -> str:
     p = Path(path)
     try:
         return p.resolve().relative_to(out.resolve()).as_posix()
-    except ValueError:
+    except (ValueError, OSError, RuntimeError):
         return p.as_posix()
+
+
+def _link(path: str, out: Path, text: str | None = None) -> str:
+    """A link to a file inside the folder, by a relative path; anything else (another place, a
+    `javascript:` or `http:` address planted in a shared results.csv) is shown as text only."""
+    import urllib.parse
+
+    rel = _rel(path, out)
+    label = _e(text if text is not None else rel)
+    inside = (not rel.startswith(("/", "../")) and rel != ".." and not urllib.parse.urlsplit(rel).scheme
+              and ":" not in rel.split("/")[0] and (out / rel).resolve().is_relative_to(out.resolve()))
+    return f"<a href='{_e(urllib.parse.quote(rel))}'>{label}</a>" if inside else label
 
 
 def film_episodes(summary: dict, rows: list[dict]) -> list[dict]:
@@ -121,6 +134,18 @@ def film_episodes(summary: dict, rows: list[dict]) -> list[dict]:
     return out
 
 
+def films_folder(out: Path) -> Path:
+    """out/films as a folder of this folder: a link planted at that name is removed (the link,
+    never its target), so no film is written through it."""
+    d = out / "films"
+    if d.is_symlink():
+        try:
+            d.unlink()
+        except OSError as exc:
+            raise failed(d, exc) from exc
+    return real_folder(d)
+
+
 def render_films(out: Path, summary: dict, rows: list[dict], quiet: bool = True) -> list[tuple[dict, Path]]:
     """Small GIFs (first GIF_MAX_FRAMES steps) into out/films/; returns (row, gif) pairs."""
     from exrap_drive.recording.render import render_log
@@ -132,7 +157,7 @@ def render_films(out: Path, summary: dict, rows: list[dict], quiet: bool = True)
             mcap = out / mcap
         if not mcap.is_file():
             continue
-        gif = out / "films" / f"{Path(r['mcap']).stem}.gif"
+        gif = films_folder(out) / f"{Path(r['mcap']).stem}.gif"
         try:
             render_log(mcap, gif, GIF_FPS, GIF_SIZE, "auto", max_frames=GIF_MAX_FRAMES)
         except Exception as exc:  # noqa: BLE001 (a film that cannot be drawn must not lose the report)
@@ -222,7 +247,7 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
             mcap = _rel(r["mcap"], out)
             parts.append(f"<figure><img alt='{_e(r['agent'])}' src='{_data_uri(gif, 'image/gif')}'>"
                          f"<figcaption><b>{_e(r['agent'])}</b>, {_e(r['schedule'])}, seed {_e(r['seed'])}: "
-                         f"SR {_pct(r.get('sr'))}; <a href='{_e(mcap)}'>{_e(Path(mcap).name)}</a></figcaption></figure>")
+                         f"SR {_pct(r.get('sr'))}; {_link(r['mcap'], out, Path(mcap).name)}</figcaption></figure>")
         parts.append("</div>")
     else:
         why = ("none could be drawn" if gifs_wanted else
@@ -240,8 +265,7 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
                                          int(r["seed"]))):
         link = ""
         if r.get("mcap"):
-            rel = _rel(r["mcap"], out)
-            link = f"<a href='{_e(rel)}'>{_e(rel)}</a>"
+            link = _link(r["mcap"], out)
         status = _e(r["status"]) + (f": {_e(r.get('error', ''))}" if r["status"] != "ok" else "")
         parts.append(f"<tr><td>{_e(r['agent'])}</td><td>{_e(r['schedule'])}</td><td class='num'>{_e(r['scale'])}</td>"
                      f"<td class='num'>{_e(r['seed'])}</td><td class='num'>{_pct(r.get('sr'))}</td>"
@@ -273,9 +297,7 @@ def write_report(out: Path, summary: dict, rows: list[dict], gifs: bool = True, 
     films = render_films(out, summary, rows) if gifs else []
     summary = {**summary, "_n_ok": sum(r["status"] == "ok" for r in rows)}
     path = out / "report.html"
-    tmp = path.with_suffix(".html.tmp")
-    tmp.write_text(build_html(out, summary, rows, films, gifs), encoding="utf-8")
-    tmp.replace(path)
+    atomic_write_text(path, build_html(out, summary, rows, films, gifs))  # never through a link
     if not quiet:
         print(f"report: {path}", file=sys.stderr)
     return path
@@ -289,17 +311,22 @@ def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
     out = Path(folder)
     if not (out / "results.csv").is_file() or not (out / "summary.json").is_file():
         raise InputError(f"{out} is not a compare folder: it needs results.csv and summary.json")
+    from exrap_drive.experiments.schema import SchemaError, check_summary_file
+
+    if (out / "summary.json").stat().st_size > 64 << 20:
+        raise InputError(f"{out / 'summary.json'}: larger than a summary grows (64 MiB)")
     try:
-        old = json.loads((out / "summary.json").read_text())
-    except ValueError as exc:
-        raise InputError(f"{out / 'summary.json'}: not JSON: {exc}") from exc
+        old = json.loads((out / "summary.json").read_text(encoding="utf-8"))
+    except (ValueError, RecursionError) as exc:
+        raise InputError(f"{out / 'summary.json'}: not JSON: {str(exc)[:120]}") from None
+    try:
+        check_summary_file(old, str(out / "summary.json"))
+    except SchemaError as exc:
+        raise InputError(str(exc)) from None
     rows = read_results(out / "results.csv")
     for r in rows:  # a folder moved or unpacked elsewhere: its logs are in logs/
         if r.get("mcap") and not Path(r["mcap"]).is_file() and (out / "logs" / Path(r["mcap"]).name).is_file():
             r["mcap"] = str(out / "logs" / Path(r["mcap"]).name)
-    for key in ("agents", "schedules", "scales"):
-        if key not in old:
-            raise InputError(f"{out / 'summary.json'}: no {key!r}; was it written by exrap-drive compare?")
     summary = {**old, **summarize(rows, old["agents"], old["schedules"], [int(s) for s in old["scales"]])}
     if "schedule_specs" not in summary or "scenario_info" not in summary:
         try:
@@ -316,7 +343,7 @@ def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
         plots(summary, rows, out, summary.get("scenario", ""))
     except Exception as exc:  # noqa: BLE001 (keep the PNGs already there)
         print(f"report: plots kept as they were ({type(exc).__name__}: {exc})", file=sys.stderr)
-    (out / "table.md").write_text("\n\n".join(render_table(summary, sc) for sc in summary["scales"]) + "\n")
+    atomic_write_text(out / "table.md", "\n\n".join(render_table(summary, sc) for sc in summary["scales"]) + "\n")
     return write_report(out, summary, rows, gifs=gifs, quiet=quiet)
 
 

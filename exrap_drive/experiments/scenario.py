@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
+import re
 import tomllib
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 from exrap_drive.core.config import ExrapConfig
+from exrap_drive.envs.schedules import Schedule, builtin_schedules
 from exrap_drive.errors import InputError, ScenarioError
 from exrap_drive.experiments import schema
-from exrap_drive.envs.schedules import Schedule, builtin_schedules
 
 ENVS = ("home", "drive")
 PROFILES = ("virtualhome", "alfred")
@@ -87,6 +88,11 @@ def scenario_from_mapping(data: dict[str, Any], path: Path | None = None) -> Sce
         raise ScenarioError(f"{where}: {exc}") from None
     env = spec.env
     given = spec.model_fields_set
+    if env == "home":  # a key the chosen world does not read is a mistake, as an unknown key is
+        for key in ("network", "traffic"):
+            if key in given:
+                raise ScenarioError(f"{where}: field {key!r} is for drive scenarios (env = \"drive\"); this one is"
+                                    " env = \"home\"")
     kw: dict[str, Any] = {"path": path, "env": env}
     for key in ("profile", "scale", "steps", "seeds", "agent", "schedule", "retriever", "name"):
         if key in given:
@@ -150,6 +156,7 @@ def _builtin_instructions(name: str, env: str, where: str) -> tuple[str, ...]:
 
 
 MAX_SEED = schema.MAX_SEED  # the setting, 1000 + seed, is SUMO's --seed: a signed 32-bit integer
+_DIGITS = re.compile(r"[0-9]{1,12}")  # ASCII digits only: str.isdigit() takes "²", which int() refuses
 
 
 def parse_seeds(text: str | int, where: str = "--seeds") -> list[int]:
@@ -160,7 +167,7 @@ def parse_seeds(text: str | int, where: str = "--seeds") -> list[int]:
     if not isinstance(text, str) or not text.strip():
         raise InputError(f"{where}: give a count (20), a range (20-39) or a list (3,5,8), got {text!r}")
     parts = [x.strip() for x in text.split(",")]
-    if len(parts) == 1 and parts[0].isdigit():
+    if len(parts) == 1 and _DIGITS.fullmatch(parts[0]):
         n = int(parts[0])
         if not 1 <= n <= 10_000:
             raise InputError(f"{where}: a count of seeds must be in 1..10000, got {n}")
@@ -168,7 +175,7 @@ def parse_seeds(text: str | int, where: str = "--seeds") -> list[int]:
     seeds: list[int] = []
     for part in parts:
         lo, sep, hi = part.partition("-")
-        if not lo.isdigit() or (sep and not hi.isdigit()):
+        if not _DIGITS.fullmatch(lo) or (sep and not _DIGITS.fullmatch(hi)):
             raise InputError(f"{where}: {part!r} is not a seed or a range A-B of non-negative integers"
                              f" (in {text!r})")
         a, b = int(lo), int(hi) if sep else int(lo)

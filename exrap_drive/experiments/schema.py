@@ -16,19 +16,30 @@ import math
 from functools import cache
 from typing import Annotated, Any, Literal, get_type_hints
 
-from pydantic import (BaseModel, ConfigDict, Field, StringConstraints, ValidationError, create_model,
-                      field_validator, model_validator)
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    StringConstraints,
+    ValidationError,
+    create_model,
+    field_validator,
+    model_validator,
+)
 
 from exrap_drive.core.config import ExrapConfig
+from exrap_drive.envs.limits import (  # noqa: F401 (re-exported)
+    MAX_HORIZON_S,
+    MAX_SCALE,
+    MAX_SEED,
+    MAX_SEEDS,
+    MAX_STEPS,
+    MAX_TRAFFIC_PERIOD_S,
+    MAX_VEHICLES,
+    MIN_TRAFFIC_PERIOD_S,
+    TrafficSpec,
+)
 
-MAX_STEPS = 100_000  # skill steps per episode
-MAX_SEEDS = 10_000  # episodes per run (seeds 0..N-1)
-MAX_SEED = 1_000_000_000  # a seed's value (the setting is 1000 + seed, a 32-bit SUMO seed)
-MAX_SCALE = 50  # active instructions per episode
-MIN_TRAFFIC_PERIOD_S = 0.5  # randomTrips -p: at most 2 background vehicles a second
-MAX_TRAFFIC_PERIOD_S = 3600.0
-MAX_HORIZON_S = 86_400  # a day of background traffic
-MAX_VEHICLES = 50_000  # horizon_s / period: vehicles randomTrips would generate
 NAME_PATTERN = r"^[A-Za-z0-9_.-]+$"  # names that become parts of file names
 
 Name = Annotated[str, StringConstraints(pattern=NAME_PATTERN, min_length=1, max_length=64)]
@@ -46,36 +57,6 @@ class ScheduleSpec(BaseModel):
     def _one(self) -> ScheduleSpec:
         if (self.period is None) == (self.rate is None):
             raise ValueError("give exactly one of 'period' or 'rate'")
-        return self
-
-
-PathText = Annotated[str, StringConstraints(min_length=1, max_length=4096)]
-
-
-class TrafficSpec(BaseModel):
-    """`[traffic]` (drive): randomTrips' period and how much traffic to generate, or the
-    scenario's own route and additional files (signal programs, vehicle types) with what a
-    seed varies in them; the warm-up before the ego departs; sumo-gui."""
-
-    model_config = STRICT
-    period: Annotated[float, Field(ge=MIN_TRAFFIC_PERIOD_S, le=MAX_TRAFFIC_PERIOD_S)] = 1.5
-    horizon_s: Annotated[int, Field(ge=1, le=MAX_HORIZON_S)] = 7200
-    gui: bool = False
-    routes: Annotated[list[PathText], Field(min_length=1, max_length=50)] | None = None
-    additional: Annotated[list[PathText], Field(max_length=50)] = []
-    depart_jitter_s: Annotated[float, Field(ge=0.0, le=MAX_HORIZON_S)] = 0.0
-    demand_scale: Annotated[float, Field(gt=0.0, le=10.0)] = 1.0
-    warmup_s: Annotated[int, Field(ge=0, le=MAX_HORIZON_S)] = 60
-
-    @model_validator(mode="after")
-    def _vehicles(self) -> TrafficSpec:
-        if self.routes is None and ({"depart_jitter_s", "demand_scale"} & self.model_fields_set):
-            raise ValueError("depart_jitter_s and demand_scale vary the scenario's own demand: give 'routes'")
-        if self.routes is not None and ({"period", "horizon_s"} & self.model_fields_set):
-            raise ValueError("give either randomTrips' 'period' and 'horizon_s', or the scenario's own 'routes'")
-        if self.horizon_s / self.period > MAX_VEHICLES:
-            raise ValueError(f"horizon_s / period would generate {self.horizon_s / self.period:.0f} vehicles;"
-                             f" at most {MAX_VEHICLES}")
         return self
 
 
@@ -192,3 +173,33 @@ def validate(data: dict[str, Any]) -> tuple[ScenarioSpec, dict[str, Any]]:
     except ValidationError as exc:
         raise SchemaError(describe(exc, ("agent_config",))) from None
     return spec, cfg.model_dump(exclude_unset=True)
+
+
+class SummaryFile(BaseModel):
+    """What `report DIR` reads of a compare folder's summary.json (a file that may come from
+    anyone: folders are shared): the fields it uses, typed and bounded, so a hostile file is a
+    one-line error, never a crash or a billion-element list. Other fields pass through."""
+
+    model_config = ConfigDict(strict=True, extra="allow", allow_inf_nan=False)
+    agents: Annotated[list[Annotated[str, StringConstraints(min_length=1, max_length=200)]],
+                      Field(min_length=1, max_length=500)]
+    schedules: Annotated[list[Name], Field(min_length=1, max_length=100)]
+    scales: Annotated[list[Annotated[int, Field(ge=1, le=MAX_SCALE)]], Field(min_length=1, max_length=MAX_SCALE)]
+    seeds: Annotated[int, Field(ge=0, le=MAX_SEEDS)] | Annotated[
+        list[Annotated[int, Field(ge=0, le=MAX_SEED)]], Field(max_length=MAX_SEEDS)] | None = None
+    scenario: Annotated[str, StringConstraints(max_length=4096)] | None = None
+
+
+def check_summary_file(data: Any, where: str) -> dict[str, Any]:
+    """summary.json as read by `report`: SchemaError (one line naming the file and field)."""
+    if not isinstance(data, dict):
+        kind = {type(None): "null", str: "a string", list: "a list", bool: "a boolean"}.get(type(data), "a number")
+        raise SchemaError(f"{where}: must be a JSON object (a compare folder's summary), got {kind}")
+    try:
+        SummaryFile.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors(include_url=False)[0]
+        parts = list(err.get("loc", ()))  # pydantic puts union branch names in the path: leave them out
+        loc = ".".join(str(x) for i, x in enumerate(parts) if i == 0 or isinstance(x, int))
+        raise SchemaError(f"{where}: field {loc!r}: {err['msg'][0].lower() + err['msg'][1:]}") from None
+    return data

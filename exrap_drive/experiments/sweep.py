@@ -12,6 +12,7 @@ import contextlib
 import csv
 import io
 import json
+import math
 import os
 import re
 import signal
@@ -180,6 +181,12 @@ def log_name(job: Job) -> str:
 
 
 _STATUSES = ("ok", "failed", "interrupted")
+_INT = re.compile(r"[0-9]{1,10}")
+MAX_ROWS = 200_000  # far more than a sweep writes (15 agents x 3 schedules x 3 scales x 1,000 seeds)
+MAX_RESULTS_BYTES = 256 << 20
+# Columns read as numbers, and the values a sweep can write into them.
+NUMERIC_COLUMNS = {"sr": (0.0, 1.0), "ps": (0.0, 1e9), "ps_censored": (0.0, 1e9), "ps_sim_s": (0.0, 1e12),
+                   "instances": (0.0, 1e9), "completed": (0.0, 1e9)}
 
 
 def read_results(path: Path) -> list[dict]:
@@ -188,6 +195,9 @@ def read_results(path: Path) -> list[dict]:
         if path.is_symlink() or path.exists():
             raise InputError(f"{path} is not a regular file")
         return []
+    if path.stat().st_size > MAX_RESULTS_BYTES:
+        raise InputError(f"{path}: {path.stat().st_size >> 20} MiB, larger than a results table grows"
+                         f" ({MAX_RESULTS_BYTES >> 20} MiB); move it away or use --force")
     try:
         with open(path, newline="", encoding="utf-8") as fh:
             reader = csv.DictReader(fh)
@@ -197,18 +207,32 @@ def read_results(path: Path) -> list[dict]:
         raise InputError(f"{path}: not a results table (not UTF-8 text); move it away or use --force") from None
     except (csv.Error, OSError) as exc:
         raise InputError(f"{path}: unreadable results table: {exc}; move it away or use --force") from None
-    need = {"agent", "schedule", "scale", "seed", "status"}
+    need = {"agent", "schedule", "scale", "seed", "status"} | set(NUMERIC_COLUMNS)
     if rows and not need <= set(header):
         raise InputError(f"{path}: not a results table of exrap-drive (columns {sorted(need - set(header))}"
                          " missing); move it away or use --force")
+    if len(rows) > MAX_ROWS:
+        raise InputError(f"{path}: {len(rows)} rows, more than a sweep writes ({MAX_ROWS}); move it away or use --force")
     for i, r in enumerate(rows, start=2):
         try:
-            int(r["scale"]), int(r["seed"])
+            if not (_INT.fullmatch(r["scale"] or "") and _INT.fullmatch(r["seed"] or "")):
+                raise ValueError
             if r["status"] not in _STATUSES or not r["agent"] or not r["schedule"]:
                 raise ValueError
         except (TypeError, ValueError):
             raise InputError(f"{path}: line {i} is not a valid row (agent, schedule, integer scale and seed,"
                              f" status one of {', '.join(_STATUSES)}); move it away or use --force") from None
+        for col, (lo, hi) in NUMERIC_COLUMNS.items():
+            v = r.get(col)
+            if v in (None, "", "None"):
+                continue
+            try:
+                x = float(v)
+            except ValueError:
+                x = math.nan
+            if not (math.isfinite(x) and lo <= x <= hi):
+                raise InputError(f"{path}: line {i}, column {col!r}: {v[:40]!r} is not a number in [{lo:g}, {hi:g}];"
+                                 " move the file away or use --force")
     return rows
 
 

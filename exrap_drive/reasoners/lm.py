@@ -171,6 +171,8 @@ class LMReasoner:
         params = {"max_new_tokens": self.max_new_tokens}
         (text,) = self._cached("generate", [prompt], params,
                                lambda ps: [self.backend.generate(p, self.max_new_tokens) for p in ps])
+        if not isinstance(text, str):  # a server that answers a number or a list where text belongs
+            raise GroundingError(instruction, "language-model interpreter", f"the answer is not text: {text!r:.80}")
         m = re.search(r"\{.*\}", text, re.S)
         if not m:
             raise GroundingError(instruction, "language-model interpreter", f"no JSON in the answer {text[:80]!r}")

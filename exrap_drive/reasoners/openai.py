@@ -4,17 +4,42 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
 import time
 import urllib.error
+import urllib.parse
 import urllib.request
 from collections.abc import Sequence
 
-from exrap_drive.errors import InputError
+from exrap_drive.errors import InputError, ServiceError
 from exrap_drive.reasoners.lm import normalise
 
 
-class ServerError(RuntimeError):
+def _origin(url: str) -> tuple[str, str, int | None]:
+    p = urllib.parse.urlsplit(url)
+    port = p.port or {"http": 80, "https": 443}.get(p.scheme)
+    return p.scheme.lower(), (p.hostname or "").lower(), port
+
+
+class _SameOriginRedirects(urllib.request.HTTPRedirectHandler):
+    """urllib's redirect handler copies every header, the bearer token included, to wherever a
+    redirect points: here credentials follow a redirect only within the same scheme, host and
+    port."""
+
+    def redirect_request(self, req, fp, code, msg, headers, newurl):
+        new = super().redirect_request(req, fp, code, msg, headers, newurl)
+        if new is not None and _origin(newurl) != _origin(req.full_url):
+            for name in list(new.headers):
+                if name.lower() in ("authorization", "cookie", "proxy-authorization"):
+                    new.remove_header(name)
+        return new
+
+
+_OPENER = urllib.request.build_opener(_SameOriginRedirects)
+
+
+class ServerError(ServiceError):
     pass
 
 
@@ -46,10 +71,13 @@ class OpenAIBackend:
         self.endpoint = path + (f"?{p.query}" if p.query else "")
         self.shown = redact_url(path)  # what messages say
         if timeout_s is None:
+            given = os.environ.get("EXRAP_DRIVE_LM_TIMEOUT_S", "30")
             try:
-                timeout_s = float(os.environ.get("EXRAP_DRIVE_LM_TIMEOUT_S", "30"))
+                timeout_s = float(given)
             except ValueError:
-                timeout_s = 30.0
+                timeout_s = math.nan
+            if not (math.isfinite(timeout_s) and 0 < timeout_s <= 86_400):
+                raise InputError(f"EXRAP_DRIVE_LM_TIMEOUT_S must be a number of seconds in (0, 86400], got {given!r}")
         self.timeout_s, self.retries, self.backoff_s = max(timeout_s, 0.1), retries, backoff_s
         self.api_key = api_key or os.environ.get("OPENAI_API_KEY") or (
             unquote(p.password or p.username or "") or None)
@@ -70,7 +98,7 @@ class OpenAIBackend:
             tries += 1
             try:
                 req = urllib.request.Request(self.endpoint, data=data, headers=headers, method="POST")
-                with urllib.request.urlopen(req, timeout=left) as resp:
+                with _OPENER.open(req, timeout=left) as resp:
                     body = resp.read()
             except urllib.error.HTTPError as exc:
                 if exc.code not in (429, 500, 502, 503, 504):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import json
 import math
+import re
 import sys
 from collections import Counter
 from pathlib import Path
@@ -84,7 +85,7 @@ def info(path: str | Path, out=sys.stdout) -> int:
         start, end, complete = st.message_start_time, st.message_end_time, True
         evs = [m.json() for m in _messages(path, {topics.TASK_EVENTS}, None, None)]
         done = meta.get("outcome", {}).get("steps_done")
-        done = int(done) if done is not None and str(done).isdigit() else None
+        done = int(done) if done is not None and re.fullmatch(r"[0-9]{1,12}", str(done)) else None
     else:
         log = read_log(path)
         meta, complete = log.metadata, log.complete and not log.damaged

@@ -554,15 +554,24 @@ def _home_layout(steps: _Steps) -> dict:
 
 
 def write_animation(frames: list[np.ndarray], out: Path, fps: float) -> None:
+    """Through a temporary file renamed over `out` (never through a link at that name; nothing
+    half-written on a full disk); the folder is made if missing."""
     import imageio.v2 as imageio
 
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if out.suffix.lower() == ".gif":
-        imageio.mimsave(out, frames, duration=1000.0 / fps, loop=0)
-    else:
-        with imageio.get_writer(out, fps=fps, codec="libx264", quality=7, macro_block_size=16) as w:
-            for f in frames:
-                w.append_data(f)
+    from exrap_drive.safeio import atomic_path, failed
+
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise failed(out, exc) from exc
+    with atomic_path(out, out.suffix.lower()) as tmp:
+        if out.suffix.lower() == ".gif":
+            imageio.mimsave(tmp, frames, format="GIF", duration=1000.0 / fps, loop=0)
+        else:
+            with imageio.get_writer(tmp, format="FFMPEG", fps=fps, codec="libx264", quality=7,
+                                    macro_block_size=16) as w:
+                for f in frames:
+                    w.append_data(f)
 
 
 def png_bytes(frame: np.ndarray) -> bytes:
