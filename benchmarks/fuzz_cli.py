@@ -4,8 +4,11 @@
 
 Every input runs `exrap-drive` in its own process, in a sandbox folder, with a time limit.
 Kinds: mutated scenarios, mutated network files, bad flags, damaged logs (flipped bits,
-truncations), and faults (SIGINT / SIGTERM / SIGKILL at random moments, two runs into one
-folder, planted links, a full disk, a corrupt LM cache, a silent or non-JSON LM server).
+truncations), faults (SIGINT / SIGTERM / SIGKILL at random moments, two runs into one
+folder, planted links, a full disk, a corrupt LM cache, a silent or non-JSON LM server), the
+network command on damaged and hostile sources (`netcmd`), and shared folders (`shared`):
+links planted in compare and run folders under report and --force, hostile values in
+results.csv and summary.json, FIFOs as inputs, odd digits, LM timeouts, exclusive flags.
 Each outcome is judged: a traceback (or an "internal error" line), an exit code other than
 the ones that input may give, a hang (the time limit), a file written outside the output
 folder. Prints the figures in the form of issue 12.
@@ -458,7 +461,184 @@ def _server(mode):
     return srv, f"http://127.0.0.1:{srv.server_address[1]}"
 
 
-KINDS = {"scenario": k_scenario, "network": k_network, "flags": k_flags, "logs": k_log, "fault": k_fault}
+# -- the network command (issue 18) -------------------------------------------------------------
+def _flip(data: bytes, rng) -> bytes:
+    b = bytearray(data)
+    for _ in range(rng.randint(1, 8)):
+        b[rng.randrange(len(b))] = rng.randrange(256)
+    return bytes(b)
+
+
+def _netcmd_source(rng, d: Path) -> Path:
+    """A source for `exrap-drive network`: valid, damaged, or hostile."""
+    from tests.envs.osm_town import write_town
+
+    grid = (GRID4_NET).read_bytes()
+    pick = rng.randrange(9)
+    if pick == 0:
+        return _w(d / "g.net.xml", grid)
+    if pick == 1:
+        return _w(d / "t.net.xml", grid[: rng.randrange(len(grid))])
+    if pick == 2:
+        return _w(d / "f.net.xml", _flip(grid, rng))
+    if pick == 3:
+        osm = write_town(d / "town.osm", rng.randrange(50))
+        if rng.random() < 0.4:
+            osm.write_bytes(_flip(osm.read_bytes(), rng))
+        return osm
+    if pick == 4:
+        return _w(d / "r.net.xml", b"<routes/>")
+    if pick == 5:
+        return _w(d / "z.net.xml.gz", b"not gzip")
+    # a .sumocfg: its net-file may be missing, a folder, elsewhere; its files may write or include
+    _w(d / "city.net.xml", grid)
+    route = rng.choice(['<routes><vehicle id="v" depart="0"><route edges="A0A1 A1A2"/></vehicle></routes>',
+                        '<routes><edgeData id="x" file="../../elsewhere/victim.xml"/></routes>',
+                        '<routes><vType id="t"><param key="has.ssm.device" value="true"/></vType></routes>',
+                        '<routes><include href="/etc/passwd"/></routes>', "garbage"])
+    add = rng.choice(['<additional><vType id="slow" maxSpeed="5"/></additional>',
+                      '<additional><e1Detector id="d" lane="A0A1_0" pos="5" period="60" '
+                      'file="../../elsewhere/victim.xml"/></additional>',
+                      '<additional><vType id="DEFAULT_VEHTYPE" vClass="bus"/></additional>'])
+    _w(d / "r.rou.xml", route.encode())
+    _w(d / "a.add.xml", add.encode())
+    net = rng.choice(["city.net.xml", "missing.net.xml", "../elsewhere", "city.net.xml,city.net.xml", ""])
+    return _w(d / "run.sumocfg", (f'<configuration><input><net-file value="{net}"/><route-files value="r.rou.xml"/>'
+                                  '<additional-files value="a.add.xml,gone.add.xml"/></input></configuration>').encode())
+
+
+def _w(p: Path, data: bytes) -> Path:
+    p.parent.mkdir(parents=True, exist_ok=True)
+    p.write_bytes(data)
+    return p
+
+
+def k_netcmd(rng, sandbox):
+    src = _netcmd_source(rng, sandbox / "in")
+    out = sandbox / "a" / "b" / "made"
+    args = ["network", str(src), "--out", str(out)]
+    for flag, values in (("--buildings", ["2", "3", "5", "64", "0", "-3", "1.5", "x"]),
+                         ("--names", ["colours", "osm", "red,blue", "Red,blue", "a,a", "the,goods", ""]),
+                         ("--max-skills", ["1", "4", "10", "0", "nan"]), ("--seed", ["0", "7", "-1", "x"]),
+                         ("--licence", ["MIT", str(sandbox / "in"), "/dev/null"])):
+        if rng.random() < 0.3:
+            args += [flag, rng.choice(values)]
+    if rng.random() < 0.15:
+        args += ["--center", rng.choice(["100,100", "nan,1", "a,b", "1"]), "--radius", rng.choice(["500", "-1", "inf"])]
+    o = judge("netcmd", " ".join(args[1:])[:300], sandbox, out, args, (0, 2))
+    left = list((sandbox / "a").rglob("*")) if (sandbox / "a").exists() else []
+    if o.rc == 2 and left:
+        o.extra = f"refused, yet {len(left)} thing(s) were left where --out was"
+    return o
+
+
+# -- shared folders, hostile files and planted links (issue 20) -------------------------------------
+def _compare_folder(sandbox: Path) -> Path:
+    """A small finished compare folder, made once (copied into each sandbox)."""
+    if "cmp" not in _LOG:
+        d = Path(tempfile.mkdtemp(prefix="fuzz-cmp-"))
+        sc = d / "s.toml"
+        sc.write_text(HOME)
+        subprocess.run([sys.executable, "-m", "exrap_drive.cli", "compare", str(sc), "--agents", "exrap,random",
+                        "--schedules", "high", "--seeds", "1", "--no-gifs", "--quiet", "--out", str(d / "c")],
+                       cwd=ROOT, check=True, capture_output=True)
+        _LOG["cmp"] = d / "c"
+    dst = sandbox / "c"
+    shutil.copytree(_LOG["cmp"], dst, symlinks=True, ignore=shutil.ignore_patterns(".exrap-lock"))
+    return dst
+
+
+def k_shared(rng, sandbox):
+    victim = sandbox / "in" / "elsewhere" / "precious.txt"  # planted on purpose: must stay as it is
+    victim.parent.mkdir(parents=True, exist_ok=True)
+    pick = rng.randrange(6)
+    if pick in (0, 1):  # planted links in a compare folder, then report or compare --resume
+        c = _compare_folder(sandbox)
+        name = rng.choice(["table.md", "report.html", "films", "summary.json", "logs", ".report.html.x.exrap-tmp"])
+        target = victim if name not in ("films", "logs") else victim.parent
+        if not target.exists():
+            target.write_text("precious")
+        p = c / name
+        if p.is_dir() and not p.is_symlink():
+            shutil.rmtree(p)
+        else:
+            p.unlink(missing_ok=True)
+        p.symlink_to(target)
+        args = ["report", str(c)] + (["--no-gifs"] if rng.random() < 0.5 else [])
+        o = judge("shared", f"report with {name} linked out", sandbox, c, args, (0, 1, 2), out_made=True)
+        if victim.exists() and victim.read_text() != "precious":
+            o.extra = f"wrote through the planted {name}"
+        return o
+    if pick == 2:  # hostile values in results.csv or summary.json
+        import csv
+
+        c = _compare_folder(sandbox)
+        if rng.random() < 0.5:
+            rows = list(csv.DictReader(open(c / "results.csv")))
+            col = rng.choice(["sr", "ps", "mcap", "seed", "scale", "status", "agent"])
+            rows[0][col] = rng.choice(["abc", "nan", "-1", "1e308", "javascript:alert(1)//x.mcap", "²", "", "../../x"])
+            with open(c / "results.csv", "w", newline="") as fh:
+                wr = csv.DictWriter(fh, fieldnames=list(rows[0]))
+                wr.writeheader()
+                wr.writerows(rows)
+            what = f"results.csv {col}={rows[0][col]!r}"
+        else:
+            import json as _json
+
+            data = _json.loads((c / "summary.json").read_text())
+            key = rng.choice(["agents", "schedules", "scales", "seeds", "scenario"])
+            data[key] = rng.choice([None, "x", 5, 1_000_000_000, ["x"], [10**9], [], {"a": 1}])
+            (c / "summary.json").write_text(_json.dumps(data))
+            what = f"summary.json {key}={data[key]!r}"
+        o = judge("shared", what, sandbox, c, ["report", str(c), "--no-gifs"], (0, 2), out_made=True)
+        if "href='javascript" in (c / "report.html").read_text(errors="replace"):
+            o.extra = "a javascript: link in report.html"
+        return o
+    if pick == 3:  # --force over a run folder with links planted at logs/ and films/ and a user's .tmp
+        sc = sandbox / "in" / "s.toml"
+        sc.write_text(HOME)
+        out = sandbox / "out"
+        base = ["run", str(sc), "--seed", "0", "--steps", "2", "--quiet", "--out", str(out)]
+        cli(base, sandbox)
+        victim.write_text("precious")
+        for name in rng.sample(["logs", "films", "exrap-medium-seed0.mcap", "summary.json"], 2):
+            p = out / name
+            p.unlink(missing_ok=True)
+            p.symlink_to(victim.parent if name in ("logs", "films") else victim)
+        (out / ".draft.tmp").write_text("mine")
+        o = judge("shared", "run --force with planted links", sandbox, out, [*base, "--force"], (0,), out_made=True)
+        if victim.read_text() != "precious" or not (out / ".draft.tmp").exists():
+            o.extra = "--force deleted or wrote what is not its own"
+        return o
+    if pick == 4:  # a FIFO where an input file belongs
+        net = sandbox / "in" / "net"
+        shutil.copytree(GRID4_NET.parent, net)
+        victim_name = rng.choice(["grid4x4.net.xml", "buildings.add.xml"])
+        (net / victim_name).unlink()
+        os.mkfifo(net / victim_name)
+        sc = sandbox / "in" / "d.toml"
+        sc.write_text(DRIVE.format(net=net))
+        out = sandbox / "out"
+        return judge("shared", f"a FIFO as {victim_name}", sandbox, out,
+                     ["run", str(sc), "--seed", "0", "--steps", "2", "--quiet", "--out", str(out)], (2,), timeout=60)
+    sc = sandbox / "in" / "s.toml"  # odd digits, timeouts, flags that exclude each other
+    sc.write_text(HOME)
+    out = sandbox / "out"
+    args, env = ["run", str(sc), "--steps", "2", "--quiet", "--out", str(out)], None
+    case = rng.randrange(3)
+    if case == 0:
+        args += ["--seeds", rng.choice(["²", "١٢", "1-²", "٣", "3​"])]
+    elif case == 1:
+        args += ["--seed", "0", "--lm", "openai:m@http://127.0.0.1:9"]
+        env = {"EXRAP_DRIVE_LM_TIMEOUT_S": rng.choice(["nan", "inf", "-1", "0", "abc", "1e400"])}
+    else:
+        args += ["--seed", "0", "--resume", "--force"]
+    return judge("shared", " ".join(args[5:]) + (f" {env}" if env else ""), sandbox, out, args, (2,), env=env)
+
+
+GRID4_NET = ROOT / "networks" / "grid4x4" / "grid4x4.net.xml"
+KINDS = {"scenario": k_scenario, "network": k_network, "flags": k_flags, "logs": k_log, "fault": k_fault,
+         "netcmd": k_netcmd, "shared": k_shared}
 
 
 def main() -> None:
