@@ -359,3 +359,50 @@ def test_a_stop_the_ego_cannot_brake_for_fails_without_ending_the_episode(tmp_pa
         assert refused  # the case was met, and survived
     finally:
         env.close()
+
+
+def test_an_ego_that_cannot_leave_a_bay_is_moved_on_to_its_skills_edge(short_net, tmp_path):
+    """SUMO lets a parked car wait for ever for a gap to rejoin the road and never teleports it:
+    after TELEPORT_S the ego is moved on along its route to the skill's edge (never past it),
+    counted as a teleport, and the skill ends where the table says."""
+    from exrap_drive.envs.sumo import delivery
+    from exrap_drive.envs.sumo.delivery import DeliveryEnv
+
+    folder = _folder_from_net(short_net, tmp_path / "short", buildings=2)
+    net = load_network(folder)
+    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    old = delivery.TELEPORT_S
+    delivery.TELEPORT_S = 5
+    try:
+        env.reset(0, 1000)
+        sim = env._sumo
+        b = sorted(net.buildings.values(), key=lambda x: x.name)[0]
+        for _ in range(40):  # to the building's edge, before its bay
+            if env.state.edge == b.edge and env.state.before:
+                break
+            s = env.state
+            nxt = net.turns[s.edge]
+            env.step(min(nxt, key=lambda z: (0 if nxt[z] == b.edge else net.skills_to(nxt[z], b.edge), z)))
+        assert env.state.edge == b.edge and env.state.before
+        sim.vehicle.setParkingAreaStop("ego", b.name, duration=100000)  # parked, then boxed in
+        for _ in range(200):
+            sim.simulationStep()
+            if sim.vehicle.isStoppedParking("ego"):
+                break
+        sim.route.add("box", [b.edge, *net.paths[b.edge][net.continuation(b.edge)][1:]])
+        spots = [b.start_m + 6.0 + 8.0 * i for i in range(int((b.end_m - b.start_m) / 8.0) + 2)]
+        for i, pos in enumerate(spots):  # cars stopped on the lane all along the bay
+            sim.vehicle.add(f"box{i}", "box", departPos=str(pos - 5.0), departSpeed="0")
+        sim.simulationStep()
+        for i, pos in enumerate(spots):
+            sim.vehicle.setStop(f"box{i}", b.edge, pos=pos, duration=100000)
+        for _ in range(20):
+            sim.simulationStep()
+        sim.vehicle.resume("ego")  # the stop ends; the lane beside the bay is blocked
+        skill = next(iter(net.turns[b.edge]))
+        out = env.step(skill)
+        assert out.success and out.off_table is None and out.teleports == 1, out
+        assert env.state.edge == net.turns[b.edge][skill] == sim.vehicle.getRoadID("ego")
+    finally:
+        delivery.TELEPORT_S = old
+        env.close()

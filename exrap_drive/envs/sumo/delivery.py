@@ -365,6 +365,7 @@ class DeliveryEnv:
         self._notices = set()
         self._t0 = sim.simulation.getTime()
         self._teleports = self._reinserted = 0
+        self._in_transfer = False  # SUMO has the ego in a teleport (off every lane)
         self._off: list[str] = []  # why the skill under way left its path, if it did
         self._base: int | None = 0  # route edges dropped from the front since the skill began
         self._start = 0  # SUMO's route index of _route[0]
@@ -403,6 +404,9 @@ class DeliveryEnv:
             return
         if EGO in sim.simulation.getStartingTeleportIDList():
             self._teleports += 1
+            self._in_transfer = True  # off the road until SUMO finds it room
+        if self._in_transfer and EGO in sim.simulation.getEndingTeleportIDList():
+            self._in_transfer = False
         last = self._route[-1]
         if idx >= len(self._route) - 1 and last in self.net.paths:
             base = None if self._base is None else self._base + idx
@@ -425,23 +429,30 @@ class DeliveryEnv:
     def _reinsert(self) -> None:
         """SUMO removed the ego (a teleport past its route's end, an arrival): add it again at
         the start of the last decision edge it chose on, so the episode goes on."""
-        sim, s = self._sumo, self.state
-        self._reinserted += 1
+        s = self.state
         self._off.append(f"SUMO removed the ego; put back on edge {s.edge}")
+        self._base = None
+        self._add_ego(list(self.net.paths[s.edge][self.net.continuation(s.edge)]))
+
+    def _add_ego(self, route: list[str], speed_factor: float | None = None) -> None:
+        """Add the ego at the start of `route` and step until SUMO has room to insert it."""
+        sim = self._sumo
+        self._reinserted += 1
         rid = f"ego_back{self._reinserted}"
-        self._route, self._base = list(self.net.paths[s.edge][self.net.continuation(s.edge)]), None
-        self._start = 0
-        sim.route.add(rid, self._route)
+        sim.route.add(rid, route)
         sim.vehicle.add(EGO, rid, departPos="0", departSpeed="0", departLane="best")
-        sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+        self._route, self._start = list(route), 0
         for _ in range(int(SETTLE_CAP_S)):
             sim.simulationStep()
             if EGO in sim.vehicle.getIDList():
+                sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+                if speed_factor is not None:
+                    sim.vehicle.setSpeedFactor(EGO, speed_factor)
                 return
-        raise RuntimeError(f"the ego could not re-enter the network on edge {s.edge}")
+        raise RuntimeError(f"SUMO found no room for the ego on edge {route[0]} in {SETTLE_CAP_S:.0f} s")
 
     def _land(self, k: int, teleport: bool) -> None:
-        """Put the ego at the start of `target`, the edge its skill ends on, and wait until SUMO
+        """Put the ego at the start of the edge its skill ends on, and wait until SUMO
         has room to insert it there. For an ego SUMO has taken off the road and cannot place
         (a jam teleport that found no room on the next edge would carry it past the skill's
         edge), and for an ego that has stood TELEPORT_S in a building's bay after its stop
@@ -450,24 +461,12 @@ class DeliveryEnv:
         route, but never past the skill's edge. `k`: the skill's edge's place in `_route` (a
         path may pass its own first edge again). A bay exit counts as a teleport."""
         sim = self._sumo
-        target = self._route[k]
         factor = sim.vehicle.getSpeedFactor(EGO)
         sim.vehicle.remove(EGO)
-        rest = self._route[k:]
-        self._reinserted += 1
-        rid = f"ego_moved{self._reinserted}"
-        sim.route.add(rid, rest)
-        sim.vehicle.add(EGO, rid, departPos="0", departSpeed="0", departLane="best")
         self._base = None if self._base is None else self._base + k
-        self._route, self._start = rest, 0
         self._teleports += teleport
-        for _ in range(int(SETTLE_CAP_S)):
-            sim.simulationStep()
-            if EGO in sim.vehicle.getIDList():
-                sim.vehicle.setColor(EGO, (255, 0, 255, 255))
-                sim.vehicle.setSpeedFactor(EGO, factor)
-                return
-        raise RuntimeError(f"SUMO found no room for the ego on edge {target} in {SETTLE_CAP_S:.0f} s")
+        self._in_transfer = False
+        self._add_ego(self._route[k:], factor)
 
     def _now(self) -> float:
         return self._sumo.simulation.getTime() - self._t0
@@ -536,7 +535,7 @@ class DeliveryEnv:
             idx, road = self._where()
             if idx >= 0 and self._base is not None and self._base + idx <= goal \
                     and not self._sumo.vehicle.getLaneID(EGO):
-                if not road:  # SUMO is teleporting it (a jam) and found no room on the next edge
+                if self._in_transfer:  # SUMO is teleporting it (a jam) and found no room on the next edge
                     self._land(goal - self._base, teleport=False)
                     continue
                 off_road_since = self._now() if off_road_since is None else off_road_since
@@ -692,7 +691,10 @@ class DeliveryEnv:
         for vid in sorted(sim.vehicle.getIDList()):
             x, y = sim.vehicle.getPosition(vid)
             out.append([vid, round(x, 2), round(y, 2), round(sim.vehicle.getAngle(vid), 1)])
-        ego = next(v for v in out if v[0] == EGO)
+        ego = next((v for v in out if v[0] == EGO), None)
+        if ego is None:  # off every lane (in a bay, in a teleport): where SUMO last placed it
+            x, y = sim.vehicle.getPosition(EGO)
+            ego = [EGO, round(x, 2), round(y, 2), round(sim.vehicle.getAngle(EGO), 1)]
         return {"ego": ego[1:], "vehicles": [v for v in out if v[0] != EGO]}
 
     def layout(self) -> dict[str, Any]:
