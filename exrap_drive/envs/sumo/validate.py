@@ -192,18 +192,25 @@ def _no_ego_type(path: Path, root: ET.Element) -> None:
                                " type another id")
 
 
+def _only(path: Path, root: ET.Element, allowed: dict[str, set[str]], what: str) -> None:
+    """Top-level elements of the kinds `allowed` names, each holding only the children it lists
+    (or elements of the top-level kinds: a vType inside a vTypeDistribution)."""
+    for el in root:
+        if not isinstance(el.tag, str):  # comments and processing instructions
+            continue
+        if el.tag not in allowed:
+            raise NetworkError(f"{what} {path}: <{el.tag}> is not accepted; {what}s hold"
+                               f" {', '.join(sorted(allowed))}")
+        for child in el.iter():
+            if child is not el and isinstance(child.tag, str) and child.tag not in allowed[el.tag] | set(allowed):
+                raise NetworkError(f"{what} {path}: <{child.tag}> inside <{el.tag} id={el.get('id')!r}> is not"
+                                   " accepted")
+
+
 def check_route_elements(path: Path, root: ET.Element) -> None:
     """A route file holds routes, vehicles and their types, and nothing that writes or includes."""
     _no_include(path, root)
-    for el in root:
-        if not isinstance(el.tag, str):
-            continue
-        if el.tag not in ROUTE_ELEMENTS:
-            raise NetworkError(f"route file {path}: <{el.tag}> is not accepted; a route file holds"
-                               f" {', '.join(sorted(ROUTE_ELEMENTS))}")
-        for child in el.iter():
-            if child is not el and isinstance(child.tag, str) and child.tag not in ROUTE_CHILDREN | ROUTE_ELEMENTS:
-                raise NetworkError(f"route file {path}: <{child.tag}> inside <{el.tag}> is not accepted")
+    _only(path, root, dict.fromkeys(ROUTE_ELEMENTS, ROUTE_CHILDREN), "route file")
     _no_output(path, root)
     _no_ego_type(path, root)
 
@@ -236,21 +243,9 @@ def check_traffic_additional(path: Path, root: ET.Element | None = None) -> None
     if root.tag not in ("additional", "add", "routes"):
         raise NetworkError(f"{path}: root element must be <additional>, got <{root.tag}>")
     _no_include(path, root)
+    _only(path, root, TRAFFIC_ADDITIONAL, "traffic additional file")
     _no_output(path, root)
     _no_ego_type(path, root)
-    for el in root:
-        if not isinstance(el.tag, str):
-            continue
-        if el.tag not in TRAFFIC_ADDITIONAL:
-            raise NetworkError(f"{path}: <{el.tag}> is not accepted in a traffic additional file; accepted:"
-                               f" {', '.join(sorted(TRAFFIC_ADDITIONAL))}")
-        for child in el.iter():
-            if child is not el and isinstance(child.tag, str) and child.tag not in TRAFFIC_ADDITIONAL[el.tag] \
-                    and child.tag not in TRAFFIC_ADDITIONAL:
-                raise NetworkError(f"{path}: <{child.tag}> inside <{el.tag} id={el.get('id')!r}> is not accepted")
-        for attr in ("file", "output"):
-            if el.get(attr) is not None:
-                raise NetworkError(f"{path}: <{el.tag} id={el.get('id')!r}> {attr}= writes a file; not accepted")
 
 
 @cache
