@@ -406,3 +406,37 @@ def test_an_ego_that_cannot_leave_a_bay_is_moved_on_to_its_skills_edge(short_net
     finally:
         delivery.TELEPORT_S = old
         env.close()
+
+
+def test_an_edge_without_room_for_minutes_sends_the_ego_on_not_the_episode_down(short_net, tmp_path, monkeypatch):
+    """A jam can fill the skill's edge for longer than a landing waits (Bologna at rush hour,
+    edge 59: 600 s): the ego then goes in on the next edge of its route with room, the skill is
+    off its table, and the episode goes on (it used to end with 'SUMO found no room')."""
+    from exrap_drive.envs.sumo import delivery
+    from exrap_drive.envs.sumo.delivery import DeliveryEnv
+
+    folder = _folder_from_net(short_net, tmp_path / "short", buildings=2)
+    net = load_network(folder)
+    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    try:
+        env.reset(0, 1000)
+        route = list(net.paths["we"]["go_straight"]) + list(net.paths["ee"][net.continuation("ee")][1:])
+        real = DeliveryEnv._add_ego
+        tried = []
+
+        def full_on_ee(self, r, factor, wait_s):
+            tried.append(r[0])
+            if r[0] == "ee":  # the skill's edge never has room
+                for _ in range(int(wait_s)):
+                    self._sumo.simulationStep()
+                return False
+            return real(self, r, factor, wait_s)
+
+        monkeypatch.setattr(DeliveryEnv, "_add_ego", full_on_ee)
+        env._sumo.vehicle.remove("ego")
+        j = env._place(route, route.index("ee"), None)
+        assert tried[0] == "ee" and route[j] == tried[-1] != "ee" and j > route.index("ee")
+        assert env._sumo.vehicle.getRoadID("ego") == route[j]
+        assert delivery.LAND_WAIT_S * 1 <= env._now()  # it waited for ee first
+    finally:
+        env.close()

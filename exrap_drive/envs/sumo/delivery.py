@@ -11,6 +11,7 @@ current edge or on the edges out of the junction ahead.
 
 from __future__ import annotations
 
+import contextlib
 import importlib
 import re
 from collections.abc import Iterable, Mapping
@@ -55,6 +56,7 @@ def skill_table(net: RoadNetwork) -> tuple[str, ...]:
 DRIVE_CAP_S = 900.0
 TELEPORT_S = 300  # SUMO's --time-to-teleport
 SETTLE_CAP_S = 600.0  # an ego off its skill's path has this long to reach a decision edge
+LAND_WAIT_S = 120.0  # an ego put back on the road waits this long for room on one edge
 STOP_CAP_S = 120.0
 STOP_S = 20  # parking stop duration of load / unload [s]
 WARMUP_S = 60  # background traffic fills the network before the ego departs [s]
@@ -432,41 +434,66 @@ class DeliveryEnv:
         s = self.state
         self._off.append(f"SUMO removed the ego; put back on edge {s.edge}")
         self._base = None
-        self._add_ego(list(self.net.paths[s.edge][self.net.continuation(s.edge)]))
+        self._place(list(self.net.paths[s.edge][self.net.continuation(s.edge)]), 0, None)
 
-    def _add_ego(self, route: list[str], speed_factor: float | None = None) -> None:
-        """Add the ego at the start of `route` and step until SUMO has room to insert it."""
+    def _add_ego(self, route: list[str], speed_factor: float | None, wait_s: float) -> bool:
+        """Add the ego wherever there is room on `route[0]` and step until SUMO has inserted
+        it; False, and the ego taken out of the insertion queue again, if none came within
+        `wait_s`."""
         sim = self._sumo
         self._reinserted += 1
         rid = f"ego_back{self._reinserted}"
         sim.route.add(rid, route)
-        sim.vehicle.add(EGO, rid, departPos="0", departSpeed="0", departLane="best")
+        sim.vehicle.add(EGO, rid, departPos="free", departSpeed="0", departLane="free")
         self._route, self._start = list(route), 0
-        for _ in range(int(SETTLE_CAP_S)):
+        for _ in range(int(wait_s)):
             sim.simulationStep()
             if EGO in sim.vehicle.getIDList():
                 sim.vehicle.setColor(EGO, (255, 0, 255, 255))
                 if speed_factor is not None:
                     sim.vehicle.setSpeedFactor(EGO, speed_factor)
-                return
-        raise RuntimeError(f"SUMO found no room for the ego on edge {route[0]} in {SETTLE_CAP_S:.0f} s")
+                return True
+        with contextlib.suppress(Exception):  # still waiting for room: out of the queue
+            sim.vehicle.remove(EGO)
+        return False
+
+    def _place(self, route: list[str], k: int, speed_factor: float | None) -> int:
+        """Insert the ego wherever there is room on route[k], else on the next edge of the route
+        that has room within LAND_WAIT_S (a jam can fill an edge for many minutes); returns the
+        index it went in at. The route goes on past its end when all of it is full."""
+        route = list(route)
+        waited = 0.0
+        while True:
+            for j in range(k, len(route)):
+                if self._add_ego(route[j:], speed_factor, LAND_WAIT_S):
+                    return j
+                waited += LAND_WAIT_S
+                if waited >= SETTLE_CAP_S * 4:
+                    raise RuntimeError(f"SUMO found no room for the ego on edges {' '.join(route[k:j + 1])}"
+                                       f" in {waited:.0f} s")
+            last = route[-1]
+            k, route = len(route), route + list(self.net.paths[last][self.net.continuation(last)][1:])
 
     def _land(self, k: int, teleport: bool) -> None:
-        """Put the ego at the start of the edge its skill ends on, and wait until SUMO
-        has room to insert it there. For an ego SUMO has taken off the road and cannot place
-        (a jam teleport that found no room on the next edge would carry it past the skill's
-        edge), and for an ego that has stood TELEPORT_S in a building's bay after its stop
-        unable to find a gap to re-enter the road (SUMO lets a parked car wait for ever and
-        never teleports it): SUMO's own rule, a vehicle stuck that long is moved on along its
-        route, but never past the skill's edge. `k`: the skill's edge's place in `_route` (a
-        path may pass its own first edge again). A bay exit counts as a teleport."""
+        """Put the ego on the edge its skill ends on, as soon as SUMO has room there. For an ego
+        SUMO has taken off the road and cannot place (a jam teleport that found no room on the
+        next edge would carry it past the skill's edge), and for an ego that has stood TELEPORT_S
+        in a building's bay after its stop unable to find a gap to re-enter the road (SUMO lets a
+        parked car wait for ever and never teleports it): SUMO's own rule, a vehicle stuck that
+        long is moved on along its route, but not past the skill's edge while that edge has room
+        within LAND_WAIT_S (else it goes on to the next, and the skill is off its table). `k`:
+        the skill's edge's place in `_route` (a path may pass its own first edge again). A bay
+        exit counts as a teleport."""
         sim = self._sumo
         factor = sim.vehicle.getSpeedFactor(EGO)
         sim.vehicle.remove(EGO)
-        self._base = None if self._base is None else self._base + k
         self._teleports += teleport
         self._in_transfer = False
-        self._add_ego(self._route[k:], factor)
+        route, base = self._route, self._base
+        j = self._place(route, k, factor)
+        self._base = None if base is None else base + j
+        if j != k:
+            self._off.append(f"no room on {route[k]} for {LAND_WAIT_S:.0f} s; the ego went on to {self._route[0]}")
 
     def _now(self) -> float:
         return self._sumo.simulation.getTime() - self._t0
