@@ -363,8 +363,9 @@ def test_a_stop_the_ego_cannot_brake_for_fails_without_ending_the_episode(tmp_pa
 
 def test_an_ego_that_cannot_leave_a_bay_is_moved_on_to_its_skills_edge(short_net, tmp_path):
     """SUMO lets a parked car wait for ever for a gap to rejoin the road and never teleports it:
-    after TELEPORT_S the ego is moved on along its route to the skill's edge (never past it),
-    counted as a teleport, and the skill ends where the table says."""
+    after TELEPORT_S the ego joins the road where there is room (here behind the cars boxing
+    it in, where SUMO's own jam teleport then takes it on), counted as a teleport, and the skill
+    ends where the table says."""
     from exrap_drive.envs.sumo import delivery
     from exrap_drive.envs.sumo.delivery import DeliveryEnv
 
@@ -401,7 +402,7 @@ def test_an_ego_that_cannot_leave_a_bay_is_moved_on_to_its_skills_edge(short_net
         sim.vehicle.resume("ego")  # the stop ends; the lane beside the bay is blocked
         skill = next(iter(net.turns[b.edge]))
         out = env.step(skill)
-        assert out.success and out.off_table is None and out.teleports == 1, out
+        assert out.success and out.off_table is None and out.teleports >= 1, out
         assert env.state.edge == net.turns[b.edge][skill] == sim.vehicle.getRoadID("ego")
     finally:
         delivery.TELEPORT_S = old

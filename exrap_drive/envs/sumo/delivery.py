@@ -368,6 +368,7 @@ class DeliveryEnv:
         self._t0 = sim.simulation.getTime()
         self._teleports = self._reinserted = 0
         self._in_transfer = False  # SUMO has the ego in a teleport (off every lane)
+        self._landed_late = ""  # why a landing went past the edge it was meant for
         self._off: list[str] = []  # why the skill under way left its path, if it did
         self._base: int | None = 0  # route edges dropped from the front since the skill began
         self._start = 0  # SUMO's route index of _route[0]
@@ -475,15 +476,14 @@ class DeliveryEnv:
             k, route = len(route), route + list(self.net.paths[last][self.net.continuation(last)][1:])
 
     def _land(self, k: int, teleport: bool) -> None:
-        """Put the ego on the edge its skill ends on, as soon as SUMO has room there. For an ego
-        SUMO has taken off the road and cannot place (a jam teleport that found no room on the
-        next edge would carry it past the skill's edge), and for an ego that has stood TELEPORT_S
-        in a building's bay after its stop unable to find a gap to re-enter the road (SUMO lets a
-        parked car wait for ever and never teleports it): SUMO's own rule, a vehicle stuck that
-        long is moved on along its route, but not past the skill's edge while that edge has room
-        within LAND_WAIT_S (else it goes on to the next, and the skill is off its table). `k`:
-        the skill's edge's place in `_route` (a path may pass its own first edge again). A bay
-        exit counts as a teleport."""
+        """Put the ego back on the road at `_route[k]`, wherever SUMO has room on it, or on the
+        next edge of its route with room within LAND_WAIT_S (past the skill's edge only then, and
+        the skill is off its table). Two cases: an ego SUMO has taken off the road in a jam
+        teleport and cannot place (it would carry it past the skill's edge; k = the skill's
+        edge), and an ego that has stood TELEPORT_S in a building's bay after its stop unable to
+        find a gap to rejoin the traffic (SUMO lets a parked car wait for ever and never teleports
+        it; k = the edge it is on: it joins the end of the queue there). `k` is a place in
+        `_route` (a path may pass its own first edge again). A bay exit counts as a teleport."""
         sim = self._sumo
         factor = sim.vehicle.getSpeedFactor(EGO)
         sim.vehicle.remove(EGO)
@@ -492,8 +492,8 @@ class DeliveryEnv:
         route, base = self._route, self._base
         j = self._place(route, k, factor)
         self._base = None if base is None else base + j
-        if j != k:
-            self._off.append(f"no room on {route[k]} for {LAND_WAIT_S:.0f} s; the ego went on to {self._route[0]}")
+        if j != k:  # the drive loop sees whether that is past the skill's edge (then off its table)
+            self._landed_late = f"no room on {route[k]} for {LAND_WAIT_S:.0f} s"
 
     def _now(self) -> float:
         return self._sumo.simulation.getTime() - self._t0
@@ -540,7 +540,7 @@ class DeliveryEnv:
         if not self._admissible(skill):
             return StepOutcome(False, 0.0)
         start = self._now()
-        self._teleports, self._off = 0, []
+        self._teleports, self._off, self._landed_late = 0, [], ""
         capped = self._stop(skill) if skill in ("load", "unload") else self._drive(skill)
         return StepOutcome(True, self._now() - start, capped, "; ".join(self._off) or None, self._teleports)
 
@@ -566,8 +566,8 @@ class DeliveryEnv:
                     self._land(goal - self._base, teleport=False)
                     continue
                 off_road_since = self._now() if off_road_since is None else off_road_since
-                if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it
-                    self._land(goal - self._base, teleport=True)
+                if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it: in
+                    self._land(idx, teleport=True)  # at the end of the queue on its own edge, if it can
                     off_road_since = None
                     continue
             else:
@@ -579,7 +579,8 @@ class DeliveryEnv:
                 if done == goal and road == target:
                     break
                 self._off.append(f"the ego passed {target} and is on {road or 'no edge'}"
-                                 + (f" after {self._teleports} teleport(s)" if self._teleports else ""))
+                                 + (f" after {self._teleports} teleport(s)" if self._teleports else "")
+                                 + (f" ({self._landed_late})" if self._landed_late else ""))
                 return self._settle(capped=False)
             if self._now() - t0 >= DRIVE_CAP_S:
                 if done == 0 and road == s.edge:  # still on the edge it started on
