@@ -232,12 +232,12 @@ def skill_distances(turns: dict[str, dict[str, str]], cands: list[str]):
 
     nodes = sorted(turns)
     index = {e: i for i, e in enumerate(nodes)}
-    src = [index[e] for e in nodes for n in turns[e].values() if n in index]
-    dst = [index[n] for e in nodes for n in turns[e].values() if n in index]
+    arcs = sorted({(index[e], index[n]) for e in nodes for n in turns[e].values() if n in index})  # one each
+    src, dst = [a for a, _ in arcs], [b for _, b in arcs]
     g = csr_matrix((np.ones(len(src)), (src, dst)), shape=(len(nodes), len(nodes)))
     idx = [index[c] for c in cands]
-    return dijkstra(g, directed=True, indices=idx)[:, idx]  # skills from a to b, as RoadNetwork.skills_to
-    # counts them (0 on the diagonal: a building is no distance from itself)
+    # skills from a to b as RoadNetwork.skills_to counts them; 0 on the diagonal (no distance to itself)
+    return dijkstra(g, directed=True, indices=idx)[:, idx]
 
 
 def spread(dist, n: int, allowed=None, max_pair: float | None = None, starts: list[int] | None = None):
