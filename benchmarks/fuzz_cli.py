@@ -8,7 +8,8 @@ truncations), faults (SIGINT / SIGTERM / SIGKILL at random moments, two runs int
 folder, planted links, a full disk, a corrupt LM cache, a silent or non-JSON LM server), the
 network command on damaged and hostile sources (`netcmd`), and shared folders (`shared`):
 links planted in compare and run folders under report and --force, hostile values in
-results.csv and summary.json, FIFOs as inputs, odd digits, LM timeouts, exclusive flags.
+results.csv and summary.json, FIFOs as inputs, odd digits, LM timeouts, exclusive flags; and an
+LM server that redirects to another origin (`lm`: the key must reach its own server only).
 Each outcome is judged: a traceback (or an "internal error" line), an exit code other than
 the ones that input may give, a hang (the time limit), a file written outside the output
 folder. Prints the figures in the form of issue 12.
@@ -461,6 +462,80 @@ def _server(mode):
     return srv, f"http://127.0.0.1:{srv.server_address[1]}"
 
 
+
+# -- the LM client's key (issue 20) -----------------------------------------------------------
+class _Seen(_H):
+    """Records who was sent which Authorization; `hops` maps a path to where it redirects."""
+    seen: list = []
+    hops: dict = {}
+    code = 302
+
+    def do_POST(self):
+        type(self).seen.append((self.server.server_port, self.headers.get("Authorization"),
+                                self.path.split("?")[0]))
+        hop = type(self).hops.get(self.path.split("?")[0])
+        if hop is None:
+            return super().do_POST()
+        self.rfile.read(int(self.headers.get("Content-Length") or 0))
+        self.send_response(type(self).code)
+        self.send_header("Location", hop)
+        self.send_header("Content-Length", "0")
+        self.end_headers()
+
+    def do_GET(self):  # a 301-303 turns the POST into a GET: recorded, then refused
+        type(self).seen.append((self.server.server_port, self.headers.get("Authorization"),
+                                self.path.split("?")[0]))
+        self.send_response(405)
+        self.send_header("Content-Length", "0")
+        self.end_headers()
+
+
+def k_lm(rng, sandbox):
+    """A server that redirects, once or through a chain, to another origin (another port,
+    `localhost` for 127.0.0.1, a scheme-relative or upper-case location): the key, given as
+    OPENAI_API_KEY or as the URL's user info, must reach its own server and no other, and
+    must not be written to any file or message."""
+    key = f"SECRET-{rng.randrange(10**9)}"
+    handler = type("S", (_Seen,), {"seen": [], "hops": {}, "code": rng.choice([301, 302, 302, 303, 303, 307, 308])})
+    a, b = HTTPServer(("127.0.0.1", 0), handler), HTTPServer(("127.0.0.1", 0), handler)
+    for srv in (a, b):
+        threading.Thread(target=srv.serve_forever, daemon=True).start()
+    pa, pb = a.server_address[1], b.server_address[1]
+    away = rng.choice([f"http://127.0.0.1:{pb}/v1/completions", f"//127.0.0.1:{pb}/v1/completions",
+                       f"HTTP://127.0.0.1:{pb}/v1/completions", f"http://localhost:{pa}/v1/completions",
+                       f"http://user:other@127.0.0.1:{pb}/v1/completions"])
+    chain = rng.random() < 0.5
+    handler.hops["/v1/completions"] = "/v1/hop" if chain else away  # a same-origin hop first, then away
+    if chain:
+        handler.hops["/v1/hop"] = away
+    if "localhost" in away:  # the same port under another name is another origin: it must not get the key
+        handler.hops["/v1/completions" if not chain else "/v1/hop"] = away.replace("/v1/completions", "/v1/end")
+    by_url = rng.random() < 0.5
+    url = f"http://{key}@127.0.0.1:{pa}" if by_url else f"http://127.0.0.1:{pa}"
+    out = sandbox / "out"
+    env = {"EXRAP_DRIVE_LM_TIMEOUT_S": "5", **({} if by_url else {"OPENAI_API_KEY": key})}
+    try:
+        o = judge("lm", f"{handler.code} to {away.replace(str(pb), 'B').replace(str(pa), 'A')}"
+                  f"{' via a same-origin hop' if chain else ''}, key by {'URL' if by_url else 'env'}",
+                  sandbox, out, ["run", str(_lm_scenario(sandbox)), "--seed", "0", "--steps", "2", "--lm",
+                                 f"openai:m@{url}", "--out", str(out), "--quiet"], (0, 1, 2), env=env)
+    finally:
+        a.shutdown()
+        b.shutdown()
+    if "localhost" in away:
+        own = [auth for port, auth, path in handler.seen if path != "/v1/end"]
+        other = [auth for port, auth, path in handler.seen if path == "/v1/end"]
+    else:
+        own = [auth for port, auth, _ in handler.seen if port == pa]
+        other = [auth for port, auth, _ in handler.seen if port == pb]
+    if f"Bearer {key}" not in own:
+        o.extra = "campaign check failed: the key never reached its own server"
+    elif any(auth and key in auth for auth in other):
+        o.extra = "the API key was sent to another origin"
+    elif key in o.stderr or any(key.encode() in f.read_bytes() for f in out.rglob("*") if f.is_file()):
+        o.extra = "the API key was written to a message or a file"
+    return o
+
 # -- the network command (issue 18) -------------------------------------------------------------
 def _flip(data: bytes, rng) -> bytes:
     b = bytearray(data)
@@ -638,7 +713,7 @@ def k_shared(rng, sandbox):
 
 GRID4_NET = ROOT / "networks" / "grid4x4" / "grid4x4.net.xml"
 KINDS = {"scenario": k_scenario, "network": k_network, "flags": k_flags, "logs": k_log, "fault": k_fault,
-         "netcmd": k_netcmd, "shared": k_shared}
+         "netcmd": k_netcmd, "shared": k_shared, "lm": k_lm}
 
 
 def main() -> None:
