@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -287,6 +288,29 @@ def _describe(ev: dict, tasks: list[Task]) -> str:
     return f"lapsed after {ev['pending']} steps: {text}"
 
 
+def _values(v_t: float, v_r: float, total: float) -> dict:
+    """A skill's values as JSON can hold them (the log's schema, unchanged): a value that is
+    not finite is left out, and a total of -inf (LLM-Planner replanning around the skill
+    that just failed) is marked `excluded`."""
+    out = {k: x for k, x in (("v_t", v_t), ("v_r", v_r), ("total", total)) if math.isfinite(x)}
+    if total == float("-inf"):
+        out["excluded"] = True
+    return out
+
+
+def skill_message(t, decision, outcome, obs) -> dict:
+    """The /agent/skill message of one step."""
+    msg = {
+        "t": t, "skill": decision.skill, "success": outcome.success, "duration_s": outcome.duration_s,
+        "capped": outcome.capped, "admissible": list(obs.admissible),
+        "values": {z: _values(*v) for z, v in decision.values.items()}}
+    if outcome.off_table is not None:  # only where it happened: other logs read as before
+        msg["off_table"] = outcome.off_table
+    if outcome.teleports:
+        msg["teleports"] = outcome.teleports
+    return msg
+
+
 def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, truths, events, env,
                  agent_ms, env_ms, all_events, layout, painter=None) -> None:
     ns0, ns1 = int(round(sim_before * 1e9)), int(round(sim_s * 1e9))
@@ -297,15 +321,7 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
             {"query": q.query, "text": q.text, "p": q.p, "entropy": q.entropy, "prior": q.prior,
              "kept": q.kept, "samples": q.samples, "projected": q.projected, "refined": q.refined,
              "retrieved": [list(x) for x in q.retrieved]} for q in decision.queries]})
-    skill_msg = {
-        "t": t, "skill": decision.skill, "success": outcome.success, "duration_s": outcome.duration_s,
-        "capped": outcome.capped, "admissible": list(obs.admissible),
-        "values": {z: {"v_t": v[0], "v_r": v[1], "total": v[2]} for z, v in decision.values.items()}}
-    if outcome.off_table is not None:  # only where it happened: other logs read as before
-        skill_msg["off_table"] = outcome.off_table
-    if outcome.teleports:
-        skill_msg["teleports"] = outcome.teleports
-    writer.write(topics.SKILL, ns1, skill_msg)
+    writer.write(topics.SKILL, ns1, skill_message(t, decision, outcome, obs))
     if decision.memory:
         writer.write(topics.MEMORY, ns1, {"t": t, **decision.memory})
     writer.write(topics.TIMING, ns1, {"t": t, "agent_ms": agent_ms, "env_ms": env_ms,

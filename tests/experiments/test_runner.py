@@ -114,3 +114,29 @@ def test_idle_oracle_heads_for_the_callers():
                                                        "conditions": conditions}))
     after = {z: w.observation_cost(w.predict(state, z), "green") for z in skills}
     assert after[d.skill] == min(after.values())
+
+
+def test_a_skill_excluded_after_a_failure_is_recorded_as_excluded():
+    """LLM-Planner replans around a failed skill by giving it a total of -inf; the log holds
+    JSON without NaN or infinity, so that total is left out and the skill marked excluded (a
+    Bologna episode failed on it: a stop SUMO refused, then `Out of range float values are not
+    JSON compliant`). The message still meets the topic's schema."""
+    import json
+    from types import SimpleNamespace
+
+    from exrap_drive.experiments.runner import skill_message
+    from exrap_drive.recording.writer import _dumps
+
+    decision = SimpleNamespace(skill="turn_left", values={"turn_left": (0.5, 0.25, 0.75),
+                                                          "go_straight": (0.5, 0.0, float("-inf"))})
+    outcome = SimpleNamespace(success=False, duration_s=41.0, capped=False, off_table=None, teleports=0)
+    msg = json.loads(_dumps(skill_message(7, decision, outcome, SimpleNamespace(admissible=("turn_left",
+                                                                                             "go_straight")))))
+    assert msg["values"]["go_straight"] == {"v_t": 0.5, "v_r": 0.0, "excluded": True}
+    assert msg["values"]["turn_left"] == {"v_t": 0.5, "v_r": 0.25, "total": 0.75}
+    assert "off_table" not in msg and "teleports" not in msg
+    import jsonschema
+
+    from exrap_drive.recording import topics
+
+    jsonschema.validate(msg, topics.SCHEMAS[topics.SKILL][1])
