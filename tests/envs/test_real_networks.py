@@ -441,3 +441,40 @@ def test_an_edge_without_room_for_minutes_sends_the_ego_on_not_the_episode_down(
         assert delivery.LAND_WAIT_S * 1 <= env._now()  # it waited for ee first
     finally:
         env.close()
+
+
+def test_a_jam_teleport_waits_for_room_on_the_skills_edge_as_long_as_the_cap_leaves(short_net, tmp_path,
+                                                                                   monkeypatch):
+    """An ego SUMO took off the road in a jam lands on its skill's edge when room opens there
+    within what the skill's cap leaves (a car in the queue would wait too), not on the next
+    edge after LAND_WAIT_S. Bologna's one off-table skill in 480 episodes was of this kind (an
+    ego that could not leave a bay on edge 22 for 300 s, then no room on 22 for 120 s); both
+    cases hold the ego to its skill's edges as long as the cap leaves."""
+    from exrap_drive.envs.sumo import delivery
+    from exrap_drive.envs.sumo.delivery import DeliveryEnv
+
+    folder = _folder_from_net(short_net, tmp_path / "short", buildings=2)
+    net = load_network(folder)
+    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    try:
+        env.reset(0, 1000)
+        route = list(net.paths["we"]["go_straight"]) + list(net.paths["ee"][net.continuation("ee")][1:])
+        real = DeliveryEnv._add_ego
+        opens = env._now() + 2.5 * delivery.LAND_WAIT_S  # room on ee only after this
+
+        def full_on_ee_for_a_while(self, r, factor, wait_s):
+            if r[0] == "ee":
+                for _ in range(int(wait_s)):
+                    self._sumo.simulationStep()
+                    if self._now() >= opens:
+                        return real(self, r, factor, wait_s)
+                return False
+            return real(self, r, factor, wait_s)
+
+        monkeypatch.setattr(DeliveryEnv, "_add_ego", full_on_ee_for_a_while)
+        env._sumo.vehicle.remove("ego")
+        k = route.index("ee")
+        assert env._place(route, k, None, hold=k, budget=delivery.DRIVE_CAP_S) == k
+        assert env._sumo.vehicle.getRoadID("ego") == "ee" and env._now() >= opens
+    finally:
+        env.close()

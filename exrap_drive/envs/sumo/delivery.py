@@ -458,42 +458,71 @@ class DeliveryEnv:
             sim.vehicle.remove(EGO)
         return False
 
-    def _place(self, route: list[str], k: int, speed_factor: float | None) -> int:
+    def _place(self, route: list[str], k: int, speed_factor: float | None, hold: int | None = None,
+               budget: float = LAND_WAIT_S) -> int:
         """Insert the ego wherever there is room on route[k], else on the next edge of the route
         that has room within LAND_WAIT_S (a jam can fill an edge for many minutes); returns the
-        index it went in at. The route goes on past its end when all of it is full."""
+        index it went in at. Edges past route[hold] (the skill's edge; default k) are tried only
+        once `budget` seconds of waiting on route[k..hold], each in turn, are spent. The route
+        goes on past its end when all of it is full."""
         route = list(route)
+        hold = k if hold is None else max(k, min(hold, len(route) - 1))
         waited = 0.0
-        while True:
-            for j in range(k, len(route)):
+        while True:  # the skill's own edges first, as long as the budget lasts
+            for j in range(k, hold + 1):
                 if self._add_ego(route[j:], speed_factor, LAND_WAIT_S):
                     return j
                 waited += LAND_WAIT_S
-                if waited >= SETTLE_CAP_S * 4:
+            if waited >= budget:
+                break
+        start = hold + 1
+        while True:
+            for j in range(start, len(route)):
+                if self._add_ego(route[j:], speed_factor, LAND_WAIT_S):
+                    return j
+                waited += LAND_WAIT_S
+                if waited >= budget + SETTLE_CAP_S * 4:
                     raise RuntimeError(f"SUMO found no room for the ego on edges {' '.join(route[k:j + 1])}"
                                        f" in {waited:.0f} s")
             last = route[-1]
-            k, route = len(route), route + list(self.net.paths[last][self.net.continuation(last)][1:])
+            start, route = len(route), route + list(self.net.paths[last][self.net.continuation(last)][1:])
 
-    def _land(self, k: int, teleport: bool) -> None:
+    def _land(self, k: int, teleport: bool, hold: int | None = None, budget: float = LAND_WAIT_S) -> None:
         """Put the ego back on the road at `_route[k]`, wherever SUMO has room on it, or on the
-        next edge of its route with room within LAND_WAIT_S (past the skill's edge only then, and
-        the skill is off its table). Two cases: an ego SUMO has taken off the road in a jam
-        teleport and cannot place (it would carry it past the skill's edge; k = the skill's
-        edge), and an ego that has stood TELEPORT_S in a building's bay after its stop unable to
-        find a gap to rejoin the traffic (SUMO lets a parked car wait for ever and never teleports
-        it; k = the edge it is on: it joins the end of the queue there). `k` is a place in
-        `_route` (a path may pass its own first edge again). A bay exit counts as a teleport."""
+        next edge of its route with room within LAND_WAIT_S; past `_route[hold]` (the skill's
+        edge) only once `budget` is spent on the edges up to it (then the skill is off its
+        table). Two cases, both given what the skill's cap leaves (a car in the queue would
+        wait too): an ego SUMO has taken off the road in a jam teleport and cannot place (it
+        would carry it past the skill's edge; k = hold = the skill's edge), and an ego that has
+        stood TELEPORT_S in a building's bay after its stop unable to find a gap to rejoin the
+        traffic (SUMO lets a parked car wait for ever and never teleports it; k = the edge it is
+        on: it joins the end of the queue there). `k` is a place in `_route` (a path may pass
+        its own first edge again). A bay exit counts as a teleport."""
         sim = self._sumo
         factor = sim.vehicle.getSpeedFactor(EGO)
         sim.vehicle.remove(EGO)
         self._teleports += teleport
         self._in_transfer = False
         route, base = self._route, self._base
-        j = self._place(route, k, factor)
+        t0 = self._now()
+        j = self._place(route, k, factor, hold, budget)
         self._base = None if base is None else base + j
-        if j != k:  # the drive loop sees whether that is past the skill's edge (then off its table)
+        if j > (k if hold is None else hold):  # past the skill's edge: the drive loop puts it off its table
+            self._landed_late = f"no room on {' '.join(route[k:(hold or k) + 1])} for {self._now() - t0:.0f} s"
+        elif j != k:
             self._landed_late = f"no room on {route[k]} for {LAND_WAIT_S:.0f} s"
+
+    def _hold_on(self, target: str) -> bool:
+        """An ego that has just landed on its skill's edge so near the end that one step from
+        standing would carry it into the junction (SUMO inserts it wherever there is room) is
+        held there for the step that ends the skill; True if it was."""
+        sim = self._sumo
+        if sim.vehicle.getRoadID(EGO) != target:
+            return False
+        if sim.vehicle.getLanePosition(EGO) + sim.vehicle.getAccel(EGO) + 1.0 < self.net.length_m[target]:
+            return False
+        sim.vehicle.setSpeed(EGO, 0.0)
+        return True
 
     def _now(self) -> float:
         return self._sumo.simulation.getTime() - self._t0
@@ -557,37 +586,47 @@ class DeliveryEnv:
             return self._settle(capped=False, leaving=s.edge)
         t0 = self._now()
         off_road_since = None
-        while True:
-            self._tick()
-            idx, road = self._where()
-            if idx >= 0 and self._base is not None and self._base + idx <= goal \
-                    and not self._sumo.vehicle.getLaneID(EGO):
-                if self._in_transfer:  # SUMO is teleporting it (a jam) and found no room on the next edge
-                    self._land(goal - self._base, teleport=False)
-                    continue
-                off_road_since = self._now() if off_road_since is None else off_road_since
-                if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it: in
-                    self._land(idx, teleport=True)  # at the end of the queue on its own edge, if it can
+        held = False  # held on its edge after a landing near its end (released on the way out)
+        try:
+            while True:
+                self._tick()
+                idx, road = self._where()
+                if idx >= 0 and self._base is not None and self._base + idx <= goal \
+                        and not self._sumo.vehicle.getLaneID(EGO):
+                    left = max(LAND_WAIT_S, DRIVE_CAP_S - (self._now() - t0))  # of the skill's cap
+                    if self._in_transfer:  # SUMO is teleporting it (a jam) and found no room on the next edge
+                        self._land(goal - self._base, teleport=False, hold=goal - self._base, budget=left)
+                        held = self._hold_on(target) or held
+                        continue
+                    off_road_since = self._now() if off_road_since is None else off_road_since
+                    if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it: in
+                        self._land(idx, teleport=True, hold=goal - self._base, budget=left)  # at the end of
+                        # the queue on its own edge, or the next of the skill's edges with room
+                        held = self._hold_on(target) or held
+                        off_road_since = None
+                        continue
+                else:
                     off_road_since = None
-                    continue
-            else:
-                off_road_since = None
-            if self._base is None:  # the ego was put back: the path is void
-                return self._settle(capped=False)
-            done = self._base + idx
-            if done >= goal:
-                if done == goal and road == target:
-                    break
-                self._off.append(f"the ego passed {target} and is on {road or 'no edge'}"
-                                 + (f" after {self._teleports} teleport(s)" if self._teleports else "")
-                                 + (f" ({self._landed_late})" if self._landed_late else ""))
-                return self._settle(capped=False)
-            if self._now() - t0 >= DRIVE_CAP_S:
-                if done == 0 and road == s.edge:  # still on the edge it started on
-                    self._off.append(f"capped after {DRIVE_CAP_S:.0f} s, still on {road}")
-                    s.before = self._ahead(road)
-                    return True
-                return self._settle(capped=True)
+                if self._base is None:  # the ego was put back: the path is void
+                    return self._settle(capped=False)
+                done = self._base + idx
+                if done >= goal:
+                    if done == goal and road == target:
+                        break
+                    self._off.append(f"the ego passed {target} and is on {road or 'no edge'}"
+                                     + (f" after {self._teleports} teleport(s)" if self._teleports else "")
+                                     + (f" ({self._landed_late})" if self._landed_late else ""))
+                    return self._settle(capped=False)
+                if self._now() - t0 >= DRIVE_CAP_S:
+                    if done == 0 and road == s.edge:  # still on the edge it started on
+                        self._off.append(f"capped after {DRIVE_CAP_S:.0f} s, still on {road}")
+                        s.before = self._ahead(road)
+                        return True
+                    return self._settle(capped=True)
+        finally:
+            if held:  # the next skill's route is set before the ego moves on
+                with contextlib.suppress(Exception):  # noqa: BLE001 (libsumo: the ego was removed)
+                    self._sumo.vehicle.setSpeed(EGO, -1)
         s.edge = target
         s.before = self._ahead(s.edge)
         return False
