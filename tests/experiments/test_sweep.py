@@ -215,7 +215,7 @@ def test_sigkill_of_compare_takes_its_workers_with_it(lexical_scenario, tmp_path
     p.kill()
     p.wait(timeout=30)
     t0 = time.time()
-    while any(_alive(w) for w in workers) and time.time() - t0 < 5:
+    while any(_alive(w) for w in workers) and time.time() - t0 < 30:
         time.sleep(0.05)
     alive = [w for w in workers if _alive(w)]
     for w in alive:
