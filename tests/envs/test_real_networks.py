@@ -409,6 +409,17 @@ def test_an_ego_that_cannot_leave_a_bay_is_moved_on_to_its_skills_edge(short_net
         env.close()
 
 
+def _landing_world(short_net, tmp_path):
+    """The short network with its ego reset, and the route of `go_straight` from "we" onto "ee"
+    and on: the world the landing tests take the ego out of."""
+    from exrap_drive.envs.sumo.delivery import DeliveryEnv
+
+    net = load_network(_folder_from_net(short_net, tmp_path / "short", buildings=2))
+    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    env.reset(0, 1000)
+    return net, env, list(net.paths["we"]["go_straight"]) + list(net.paths["ee"][net.continuation("ee")][1:])
+
+
 def test_an_edge_without_room_for_minutes_sends_the_ego_on_not_the_episode_down(short_net, tmp_path, monkeypatch):
     """A jam can fill the skill's edge for longer than a landing waits (Bologna at rush hour,
     edge 59: 600 s): the ego then goes in on the next edge of its route with room, the skill is
@@ -416,12 +427,8 @@ def test_an_edge_without_room_for_minutes_sends_the_ego_on_not_the_episode_down(
     from exrap_drive.envs.sumo import delivery
     from exrap_drive.envs.sumo.delivery import DeliveryEnv
 
-    folder = _folder_from_net(short_net, tmp_path / "short", buildings=2)
-    net = load_network(folder)
-    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    net, env, route = _landing_world(short_net, tmp_path)
     try:
-        env.reset(0, 1000)
-        route = list(net.paths["we"]["go_straight"]) + list(net.paths["ee"][net.continuation("ee")][1:])
         real = DeliveryEnv._add_ego
         tried = []
 
@@ -453,12 +460,8 @@ def test_a_jam_teleport_waits_for_room_on_the_skills_edge_as_long_as_the_cap_lea
     from exrap_drive.envs.sumo import delivery
     from exrap_drive.envs.sumo.delivery import DeliveryEnv
 
-    folder = _folder_from_net(short_net, tmp_path / "short", buildings=2)
-    net = load_network(folder)
-    env = DeliveryEnv(net, traffic_period=3600.0, horizon_s=4000)
+    net, env, route = _landing_world(short_net, tmp_path)
     try:
-        env.reset(0, 1000)
-        route = list(net.paths["we"]["go_straight"]) + list(net.paths["ee"][net.continuation("ee")][1:])
         real = DeliveryEnv._add_ego
         opens = env._now() + 2.5 * delivery.LAND_WAIT_S  # room on ee only after this
 
