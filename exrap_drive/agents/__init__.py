@@ -45,4 +45,4 @@ def agent_names() -> list[str]:
     return sorted(REGISTRY)
 
 
-from exrap_drive.agents import bounds, exrap, planners, variants  # noqa: E402,F401  (registration)
+from exrap_drive.agents import bounds, exrap, fleet, planners, variants  # noqa: E402,F401  (registration)

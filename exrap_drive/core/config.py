@@ -61,6 +61,9 @@ class ExrapConfig:
     temporal_consistency: bool = True  # off in the exrap-tc ablation
     exploration: bool = True  # off in the exrap-exp ablation
     memory: bool = True  # off in the exrap-ma ablation
+    # Not in the paper (core/fleet.py): a fleet's task assignment scores vehicle i for task k by
+    # w_k fleet_gamma^cost-to-go (the embedded reasoner's EXPLOIT_GAMMA).
+    fleet_gamma: Annotated[float, Interval(gt=0.0, lt=1.0)] = 0.85
 
     def __post_init__(self) -> None:
         for f in fields(self):

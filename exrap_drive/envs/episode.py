@@ -107,6 +107,29 @@ class EpisodeWorld:
         return outcome, events
 
 
+    def step_fleet(self, skills: list[str], believed: set[tuple] = frozenset()) -> tuple[list[Any], list[dict]]:
+        """One skill per vehicle (env.step_fleet), then the schedule, as `step`. A completion
+        names the vehicle that served it (1-based `vehicle`), where the world tells."""
+        self.t += 1
+        t, env, tasks = self.t, self.env, self.tasks
+        env.served_by = {}
+        outcomes = env.step_fleet(skills)
+        self.sim_s += env.last_step_s
+        events = self.tracker.detect(t, {i for i, task in enumerate(tasks) if task.condition in believed})
+        self.truths = [env.holds(task.condition) for task in tasks]
+        done = self.tracker.observe(t, self.truths, "agent", self.sim_s)
+        for ev in done:
+            k = env.served_by.get(tasks[ev["task"]].condition[0])
+            if ev["kind"] == "completion" and k is not None:
+                ev["vehicle"] = k + 1
+        events += done
+        if self.schedule.fires(t, self.rng):
+            _toggle(env, tasks, self.rng)
+            self.truths = [env.holds(task.condition) for task in tasks]
+            events += self.tracker.observe(t, self.truths, "world", self.sim_s)
+        return outcomes, events
+
+
 def _toggle(env, tasks: list[Task], rng: np.random.Generator) -> None:
     """The world toggles one active instruction's condition, chosen uniformly; a condition the
     world cannot toggle now (the agent holds the object) passes the turn to another."""

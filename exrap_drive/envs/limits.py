@@ -14,6 +14,7 @@ MAX_STEPS = 100_000  # skill steps per episode
 MAX_SEEDS = 10_000  # episodes per run (seeds 0..N-1)
 MAX_SEED = 1_000_000_000  # a seed's value (the setting is 1000 + seed, a 32-bit SUMO seed)
 MAX_SCALE = 50  # active instructions per episode
+MAX_FLEET = 8  # vehicles of one drive world (a colour each)
 MIN_TRAFFIC_PERIOD_S = 0.5  # randomTrips -p: at most 2 background vehicles a second
 MAX_TRAFFIC_PERIOD_S = 3600.0
 MAX_HORIZON_S = 86_400  # a day of background traffic

@@ -158,13 +158,23 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     ctx = rc.agent_ctx
     reasoner = rc.new_reasoner() if rc.new_reasoner else ctx.reasoner
     ctx = AgentContext(reasoner, ctx.encoder, ctx.demos, ctx.config)
-    agent = make_agent(agent_name, ctx)
+    n_fleet = getattr(env, "fleet", 1)
+    if n_fleet > 1:
+        from exrap_drive.agents.fleet import make_fleet
+
+        agent = make_fleet(agent_name, ctx, n_fleet, rc.new_reasoner)
+    else:
+        agent = make_agent(agent_name, ctx)
     tasks = draw_tasks(rc.pool, sc.scale, seed, env.vocab)
     world_side = EpisodeWorld(env, tasks, sc.schedules[schedule_name], seed, setting)
     events = world_side.reset()
     world = env.world_model()
-    agent.reset(EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab,
-                            env.static(), env.skills, world))
+    info = EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab, env.static(),
+                       env.skills, world)
+    if n_fleet > 1:
+        agent.reset(info, n_fleet)
+    else:
+        agent.reset(info)
     all_goals = [Fact(*g) for t in tasks for g in t.goal]
     conditions = [Fact(*t.condition) for t in tasks]
     meta = {"env": sc.env, "profile": sc.profile if sc.env == "home" else "", "agent": agent_name,
@@ -175,6 +185,8 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                                   "goal": [list(g) for g in t.goal]} for t in tasks]),
             "reasoner_settings": json.dumps(reasoner.describe(), sort_keys=True),
             "version": exrap_drive.__version__, "schema_version": topics.SCHEMA_VERSION}
+    if n_fleet > 1:
+        meta["fleet"] = n_fleet
     writer = EpisodeWriter(mcap_path, meta, sc.resolved()) if mcap_path else None
     all_events = list(events)
     agent_ms = []
@@ -182,6 +194,8 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     visited: set[str] = set()  # edge coverage (drive) or rooms (home): the agent's places
     capped = off_table = teleports = 0
     last_success = True
+    fleet = FleetBook(n_fleet, tasks, env)  # per vehicle: tasks, skills, distance; idle share; call finding
+    fleet.events(events, 0)
     done_t = -1  # the last step recorded whole (its events and metrics are in the log)
     try:
         layout = env.layout()
@@ -194,7 +208,17 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             writer.end_step()
         done_t = 0
         for t in range(1, steps + 1):
+            if n_fleet > 1:
+                last_success = _fleet_step(rc, agent, world_side, writer, t, tasks, all_goals, conditions, fleet,
+                                           agent_ms, env_ms, all_events, visited, layout, painter, on_step,
+                                           last_success)
+                capped, off_table, teleports = fleet.capped, fleet.off_table, fleet.teleports
+                done_t = t
+                if progress is not None:
+                    progress(t, steps)
+                continue
             obs = env.observe()
+            fleet.sees(t, [obs])
             visited.update(_places(obs.triples, env.vocab))
             truth = None
             if agent.needs_truth:
@@ -217,6 +241,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
             teleports += outcome.teleports
             last_success = outcome.success and not outcome.capped and outcome.off_table is None
             all_events += step_events
+            fleet.after(t, [decision], [outcome], step_events)
             if writer:
                 _record_step(writer, t, sim_before, world_side.sim_s, obs, decision, outcome, tasks,
                              world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events,
@@ -240,7 +265,7 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     result.update({
         "seed": seed, "setting": setting, "steps": steps, "mcap": str(mcap_path) if mcap_path else None,
         "sim_s": world_side.sim_s, "capped_skills": capped, "skills_off_table": off_table,
-        "teleports": teleports,
+        "teleports": teleports, **fleet.metrics(max(done_t, 0)),
         "places_visited": len(visited), "places_total": _place_count(env),
         "agent_ms_median": float(np.median(agent_ms)) if agent_ms else None,
         "env_ms_median": float(np.median(env_ms)) if env_ms else None,
@@ -249,6 +274,187 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
         "wall_s": (sum(agent_ms) + sum(env_ms)) / 1e3,
     })
     return result
+
+
+class FleetBook:
+    """What an episode counts per vehicle (a single ego is a fleet of one): skills done, tasks
+    completed (the vehicle that delivered), distance driven; the idle share (skills chosen with
+    nothing due and nothing uncertain in reach: E_t empty and v_R 0 for every skill, for agents
+    that report values); and call finding: skills from a condition becoming true to the first
+    observation of any vehicle that shows its subject (0: in view at once)."""
+
+    def __init__(self, n: int, tasks: list[Task], env):
+        self.n, self.tasks, self.env = n, tasks, env
+        self.unseen_open: dict[int, int] = {}  # task -> onset step, while no vehicle has seen it
+        self.latency: list[int] = []
+        self.latency_censored: list[int] = []
+        self.skills = [0] * n
+        self.completed = [0] * n
+        self.idle: list[bool] = []
+        self.capped = self.off_table = self.teleports = 0
+        self.odometer = getattr(env, "odometer", None)
+        self.distance = [0.0] * n if self.odometer else None
+        self._odo = [self.odometer(k) for k in range(n)] if self.odometer else None
+
+    def events(self, events: list[dict], t: int) -> None:
+        for ev in events:
+            if ev["kind"] == "onset":
+                self.unseen_open[ev["task"]] = ev["t"]
+            elif ev["kind"] in ("completion", "lapse") and ev["task"] in self.unseen_open:
+                self.latency_censored.append(t - self.unseen_open.pop(ev["task"]))
+            if ev["kind"] == "completion":
+                self.completed[ev.get("vehicle", 1) - 1] += 1
+
+    def sees(self, t: int, observations) -> None:
+        """The observations before skill t (the world after skill t - 1)."""
+        if not self.unseen_open:
+            return
+        seen = {tr.source for o in observations for tr in o.triples}
+        for task, onset in list(self.unseen_open.items()):
+            if self.tasks[task].condition[0] in seen:
+                self.latency.append(t - 1 - onset)
+                self.latency_censored.append(t - 1 - onset)
+                del self.unseen_open[task]
+
+    def after(self, t: int, decisions, outcomes, events: list[dict]) -> None:
+        for k, (d, o) in enumerate(zip(decisions, outcomes)):
+            self.skills[k] += bool(o.success)
+            if d.values:
+                self.idle.append(not d.active and all(abs(v[1]) < 1e-9 for v in d.values.values()))
+        if self.odometer:
+            for k in range(self.n):
+                now = self.odometer(k)
+                self.distance[k] += now - self._odo[k] if now >= self._odo[k] else now  # put back: a new odometer
+                self._odo[k] = now
+        self.events(events, t)
+
+    def metrics(self, end: int) -> dict[str, Any]:
+        """`end`: the steps done; an instance no vehicle saw by then counts, censored, with the
+        steps it stayed unseen."""
+        cens = self.latency_censored + [max(end - 1 - on, 0) for on in self.unseen_open.values()]
+        return {
+            "find_latency": _mean(self.latency), "find_latency_censored": _mean(cens),
+            "find_unseen": len(cens) - len(self.latency),
+            "idle_share": _mean([float(x) for x in self.idle]),
+            "fleet": self.n,
+            "vehicles": [{"vehicle": k + 1, "skills": self.skills[k], "completed": self.completed[k],
+                          "distance_m": round(self.distance[k], 1) if self.distance else None}
+                         for k in range(self.n)],
+        }
+
+
+def _fleet_step(rc, agent, world_side, writer, t, tasks, all_goals, conditions, book, agent_ms, env_ms,
+                all_events, visited, layout, painter, on_step, last_success) -> list[bool]:
+    """One fleet step: every vehicle observes, the fleet agent decides, the vehicles drive."""
+    env = rc.env
+    n = env.fleet
+    obs = [env.observe(k) for k in range(n)]
+    for o in obs:
+        visited.update(_places(o.triples, env.vocab))
+    book.sees(t, obs)
+    last = last_success if isinstance(last_success, list) else [last_success] * n
+    steps_in = []
+    for k, o in enumerate(obs):
+        truth = None
+        if agent.needs_truth:
+            truth = {"state": env.truth(k), "all_goals": all_goals, "open_goals": world_side.open_goals(),
+                     "conditions": conditions}
+        steps_in.append(StepInput(t, o.triples, o.covers, o.admissible, last[k], truth))
+    a0 = time.perf_counter()
+    decisions = agent.act(steps_in)
+    a1 = time.perf_counter()
+    if on_step is not None:
+        for step_in, d in zip(steps_in, decisions):
+            on_step(step_in, d, tasks, world_side.truths)
+    sim_before = world_side.sim_s
+    believed = {_fact_tuple(f) for d in decisions for f in d.believed}
+    outcomes, step_events = world_side.step_fleet([d.skill for d in decisions], believed)
+    a2 = time.perf_counter()
+    agent_ms.append((a1 - a0) * 1e3 / n)  # per vehicle: the fleet's decision, shared
+    env_ms.append((a2 - a1) * 1e3 / n)  # per skill: SUMO drives n of them at once
+    all_events += step_events
+    book.after(t, decisions, outcomes, step_events)
+    for o in outcomes:
+        book.capped += o.capped
+        book.off_table += o.off_table is not None
+        book.teleports += o.teleports
+    if writer:
+        _record_fleet_step(writer, t, sim_before, world_side.sim_s, obs, decisions, outcomes, tasks,
+                           world_side.truths, step_events, env, agent_ms[-1], env_ms[-1], all_events, layout,
+                           painter)
+    return [o.success and not o.capped and o.off_table is None for o in outcomes]
+
+
+def _query_message(t, decision, active=None) -> dict:
+    return {"t": t, "active": decision.active if active is None else active, "queries": [
+        {"query": q.query, "text": q.text, "p": q.p, "entropy": q.entropy, "prior": q.prior,
+         "kept": q.kept, "samples": q.samples, "projected": q.projected, "refined": q.refined,
+         "retrieved": [list(x) for x in q.retrieved]} for q in decision.queries]}
+
+
+def _record_fleet_step(writer, t, sim_before, sim_s, obs, decisions, outcomes, tasks, truths, events, env,
+                       agent_ms, env_ms, all_events, layout, painter=None) -> None:
+    """A fleet step in the log: an observation and a skill message per vehicle (field
+    `vehicle`, 1-based); the queries and memory once where the fleet shares them (else per
+    vehicle); the truth and poses with every vehicle under `fleet`."""
+    ns0, ns1 = int(round(sim_before * 1e9)), int(round(sim_s * 1e9))
+    for k, o in enumerate(obs):
+        writer.write(topics.OBSERVATION, ns0, {"t": t, "vehicle": k + 1, "triples": [list(x) for x in o.triples],
+                                               "covers": list(o.covers)})
+    shared = all(d.queries is decisions[0].queries for d in decisions)
+    if shared and decisions[0].queries:
+        active = sorted({i for d in decisions for i in d.active})
+        writer.write(topics.QUERY_EVALS, ns0, _query_message(t, decisions[0], active))
+    elif not shared:
+        for k, d in enumerate(decisions):
+            if d.queries:
+                writer.write(topics.QUERY_EVALS, ns0, {"vehicle": k + 1, **_query_message(t, d)})
+    for k, (d, o, ob) in enumerate(zip(decisions, outcomes, obs)):
+        msg = {**skill_message(t, d, o, ob), "vehicle": k + 1}
+        if shared:
+            msg["active"] = d.active  # the tasks this vehicle plans for (the others' assigned ones left out)
+        writer.write(topics.SKILL, ns1, msg)
+    if shared and decisions[0].memory:
+        writer.write(topics.MEMORY, ns1, {"t": t, **decisions[0].memory})
+    elif not shared:
+        for k, d in enumerate(decisions):
+            if d.memory:
+                writer.write(topics.MEMORY, ns1, {"t": t, "vehicle": k + 1, **d.memory})
+    writer.write(topics.TIMING, ns1, {"t": t, "agent_ms": agent_ms, "env_ms": env_ms,
+                                      "parts_ms": decisions[0].timing_ms})
+    snap = env.snapshot()
+    writer.write(topics.TRUTH, ns1, {"t": t, "conditions": truths, "state": snap})
+    poses = env.poses()
+    writer.write(topics.POSES, ns1, {"t": t, **poses})
+    writer.write(topics.SCENE, ns1, scene.scene_step(layout, snap, poses, ns1))
+    if painter is not None:
+        import base64
+
+        from exrap_drive.recording.render import png_bytes
+
+        rec = {"t": t, "sim_s": sim_s, topics.POSES: poses, topics.TRUTH: {"state": snap, "conditions": truths},
+               topics.SKILL: {"skill": decisions[0].skill, "fleet": [d.skill for d in decisions]}}
+        writer.write(topics.RENDER, ns1, {"timestamp": scene.stamp(ns1), "frame_id": "agent", "format": "png",
+                                          "data": base64.b64encode(png_bytes(painter(rec))).decode()})
+    writer.write(topics.TF, ns1, scene.agent_transform(layout, snap, poses, ns1))
+    for k, (d, o) in enumerate(zip(decisions, outcomes)):
+        if not o.success or o.capped:
+            why = "failed" if not o.success else "hit its time cap"
+            writer.write(topics.LOG, ns1, scene.log_message(ns1, f"vehicle {k + 1}: skill {d.skill} {why}",
+                                                            scene.LOG_WARNING))
+        if o.off_table is not None or o.teleports:
+            where = f"ended off its skill table: {o.off_table}" if o.off_table else "ended as planned"
+            tele = f" ({o.teleports} teleport(s))" if o.teleports else ""
+            writer.write(topics.LOG, ns1, scene.log_message(ns1, f"vehicle {k + 1}: skill {d.skill} {where}{tele}",
+                                                            scene.LOG_WARNING))
+    for ev in events:
+        writer.write(topics.TASK_EVENTS, ns1, {**ev, "instruction": tasks[ev["task"]].instruction})
+        who = f"vehicle {ev['vehicle']}: " if "vehicle" in ev else ""
+        writer.write(topics.LOG, ns1, scene.log_message(ns1, who + _describe(ev, tasks)))
+    m = metrics_from_events(all_events, t)
+    writer.write(topics.METRICS, ns1, {"t": t, "instances": m["instances"], "completed": m["completed"],
+                                       "sr": m["sr"], "ps": m["ps"], "ps_censored": m["ps_censored"]})
+    writer.end_step()
 
 
 def _places(triples, vocab: Vocabulary) -> list[str]:

@@ -27,6 +27,7 @@ class Scenario:
         instructions: the instruction pool (sentences); `instruction_set` names a built-in
             set when the file gave one.
         scale: active instructions per episode, drawn from the pool by seed.
+        fleet: vehicles in one drive world, sharing the work (core/fleet.py); 1 is one ego.
         steps: skill steps per episode.
         network: drive only, the network folder.
         traffic: drive only, background-traffic options.
@@ -38,6 +39,7 @@ class Scenario:
     instructions: tuple[str, ...] = ()
     instruction_set: str | None = None
     scale: int = 5
+    fleet: int = 1
     steps: int = 150
     seeds: int = 10
     agent: str = "exrap"
@@ -60,7 +62,7 @@ class Scenario:
             "agent_config": asdict(self.agent_config),
             "network": str(self.network) if self.network else None,
             "traffic": dict(self.traffic), "name": self.name,
-        }
+        } | ({"fleet": self.fleet} if self.fleet != 1 else {})  # a single ego's logs read as ever
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -89,12 +91,12 @@ def scenario_from_mapping(data: dict[str, Any], path: Path | None = None) -> Sce
     env = spec.env
     given = spec.model_fields_set
     if env == "home":  # a key the chosen world does not read is a mistake, as an unknown key is
-        for key in ("network", "traffic"):
-            if key in given:
+        for key in ("network", "traffic", "fleet"):
+            if key in given and (key != "fleet" or spec.fleet != 1):
                 raise ScenarioError(f"{where}: field {key!r} is for drive scenarios (env = \"drive\"); this one is"
                                     " env = \"home\"")
     kw: dict[str, Any] = {"path": path, "env": env}
-    for key in ("profile", "scale", "steps", "seeds", "agent", "schedule", "retriever", "name"):
+    for key in ("profile", "scale", "fleet", "steps", "seeds", "agent", "schedule", "retriever", "name"):
         if key in given:
             kw[key] = getattr(spec, key)
     instr = spec.instructions if spec.instructions is not None else (

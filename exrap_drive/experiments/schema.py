@@ -29,6 +29,7 @@ from pydantic import (
 
 from exrap_drive.core.config import ExrapConfig
 from exrap_drive.envs.limits import (  # noqa: F401 (re-exported)
+    MAX_FLEET,
     MAX_HORIZON_S,
     MAX_SCALE,
     MAX_SEED,
@@ -66,6 +67,7 @@ class ScenarioSpec(BaseModel):
     profile: Literal["virtualhome", "alfred"] = "virtualhome"
     instructions: Any = None
     scale: Annotated[int, Field(ge=1, le=MAX_SCALE)] = 5
+    fleet: Annotated[int, Field(ge=1, le=MAX_FLEET)] = 1
     steps: Annotated[int, Field(ge=1, le=MAX_STEPS)] = 150
     seeds: Annotated[int, Field(ge=1, le=MAX_SEEDS)] = 10
     agent: Name = "exrap"

@@ -14,10 +14,10 @@ from __future__ import annotations
 import contextlib
 import importlib
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Generator, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -36,6 +36,10 @@ from exrap_drive.envs.tasks import Task
 from exrap_drive.errors import NetworkError
 
 EGO = "ego"
+T = TypeVar("T")
+# The skill code is written as generators: each `yield` asks the fleet scheduler (DeliveryEnv._run)
+# for one simulation step, which all vehicles share, and the generator's value is the skill's.
+Steps = Generator[None, None, T]
 SKILLS = ("turn_left", "turn_right", "go_straight", "load", "unload")
 
 
@@ -246,8 +250,45 @@ class DriveWorldModel:
         return out
 
 
+@dataclass
+class _Vehicle:
+    """One ego vehicle's side of the world: its SUMO id, its DriveState (edge, stops ahead and
+    cargo are its own; `goods_at` and `calls` are the fleet's shared dicts) and the bookkeeping
+    of the skill under way (see DeliveryEnv._drive)."""
+
+    id: str
+    state: DriveState | None = None
+    route: list[str] = field(default_factory=list)
+    start: int = 0  # SUMO's route index of route[0]
+    base: int | None = 0  # route edges dropped from the front since the skill began
+    teleports: int = 0
+    reinserted: int = 0
+    in_transfer: bool = False  # SUMO has it in a teleport (off every lane)
+    landed_late: str = ""  # why a landing went past the edge it was meant for
+    off: list[str] = field(default_factory=list)  # why the skill under way left its path, if it did
+    notices: set[str] = field(default_factory=set)  # calls it served, confirmed to its driver
+    held: bool = False  # standing on its edge, waiting for the fleet's step to end
+
+
+def _per_vehicle(name: str) -> property:
+    """An attribute of the vehicle the code runs for (DeliveryEnv._v): the skill code reads
+    `self._route`, `self.state`, ... as it did for one ego, and the fleet scheduler points
+    `_v` at each vehicle in turn."""
+    return property(lambda self: getattr(self._v, name), lambda self, value: setattr(self._v, name, value))
+
+
+def fleet_ids(n: int) -> tuple[str, ...]:
+    """SUMO ids of a fleet's vehicles: one ego is `ego` (as ever), a fleet `ego1` .. `egoN`."""
+    return (EGO,) if n == 1 else tuple(f"{EGO}{k}" for k in range(1, n + 1))
+
+
+# A fleet's colours, vehicle 1 first (magenta is the single ego's, as ever).
+FLEET_COLOURS = ((255, 0, 255), (0, 170, 255), (255, 140, 0), (0, 200, 90), (150, 80, 255),
+                 (230, 40, 40), (0, 200, 200), (160, 110, 40))
+
+
 class DeliveryEnv:
-    """A delivery vehicle in SUMO serving calls from coloured buildings.
+    """A delivery vehicle (or a fleet of them) in SUMO serving calls from coloured buildings.
 
     Args:
         network: the network folder, read and checked.
@@ -262,13 +303,29 @@ class DeliveryEnv:
         demand_scale: with `routes`, SUMO's --scale: below 1 a seed drops that share of the
             vehicles at random, above 1 it adds copies.
         warmup_s: simulated seconds of traffic before the ego departs.
+        fleet: ego vehicles in the one simulation (`step_fleet`); 1 is the single ego.
     """
 
     name = "drive"
+    state = _per_vehicle("state")
+    _id = _per_vehicle("id")
+    _route = _per_vehicle("route")
+    _start = _per_vehicle("start")
+    _base = _per_vehicle("base")
+    _teleports = _per_vehicle("teleports")
+    _reinserted = _per_vehicle("reinserted")
+    _in_transfer = _per_vehicle("in_transfer")
+    _landed_late = _per_vehicle("landed_late")
+    _off = _per_vehicle("off")
+    _notices = _per_vehicle("notices")
 
     def __init__(self, network: RoadNetwork, traffic_period: float = 1.5, horizon_s: int = 7200,
                  gui: bool = False, routes: Iterable[Path] | None = None, additional: Iterable[Path] = (),
-                 depart_jitter_s: float = 0.0, demand_scale: float = 1.0, warmup_s: int = WARMUP_S):
+                 depart_jitter_s: float = 0.0, demand_scale: float = 1.0, warmup_s: int = WARMUP_S,
+                 fleet: int = 1):
+        self.fleet = int(fleet)
+        self._vs = [_Vehicle(i) for i in fleet_ids(self.fleet)]
+        self._v = self._vs[0]
         self.net = network
         self.vocab = drive_vocabulary(network)
         self.skills = skill_table(network)
@@ -286,9 +343,8 @@ class DeliveryEnv:
         for a in self.additional:
             validate.check_traffic_additional(a)
         self._sumo = None
-        self.state: DriveState | None = None
         self.deliveries: dict[str, str] = {}
-        self._notices: set[str] = set()
+        self.served_by: dict[str, int] = {}  # a served call's building -> the vehicle that served it
         # Said once at the start of a run (cli): what the loader left out of the ego's roads.
         self.notices: list[str] = []
         if network.dropped:
@@ -305,7 +361,7 @@ class DeliveryEnv:
         if options.get("gui"):
             check_display("[traffic] gui = true")
         net = load_network(folder)
-        env = cls(net, **options)
+        env = cls(net, **options, fleet=getattr(scenario, "fleet", 1))
         env.check_instructions(scenario.instructions, where=str(scenario.path or "scenario"))
         return env
 
@@ -353,27 +409,36 @@ class DeliveryEnv:
             sim.simulationStep()
         rng = np.random.default_rng([setting, 5])
         starts = [e for e in self.net.edges if self.net.turns.get(e)]
-        start = starts[int(rng.integers(len(starts)))]
-        self._route = list(self.net.paths[start][self.net.continuation(start)])
-        sim.route.add("ego_route", self._route)
-        sim.vehicle.add(EGO, "ego_route", departPos="0", departSpeed="0")
-        sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+        # Vehicle 1 starts where the single ego does; the others on edges drawn after it, each
+        # another edge while there are edges enough.
+        self._vs = [_Vehicle(i) for i in fleet_ids(self.fleet)]
+        chosen: list[str] = []
+        for k, v in enumerate(self._vs):
+            free = [e for e in starts if e not in chosen] or starts
+            start = free[int(rng.integers(len(free)))] if k else starts[int(rng.integers(len(starts)))]
+            chosen.append(start)
+            v.route = list(self.net.paths[start][self.net.continuation(start)])
+            rid = "ego_route" if k == 0 else f"ego_route{k + 1}"
+            sim.route.add(rid, v.route)
+            sim.vehicle.add(v.id, rid, departPos="0", departSpeed="0")
+            sim.vehicle.setColor(v.id, (*FLEET_COLOURS[k % len(FLEET_COLOURS)], 255))
         for _ in range(300):
             sim.simulationStep()
-            if EGO in sim.vehicle.getIDList():
+            present = set(sim.vehicle.getIDList())
+            if all(v.id in present for v in self._vs):
                 break
         else:
-            raise RuntimeError(f"the ego could not enter the network on edge {start}")
-        self._notices = set()
+            late = [f"{v.id} on {e}" for v, e in zip(self._vs, chosen) if v.id not in sim.vehicle.getIDList()]
+            raise RuntimeError(f"the ego could not enter the network: {', '.join(late)}")
         self._t0 = sim.simulation.getTime()
-        self._teleports = self._reinserted = 0
-        self._in_transfer = False  # SUMO has the ego in a teleport (off every lane)
-        self._landed_late = ""  # why a landing went past the edge it was meant for
-        self._off: list[str] = []  # why the skill under way left its path, if it did
-        self._base: int | None = 0  # route edges dropped from the front since the skill began
-        self._start = 0  # SUMO's route index of _route[0]
-        edge = self._edge()
-        self.state = DriveState(edge, self._ahead(edge))
+        calls: dict[str, str] = {}
+        goods_at: dict[str, str] = {}
+        for v in self._vs:
+            self._v = v
+            edge = self._edge()
+            v.state = DriveState(edge, self._ahead(edge), goods_at=goods_at, calls=calls)
+        self._v = self._vs[0]
+        self.served_by = {}
 
     def close(self) -> None:
         if self._sumo is not None:
@@ -385,30 +450,30 @@ class DeliveryEnv:
 
     # -- helpers ---------------------------------------------------------------------------
     def _edge(self) -> str:
-        return self._sumo.vehicle.getRoadID(EGO)
+        return self._sumo.vehicle.getRoadID(self._id)
 
     def _ahead(self, edge: str) -> tuple[str, ...]:
         b = self.net.building_on.get(edge)
         if b is None:
             return ()
-        pos = self._sumo.vehicle.getLanePosition(EGO)
+        pos = self._sumo.vehicle.getLanePosition(self._id)
         return (b,) if pos + 10.0 < self.net.buildings[b].start_m else ()
 
-    def _tick(self) -> None:
+    def _tick(self) -> Steps[None]:
         """One simulation step; the ego's route never runs out (its last edge, a decision edge,
         gets that edge's continuation as soon as the ego enters it), a teleport is counted, and
         an ego SUMO removed anyway is put back where it last chose."""
+        yield
         sim = self._sumo
-        sim.simulationStep()
         try:
-            idx = sim.vehicle.getRouteIndex(EGO) - self._start
+            idx = sim.vehicle.getRouteIndex(self._id) - self._start
         except Exception:  # noqa: BLE001 (libsumo: "Vehicle 'ego' is not known")
-            self._reinsert()
+            yield from self._reinsert()
             return
-        if EGO in sim.simulation.getStartingTeleportIDList():
+        if self._id in sim.simulation.getStartingTeleportIDList():
             self._teleports += 1
             self._in_transfer = True  # off the road until SUMO finds it room
-        if self._in_transfer and EGO in sim.simulation.getEndingTeleportIDList():
+        if self._in_transfer and self._id in sim.simulation.getEndingTeleportIDList():
             self._in_transfer = False
         last = self._route[-1]
         if idx >= len(self._route) - 1 and last in self.net.paths:
@@ -422,22 +487,22 @@ class DeliveryEnv:
         is the route index of `edges[0]`, and `_base` = 0 counts the skill's edges from here."""
         sim = self._sumo
         try:
-            sim.vehicle.setRoute(EGO, edges)
+            sim.vehicle.setRoute(self._id, edges)
         except Exception as exc:  # noqa: BLE001 (libsumo raises TraCIException)
             self._off.append(f"SUMO refused the route {' '.join(edges[:4])}: {str(exc)[:120]}")
             return False
-        self._route, self._base, self._start = list(edges), 0, sim.vehicle.getRouteIndex(EGO)
+        self._route, self._base, self._start = list(edges), 0, sim.vehicle.getRouteIndex(self._id)
         return True
 
-    def _reinsert(self) -> None:
+    def _reinsert(self) -> Steps[None]:
         """SUMO removed the ego (a teleport past its route's end, an arrival): add it again at
         the start of the last decision edge it chose on, so the episode goes on."""
         s = self.state
         self._off.append(f"SUMO removed the ego; put back on edge {s.edge}")
         self._base = None
-        self._place(list(self.net.paths[s.edge][self.net.continuation(s.edge)]), 0, None)
+        yield from self._place(list(self.net.paths[s.edge][self.net.continuation(s.edge)]), 0, None)
 
-    def _add_ego(self, route: list[str], speed_factor: float | None, wait_s: float) -> bool:
+    def _add_ego(self, route: list[str], speed_factor: float | None, wait_s: float) -> Steps[bool]:
         """Add the ego wherever there is room on `route[0]` and step until SUMO has inserted
         it; False, and the ego taken out of the insertion queue again, if none came within
         `wait_s`."""
@@ -445,21 +510,21 @@ class DeliveryEnv:
         self._reinserted += 1
         rid = f"ego_back{self._reinserted}"
         sim.route.add(rid, route)
-        sim.vehicle.add(EGO, rid, departPos="free", departSpeed="0", departLane="free")
+        sim.vehicle.add(self._id, rid, departPos="free", departSpeed="0", departLane="free")
         self._route, self._start = list(route), 0
         for _ in range(int(wait_s)):
-            sim.simulationStep()
-            if EGO in sim.vehicle.getIDList():
-                sim.vehicle.setColor(EGO, (255, 0, 255, 255))
+            yield
+            if self._id in sim.vehicle.getIDList():
+                sim.vehicle.setColor(self._id, (255, 0, 255, 255))
                 if speed_factor is not None:
-                    sim.vehicle.setSpeedFactor(EGO, speed_factor)
+                    sim.vehicle.setSpeedFactor(self._id, speed_factor)
                 return True
         with contextlib.suppress(Exception):  # still waiting for room: out of the queue
-            sim.vehicle.remove(EGO)
+            sim.vehicle.remove(self._id)
         return False
 
     def _place(self, route: list[str], k: int, speed_factor: float | None, hold: int | None = None,
-               budget: float = LAND_WAIT_S) -> int:
+               budget: float = LAND_WAIT_S) -> Steps[int]:
         """Insert the ego wherever there is room on route[k], else on the next edge of the route
         that has room within LAND_WAIT_S (a jam can fill an edge for many minutes); returns the
         index it went in at. Edges past route[hold] (the skill's edge; default k) are tried only
@@ -470,7 +535,7 @@ class DeliveryEnv:
         waited = 0.0
         while True:  # the skill's own edges first, as long as the budget lasts
             for j in range(k, hold + 1):
-                if self._add_ego(route[j:], speed_factor, LAND_WAIT_S):
+                if (yield from self._add_ego(route[j:], speed_factor, LAND_WAIT_S)):
                     return j
                 waited += LAND_WAIT_S
             if waited >= budget:
@@ -478,7 +543,7 @@ class DeliveryEnv:
         start = hold + 1
         while True:
             for j in range(start, len(route)):
-                if self._add_ego(route[j:], speed_factor, LAND_WAIT_S):
+                if (yield from self._add_ego(route[j:], speed_factor, LAND_WAIT_S)):
                     return j
                 waited += LAND_WAIT_S
                 if waited >= budget + SETTLE_CAP_S * 4:
@@ -487,7 +552,7 @@ class DeliveryEnv:
             last = route[-1]
             start, route = len(route), route + list(self.net.paths[last][self.net.continuation(last)][1:])
 
-    def _land(self, k: int, teleport: bool, hold: int | None = None, budget: float = LAND_WAIT_S) -> None:
+    def _land(self, k: int, teleport: bool, hold: int | None = None, budget: float = LAND_WAIT_S) -> Steps[None]:
         """Put the ego back on the road at `_route[k]`, wherever SUMO has room on it, or on the
         next edge of its route with room within LAND_WAIT_S; past `_route[hold]` (the skill's
         edge) only once `budget` is spent on the edges up to it (then the skill is off its
@@ -499,13 +564,13 @@ class DeliveryEnv:
         on: it joins the end of the queue there). `k` is a place in `_route` (a path may pass
         its own first edge again). A bay exit counts as a teleport."""
         sim = self._sumo
-        factor = sim.vehicle.getSpeedFactor(EGO)
-        sim.vehicle.remove(EGO)
+        factor = sim.vehicle.getSpeedFactor(self._id)
+        sim.vehicle.remove(self._id)
         self._teleports += teleport
         self._in_transfer = False
         route, base = self._route, self._base
         t0 = self._now()
-        j = self._place(route, k, factor, hold, budget)
+        j = yield from self._place(route, k, factor, hold, budget)
         self._base = None if base is None else base + j
         if j > (k if hold is None else hold):  # past the skill's edge: the drive loop puts it off its table
             self._landed_late = f"no room on {' '.join(route[k:(hold or k) + 1])} for {self._now() - t0:.0f} s"
@@ -517,11 +582,11 @@ class DeliveryEnv:
         standing would carry it into the junction (SUMO inserts it wherever there is room) is
         held there for the step that ends the skill; True if it was."""
         sim = self._sumo
-        if sim.vehicle.getRoadID(EGO) != target:
+        if sim.vehicle.getRoadID(self._id) != target:
             return False
-        if sim.vehicle.getLanePosition(EGO) + sim.vehicle.getAccel(EGO) + 1.0 < self.net.length_m[target]:
+        if sim.vehicle.getLanePosition(self._id) + sim.vehicle.getAccel(self._id) + 1.0 < self.net.length_m[target]:
             return False
-        sim.vehicle.setSpeed(EGO, 0.0)
+        sim.vehicle.setSpeed(self._id, 0.0)
         return True
 
     def _now(self) -> float:
@@ -533,12 +598,16 @@ class DeliveryEnv:
         out += [Triple(b.name, "on", b.edge) for b in sorted(self.net.buildings.values(), key=lambda b: b.name)]
         return tuple(out)
 
-    def visible_buildings(self) -> list[str]:
+    def visible_buildings(self, vehicle: int | None = None) -> list[str]:
+        if vehicle is not None:
+            self._v = self._vs[vehicle]
         s = self.state
         edges = [s.edge] + sorted(self.net.turns.get(s.edge, {}).values())
         return [self.net.building_on[e] for e in edges if e in self.net.building_on]
 
-    def observe(self) -> Observation:
+    def observe(self, vehicle: int = 0) -> Observation:
+        """What vehicle `vehicle` sees (the single ego: 0); each sees itself as `ego`."""
+        self._v = self._vs[vehicle]
         s = self.state
         triples = [Triple(EGO, "on", s.edge)]
         triples += [Triple(EGO, "before", b) for b in s.before]
@@ -566,14 +635,133 @@ class DeliveryEnv:
         return skill in self.net.turns.get(s.edge, {})
 
     def step(self, skill: str) -> StepOutcome:
-        if not self._admissible(skill):
-            return StepOutcome(False, 0.0)
-        start = self._now()
-        self._teleports, self._off, self._landed_late = 0, [], ""
-        capped = self._stop(skill) if skill in ("load", "unload") else self._drive(skill)
-        return StepOutcome(True, self._now() - start, capped, "; ".join(self._off) or None, self._teleports)
+        """One skill of the single ego (vehicle 1 of a fleet)."""
+        return self.step_fleet([skill])[0]
 
-    def _drive(self, skill: str) -> bool:
+    def step_fleet(self, skills: list[str]) -> list[StepOutcome]:
+        """One skill per vehicle, driven together in the one simulation. A fleet step ends when
+        every vehicle's skill has ended; a vehicle done first waits on its edge (it brakes to
+        stand before the edge's end and is released when the step ends), so each vehicle is
+        where its skill left it when the fleet decides again. Each outcome's duration is that
+        vehicle's own skill; `last_step_s` is the step's (the longest)."""
+        if len(skills) != len(self._vs):
+            raise ValueError(f"step_fleet: {len(skills)} skill(s) for a fleet of {len(self._vs)}")
+        start = self._now()
+        outcomes: list[StepOutcome | None] = [None] * len(skills)
+        work = []
+        for k, (v, skill) in enumerate(zip(self._vs, skills)):
+            self._v = v
+            if not self._admissible(skill):
+                outcomes[k] = StepOutcome(False, 0.0)
+                continue
+            v.teleports, v.off, v.landed_late = 0, [], ""
+            work.append((k, self._stop(skill) if skill in ("load", "unload") else self._drive(skill)))
+        ends, waited = self._run(work)
+        for k, (capped, end) in ends.items():
+            v = self._v = self._vs[k]
+            outcomes[k] = StepOutcome(True, end - start, capped, "; ".join(v.off) or None, v.teleports)
+        if waited:
+            self._release(waited, outcomes, start)
+        self._v = self._vs[0]
+        self.last_step_s = self._now() - start
+        return outcomes
+
+    def _run(self, work: list[tuple[int, Steps[bool]]]) -> tuple[dict[int, tuple[bool, float]], list[int]]:
+        """Drive skill generators together: each round one simulation step, then every vehicle
+        in fleet order. Returns each vehicle's (capped, simulated time its skill ended) and the
+        vehicles that waited for the others (see `_wait`)."""
+        ends: dict[int, tuple[bool, float]] = {}
+        live: dict[int, Steps] = {}
+        waiting: dict[int, Steps] = {}
+        for k, gen in work:
+            self._v = self._vs[k]
+            try:
+                next(gen)
+                live[k] = gen
+            except StopIteration as done:
+                ends[k] = (bool(done.value), self._now())
+        if len(self._vs) > 1:  # who has nothing to drive, or is done already, waits for the rest
+            for k in range(len(self._vs)):
+                if k not in live and live:
+                    waiting[k] = self._start_wait(k)
+        while live:
+            self._sumo.simulationStep()
+            for k in range(len(self._vs)):
+                gen = live.get(k) or waiting.get(k)
+                if gen is None:
+                    continue
+                self._v = self._vs[k]
+                try:
+                    gen.send(None)
+                except StopIteration as done:
+                    del live[k]
+                    ends[k] = (bool(done.value), self._now())
+                    if live:
+                        waiting[k] = self._start_wait(k)
+        for gen in waiting.values():
+            gen.close()
+        return ends, sorted(waiting)
+
+    def _start_wait(self, k: int) -> Steps[None]:
+        self._v = self._vs[k]
+        gen = self._wait()
+        next(gen)
+        return gen
+
+    def _wait(self) -> Steps[None]:
+        """A vehicle done before the rest of its fleet: it goes on along its route (the next
+        skill's way is not chosen yet) but brakes to stand before its edge's end, or before the
+        bay of a building still ahead of it (a stop there stays possible, as for a vehicle that
+        decides as it enters the edge), and its route is kept from running out as while
+        driving."""
+        v = self._v
+        v.held = False
+        edge = v.state.edge
+        limit = self.net.length_m[edge]
+        for b in v.state.before:
+            limit = min(limit, self.net.buildings[b].start_m - 11.0)
+        while True:
+            sim = self._sumo
+            with contextlib.suppress(Exception):  # noqa: BLE001 (off the road: a teleport, a bay)
+                if not v.held and sim.vehicle.getRoadID(v.id) == edge:
+                    speed = sim.vehicle.getSpeed(v.id)
+                    room = limit - sim.vehicle.getLanePosition(v.id)
+                    if room <= speed * speed / (2.0 * sim.vehicle.getDecel(v.id)) + 2.0 * speed + 2.0:
+                        sim.vehicle.setSpeed(v.id, 0.0)
+                        v.held = True
+            yield from self._tick()
+
+    def _release(self, waited: list[int], outcomes: list, start: float, depth: int = 0) -> None:
+        """End the wait of the vehicles that waited: released, with the stops still ahead of
+        them re-read; one that went past its edge anyway (it could not brake in time, a
+        teleport) is driven on to the next decision edge, and its skill is off its table."""
+        sim = self._sumo
+        lost = []
+        for k in waited:
+            v = self._v = self._vs[k]
+            if getattr(v, "held", False):
+                with contextlib.suppress(Exception):  # noqa: BLE001 (libsumo: not on the road)
+                    sim.vehicle.setSpeed(v.id, -1)
+                v.held = False
+            road = sim.vehicle.getRoadID(v.id) if v.id in sim.vehicle.getIDList() else ""
+            if road == v.state.edge or depth:
+                v.state.before = self._ahead(road) if road == v.state.edge else v.state.before
+            else:
+                v.off.append(f"waited for the fleet and went past {v.state.edge} onto {road or 'no edge'}")
+                lost.append(k)
+        work = []
+        for k in lost:
+            self._v = self._vs[k]
+            work.append((k, self._settle(capped=False, leaving=None)))
+        ends, again = self._run(work) if work else ({}, [])
+        if again:
+            self._release(again, outcomes, start, depth + 1)
+        for k in lost:
+            v = self._vs[k]
+            o = outcomes[k]
+            outcomes[k] = StepOutcome(o.success, o.duration_s, o.capped, "; ".join(v.off), v.teleports)
+
+    def _drive(self, skill: str) -> Steps[bool]:
         """Drive the skill's path (through any short edges) and end on the decision edge it
         names. Progress is SUMO's route index, so no edge is missed however short; the path
         ends on an edge the ego cannot cross within one step, so the skill ends on it. Where
@@ -583,24 +771,24 @@ class DeliveryEnv:
         path = self.net.paths[s.edge][skill]
         target, goal = path[-1], len(path) - 1
         if not self._set_route(list(path) + list(self.net.paths[target][self.net.continuation(target)][1:])):
-            return self._settle(capped=False, leaving=s.edge)
+            return (yield from self._settle(capped=False, leaving=s.edge))
         t0 = self._now()
         off_road_since = None
         held = False  # held on its edge after a landing near its end (released on the way out)
         try:
             while True:
-                self._tick()
+                yield from self._tick()
                 idx, road = self._where()
                 if idx >= 0 and self._base is not None and self._base + idx <= goal \
-                        and not self._sumo.vehicle.getLaneID(EGO):
+                        and not self._sumo.vehicle.getLaneID(self._id):
                     left = max(LAND_WAIT_S, DRIVE_CAP_S - (self._now() - t0))  # of the skill's cap
                     if self._in_transfer:  # SUMO is teleporting it (a jam) and found no room on the next edge
-                        self._land(goal - self._base, teleport=False, hold=goal - self._base, budget=left)
+                        yield from self._land(goal - self._base, teleport=False, hold=goal - self._base, budget=left)
                         held = self._hold_on(target) or held
                         continue
                     off_road_since = self._now() if off_road_since is None else off_road_since
                     if self._now() - off_road_since >= TELEPORT_S:  # in a bay, no gap to leave it: in
-                        self._land(idx, teleport=True, hold=goal - self._base, budget=left)  # at the end of
+                        yield from self._land(idx, teleport=True, hold=goal - self._base, budget=left)  # at the end of
                         # the queue on its own edge, or the next of the skill's edges with room
                         held = self._hold_on(target) or held
                         off_road_since = None
@@ -608,7 +796,7 @@ class DeliveryEnv:
                 else:
                     off_road_since = None
                 if self._base is None:  # the ego was put back: the path is void
-                    return self._settle(capped=False)
+                    return (yield from self._settle(capped=False))
                 done = self._base + idx
                 if done >= goal:
                     if done == goal and road == target:
@@ -616,17 +804,17 @@ class DeliveryEnv:
                     self._off.append(f"the ego passed {target} and is on {road or 'no edge'}"
                                      + (f" after {self._teleports} teleport(s)" if self._teleports else "")
                                      + (f" ({self._landed_late})" if self._landed_late else ""))
-                    return self._settle(capped=False)
+                    return (yield from self._settle(capped=False))
                 if self._now() - t0 >= DRIVE_CAP_S:
                     if done == 0 and road == s.edge:  # still on the edge it started on
                         self._off.append(f"capped after {DRIVE_CAP_S:.0f} s, still on {road}")
                         s.before = self._ahead(road)
                         return True
-                    return self._settle(capped=True)
+                    return (yield from self._settle(capped=True))
         finally:
             if held:  # the next skill's route is set before the ego moves on
                 with contextlib.suppress(Exception):  # noqa: BLE001 (libsumo: the ego was removed)
-                    self._sumo.vehicle.setSpeed(EGO, -1)
+                    self._sumo.vehicle.setSpeed(self._id, -1)
         s.edge = target
         s.before = self._ahead(s.edge)
         return False
@@ -634,11 +822,11 @@ class DeliveryEnv:
     def _where(self) -> tuple[int, str]:
         """(position in `_route`, the road the ego is on: an edge, an internal lane ':...')."""
         try:
-            return self._sumo.vehicle.getRouteIndex(EGO) - self._start, self._sumo.vehicle.getRoadID(EGO)
+            return self._sumo.vehicle.getRouteIndex(self._id) - self._start, self._sumo.vehicle.getRoadID(self._id)
         except Exception:  # noqa: BLE001 (not known: removed this step; _tick puts it back)
             return -1, ""
 
-    def _settle(self, capped: bool, leaving: str | None = None) -> bool:
+    def _settle(self, capped: bool, leaving: str | None = None) -> Steps[bool]:
         """Off its skill's path: drive on (the route always goes on) until the ego is on a
         decision edge (another than `leaving`: a skill whose route SUMO refused still moves the
         ego on, never stands for no time), and make that the edge it is on."""
@@ -649,46 +837,46 @@ class DeliveryEnv:
             if road in self.net.index and road != leaving:
                 break
             if road and not road.startswith(":") and road not in self._route:
-                self._rejoin()  # teleported onto an edge outside the drivable part
+                yield from self._rejoin()  # teleported onto an edge outside the drivable part
                 road = self._edge()
                 break
             if self._now() - t0 >= SETTLE_CAP_S:
                 raise RuntimeError(f"the ego could not reach a decision edge from {road or s.edge}")
-            self._tick()
+            yield from self._tick()
         if not self._off:
             self._off.append(f"capped after {DRIVE_CAP_S:.0f} s between edges; ended on {road}")
         s.edge = road
         s.before = self._ahead(road)
         return capped
 
-    def _rejoin(self) -> None:
+    def _rejoin(self) -> Steps[None]:
         """SUMO teleported the ego (a jam) onto an edge outside the drivable part: let SUMO's
         router take it back to the nearest drivable edge it can reach, so every state the
         agent sees has admissible skills."""
         sim, s = self._sumo, self.state
-        x, y = sim.vehicle.getPosition(EGO)
+        x, y = sim.vehicle.getPosition(self._id)
         near = sorted(self.net.edges, key=lambda e: ((self.net.shapes[e][0][0] - x) ** 2
                                                      + (self.net.shapes[e][0][1] - y) ** 2, e))
         for target in near[:20]:
             try:
-                sim.vehicle.changeTarget(EGO, target)
+                sim.vehicle.changeTarget(self._id, target)
                 break
             except Exception:  # noqa: BLE001 (libsumo raises TraCIException: no route there)
                 continue
         else:
             raise RuntimeError(f"the ego was teleported onto edge {self._edge()}, from which no drivable "
                                "edge can be reached")
-        self._start = sim.vehicle.getRouteIndex(EGO)
-        self._route, self._base = list(sim.vehicle.getRoute(EGO))[self._start:], None
+        self._start = sim.vehicle.getRouteIndex(self._id)
+        self._route, self._base = list(sim.vehicle.getRoute(self._id))[self._start:], None
         self._off.append(f"teleported onto {self._edge()}, outside the drivable part; routed back to {target}")
         t0 = self._now()
         while self._edge() not in self.net.index:
-            self._tick()
+            yield from self._tick()
             if self._now() - t0 >= 4 * DRIVE_CAP_S:
                 raise RuntimeError(f"the ego could not rejoin the drivable network from edge {s.edge}")
         s.edge = self._edge()
 
-    def _stop(self, skill: str) -> bool:
+    def _stop(self, skill: str) -> Steps[bool]:
         """A timed stop in the building's bay; True if it could not be made (the skill's cap,
         or SUMO's refusal: a bay the ego cannot brake for from its speed)."""
         sim, s = self._sumo, self.state
@@ -696,15 +884,15 @@ class DeliveryEnv:
         if not self._set_route(list(self.net.paths[s.edge][self.net.continuation(s.edge)])):
             self._off.pop()  # the route past the building is only the way on: the stop can still be made
         try:
-            sim.vehicle.setParkingAreaStop(EGO, b, duration=STOP_S)
+            sim.vehicle.setParkingAreaStop(self._id, b, duration=STOP_S)
         except Exception:  # noqa: BLE001 (libsumo: "... too close to brake"): no stop this time
             s.before = tuple(x for x in s.before if x != b)
             return True
         t0 = self._now()
         stopped = capped = False
         while True:
-            self._tick()
-            parked = sim.vehicle.isStoppedParking(EGO)
+            yield from self._tick()
+            parked = sim.vehicle.isStoppedParking(self._id)
             if parked:
                 stopped = True
             elif stopped:
@@ -718,22 +906,36 @@ class DeliveryEnv:
                 if self.deliveries.get(g) == b and s.calls.get(src) == "calling":
                     s.calls[src] = "idle"  # the call is served, and the driver is told so
                     self._notices.add(src)
+                    self.served_by[src] = self._vs.index(self._v)
         s.before = tuple(x for x in s.before if x != b)
         road = self._edge()
         if road != s.edge:  # past the end of the building's edge already (a bay near its end)
             self._off.append(f"the ego left {s.edge} during the stop and is on {road or 'no edge'}")
-            self._settle(capped, leaving=s.edge)
+            yield from self._settle(capped, leaving=s.edge)
         return capped or not stopped
+
+    def odometer(self, vehicle: int = 0) -> float:
+        """Metres vehicle `vehicle` has driven (SUMO's odometer; it restarts when SUMO had to
+        put the vehicle back)."""
+        with contextlib.suppress(Exception):  # noqa: BLE001 (not known this instant)
+            return float(self._sumo.vehicle.getDistance(self._vs[vehicle].id))
+        return 0.0
 
     def world_model(self) -> DriveWorldModel:
         return DriveWorldModel(self.net)
 
-    def truth(self) -> DriveState:
-        return self.state.copy()
+    def truth(self, vehicle: int = 0) -> DriveState:
+        """The true state as vehicle `vehicle` would believe it: its own edge, stops and cargo,
+        the fleet's goods and calls."""
+        return self._vs[vehicle].state.copy()
+
+    def carried(self) -> frozenset[str]:
+        """Goods on board any vehicle of the fleet."""
+        return frozenset().union(*(v.state.cargo for v in self._vs))
 
     def holds(self, fact: tuple[str, str, str, bool]) -> bool:
         subject, rel, value, negated = fact
-        s = self.state
+        s = self._vs[0].state
         truth = s.calls.get(subject, "idle") == value if rel == "is" else s.goods_at.get(subject) == value
         return truth != negated
 
@@ -741,11 +943,11 @@ class DeliveryEnv:
         b, rel, value, negated = task.condition
         if rel != "is" or b not in self.net.buildings:
             return False
-        s = self.state
+        s = self._vs[0].state
         calling = truth != negated if value == "calling" else truth == negated
         s.calls[b] = "calling" if calling else "idle"
         g = goods_of(b)
-        if calling and g not in s.cargo:
+        if calling and g not in self.carried():
             s.goods_at[g] = b  # fresh goods wait at the caller
         elif not calling and s.goods_at.get(g) == b:
             del s.goods_at[g]
@@ -758,11 +960,18 @@ class DeliveryEnv:
         for vid in sorted(sim.vehicle.getIDList()):
             x, y = sim.vehicle.getPosition(vid)
             out.append([vid, round(x, 2), round(y, 2), round(sim.vehicle.getAngle(vid), 1)])
-        ego = next((v for v in out if v[0] == EGO), None)
-        if ego is None:  # off every lane (in a bay, in a teleport): where SUMO last placed it
-            x, y = sim.vehicle.getPosition(EGO)
-            ego = [EGO, round(x, 2), round(y, 2), round(sim.vehicle.getAngle(EGO), 1)]
-        return {"ego": ego[1:], "vehicles": [v for v in out if v[0] != EGO]}
+        ids = [v.id for v in self._vs]
+        egos = []
+        for vid in ids:
+            ego = next((v for v in out if v[0] == vid), None)
+            if ego is None:  # off every lane (in a bay, in a teleport): where SUMO last placed it
+                x, y = sim.vehicle.getPosition(vid)
+                ego = [vid, round(x, 2), round(y, 2), round(sim.vehicle.getAngle(vid), 1)]
+            egos.append(ego[1:])
+        poses = {"ego": egos[0], "vehicles": [v for v in out if v[0] not in ids]}
+        if len(ids) > 1:
+            poses["fleet"] = egos
+        return poses
 
     def layout(self) -> dict[str, Any]:
         """Static geometry for pictures: road centre lines and buildings."""
@@ -773,14 +982,25 @@ class DeliveryEnv:
                 "network": str(self.net.folder)}
 
     def snapshot(self) -> dict[str, Any]:
-        s = self.state
+        """The true state for the log: vehicle 1 as the single ego ever was, and with a fleet
+        every vehicle's edge, cargo and pose under `fleet`."""
+        s = self._vs[0].state
         out = {"edge": s.edge, "cargo": sorted(s.cargo), "goods_at": dict(sorted(s.goods_at.items())),
                "calls": dict(sorted(s.calls.items())), "sim_s": round(self._now(), 3)}
         if self._sumo is not None:
-            x, y = self._sumo.vehicle.getPosition(EGO)
+            x, y = self._sumo.vehicle.getPosition(self._vs[0].id)
             out["ego_xy"] = [round(x, 2), round(y, 2)]
-            out["ego_angle"] = round(self._sumo.vehicle.getAngle(EGO), 2)
+            out["ego_angle"] = round(self._sumo.vehicle.getAngle(self._vs[0].id), 2)
             out["vehicles"] = len(self._sumo.vehicle.getIDList())
+        if len(self._vs) > 1:
+            fleet = []
+            for v in self._vs:
+                item = {"id": v.id, "edge": v.state.edge, "cargo": sorted(v.state.cargo)}
+                if self._sumo is not None:
+                    x, y = self._sumo.vehicle.getPosition(v.id)
+                    item |= {"xy": [round(x, 2), round(y, 2)], "angle": round(self._sumo.vehicle.getAngle(v.id), 2)}
+                fleet.append(item)
+            out["fleet"] = fleet
         return out
 
 
