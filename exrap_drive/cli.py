@@ -129,7 +129,7 @@ def _names(value: str, flag: str) -> list[str]:
 def check_gui() -> None:
     """sumo-gui needs its binary and a display that answers: refuse at once, not after TraCI's
     75 s of retries."""
-    from exrap_drive.envs.sumo.network import check_display
+    from exrap_drive.envs.sumo.install import check_display
 
     check_display("--gui")
 
@@ -294,7 +294,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.runner import METRICS_LEGEND, check_world, prepare
     from exrap_drive.experiments.scenario import load_scenario, parse_seeds
     from exrap_drive.experiments.schema import MAX_SCALE, MAX_STEPS
-    from exrap_drive.experiments.sweep import compare, paired_differences, render_table
+    from exrap_drive.experiments.sweep import compare
+    from exrap_drive.experiments.tables import paired_differences, render_table
     from exrap_drive.reasoners import check_lm, parse_lm, redact_lm
 
     out = check_out_path(args.out, "--out")

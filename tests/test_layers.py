@@ -76,3 +76,77 @@ def test_every_form_of_an_upward_import_is_caught(tmp_path, line):
     module = tmp_path / "probe.py"
     module.write_text(line + "\n")
     assert _imports(module, ["exrap_drive", "envs", "sumo"]) - ALLOWED["envs"] - SHARED
+
+
+def _module_graph() -> dict[str, set[str]]:
+    """Module -> the package modules it imports (lazy imports in functions too), for exrap_drive
+    and home_sim."""
+    mods = {}
+    for root in (PKG, PKG.parent / "home_sim"):
+        for p in root.rglob("*.py"):
+            name = ".".join(p.relative_to(PKG.parent).with_suffix("").parts).removesuffix(".__init__")
+            mods[name] = p
+    graph = {}
+    for name, p in mods.items():
+        pkg = name.split(".") if p.name == "__init__.py" else name.split(".")[:-1]
+        deps = set()
+        for node in ast.walk(ast.parse(p.read_text())):
+            names = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    base = ".".join(pkg[: len(pkg) - (node.level - 1)] + ([base] if base else []))
+                names = [base] + [f"{base}.{a.name}" for a in node.names]
+            for n in names:
+                while n and n not in mods:
+                    n = n.rpartition(".")[0]
+                # a package's own __init__ is not a dependency of its modules
+                if n and n != name and not name.startswith(n + "."):
+                    deps.add(n)
+        graph[name] = deps
+    return graph
+
+
+def _circles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components with more than one module (Tarjan's algorithm)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_two_modules_import_each_other():
+    """No import circle, however long and however lazy (network <-> validate and report <-> sweep
+    were two): each module can be read knowing only what it imports. A package's __init__ is
+    not counted as a dependency of its own modules (agents/__init__ imports its modules for
+    their registration)."""
+    assert _circles(_module_graph()) == []
+
+
+def test_the_circle_finder_sees_a_circle():
+    assert _circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]

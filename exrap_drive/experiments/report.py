@@ -187,8 +187,8 @@ def _provenance_html(summary: dict) -> str:
         ("scenario", _e(summary.get("scenario", ""))),
         ("episodes", _e(f"{n_ok} finished, {summary.get('failed', 0)} failed"
                         + (", interrupted" if summary.get("interrupted") else "")
-                        + (f"; {wall:.0f} s wall with {summary.get('jobs', 1)} job(s) ({summary.get('executor', 'local')})"
-                           if wall is not None else ""))),
+                        + (f"; {wall:.0f} s wall with {summary.get('jobs', 1)} job(s)"
+                           f" ({summary.get('executor', 'local')})" if wall is not None else ""))),
         ("per episode", _e(f"{summary.get('steps', '?')} skill steps; schedules "
                            + ", ".join(summary["schedules"]) + "; scales " + ", ".join(map(str, summary["scales"]))
                            + "; " + _seeds(summary.get("seeds", 1)))),
@@ -199,7 +199,7 @@ def _provenance_html(summary: dict) -> str:
 def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dict, Path]],
                gifs_wanted: bool) -> str:
     from exrap_drive.experiments.runner import METRICS_LEGEND
-    from exrap_drive.experiments.sweep import paired_differences, render_table
+    from exrap_drive.experiments.tables import paired_differences, render_table
 
     name = (summary.get("scenario_info") or {}).get("name") or Path(summary.get("scenario", "compare")).stem
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
@@ -258,7 +258,8 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
     parts.append("<p class='note'>Each link is the episode's recording (open it in Foxglove, or "
                  "<code>exrap-drive logs info FILE</code>); paths are relative to this folder.</p>")
     parts.append("<table><thead><tr><th>agent</th><th>schedule</th><th>scale</th><th>seed</th><th>SR</th>"
-                 "<th>completed / instances</th><th>PS</th><th>PS*</th><th>status</th><th>MCAP</th></tr></thead><tbody>")
+                 "<th>completed / instances</th><th>PS</th><th>PS*</th><th>status</th><th>MCAP</th></tr></thead>"
+                 "<tbody>")
     order = {a: i for i, a in enumerate(summary["agents"])}
     sch_order = {s: i for i, s in enumerate(summary["schedules"])}
     for r in sorted(rows, key=lambda r: (int(r["scale"]), order.get(r["agent"], 99), sch_order.get(r["schedule"], 99),
@@ -306,7 +307,9 @@ def write_report(out: Path, summary: dict, rows: list[dict], gifs: bool = True, 
 def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
     """`exrap-drive report DIR`: the cells again from results.csv (so an older summary.json gets
     today's intervals), the plots again where the scenario can still be read, then the page."""
-    from exrap_drive.experiments.sweep import plots, read_results, render_table, summarize
+    from exrap_drive.experiments.plots import plots
+    from exrap_drive.experiments.results import read_results, summarize
+    from exrap_drive.experiments.tables import render_table
 
     out = Path(folder)
     if not (out / "results.csv").is_file() or not (out / "summary.json").is_file():
@@ -349,7 +352,7 @@ def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
 
 def _seeds(seeds: int | list[int]) -> str:
     """A sweep's seeds (a count in older summaries, else the list) as text."""
-    from exrap_drive.experiments.sweep import _seed_text
+    from exrap_drive.experiments.tables import seed_text
 
-    return _seed_text(list(range(seeds)) if isinstance(seeds, int) else list(seeds))
+    return seed_text(list(range(seeds)) if isinstance(seeds, int) else list(seeds))
 

@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from exrap_drive.envs.sumo.network import load_network, sumo_home
+from exrap_drive.envs.sumo.install import sumo_home
+from exrap_drive.envs.sumo.network import load_network
 from exrap_drive.envs.sumo.skills import build_skill_graph, direction_of_turn, stand_length_m, turn_deg
 from exrap_drive.errors import NetworkError
 from tests.envs.osm_town import write_town

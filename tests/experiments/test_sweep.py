@@ -14,7 +14,8 @@ from pathlib import Path
 
 import pytest
 
-from exrap_drive.experiments.sweep import render_table, summarize
+from exrap_drive.experiments.results import summarize
+from exrap_drive.experiments.tables import render_table
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -128,7 +129,7 @@ def test_sr_intervals_never_leave_0_100():
         assert c["sr_ci95_hi"] > c["sr_ci95_lo"]  # seeds that agree still get a Wilson-wide interval
         if c.get("sr_diff_ci95_lo") is not None:
             assert -1.0 <= c["sr_diff_ci95_lo"] <= c["sr_diff_ci95_hi"] <= 1.0
-    from exrap_drive.experiments.sweep import paired_differences
+    from exrap_drive.experiments.tables import paired_differences
 
     lines = paired_differences(s)
     assert any(re.fullmatch(r"exrap - saycan at high: -68\.8 points \[-?[\d.]+, -?[\d.]+\] \(2 paired seeds; .*\)",
@@ -136,7 +137,8 @@ def test_sr_intervals_never_leave_0_100():
 
 
 def test_a_failed_episode_is_recorded_with_its_error(lexical_scenario, tmp_path):
-    from exrap_drive.experiments.sweep import Job, run_job
+    from exrap_drive.experiments.executors import run_job
+    from exrap_drive.experiments.plan import Job
 
     row = run_job(Job(str(lexical_scenario), "nobody", "medium", 3, 0, str(tmp_path)))
     assert row["status"] == "failed" and "nobody" in row["error"]
@@ -262,15 +264,16 @@ def test_a_ctrl_c_while_a_row_is_taken_in_does_not_lose_it(monkeypatch, tmp_path
     """A Ctrl-C that lands while a finished episode's row is being taken in (CI once saw a log
     without its row) waits for the row to be written, then stops the sweep."""
     from exrap_drive import interrupts
-    from exrap_drive.experiments import sweep
+    from exrap_drive.experiments import executors
+    from exrap_drive.experiments.plan import Job
 
-    monkeypatch.setattr(sweep, "run_job", _instant_job)  # the forked workers inherit it
-    jobs = [sweep.Job("s.toml", "exrap", "medium", 5, s, str(tmp_path)) for s in range(4)]
+    monkeypatch.setattr(executors, "run_job", _instant_job)  # the forked workers inherit it
+    jobs = [Job("s.toml", "exrap", "medium", 5, s, str(tmp_path)) for s in range(4)]
     rows = []
 
     def on_row(row):
         interrupts.interrupt()  # what the SIGINT handler calls, half-way through the write
         rows.append(row)
 
-    assert sweep._execute_local(jobs, 1, on_row) is False  # stopped by the interrupt
+    assert executors._execute_local(jobs, 1, on_row) is False  # stopped by the interrupt
     assert rows and rows[0]["seed"] == 0 and rows[0]["status"] == "ok"

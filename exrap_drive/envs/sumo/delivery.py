@@ -24,13 +24,12 @@ import numpy as np
 from exrap_drive.core.types import Fact, Triple, Vocabulary
 from exrap_drive.envs.protocol import Observation, StepOutcome
 from exrap_drive.envs.sumo import validate
+from exrap_drive.envs.sumo.install import check_display, sumo_home
 from exrap_drive.envs.sumo.network import (
     TURN_AROUND,
     RoadNetwork,
     background_routes,
-    check_display,
     load_network,
-    sumo_home,
 )
 from exrap_drive.envs.tasks import Task
 from exrap_drive.errors import NetworkError

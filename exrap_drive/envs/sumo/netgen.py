@@ -50,7 +50,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from exrap_drive.envs.sumo import validate
-from exrap_drive.envs.sumo.network import drivable_part, net_files, sumo_home
+from exrap_drive.envs.sumo.install import sumo_home
+from exrap_drive.envs.sumo.network import drivable_part, net_files
 from exrap_drive.envs.sumo.skills import VCLASS, build_skill_graph, is_road
 from exrap_drive.errors import NetworkError
 from exrap_drive.safeio import TMP_SUFFIX

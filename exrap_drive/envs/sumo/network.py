@@ -21,67 +21,12 @@ from pathlib import Path
 import numpy as np
 
 from exrap_drive.envs.sumo import validate
+from exrap_drive.envs.sumo.install import sumo_home
 from exrap_drive.envs.sumo.skills import TURN_AROUND, VCLASS, build_skill_graph, is_road
 from exrap_drive.errors import NetworkError
 
 __all__ = ["TURN_AROUND", "VCLASS", "Building", "RoadNetwork", "load_network", "net_files"]
 UNREACHABLE = 10_000  # skills, in the distance tables: "cannot get there"
-
-
-def sumo_home() -> str:
-    """The SUMO installation with bin/ and tools/ (eclipse-sumo's, unless SUMO_HOME has them).
-
-    Importing libsumo sets SUMO_HOME to the sumo-data package, which has data/ but no
-    tools/, so the variable alone cannot be trusted.
-    """
-    home = os.environ.get("SUMO_HOME")
-    if home and (Path(home) / "tools" / "randomTrips.py").is_file():
-        return home
-    try:
-        import sumo
-    except ImportError as exc:
-        raise NetworkError("SUMO is not installed: pip install eclipse-sumo libsumo sumolib") from exc
-    return sumo.SUMO_HOME
-
-
-def check_display(what: str) -> None:
-    """sumo-gui needs its binary and a display that answers: InputError at once (for `--gui`
-    and a scenario's `[traffic] gui = true` alike), not after TraCI's 75 s of retries."""
-    binary = Path(sumo_home()) / "bin" / "sumo-gui"
-    if not binary.is_file():
-        raise NetworkError(f"{what} needs sumo-gui, which is not at {binary}")
-    display = os.environ.get("DISPLAY", "")
-    if not display:
-        if os.environ.get("WAYLAND_DISPLAY"):
-            return
-        raise NetworkError(f"{what} needs a display, and DISPLAY is not set; run without it (headless libsumo)")
-    if not _display_answers(display):
-        raise NetworkError(f"{what}: the X display {display!r} does not answer; run without it (headless libsumo)")
-
-
-def _display_answers(display: str, timeout_s: float = 1.0) -> bool:
-    import re
-    import socket
-
-    m = re.fullmatch(r"(?:(.*?)/)?([^:]*):(\d+)(?:\.\d+)?", display)
-    if not m:
-        return False
-    host, number = m.group(2), int(m.group(3))
-    targets = []
-    if host in ("", "unix"):
-        path = f"/tmp/.X11-unix/X{number}"
-        targets += [(socket.AF_UNIX, path), (socket.AF_UNIX, "\0" + path)]
-    else:
-        targets.append((socket.AF_INET, (host, 6000 + number)))
-    for family, addr in targets:
-        try:
-            with socket.socket(family, socket.SOCK_STREAM) as sock:
-                sock.settimeout(timeout_s)
-                sock.connect(addr)
-                return True
-        except OSError:
-            continue
-    return False
 
 
 @dataclass(frozen=True)
@@ -371,7 +316,8 @@ def background_routes(net: RoadNetwork, seed: int, end_s: int, period: float) ->
            "--validate", "-o", str(tmp.with_suffix(".trips.xml"))]
     r = subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, "SUMO_HOME": sumo_home()})
     if r.returncode != 0 or not tmp.is_file():
-        raise NetworkError(f"randomTrips failed for {net.net_file}: {(r.stderr.strip().splitlines() or [''])[-1][-300:]}")
+        last = (r.stderr.strip().splitlines() or [""])[-1][-300:]
+        raise NetworkError(f"randomTrips failed for {net.net_file}: {last}")
     tmp.with_suffix(".trips.xml").unlink(missing_ok=True)
     tmp.replace(out)
     return out

@@ -22,6 +22,7 @@ import xml.etree.ElementTree as ET
 from functools import cache
 from pathlib import Path
 
+from exrap_drive.envs.sumo.install import sumo_home
 from exrap_drive.errors import NetworkError
 
 ADDITIONAL_ELEMENTS = {"parkingArea": {"param", "space"}, "poi": {"param"}}
@@ -251,8 +252,6 @@ def check_traffic_additional(path: Path, root: ET.Element | None = None) -> None
 @cache
 def _sumo_check(net: str, add: str, routes: str | None, stamp: tuple) -> str | None:
     """SUMO's own load of the files (comma lists for `add` and `routes`), or None if it loads."""
-    from exrap_drive.envs.sumo.network import sumo_home
-
     home = sumo_home()
     binary = Path(home) / "bin" / "sumo"
     if not binary.is_file():

@@ -1,0 +1,108 @@
+"""Writing a sweep's tables: the Markdown table per scale (table.md, the README's tables, the
+report's), and the paired differences against exrap in words."""
+
+from __future__ import annotations
+
+from exrap_drive.experiments.stats import FEW_SEEDS, SR_INTERVAL, separated
+
+BOUNDS = ("oracle", "random")
+
+
+def _fmt(m, lo, hi, pct=False):
+    """`mean [lo, hi]`; SR in % (its ends in points of %), PS in skill steps."""
+    if m is None:
+        return "n/a"
+    if pct:
+        s = f"{100 * m:.1f}%"
+        return s if lo is None else f"{s} [{100 * lo:.1f}, {100 * hi:.1f}]"
+    return f"{m:.2f}" if lo is None else f"{m:.2f} [{lo:.2f}, {hi:.2f}]"
+
+
+def _best(cands: list[dict], key: str, higher: bool) -> dict | None:
+    """The cell to bold in a column: the best mean; with fewer than FEW_SEEDS seeds, only if its
+    interval separates from every other candidate's (else None)."""
+    cands = [c for c in cands if c[f"{key}_mean"] is not None]
+    if not cands:
+        return None
+    best = (max if higher else min)(cands, key=lambda c: c[f"{key}_mean"])
+    if min(c["n"] for c in cands) >= FEW_SEEDS:
+        return best
+    iv = lambda c: (c[f"{key}_ci95_lo"], c[f"{key}_ci95_hi"])  # noqa: E731
+    others = [c for c in cands if c is not best]
+    return best if others and all(separated(iv(best), iv(c)) for c in others) else None
+
+
+def table_caption(summary: dict, scale: int) -> list[str]:
+    cells = [c for c in summary["cells"] if c["scale"] == scale]
+    n = max((c["n"] for c in cells), default=0)
+    lines = [f"Scale {scale}: mean [95% interval] over {n} seed{'s' if n != 1 else ''}; SR in % "
+             f"({summary.get('sr_interval', SR_INTERVAL)}), PS in skill steps (Student-t over seeds); "
+             "best non-bound in bold"]
+    if cells and min(c["n"] for c in cells) < FEW_SEEDS:
+        lines.append(f"With fewer than {FEW_SEEDS} seeds the intervals are wide: a cell is bold only "
+                     "when its interval separates from every other non-bound agent's.")
+    return lines
+
+
+def render_table(summary: dict, scale: int) -> str:
+    """Rows: agents; per schedule SR and PS as `mean [lo, hi]`. The best non-bound value of each
+    column in bold (with fewer than 5 seeds only where intervals separate)."""
+    cells = {(c["agent"], c["schedule"]): c for c in summary["cells"] if c["scale"] == scale}
+    schedules, agents = summary["schedules"], summary["agents"]
+    n_max = max((c["n"] for c in cells.values()), default=0)
+    best = {}
+    for sch in schedules:
+        cand = [cells[(a, sch)] for a in agents if (a, sch) in cells and a not in BOUNDS]
+        best[sch] = (_best(cand, "sr", True), _best(cand, "ps", False))
+    head = "| Agent | " + " | ".join(f"{s} SR (↑) | {s} PS (↓)" for s in schedules) + " |"
+    lines = [*table_caption(summary, scale), "", head, "|" + "---|" * (1 + 2 * len(schedules))]
+    for a in agents:
+        row = [a + (" (bound)" if a in BOUNDS else "")]
+        for sch in schedules:
+            c = cells.get((a, sch))
+            if c is None:
+                row += ["", ""]
+                continue
+            sr = _fmt(c["sr_mean"], c["sr_ci95_lo"], c["sr_ci95_hi"], True)
+            ps = _fmt(c["ps_mean"], c["ps_ci95_lo"], c["ps_ci95_hi"])
+            if c is best[sch][0]:
+                sr = f"**{sr}**"
+            if c is best[sch][1]:
+                ps = f"**{ps}**"
+            if c["n"] != n_max:
+                sr += f" (n={c['n']})"
+            row += [sr, ps]
+        lines.append("| " + " | ".join(row) + " |")
+    return "\n".join(lines)
+
+
+def paired_differences(summary: dict) -> list[str]:
+    """The paired differences against exrap, readable: "exrap - saycan at high: +12.3 points
+    [4.1, 20.5] (2 seeds)" (SR, exrap minus the other agent, in points of %)."""
+    out = []
+    multi_scale = len(summary["scales"]) > 1
+    for c in summary["cells"]:
+        m = c.get("sr_diff_vs_exrap")
+        if m is None:
+            continue
+        where = c["schedule"] + (f", scale {c['scale']}" if multi_scale else "")
+        lo, hi = c.get("sr_diff_ci95_lo"), c.get("sr_diff_ci95_hi")
+        pts = lambda x: round(-100 * x, 1) + 0.0  # noqa: E731 (exrap minus the agent; no "-0.0")
+        iv = "" if lo is None else f" [{pts(hi):.1f}, {pts(lo):.1f}]"
+        n = c.get("sr_diff_n", c["n"])
+        verdict = ""
+        if lo is not None:
+            verdict = ("; excludes 0: exrap better" if hi < 0 else "; excludes 0: exrap worse" if lo > 0
+                       else "; includes 0")
+        out.append(f"exrap - {c['agent']} at {where}: {pts(m):+.1f} points{iv} "
+                   f"({n} paired seed{'s' if n != 1 else ''}{verdict})")
+    return out
+
+
+def seed_text(seeds: list[int]) -> str:
+    seeds = sorted(set(seeds))
+    if not seeds:
+        return "no seeds"
+    if seeds == list(range(seeds[0], seeds[-1] + 1)) and len(seeds) > 2:
+        return f"seeds {seeds[0]}-{seeds[-1]}"
+    return "seed" + ("s " if len(seeds) > 1 else " ") + ", ".join(map(str, seeds))
