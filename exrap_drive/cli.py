@@ -289,7 +289,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     import shlex
     from dataclasses import replace
 
-    from exrap_drive.agents import REGISTRY
+    from exrap_drive.agents import REGISTRY, unknown_agent
     from exrap_drive.experiments.outdir import OutputFolder, check_out_path, scenario_identity
     from exrap_drive.experiments.runner import METRICS_LEGEND, check_world, prepare
     from exrap_drive.experiments.scenario import load_scenario, parse_seeds
@@ -303,7 +303,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     schedules = _names(args.schedules, "--schedules")
     for a in agents:
         if a not in REGISTRY:
-            raise InputError(f"unknown agent {a!r} in --agents; accepted: {', '.join(sorted(REGISTRY))}")
+            raise unknown_agent(a, " in --agents")
     seeds = parse_seeds(args.seeds)
     _count(args.jobs, "--jobs", 1, 256)
     _count(args.steps, "--steps", 1, MAX_STEPS)

@@ -40,3 +40,8 @@ class OutputError(ExrapError):
 class ServiceError(ExrapError, RuntimeError):
     """A service a run depends on failed or answered what it must not (an LM server). The CLI
     exits 1 with one line naming the service."""
+
+
+class TruthLeakError(ExrapError, AssertionError):
+    """An agent that may not know the world's true state read it (see exrap_drive.envs.seal):
+    a bug in the agent, never a user's error."""

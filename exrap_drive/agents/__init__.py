@@ -35,9 +35,22 @@ def register(name: str, description: str) -> Callable[[Factory], Factory]:
     return deco
 
 
+# Names given up, and what took their place: refused with a pointer, not kept as aliases (an old
+# results.csv keeps its labels; `report DIR` never asks the registry).
+RENAMED = {"exrap-ma": "exrap-ma-estimate (the same agent: no TEKG memory, one carried estimate per "
+                       "query) or exrap-ma-strict (no estimate carried either)"}
+
+
+def unknown_agent(name: str, where: str = "") -> InputError:
+    """The refusal of an agent name the registry does not hold (naming a renamed one's heir)."""
+    if name in RENAMED:
+        return InputError(f"agent {name!r}{where} was renamed: use {RENAMED[name]}")
+    return InputError(f"unknown agent {name!r}{where}; accepted: {', '.join(sorted(REGISTRY))}")
+
+
 def make_agent(name: str, ctx: AgentContext) -> Agent:
     if name not in REGISTRY:
-        raise InputError(f"unknown agent {name!r}; accepted: {', '.join(sorted(REGISTRY))}")
+        raise unknown_agent(name)
     return REGISTRY[name][0](ctx)
 
 

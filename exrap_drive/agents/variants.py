@@ -45,10 +45,20 @@ def _llm(ctx):
     return _variant(ctx, "exrap-llm", explore="prompt")
 
 
-@register("exrap-ma", "ablation: no memory augmentation: the current observation and the "
-                      "static facts only")
-def _ma(ctx):
-    return _variant(ctx, "exrap-ma", memory=False)
+@register("exrap-ma-estimate", "ablation: no TEKG memory (rebuilt every step from the current "
+                               "observation and the static facts), but the query evaluator still "
+                               "carries one estimate per query, P(q|G_t-1), decayed while nothing "
+                               "bears on it; the change rate stays at the reasoner's prior (called "
+                               "exrap-ma before)")
+def _ma_estimate(ctx):
+    return _variant(ctx, "exrap-ma-estimate", memory=False)
+
+
+@register("exrap-ma-strict", "ablation: no memory of any kind: the current observation and the "
+                             "static facts only; no estimate carries from step to step (every "
+                             "query starts from 1/2 each step)")
+def _ma_strict(ctx):
+    return _variant(ctx, "exrap-ma-strict", memory=False, carry_estimate=False)
 
 
 # -- step-wise baselines ------------------------------------------------------------------------

@@ -13,8 +13,14 @@ from exrap_drive.core.config import ExrapConfig
 from exrap_drive.core.demos import DemoIndex
 from exrap_drive.core.evaluator import QueryEvaluation, QueryEvaluator, active_executions
 from exrap_drive.core.memory import TEKG
-from exrap_drive.core.planner import (MemoryGraph, agent_neighbours, choose, exploration_term,
-                                      mean_distance, reach_exploration)
+from exrap_drive.core.planner import (
+    MemoryGraph,
+    agent_neighbours,
+    choose,
+    exploration_term,
+    mean_distance,
+    reach_exploration,
+)
 from exrap_drive.core.protocols import Reasoner, SkillRequest, WorldModel
 from exrap_drive.core.retrieval import Retriever, TextEncoder
 from exrap_drive.core.types import Fact, Interpretation, Quad, Triple, Vocabulary
@@ -88,7 +94,8 @@ class ExrapAgent:
 
     def __init__(self, reasoner: Reasoner, encoder: TextEncoder, demos: DemoIndex | None,
                  config: ExrapConfig | None = None, name: str = "exrap", explore: str = "value",
-                 aggregate: str = "nearest", avoid_failed: bool = False, stateless: bool = False):
+                 aggregate: str = "nearest", avoid_failed: bool = False, stateless: bool = False,
+                 carry_estimate: bool = True):
         """Args beyond the paper's hyperparameters select the variants of the registry:
         explore: "value" (v_R, eq. 11), "find" (with E_t empty, head for the subject of the
             most uncertain query), "staleness" (with E_t empty, for the subject observed the
@@ -96,8 +103,10 @@ class ExrapAgent:
             stalest), "none".
         aggregate: how v_T combines E_t ("nearest" task or "sum" over all).
         avoid_failed: after a failed skill, do not choose it again at once (LLM-Planner).
-        stateless: no estimate carries from one step to the next (LLM-Planner sees the current
-            observation only).
+        stateless: no estimate carries from one step to the next, and the tasks of the plan
+            under way count as certain (LLM-Planner sees the current observation only).
+        carry_estimate: False: the query evaluator's P(q|G_t-1) does not carry from one step
+            to the next (every step starts from the prior 1/2); exrap-ma-strict.
         """
         if explore not in self.EXPLORE_MODES:
             raise ValueError(f"explore must be one of {self.EXPLORE_MODES}")
@@ -106,6 +115,7 @@ class ExrapAgent:
         self.aggregate = aggregate
         self.avoid_failed = avoid_failed
         self.stateless = stateless
+        self.carry_estimate = carry_estimate and not stateless
         self._last_skill: str | None = None
         self.reasoner = reasoner
         self.encoder = encoder
@@ -125,7 +135,7 @@ class ExrapAgent:
         self.retriever = Retriever(self.encoder, directives, cfg.k, cfg.retrieval_temperature)
         self.evaluator = QueryEvaluator(queries, self.retriever, self.reasoner, cfg.samples,
                                         cfg.temporal_consistency, cfg.entropy_margin, episode.seed,
-                                        carry=not self.stateless)
+                                        carry=self.carry_estimate)
         self.memory = TEKG(self.vocab, episode.static)
         self.retriever.prepare(list(self.memory.current))
         self.retriever.fix_prefix(self.memory.static_quads())
@@ -147,7 +157,11 @@ class ExrapAgent:
         cfg = self.config
         t = step.t
         t0 = time.perf_counter()
-        if not cfg.memory:  # exrap-ma: the current observation and the static facts only
+        if not cfg.memory:  # exrap-ma-*: the current observation and the static facts only
+            # A memory rebuilt every step has seen nothing before this step, so it reports no
+            # change and no exposure: the reasoner's change rate stays at its prior (embedded:
+            # 0.025 per step; exrap estimates 0.021-0.027 on roads). Deliberate: counting
+            # changes needs what was seen before, which is the memory this ablation removes.
             self.memory = TEKG(self.vocab, self.episode.static)
         hist_prev = self.memory.history_quads()
         report = self.memory.update(step.observation, t, step.covers)

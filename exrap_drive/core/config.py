@@ -60,7 +60,7 @@ class ExrapConfig:
     explore_depth: Annotated[int, Interval(ge=1, le=6)] = 3
     temporal_consistency: bool = True  # off in the exrap-tc ablation
     exploration: bool = True  # off in the exrap-exp ablation
-    memory: bool = True  # off in the exrap-ma ablation
+    memory: bool = True  # off in the exrap-ma-estimate and exrap-ma-strict ablations
 
     def __post_init__(self) -> None:
         for f in fields(self):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import sys
@@ -26,6 +27,7 @@ from exrap_drive.envs.episode import (  # noqa: F401
     compile_pool,
     draw_tasks,
 )
+from exrap_drive.envs.seal import sealed
 from exrap_drive.envs.tasks import Task, episode_outcome, metrics_from_events
 from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.scenario import Scenario
@@ -96,11 +98,11 @@ class RunContext:
 def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embedded",
             use_cache: bool = True, interpreter: str | None = None) -> RunContext:
     """Check every input and build the shared parts; raises InputError before any output."""
-    from exrap_drive.agents import REGISTRY
+    from exrap_drive.agents import REGISTRY, unknown_agent
     from exrap_drive.reasoners import parse_lm, reasoner_factory
 
     if agent_name not in REGISTRY:
-        raise InputError(f"unknown agent {agent_name!r}; accepted: {', '.join(sorted(REGISTRY))}")
+        raise unknown_agent(agent_name)
     if schedule not in scenario.schedules:
         raise InputError(f"unknown schedule {schedule!r}; accepted: {', '.join(sorted(scenario.schedules))}"
                          " (add one under [schedules.NAME] in the scenario)")
@@ -163,8 +165,18 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
     world_side = EpisodeWorld(env, tasks, sc.schedules[schedule_name], seed, setting)
     events = world_side.reset()
     world = env.world_model()
-    agent.reset(EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab,
-                            env.static(), env.skills, world))
+    info = EpisodeInfo(seed, tuple(dict.fromkeys(t.instruction for t in tasks)), env.vocab, env.static(),
+                       env.skills, world)
+
+    def truth_sealed():
+        """While an agent that may not know the true state resets or acts, the environment, its
+        state and the episode's condition truths raise TruthLeakError on any read (envs.seal)."""
+        if agent.needs_truth:
+            return contextlib.nullcontext()
+        return sealed(env, getattr(env, "state", None), world_side)
+
+    with truth_sealed():
+        agent.reset(info)
     all_goals = [Fact(*g) for t in tasks for g in t.goal]
     conditions = [Fact(*t.condition) for t in tasks]
     meta = {"env": sc.env, "profile": sc.profile if sc.env == "home" else "", "agent": agent_name,
@@ -202,7 +214,8 @@ def run_episode(rc: RunContext, agent_name: str, schedule_name: str, seed: int,
                          "conditions": conditions}
             step_in = StepInput(t, obs.triples, obs.covers, obs.admissible, last_success, truth)
             a0 = time.perf_counter()
-            decision = agent.act(step_in)
+            with truth_sealed():
+                decision = agent.act(step_in)
             a1 = time.perf_counter()
             if on_step is not None:
                 on_step(step_in, decision, tasks, world_side.truths)

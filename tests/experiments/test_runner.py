@@ -45,17 +45,68 @@ def _drive_scenario(tmp_path):
     return path
 
 
+class _Peek:
+    """An agent that keeps a reference to the environment (as a world model might) and reads
+    the true state through it when it acts."""
+
+    needs_truth = False
+    name = "peek"
+
+    def __init__(self, env, read):
+        self.env, self.read = env, read
+
+    def reset(self, episode):
+        self.first = None
+
+    def act(self, step):
+        self.read(self.env)
+        return None
+
+
+@pytest.mark.parametrize("read", [lambda env: env.truth(), lambda env: env.holds(("tv", "is", "on", False)),
+                                  lambda env: env.state.power, lambda env: vars(env)],
+                         ids=["truth", "holds", "state", "vars"])
+def test_the_seal_catches_a_reference_to_the_environment(lexical_scenario, monkeypatch, read):
+    """A non-oracle agent that reads the true state through any channel it could hold (the
+    environment's truth() or holds(), its state object, its attributes) stops the episode."""
+    from exrap_drive import agents
+    from exrap_drive.errors import TruthLeakError
+
+    rc = _rc(lexical_scenario, "random")
+    monkeypatch.setitem(agents.REGISTRY, "peek", (lambda ctx: _Peek(rc.env, read), "test"))
+    with pytest.raises(TruthLeakError):
+        run_episode(rc, "peek", "medium", 2, None, steps=3)
+    assert rc.env.truth() is not None  # unsealed again on the way out
+
+
+def test_a_reference_to_the_state_taken_before_is_sealed_too(lexical_scenario):
+    from exrap_drive.envs.seal import sealed
+    from exrap_drive.errors import TruthLeakError
+
+    env = _rc(lexical_scenario, "random").env
+    env.reset(0, 0)
+    state = env.state
+    room = state.agent_room
+    with sealed(env, env.state):
+        with pytest.raises(TruthLeakError):
+            state.agent_room  # noqa: B018 (the read is the test)
+        with pytest.raises(TruthLeakError):
+            env.observe()
+    assert state.agent_room == room and type(state).__name__ == "HouseState"
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("world", ["home", "drive"])
 def test_only_the_oracle_reads_the_truth(world, lexical_scenario, tmp_path):
-    """Hiding the truth from the world must not change any other agent's episode, for every
-    registered agent in both worlds; the oracle cannot run without it."""
+    """Every registered agent but the oracle runs its episode with the environment, its true
+    state and the condition truths sealed (any read raises TruthLeakError, see envs.seal) in
+    both worlds; the oracle reads the truth from its step input and cannot run without it."""
     from exrap_drive.agents import agent_names
 
     path = lexical_scenario if world == "home" else _drive_scenario(tmp_path)
 
     def forbidden():
-        raise AssertionError("a non-oracle agent read the true state")
+        raise AssertionError("the oracle's truth was withheld")
 
     for agent in agent_names():
         rc = _rc(path, agent)
@@ -65,13 +116,10 @@ def test_only_the_oracle_reads_the_truth(world, lexical_scenario, tmp_path):
                 with pytest.raises(AssertionError):
                     run_episode(rc, agent, "medium", 2, None, steps=8)
                 continue
-            before = run_episode(rc, agent, "medium", 2, None, steps=8)
-            rc.env.truth = forbidden
-            after = run_episode(rc, agent, "medium", 2, None, steps=8)
+            got = run_episode(rc, agent, "medium", 2, None, steps=8)
         finally:
             rc.env.close()
-        keys = ("sr", "ps_censored", "instances", "completed")
-        assert {k: before[k] for k in keys} == {k: after[k] for k in keys}, agent
+        assert got["instances"] >= 0, agent
 
 
 def test_oracle_beats_random(lexical_scenario):
