@@ -86,7 +86,7 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
             ax.set_title(title)
             ax.grid(alpha=0.3)
         fig.legend(handles=handles, labels=[h.get_label() for h in handles], loc="outside right center",
-                   title="agent (dashed: bound)", fontsize=9, title_fontsize=9, frameon=False)
+                   title="agent (dashed: reference)", fontsize=9, title_fontsize=9, frameon=False)
         fig.suptitle(f"{_title_name(summary)}: scale {sc} (active instructions), {n_text} per point; "
                      "mean and 95% interval (SR: t over seeds clipped to [0, 100] %, at least Wilson)",
                      fontsize=10.5)

@@ -76,7 +76,7 @@ def _md_table_to_html(block: str) -> str:
     out.append("<table><thead><tr>" + "".join(f"<th>{_e(h)}</th>" for h in head) + "</tr></thead><tbody>")
     for line in rows[2:]:
         cs = cells(line)
-        cls = " class='bound'" if "(bound)" in cs[0] else ""
+        cls = " class='bound'" if "(reference)" in cs[0] else ""
         out.append(f"<tr{cls}><td>{_e(cs[0])}</td>" + "".join(f"<td class='num'>{cell_html(c)}</td>" for c in cs[1:])
                    + "</tr>")
     out.append("</tbody></table>")
@@ -211,8 +211,10 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
              f"<p>{_e(METRICS_LEGEND)}.</p>",
              f"<p class='note'>95% intervals: SR {_e(summary.get('sr_interval', ''))}; PS "
              f"{_e(summary.get('ps_interval', 'Student-t over seeds'))}. Seeds are the replicates (each draws "
-             "its own instructions, world and traffic). Bounds (oracle reads the true state; random) are never "
-             "bolded.</p>",
+             "its own instructions, world and traffic). The references are never bolded: oracle is greedy "
+             "with the true state (it serves the open task nearest completion), a reference and not an "
+             "upper bound on every seed set, and its PS is no lower bound (an agent that finishes only "
+             "nearby tasks has a small PS: read PS* beside it); random is a floor.</p>",
              "<h2>Tables</h2>"]
     for scale in summary["scales"]:
         parts.append(_md_table_to_html(render_table(summary, scale)))

@@ -5,6 +5,9 @@ from __future__ import annotations
 
 from exrap_drive.experiments.stats import FEW_SEEDS, SR_INTERVAL, separated
 
+# The references, never bolded: oracle (greedy with the true state: it serves the open task
+# nearest completion; not an optimal policy, so not an upper bound on every seed set, and its
+# PS is no lower bound) and random (a floor). Labelled "(reference)" in the tables.
 BOUNDS = ("oracle", "random")
 
 
@@ -36,42 +39,46 @@ def table_caption(summary: dict, scale: int) -> list[str]:
     cells = [c for c in summary["cells"] if c["scale"] == scale]
     n = max((c["n"] for c in cells), default=0)
     lines = [f"Scale {scale}: mean [95% interval] over {n} seed{'s' if n != 1 else ''}; SR in % "
-             f"({summary.get('sr_interval', SR_INTERVAL)}), PS in skill steps (Student-t over seeds); "
-             "best non-bound in bold"]
+             f"({summary.get('sr_interval', SR_INTERVAL)}), PS and PS* in skill steps (Student-t over seeds; "
+             "PS* counts the unfinished instances at their elapsed steps); best in bold, references "
+             "(oracle: greedy with the true state; random) aside"]
     if cells and min(c["n"] for c in cells) < FEW_SEEDS:
         lines.append(f"With fewer than {FEW_SEEDS} seeds the intervals are wide: a cell is bold only "
-                     "when its interval separates from every other non-bound agent's.")
+                     "when its interval separates from every other non-reference agent's.")
     return lines
 
 
 def render_table(summary: dict, scale: int) -> str:
-    """Rows: agents; per schedule SR and PS as `mean [lo, hi]`. The best non-bound value of each
-    column in bold (with fewer than 5 seeds only where intervals separate)."""
+    """Rows: agents; per schedule SR, PS and PS* as `mean [lo, hi]`. The best value of each column
+    among the non-references in bold (with fewer than 5 seeds only where intervals separate)."""
     cells = {(c["agent"], c["schedule"]): c for c in summary["cells"] if c["scale"] == scale}
     schedules, agents = summary["schedules"], summary["agents"]
     n_max = max((c["n"] for c in cells.values()), default=0)
     best = {}
     for sch in schedules:
         cand = [cells[(a, sch)] for a in agents if (a, sch) in cells and a not in BOUNDS]
-        best[sch] = (_best(cand, "sr", True), _best(cand, "ps", False))
-    head = "| Agent | " + " | ".join(f"{s} SR (↑) | {s} PS (↓)" for s in schedules) + " |"
-    lines = [*table_caption(summary, scale), "", head, "|" + "---|" * (1 + 2 * len(schedules))]
+        best[sch] = (_best(cand, "sr", True), _best(cand, "ps", False), _best(cand, "ps_censored", False))
+    head = "| Agent | " + " | ".join(f"{s} SR (↑) | {s} PS (↓) | {s} PS* (↓)" for s in schedules) + " |"
+    lines = [*table_caption(summary, scale), "", head, "|" + "---|" * (1 + 3 * len(schedules))]
     for a in agents:
-        row = [a + (" (bound)" if a in BOUNDS else "")]
+        row = [a + (" (reference)" if a in BOUNDS else "")]
         for sch in schedules:
             c = cells.get((a, sch))
             if c is None:
-                row += ["", ""]
+                row += ["", "", ""]
                 continue
             sr = _fmt(c["sr_mean"], c["sr_ci95_lo"], c["sr_ci95_hi"], True)
             ps = _fmt(c["ps_mean"], c["ps_ci95_lo"], c["ps_ci95_hi"])
+            psc = _fmt(c.get("ps_censored_mean"), c.get("ps_censored_ci95_lo"), c.get("ps_censored_ci95_hi"))
             if c is best[sch][0]:
                 sr = f"**{sr}**"
             if c is best[sch][1]:
                 ps = f"**{ps}**"
+            if c is best[sch][2]:
+                psc = f"**{psc}**"
             if c["n"] != n_max:
                 sr += f" (n={c['n']})"
-            row += [sr, ps]
+            row += [sr, ps, psc]
         lines.append("| " + " | ".join(row) + " |")
     return "\n".join(lines)
 
@@ -90,6 +97,11 @@ def paired_differences(summary: dict) -> list[str]:
         pts = lambda x: round(-100 * x, 1) + 0.0  # noqa: E731 (exrap minus the agent; no "-0.0")
         iv = "" if lo is None else f" [{pts(hi):.1f}, {pts(lo):.1f}]"
         n = c.get("sr_diff_n", c["n"])
+        if m == 0 and (lo is None or lo == hi == 0):
+            # every paired seed gave the same SR: an interval [0.0, 0.0] would read as a measurement
+            out.append(f"exrap - {c['agent']} at {where}: identical in every seed ({n} paired seed"
+                       f"{'s' if n != 1 else ''})")
+            continue
         verdict = ""
         if lo is not None:
             verdict = ("; excludes 0: exrap better" if hi < 0 else "; excludes 0: exrap worse" if lo > 0

@@ -67,7 +67,7 @@ def test_report_is_self_contained_and_complete(compare_dir):
     assert page.count("data:image/png;base64,") == len(pngs)
     assert page.count("data:image/gif;base64,") == 2  # one film per agent
     assert "exrap - random at high:" in page and " points [" in page
-    assert "<table" in page and "random (bound)" in page
+    assert "<table" in page and "random (reference)" in page
 
 
 def _chromium() -> str | None:

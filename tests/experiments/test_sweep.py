@@ -108,7 +108,7 @@ def test_table_bolds_the_best_non_bound_only_when_it_is_clear():
                   ["high"], [5])
     table = render_table(s, 5)
     assert "**" not in table and "intervals are wide" in table and "over 2 seeds" in table
-    assert "| oracle (bound) | 90.0% [" in table and "| exrap | 60.0% [0.0, 100.0] |" in table
+    assert "| oracle (reference) | 90.0% [" in table and "| exrap | 60.0% [0.0, 100.0] |" in table
     cell = next(c for c in s["cells"] if c["agent"] == "saycan")
     assert cell["sr_diff_vs_exrap"] == pytest.approx(-0.15)
     # Two seeds whose intervals separate: bolded.
@@ -119,6 +119,32 @@ def test_table_bolds_the_best_non_bound_only_when_it_is_clear():
                   ["high"], [5])
     table = render_table(s, 5)
     assert "**58.0% [" in table and "intervals are wide" not in table
+
+
+def test_the_table_has_ps_star_and_bolds_it_apart_from_ps():
+    """An agent that finishes only the nearby tasks has the smallest PS; PS* (unfinished
+    instances at their elapsed steps) says what that cost, in its own bolded column."""
+    rows = []
+    for seed in range(5):
+        for agent, sr, ps, psc in (("exrap", 0.8, 6.0, 8.0), ("near-only", 0.3, 3.0, 20.0)):
+            rows.append({"agent": agent, "schedule": "high", "scale": "5", "seed": str(seed), "sr": str(sr),
+                         "completed": str(round(10 * sr)), "instances": "10", "ps": str(ps + seed / 10),
+                         "ps_censored": str(psc + seed / 10), "ps_sim_s": "", "status": "ok"})
+    table = render_table(summarize(rows, ["exrap", "near-only"], ["high"], [5]), 5)
+    lines = table.splitlines()
+    assert "| Agent | high SR (↑) | high PS (↓) | high PS* (↓) |" in lines
+    exrap = next(ln for ln in lines if ln.startswith("| exrap |")).split(" | ")
+    near = next(ln for ln in lines if ln.startswith("| near-only |")).split(" | ")
+    assert exrap[1].startswith("**80.0%") and near[2].startswith("**3.20") and exrap[3].startswith("**8.20")
+    assert not near[3].startswith("**")
+
+
+def test_paired_seeds_that_never_differ_read_identical():
+    from exrap_drive.experiments.tables import paired_differences
+
+    rows = _rows((("exrap", (0.5, 0.7, 0.6)), ("oracle", (0.5, 0.7, 0.6))))
+    lines = paired_differences(summarize(rows, ["exrap", "oracle"], ["high"], [5]))
+    assert lines == ["exrap - oracle at high: identical in every seed (3 paired seeds)"]
 
 
 def test_sr_intervals_never_leave_0_100():
