@@ -60,7 +60,7 @@ class ExrapConfig:
     explore_depth: Annotated[int, Interval(ge=1, le=6)] = 3
     temporal_consistency: bool = True  # off in the exrap-tc ablation
     exploration: bool = True  # off in the exrap-exp ablation
-    memory: bool = True  # off in the exrap-ma ablation
+    memory: bool = True  # off in the exrap-ma-estimate and exrap-ma-strict ablations
     # Not in the paper (core/fleet.py): a fleet's task assignment scores vehicle i for task k by
     # w_k fleet_gamma^cost-to-go (the embedded reasoner's EXPLOIT_GAMMA).
     fleet_gamma: Annotated[float, Interval(gt=0.0, lt=1.0)] = 0.85

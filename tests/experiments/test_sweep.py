@@ -14,7 +14,8 @@ from pathlib import Path
 
 import pytest
 
-from exrap_drive.experiments.sweep import render_table, summarize
+from exrap_drive.experiments.results import summarize
+from exrap_drive.experiments.tables import render_table
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -107,7 +108,7 @@ def test_table_bolds_the_best_non_bound_only_when_it_is_clear():
                   ["high"], [5])
     table = render_table(s, 5)
     assert "**" not in table and "intervals are wide" in table and "over 2 seeds" in table
-    assert "| oracle (bound) | 90.0% [" in table and "| exrap | 60.0% [0.0, 100.0] |" in table
+    assert "| oracle (reference) | 90.0% [" in table and "| exrap | 60.0% [0.0, 100.0] |" in table
     cell = next(c for c in s["cells"] if c["agent"] == "saycan")
     assert cell["sr_diff_vs_exrap"] == pytest.approx(-0.15)
     # Two seeds whose intervals separate: bolded.
@@ -120,6 +121,32 @@ def test_table_bolds_the_best_non_bound_only_when_it_is_clear():
     assert "**58.0% [" in table and "intervals are wide" not in table
 
 
+def test_the_table_has_ps_star_and_bolds_it_apart_from_ps():
+    """An agent that finishes only the nearby tasks has the smallest PS; PS* (unfinished
+    instances at their elapsed steps) says what that cost, in its own bolded column."""
+    rows = []
+    for seed in range(5):
+        for agent, sr, ps, psc in (("exrap", 0.8, 6.0, 8.0), ("near-only", 0.3, 3.0, 20.0)):
+            rows.append({"agent": agent, "schedule": "high", "scale": "5", "seed": str(seed), "sr": str(sr),
+                         "completed": str(round(10 * sr)), "instances": "10", "ps": str(ps + seed / 10),
+                         "ps_censored": str(psc + seed / 10), "ps_sim_s": "", "status": "ok"})
+    table = render_table(summarize(rows, ["exrap", "near-only"], ["high"], [5]), 5)
+    lines = table.splitlines()
+    assert "| Agent | high SR (↑) | high PS (↓) | high PS* (↓) |" in lines
+    exrap = next(ln for ln in lines if ln.startswith("| exrap |")).split(" | ")
+    near = next(ln for ln in lines if ln.startswith("| near-only |")).split(" | ")
+    assert exrap[1].startswith("**80.0%") and near[2].startswith("**3.20") and exrap[3].startswith("**8.20")
+    assert not near[3].startswith("**")
+
+
+def test_paired_seeds_that_never_differ_read_identical():
+    from exrap_drive.experiments.tables import paired_differences
+
+    rows = _rows((("exrap", (0.5, 0.7, 0.6)), ("oracle", (0.5, 0.7, 0.6))))
+    lines = paired_differences(summarize(rows, ["exrap", "oracle"], ["high"], [5]))
+    assert lines == ["exrap - oracle at high: identical in every seed (3 paired seeds)"]
+
+
 def test_sr_intervals_never_leave_0_100():
     s = summarize(_rows((("exrap", (0.625, 0.0)), ("saycan", (1.0, 1.0)), ("random", (0.0, 0.0)))),
                   ["exrap", "saycan", "random"], ["high"], [5])
@@ -128,7 +155,7 @@ def test_sr_intervals_never_leave_0_100():
         assert c["sr_ci95_hi"] > c["sr_ci95_lo"]  # seeds that agree still get a Wilson-wide interval
         if c.get("sr_diff_ci95_lo") is not None:
             assert -1.0 <= c["sr_diff_ci95_lo"] <= c["sr_diff_ci95_hi"] <= 1.0
-    from exrap_drive.experiments.sweep import paired_differences
+    from exrap_drive.experiments.tables import paired_differences
 
     lines = paired_differences(s)
     assert any(re.fullmatch(r"exrap - saycan at high: -68\.8 points \[-?[\d.]+, -?[\d.]+\] \(2 paired seeds; .*\)",
@@ -136,7 +163,8 @@ def test_sr_intervals_never_leave_0_100():
 
 
 def test_a_failed_episode_is_recorded_with_its_error(lexical_scenario, tmp_path):
-    from exrap_drive.experiments.sweep import Job, run_job
+    from exrap_drive.experiments.executors import run_job
+    from exrap_drive.experiments.plan import Job
 
     row = run_job(Job(str(lexical_scenario), "nobody", "medium", 3, 0, str(tmp_path)))
     assert row["status"] == "failed" and "nobody" in row["error"]
@@ -262,15 +290,16 @@ def test_a_ctrl_c_while_a_row_is_taken_in_does_not_lose_it(monkeypatch, tmp_path
     """A Ctrl-C that lands while a finished episode's row is being taken in (CI once saw a log
     without its row) waits for the row to be written, then stops the sweep."""
     from exrap_drive import interrupts
-    from exrap_drive.experiments import sweep
+    from exrap_drive.experiments import executors
+    from exrap_drive.experiments.plan import Job
 
-    monkeypatch.setattr(sweep, "run_job", _instant_job)  # the forked workers inherit it
-    jobs = [sweep.Job("s.toml", "exrap", "medium", 5, s, str(tmp_path)) for s in range(4)]
+    monkeypatch.setattr(executors, "run_job", _instant_job)  # the forked workers inherit it
+    jobs = [Job("s.toml", "exrap", "medium", 5, s, str(tmp_path)) for s in range(4)]
     rows = []
 
     def on_row(row):
         interrupts.interrupt()  # what the SIGINT handler calls, half-way through the write
         rows.append(row)
 
-    assert sweep._execute_local(jobs, 1, on_row) is False  # stopped by the interrupt
+    assert executors._execute_local(jobs, 1, on_row) is False  # stopped by the interrupt
     assert rows and rows[0]["seed"] == 0 and rows[0]["status"] == "ok"

@@ -24,13 +24,12 @@ import numpy as np
 from exrap_drive.core.types import Fact, Triple, Vocabulary
 from exrap_drive.envs.protocol import Observation, StepOutcome
 from exrap_drive.envs.sumo import validate
+from exrap_drive.envs.sumo.install import check_display, sumo_home
 from exrap_drive.envs.sumo.network import (
     TURN_AROUND,
     RoadNetwork,
     background_routes,
-    check_display,
     load_network,
-    sumo_home,
 )
 from exrap_drive.envs.tasks import Task
 from exrap_drive.errors import NetworkError
@@ -913,6 +912,11 @@ class DeliveryEnv:
             self._off.append(f"the ego left {s.edge} during the stop and is on {road or 'no edge'}")
             yield from self._settle(capped, leaving=s.edge)
         return capped or not stopped
+
+    @property
+    def vehicle_states(self) -> list[DriveState]:
+        """Every vehicle's DriveState (sealed with the environment while an agent acts)."""
+        return [v.state for v in self._vs]
 
     def odometer(self, vehicle: int = 0) -> float:
         """Metres vehicle `vehicle` has driven (SUMO's odometer; it restarts when SUMO had to
