@@ -134,6 +134,22 @@ def check_gui() -> None:
     check_display("--gui")
 
 
+def _fleet_sizes(text: str, sc, flag: str) -> list[int]:
+    """`--fleet 3` or `--fleet 1,2,4`: vehicle counts, checked (a drive world only)."""
+    from exrap_drive.envs.limits import MAX_FLEET
+
+    try:
+        sizes = list(dict.fromkeys(int(x) for x in text.split(",")))
+    except ValueError:
+        raise InputError(f"{flag} must be vehicle counts like 3 or 1,2,4, got {text!r}") from None
+    for n in sizes:
+        _count(n, flag, 1, MAX_FLEET)
+    if sc.env != "drive" and sizes != [1]:
+        raise InputError(f"{flag}: a fleet runs in the drive world only; the household holds one robot "
+                         "(README: Fleets)")
+    return sizes
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
@@ -163,6 +179,8 @@ def cmd_run(args: argparse.Namespace) -> int:
     file_steps, file_seeds = sc.steps, sc.seeds
     if args.steps is not None:
         sc = replace(sc, steps=args.steps)
+    if args.fleet is not None:
+        sc = replace(sc, fleet=_fleet_sizes(str(args.fleet), sc, "--fleet")[0])
     agent = args.agent if args.agent is not None else sc.agent
     schedule = args.schedule if args.schedule is not None else sc.schedule
     seeds = [args.seed] if args.seed is not None else (given_seeds or parse_seeds(sc.seeds))
@@ -295,7 +313,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from exrap_drive.experiments.scenario import load_scenario, parse_seeds
     from exrap_drive.experiments.schema import MAX_SCALE, MAX_STEPS
     from exrap_drive.experiments.sweep import compare
-    from exrap_drive.experiments.tables import paired_differences, render_table
+    from exrap_drive.experiments.tables import paired_differences, render_fleet_table, render_table
     from exrap_drive.reasoners import check_lm, parse_lm, redact_lm
 
     out = check_out_path(args.out, "--out")
@@ -324,6 +342,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         raise InputError(f"--scales must be integers, got {args.scales!r}") from exc
     for x in scales:
         _count(x, "--scales", 1, MAX_SCALE)
+    fleets = _fleet_sizes(args.fleet, sc, "--fleet") if args.fleet is not None else None
     if args.executor == "dask":
         try:
             import distributed  # noqa: F401
@@ -348,13 +367,18 @@ def cmd_compare(args: argparse.Namespace) -> int:
     command = "exrap-drive " + " ".join(shlex.quote(a) for a in argv)
     identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
                 "schedules": schedules, "scales": scales, "seeds": seeds, "lms": [redact_lm(x) for x in lms]}
+    if fleets is not None:
+        identity["fleets"] = fleets
     with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
-                      resumable=("agents", "schedules", "scales", "seeds", "lms"), same_run_ok=False):
+                      resumable=("agents", "schedules", "scales", "seeds", "lms", "fleets"), same_run_ok=False):
         summary = compare(args.scenario, agents, schedules, scales, seeds, out, args.jobs,
                           args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
-                          args.steps, command=command, gifs=not args.no_gifs)
+                          args.steps, command=command, gifs=not args.no_gifs, fleets=fleets)
     for scale in scales:
         print(render_table(summary, scale))
+        print()
+    for scale in scales if fleets else ():
+        print(render_fleet_table(summary, scale))
         print()
     diffs = paired_differences(summary)
     if diffs:
@@ -574,6 +598,8 @@ def build_parser() -> argparse.ArgumentParser:
                                    "(default: the scenario's count)")
     g.add_argument("--seed", type=int, help="run this one seed")
     r.add_argument("--steps", type=int, help="skill steps per episode (default: the scenario's)")
+    r.add_argument("--fleet", help="vehicles in the drive world, sharing the work (default: the scenario's "
+                                   "`fleet`, 1); see README: Fleets")
     r.add_argument("--out", help="output folder (default: logs/<scenario>-<agent>-<schedule>, then what differs"
                                  " from the scenario: -steps<N>, -seed<N> or -seeds<N>, the reasoner)")
     r.add_argument("--resume", action="store_true",
@@ -618,6 +644,8 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--schedules", default="low,medium,high",
                    help="comma-separated schedule names (built in: low, medium, high; or the scenario's own)")
     c.add_argument("--scales", help="comma-separated instruction scales (default: the scenario's `scale`)")
+    c.add_argument("--fleet", help="comma-separated fleet sizes, an axis like --schedules (rows `agent×N`; "
+                                   "default: the scenario's `fleet`, no axis)")
     c.add_argument("--seeds", default="10",
                    help="seeds per agent, schedule and scale: a count N (0..N-1), a range A-B or a list a,b,c"
                         " (default: 10)")

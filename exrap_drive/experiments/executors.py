@@ -96,17 +96,20 @@ def _run(job: Job, row: dict) -> None:
     from exrap_drive.experiments.scenario import load_scenario
 
     try:
-        key = (job.scenario, job.scale, job.lm)
+        key = (job.scenario, job.scale, job.lm, job.fleet)
         rc = _CONTEXTS.get(key)
         if rc is None:
             sc = replace(load_scenario(job.scenario), scale=job.scale)
+            if job.fleet is not None:
+                sc = replace(sc, fleet=job.fleet)
             rc = _CONTEXTS[key] = prepare(sc, "exrap", job.schedule, job.lm, job.use_cache)
         mcap = Path(job.out) / "logs" / log_name(job)
         row["mcap"] = str(mcap)
         ep = run_episode(rc, job.agent, job.schedule, job.seed, mcap, steps=job.steps, progress=_check_stop)
         row.update({k: ep.get(k) for k in ("sr", "ps", "ps_censored", "ps_sim_s", "instances", "completed",
-                                           "sim_s", "places_visited", "skills_off_table", "teleports", "mcap")},
-                   status="ok", error="")
+                                           "sim_s", "places_visited", "skills_off_table", "teleports", "mcap",
+                                           "fleet", "find_latency", "find_latency_censored", "idle_share")},
+                   **vehicle_columns(ep), status="ok", error="")
     except Exception as exc:  # noqa: BLE001 (a failed episode is recorded, the sweep goes on)
         from exrap_drive.reasoners import redact_lm
 
@@ -114,6 +117,13 @@ def _run(job: Job, row: dict) -> None:
         if "@" in job.lm:
             text = text.replace(job.lm, redact_lm(job.lm))
         row.update(status="failed", error=text[:500])
+
+
+def vehicle_columns(ep: dict) -> dict[str, str]:
+    """Per-vehicle figures as results.csv columns: one value per vehicle, `;` between."""
+    vs = ep.get("vehicles") or []
+    return {f"vehicle_{k}": ";".join("" if v.get(k) is None else f"{v[k]:g}" for v in vs)
+            for k in ("completed", "skills", "distance_m")}
 
 
 def _check_stop(t: int, steps: int) -> None:  # noqa: ARG001

@@ -24,17 +24,29 @@ class Job:
     lm: str = "embedded"
     use_cache: bool = True
     steps: int | None = None
+    fleet: int | None = None  # vehicles (`--fleet`); None: the scenario's own
 
     @property
     def label(self) -> str:
-        """The row's agent column: `agent`, or `agent@lm` with credentials and query removed."""
+        """The row's agent column: `agent`, or `agent@lm` with credentials and query removed,
+        and `×N` after it on a fleet axis (`exrap×3`: exrap with 3 vehicles)."""
         from exrap_drive.reasoners import redact_lm
 
-        return self.agent if self.lm == "embedded" else f"{self.agent}@{redact_lm(self.lm)}"
+        base = self.agent if self.lm == "embedded" else f"{self.agent}@{redact_lm(self.lm)}"
+        return base if self.fleet is None else f"{base}{FLEET_MARK}{self.fleet}"
 
     @property
     def key(self) -> tuple[str, str, int, int]:
         return (self.label, self.schedule, self.scale, self.seed)
+
+
+FLEET_MARK = "×"
+
+
+def fleet_of(label: str) -> tuple[str, int | None]:
+    """('exrap', 3) for 'exrap×3'; (label, None) off a fleet axis."""
+    base, mark, n = label.rpartition(FLEET_MARK)
+    return (base, int(n)) if mark and n.isdigit() else (label, None)
 
 
 def log_name(job: Job) -> str:
@@ -44,7 +56,9 @@ def log_name(job: Job) -> str:
 
 def plan_jobs(scenario: str, agents: Iterable[str], schedules: Iterable[str], scales: Iterable[int],
               seeds: Iterable[int], out: Path, lms: Iterable[str], use_cache: bool = True,
-              steps: int | None = None) -> list[Job]:
-    """Every episode of the sweep, in the order they are run (scale, schedule, reasoner, agent, seed)."""
-    return [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache, steps)
-            for sc in scales for sch in schedules for lm in lms for a in agents for s in seeds]
+              steps: int | None = None, fleets: Iterable[int] | None = None) -> list[Job]:
+    """Every episode of the sweep, in the order they are run (scale, fleet, schedule, reasoner,
+    agent, seed)."""
+    return [Job(str(Path(scenario).resolve()), a, sch, sc, s, str(out.resolve()), lm, use_cache, steps, fl)
+            for sc in scales for fl in (list(fleets) if fleets else [None]) for sch in schedules for lm in lms
+            for a in agents for s in seeds]

@@ -6,7 +6,8 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from exrap_drive.experiments.tables import BOUNDS, seed_text
+from exrap_drive.experiments.plan import fleet_of
+from exrap_drive.experiments.tables import is_reference, seed_text
 from exrap_drive.safeio import atomic_write_bytes
 
 
@@ -47,7 +48,7 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
         handles = []
         for i, a in enumerate(agents):
             dx = (i - (len(agents) - 1) / 2) * (width / max(len(agents) - 1, 1))
-            bound = a in BOUNDS
+            bound = is_reference(a)
             for ax, key, k in ((axes[0], "sr", 100.0), (axes[1], "ps", 1.0)):
                 xs, ys, lo, hi = [], [], [], []
                 for j, s in enumerate(schedules):
@@ -72,7 +73,7 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
         # A bound's huge PS interval (random: two completions) must not squash the others.
         ps = [c for c in cells.values() if c["ps_mean"] is not None]
         top = max([c["ps_mean"] for c in ps] + [c["ps_ci95_hi"] for c in ps
-                                                if c["ps_ci95_hi"] is not None and c["agent"] not in BOUNDS],
+                                                if c["ps_ci95_hi"] is not None and not is_reference(c["agent"])],
                   default=1.0) * 1.12
         axes[1].set_ylim(0, top)
         cut = sorted({c["agent"] for c in ps if (c["ps_ci95_hi"] or 0) > top})
@@ -95,7 +96,64 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
         plt.close(fig)
         written.append(path)
     got = heatmaps(rows, out, agents, scenario, summary)
-    return written + ([got] if got else [])
+    written += [got] if got else []
+    if summary.get("fleets"):
+        written += fleet_plot(summary, out, plt, colours)
+        got = heatmaps(rows, out, agents, scenario, summary, per_vehicle=True)
+        written += [got] if got else []
+    return written
+
+
+def fleet_plot(summary: dict, out: Path, plt, colours) -> list[Path]:
+    """fleet_scale<S>.png: SR, PS* and the call-finding latency* against fleet size, a line per
+    agent and schedule (line style per schedule), mean with 95% interval bars."""
+    written = []
+    styles = ["-", "--", ":", "-."]
+    for sc in summary["scales"]:
+        cells = [c for c in summary["cells"] if c["scale"] == sc and c.get("fleet") is not None]
+        if not cells:
+            continue
+        bases = list(dict.fromkeys(c["base_agent"] for c in cells))
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.6), layout="constrained")
+        handles = []
+        for key, k, ax, label in (("sr", 100.0, axes[0], "SR [%] (higher is better)"),
+                                  ("ps_censored", 1.0, axes[1], "PS* [skill steps] (lower is better)"),
+                                  ("find_latency_censored", 1.0, axes[2],
+                                   "call-finding latency* [skills] (lower is better)")):
+            for b in bases:
+                for j, sch in enumerate(summary["schedules"]):
+                    pts = sorted((c["fleet"], c) for c in cells if c["base_agent"] == b and c["schedule"] == sch
+                                 and c.get(f"{key}_mean") is not None)
+                    if not pts:
+                        continue
+                    xs = [n for n, _ in pts]
+                    ys = [c[f"{key}_mean"] * k for _, c in pts]
+                    lo = [y - (c[f"{key}_ci95_lo"] * k if c.get(f"{key}_ci95_lo") is not None else y)
+                          for y, (_, c) in zip(ys, pts)]
+                    hi = [(c[f"{key}_ci95_hi"] * k if c.get(f"{key}_ci95_hi") is not None else y) - y
+                          for y, (_, c) in zip(ys, pts)]
+                    colour = colours.get(pts[0][1]["agent"], "k")
+                    h = ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, color=colour,
+                                    linestyle=styles[j % len(styles)], linewidth=2.4 if b == "exrap" else 1.3,
+                                    label=f"{b}, {sch}")
+                    if ax is axes[0]:
+                        handles.append(h)
+            ax.set_xlabel("vehicles in the fleet")
+            ax.set_ylabel(label)
+            ax.set_xticks(sorted({c["fleet"] for c in cells}))
+            ax.grid(alpha=0.3)
+        axes[0].set_ylim(bottom=0)
+        fig.legend(handles=handles, labels=[h.get_label() for h in handles], loc="outside right center",
+                   title="agent, schedule", fontsize=8, title_fontsize=9, frameon=False)
+        ns = sorted({c["n"] for c in cells})
+        fig.suptitle(f"{_title_name(summary)}: fleet size, scale {sc}, {ns[-1]} seeds per point; mean and 95% "
+                     "interval (* censored: unfinished or unseen instances count with their elapsed skills)",
+                     fontsize=10.5)
+        path = out / f"fleet_scale{sc}.png"
+        _save(fig, path)
+        plt.close(fig)
+        written.append(path)
+    return written
 
 
 def _save(fig, path: Path) -> None:
@@ -104,22 +162,28 @@ def _save(fig, path: Path) -> None:
     atomic_write_bytes(path, buf.getvalue())
 
 
-def _visits(path: str) -> tuple[str, dict[str, int]]:
+def _visits(path: str, per_vehicle: bool = False) -> tuple[str, dict[str, int] | list[dict[str, int]]]:
+    """Steps per place of a log (vehicle 1 of a fleet), or with `per_vehicle` one count per vehicle."""
     from collections import Counter
 
     from exrap_drive.recording import topics
     from exrap_drive.recording.reader import read_messages
 
     counts: Counter[str] = Counter()
+    each: list[Counter[str]] = []
     kind = "home"
     for m in read_messages(path, {topics.TRUTH}):
         st = m.json()["state"]
         if "edge" in st:
             kind = "drive"
             counts[st["edge"]] += 1
+            for k, v in enumerate(st.get("fleet") or [st]):
+                while len(each) <= k:
+                    each.append(Counter())
+                each[k][v["edge"]] += 1
         else:
             counts[st["agent_room"]] += 1
-    return kind, counts
+    return kind, (each if per_vehicle else counts)
 
 
 def _streets(shapes: dict[str, list[tuple[float, float]]]) -> dict[str, str]:
@@ -151,10 +215,11 @@ def _network_folder(scenario: str, summary: dict | None) -> Path:
 
 
 def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
-             summary: dict | None = None) -> Path | None:
+             summary: dict | None = None, per_vehicle: bool = False) -> Path | None:
     """exploration.png from the logs: drive, the share of each agent's skill steps on each street
     (an edge and its reverse together); home, the share of steps per room. One colour scale for
-    all agents, with its bar; the title says which episodes are pooled."""
+    all agents, with its bar; the title says which episodes are pooled. With `per_vehicle`
+    (a fleet axis), exploration_fleet.png: a panel per vehicle of each agent's largest fleet."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -166,11 +231,35 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
     per_agent: dict[str, Counter] = {a: Counter() for a in agents}
     pooled: dict[str, list[dict]] = {a: [] for a in agents}
     kind = "home"
-    for r in rows:
-        if r["status"] == "ok" and r.get("mcap") and Path(r["mcap"]).is_file() and r["agent"] in per_agent:
-            kind, c = _visits(r["mcap"])
-            per_agent[r["agent"]].update(c)
-            pooled[r["agent"]].append(r)
+    if per_vehicle:  # each base agent's largest fleet, a panel per vehicle
+        largest: dict[str, tuple[int, str]] = {}
+        for a in agents:
+            base, n = fleet_of(a)
+            if n is not None and n > 1 and n > largest.get(base, (0, ""))[0]:
+                largest[base] = (n, a)
+        labels = [f"{a} vehicle {k + 1}" for _, (n, a) in largest.items() for k in range(n)]
+        per_agent = {x: Counter() for x in labels}
+        pooled = {x: [] for x in labels}
+        for r in rows:
+            if r["status"] != "ok" or not r.get("mcap") or not Path(r["mcap"]).is_file():
+                continue
+            if r["agent"] not in {a for _, a in largest.values()}:
+                continue
+            kind, each = _visits(r["mcap"], per_vehicle=True)
+            for k, c in enumerate(each):
+                x = f"{r['agent']} vehicle {k + 1}"
+                if x in per_agent:
+                    per_agent[x].update(c)
+                    pooled[x].append(r)
+        agents = labels
+    else:
+        for r in rows:
+            if r["status"] == "ok" and r.get("mcap") and Path(r["mcap"]).is_file() and r["agent"] in per_agent:
+                kind, c = _visits(r["mcap"])
+                per_agent[r["agent"]].update(c)
+                pooled[r["agent"]].append(r)
+    if per_vehicle and kind != "drive":
+        return None
     agents = [a for a in agents if per_agent[a]]
     if not agents:
         return None
@@ -231,7 +320,8 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
             ax.axis("off")
         fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), ax=axes, shrink=0.8,
                      label="share of the agent's skill steps on the street [%] (grey: never)")
-        fig.suptitle(f"{_title_name(summary or {})}: where each agent drove (squares: buildings)\n{what}",
+        who = "each vehicle of the largest fleet" if per_vehicle else "each agent"
+        fig.suptitle(f"{_title_name(summary or {})}: where {who} drove (squares: buildings)\n{what}",
                      fontsize=10)
     else:
         rooms = sorted({r for a in agents for r in per_agent[a]})
@@ -250,7 +340,7 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
         ax.set_ylabel("agent")
         fig.colorbar(im, ax=ax, label="share of steps [%]")
         ax.set_title(f"{_title_name(summary or {})}: time spent per room\n{what}", fontsize=10)
-    path = out / "exploration.png"
+    path = out / ("exploration_fleet.png" if per_vehicle else "exploration.png")
     _save(fig, path)
     plt.close(fig)
     return path

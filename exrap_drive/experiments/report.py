@@ -199,7 +199,7 @@ def _provenance_html(summary: dict) -> str:
 def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dict, Path]],
                gifs_wanted: bool) -> str:
     from exrap_drive.experiments.runner import METRICS_LEGEND
-    from exrap_drive.experiments.tables import paired_differences, render_table
+    from exrap_drive.experiments.tables import paired_differences, render_fleet_table, render_table
 
     name = (summary.get("scenario_info") or {}).get("name") or Path(summary.get("scenario", "compare")).stem
     parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
@@ -218,6 +218,13 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
              "<h2>Tables</h2>"]
     for scale in summary["scales"]:
         parts.append(_md_table_to_html(render_table(summary, scale)))
+    if summary.get("fleets"):
+        parts.append("<h2>Fleet sizes</h2><p class='note'>Rows <code>agent×N</code> ran N vehicles in one world: "
+                     "exrap shares one memory and coordinates (tasks assigned, exploration spread), exrap-shared "
+                     "shares the memory only, exrap-independent and the baselines share nothing (README: Fleets)."
+                     "</p>")
+        for scale in summary["scales"]:
+            parts.append(_md_table_to_html(render_fleet_table(summary, scale)))
     parts.append("<h2>Paired differences against exrap</h2>")
     diffs = paired_differences(summary)
     if diffs:
@@ -225,7 +232,7 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
                      "ran (mean and Student-t 95% interval of the per-seed differences). Positive: exrap did "
                      "better.</p><ul class='diffs'>")
         for d in diffs:
-            cls = "better" if "exrap better" in d else "worse" if "exrap worse" in d else ""
+            cls = "better" if " better" in d else "worse" if " worse" in d else ""
             parts.append(f"<li class='{cls}'>{_e(d)}</li>")
         parts.append("</ul>")
     else:
@@ -233,7 +240,10 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
     parts.append("<h2>Plots</h2>")
     pngs = sorted(out.glob("sr_ps_scale*.png")) + sorted(p for p in out.glob("*.png")
                                                          if not p.name.startswith("sr_ps_scale"))
-    captions = {"exploration.png": "Where the agents went, from their logs."}
+    captions = {"exploration.png": "Where the agents went, from their logs.",
+                "exploration_fleet.png": "Where each vehicle of each agent's largest fleet went, from the logs."}
+    captions |= {p.name: "SR, PS* and call-finding latency* against fleet size: mean over seeds with 95% "
+                         "interval bars." for p in out.glob("fleet_scale*.png")}
     for p in pngs:
         cap = captions.get(p.name, "SR and PS per schedule: mean over seeds with 95% interval bars.")
         parts.append(f"<figure><img alt='{_e(p.name)}' src='{_data_uri(p, 'image/png')}'>"
@@ -311,7 +321,7 @@ def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
     today's intervals), the plots again where the scenario can still be read, then the page."""
     from exrap_drive.experiments.plots import plots
     from exrap_drive.experiments.results import read_results, summarize
-    from exrap_drive.experiments.tables import render_table
+    from exrap_drive.experiments.tables import render_fleet_table, render_table
 
     out = Path(folder)
     if not (out / "results.csv").is_file() or not (out / "summary.json").is_file():
@@ -348,7 +358,10 @@ def rebuild(folder: str | Path, gifs: bool = True, quiet: bool = False) -> Path:
         plots(summary, rows, out, summary.get("scenario", ""))
     except Exception as exc:  # noqa: BLE001 (keep the PNGs already there)
         print(f"report: plots kept as they were ({type(exc).__name__}: {exc})", file=sys.stderr)
-    atomic_write_text(out / "table.md", "\n\n".join(render_table(summary, sc) for sc in summary["scales"]) + "\n")
+    tables = [render_table(summary, sc) for sc in summary["scales"]]
+    if summary.get("fleets"):
+        tables += [render_fleet_table(summary, sc) for sc in summary["scales"]]
+    atomic_write_text(out / "table.md", "\n\n".join(tables) + "\n")
     return write_report(out, summary, rows, gifs=gifs, quiet=quiet)
 
 

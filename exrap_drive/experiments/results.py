@@ -15,12 +15,14 @@ from pathlib import Path
 from typing import Any
 
 from exrap_drive.errors import InputError, OutputError
+from exrap_drive.experiments.plan import FLEET_MARK, fleet_of
 from exrap_drive.experiments.stats import SR_INTERVAL, interval95, sr_interval95
 from exrap_drive.safeio import atomic_write_text, failed, open_append
 
 COLUMNS = ["agent", "schedule", "scale", "seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
            "completed", "sim_s", "wall_s", "places_visited", "skills_off_table", "teleports", "mcap", "status",
-           "error"]
+           "error", "fleet", "find_latency", "find_latency_censored", "idle_share", "vehicle_completed",
+           "vehicle_skills", "vehicle_distance_m"]
 
 
 _STATUSES = ("ok", "failed", "interrupted")
@@ -173,8 +175,9 @@ def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]
     cells = []
     for sc in scales:
         for sch in schedules:
-            base = by.get(("exrap", sch, sc), {})
             for a in agents:
+                exrap = "exrap" if fleet_of(a)[1] is None else f"exrap{FLEET_MARK}{fleet_of(a)[1]}"
+                base = by.get((exrap, sch, sc), {})
                 eps = by.get((a, sch, sc), {})
                 if not eps:
                     continue
@@ -188,11 +191,19 @@ def summarize(rows: Iterable[dict], agents, schedules, scales) -> dict[str, Any]
                     cell.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
                 m, half, lo, hi = interval95([_num(e.get("places_visited")) for e in eps.values()], lo=0.0)
                 cell.update(places_visited_mean=m, places_visited_ci95=half)
+                for k in ("find_latency", "find_latency_censored", "idle_share"):  # older tables lack them
+                    vals = [_num(e.get(k)) for e in eps.values()]
+                    if any(isinstance(v, float) for v in vals):
+                        m, half, lo, hi = interval95([v for v in vals if isinstance(v, float)], lo=0.0)
+                        cell.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
+                base_agent, fleet = fleet_of(a)
+                if fleet is not None:
+                    cell.update(base_agent=base_agent, fleet=fleet)
                 for k in ("skills_off_table", "teleports"):  # drive: summed over the cell's episodes
                     vals = [_num(e.get(k)) for e in eps.values()]
                     if any(v is not None for v in vals):
                         cell[k] = int(sum(v or 0 for v in vals))
-                if a != "exrap" and base:
+                if a != exrap and base:
                     common = sorted(set(eps) & set(base))
                     for k, bound in (("sr", 1.0), ("ps_censored", None)):
                         diffs = [(_num(eps[s][k]) or 0.0) - (_num(base[s][k]) or 0.0) for s in common]

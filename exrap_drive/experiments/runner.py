@@ -595,14 +595,17 @@ def summarize(rc: RunContext, agent: str, schedule: str, episodes: list[dict]) -
     m, half, lo, hi = sr_interval95([e["sr"] for e in episodes], [e.get("completed") for e in episodes],
                                     [e.get("instances") for e in episodes])
     out.update(sr_mean=m, sr_ci95=half, sr_ci95_lo=lo, sr_ci95_hi=hi)
-    for k in ("ps", "ps_censored", "ps_sim_s"):
+    for k in ("ps", "ps_censored", "ps_sim_s", "find_latency", "find_latency_censored", "idle_share"):
         m, half, lo, hi = interval95([e.get(k) for e in episodes], lo=0.0)
         out.update({f"{k}_mean": m, f"{k}_ci95": half, f"{k}_ci95_lo": lo, f"{k}_ci95_hi": hi})
+    out["fleet"] = sc.fleet
     out["episodes"] = [{k: e.get(k) for k in ("seed", "sr", "ps", "ps_censored", "ps_sim_s", "instances",
                                               "completed", "steps", "sim_s", "capped_skills", "skills_off_table",
                                               "teleports", "mcap",
                                               "places_visited", "places_total",
-                                              "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats")}
+                                              "agent_ms_median", "env_ms_median", "wall_s", "reasoner_stats",
+                                              "find_latency", "find_latency_censored", "find_unseen", "idle_share",
+                                              "fleet", "vehicles")}
                        for e in episodes]
     return out
 

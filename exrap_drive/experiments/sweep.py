@@ -19,7 +19,7 @@ from exrap_drive.experiments.executors import _progress, execute
 from exrap_drive.experiments.plan import plan_jobs
 from exrap_drive.experiments.plots import plots
 from exrap_drive.experiments.results import RowSink, provenance, read_results, summarize, write_rows
-from exrap_drive.experiments.tables import render_table
+from exrap_drive.experiments.tables import render_fleet_table, render_table
 from exrap_drive.reasoners import redact_lm
 from exrap_drive.safeio import atomic_write_text, real_folder
 
@@ -28,7 +28,7 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
             out: Path, n_jobs: int = 1, executor: str = "local", scheduler: str | None = None,
             resume: bool = False, quiet: bool = False, lms: list[str] | None = None,
             use_cache: bool = True, steps: int | None = None, command: str | None = None,
-            gifs: bool = True) -> dict[str, Any]:
+            gifs: bool = True, fleets: list[int] | None = None) -> dict[str, Any]:
     """Run the sweep into `out`: results.csv, summary.json, table.md, the PNGs and report.html."""
     from exrap_drive.experiments.scenario import load_scenario
 
@@ -42,7 +42,7 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
     rows = read_results(results) if resume else []
     done = {(r["agent"], r["schedule"], int(r["scale"]), int(r["seed"])) for r in rows if r["status"] == "ok"}
     rows = [r for r in rows if r["status"] == "ok"]  # failed and interrupted ones are run again
-    jobs = plan_jobs(scenario, agents, schedules, scales, seeds, out, lms, use_cache, steps)
+    jobs = plan_jobs(scenario, agents, schedules, scales, seeds, out, lms, use_cache, steps, fleets)
     labels = list(dict.fromkeys(j.label for j in jobs))
     todo = [j for j in jobs if j.key not in done]
     write_rows(results, rows)  # rewrite the finished rows, then append
@@ -66,9 +66,12 @@ def compare(scenario: str, agents: list[str], schedules: list[str], scales: list
                                   "network": str(sc_obj.network) if sc_obj.network else None,
                                   "retriever": sc_obj.retriever, "steps": sc_obj.steps},
                    schedule_specs={s: sc_obj.schedules[s].describe() for s in schedules},
+                   fleets=fleets,
                    provenance=provenance(command, started))
     atomic_write_text(out / "summary.json", json.dumps(summary, indent=2, sort_keys=True) + "\n")
     tables = [render_table(summary, sc) for sc in scales]
+    if fleets:
+        tables += [render_fleet_table(summary, sc) for sc in scales]
     atomic_write_text(out / "table.md", "\n\n".join(tables) + "\n")
     if not finished:
         print("interrupted: plots and report.html skipped (--resume finishes the sweep and makes them)",
