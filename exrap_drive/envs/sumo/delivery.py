@@ -507,14 +507,14 @@ class DeliveryEnv:
         `wait_s`."""
         sim = self._sumo
         self._reinserted += 1
-        rid = f"ego_back{self._reinserted}"
+        rid = f"{self._id}_back{self._reinserted}"  # one ego: ego_back1, ... as ever
         sim.route.add(rid, route)
         sim.vehicle.add(self._id, rid, departPos="free", departSpeed="0", departLane="free")
         self._route, self._start = list(route), 0
         for _ in range(int(wait_s)):
             yield
             if self._id in sim.vehicle.getIDList():
-                sim.vehicle.setColor(self._id, (255, 0, 255, 255))
+                sim.vehicle.setColor(self._id, (*FLEET_COLOURS[self._vs.index(self._v) % len(FLEET_COLOURS)], 255))
                 if speed_factor is not None:
                     sim.vehicle.setSpeedFactor(self._id, speed_factor)
                 return True
