@@ -108,6 +108,30 @@ def metrics_from_events(events: list[dict], end_t: int, end_s: float | None = No
     }
 
 
+def call_finding(events: list[dict], seen: dict[int, set[str]], subjects: list[str], end: int
+                 ) -> tuple[list[int], list[int]]:
+    """Call-finding latency per instance: the skills from its onset (after skill t0) to the first
+    observation of any vehicle that shows the condition's subject (the observations before skill
+    t show the world after skill t - 1, so one at t gives t - 1 - t0; 0: in view at once).
+    `seen[t]`: the subjects of every triple observed before skill t. Returns the latencies of
+    the instances seen while open, and the censored list: every instance, one never seen with
+    the skills it stayed unseen (to its end, or to the episode's `end`)."""
+    ends = {(ev["task"], ev["onset"]): ev["t"] for ev in events if ev["kind"] in ("completion", "lapse")}
+    found, censored = [], []
+    for ev in events:
+        if ev["kind"] != "onset" or ev["t"] > end:
+            continue
+        t0, task = ev["t"], ev["task"]
+        stop = min(ends.get((task, t0), end), end)
+        hit = next((t for t in range(t0 + 1, stop + 1) if subjects[task] in seen.get(t, ())), None)
+        if hit is None:
+            censored.append(max(stop - t0, 0))
+        else:
+            found.append(hit - 1 - t0)
+            censored.append(hit - 1 - t0)
+    return found, censored
+
+
 def episode_outcome(events: list[dict], steps_done: int) -> dict:
     """An episode's figures, one definition for a run and for its log: the events of the steps
     done (recorded whole), unfinished instances counted up to the last of those steps. An

@@ -28,7 +28,7 @@ from exrap_drive.envs.episode import (  # noqa: F401
     draw_tasks,
 )
 from exrap_drive.envs.seal import sealed
-from exrap_drive.envs.tasks import Task, episode_outcome, metrics_from_events
+from exrap_drive.envs.tasks import Task, call_finding, episode_outcome, metrics_from_events
 from exrap_drive.errors import InputError, OutputError
 from exrap_drive.experiments.scenario import Scenario
 from exrap_drive.experiments.stats import SR_INTERVAL, interval95, sr_interval95
@@ -299,9 +299,8 @@ class FleetBook:
 
     def __init__(self, n: int, tasks: list[Task], env):
         self.n, self.tasks, self.env = n, tasks, env
-        self.unseen_open: dict[int, int] = {}  # task -> onset step, while no vehicle has seen it
-        self.latency: list[int] = []
-        self.latency_censored: list[int] = []
+        self.seen: dict[int, set[str]] = {}  # step -> subjects any vehicle observed before it
+        self.all_events: list[dict] = []
         self.skills = [0] * n
         self.completed = [0] * n
         self.idle: list[bool] = []
@@ -311,24 +310,14 @@ class FleetBook:
         self._odo = [self.odometer(k) for k in range(n)] if self.odometer else None
 
     def events(self, events: list[dict], t: int) -> None:
+        self.all_events += events
         for ev in events:
-            if ev["kind"] == "onset":
-                self.unseen_open[ev["task"]] = ev["t"]
-            elif ev["kind"] in ("completion", "lapse") and ev["task"] in self.unseen_open:
-                self.latency_censored.append(t - self.unseen_open.pop(ev["task"]))
             if ev["kind"] == "completion":
                 self.completed[ev.get("vehicle", 1) - 1] += 1
 
     def sees(self, t: int, observations) -> None:
         """The observations before skill t (the world after skill t - 1)."""
-        if not self.unseen_open:
-            return
-        seen = {tr.source for o in observations for tr in o.triples}
-        for task, onset in list(self.unseen_open.items()):
-            if self.tasks[task].condition[0] in seen:
-                self.latency.append(t - 1 - onset)
-                self.latency_censored.append(t - 1 - onset)
-                del self.unseen_open[task]
+        self.seen[t] = {tr.source for o in observations for tr in o.triples}
 
     def after(self, t: int, decisions, outcomes, events: list[dict]) -> None:
         for k, (d, o) in enumerate(zip(decisions, outcomes)):
@@ -343,12 +332,11 @@ class FleetBook:
         self.events(events, t)
 
     def metrics(self, end: int) -> dict[str, Any]:
-        """`end`: the steps done; an instance no vehicle saw by then counts, censored, with the
-        steps it stayed unseen."""
-        cens = self.latency_censored + [max(end - 1 - on, 0) for on in self.unseen_open.values()]
+        """`end`: the steps done (envs.tasks.call_finding: one definition with `logs metrics`)."""
+        found, cens = call_finding(self.all_events, self.seen, [t.condition[0] for t in self.tasks], end)
         return {
-            "find_latency": _mean(self.latency), "find_latency_censored": _mean(cens),
-            "find_unseen": len(cens) - len(self.latency),
+            "find_latency": _mean(found), "find_latency_censored": _mean(cens),
+            "find_unseen": len(cens) - len(found),
             "idle_share": _mean([float(x) for x in self.idle]),
             "fleet": self.n,
             "vehicles": [{"vehicle": k + 1, "skills": self.skills[k], "completed": self.completed[k],

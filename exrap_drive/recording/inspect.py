@@ -11,7 +11,7 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-from exrap_drive.envs.tasks import episode_outcome
+from exrap_drive.envs.tasks import call_finding, episode_outcome
 from exrap_drive.errors import InputError, RecordingError
 from exrap_drive.recording import topics
 from exrap_drive.recording.reader import EpisodeLog, LoggedMessage, intact, read_log
@@ -216,13 +216,37 @@ def episode_metrics(path: Path, log: EpisodeLog | None = None) -> dict[str, Any]
     except ValueError:
         scale = 0
     skills = [m.json() for m in log.messages if m.topic == topics.SKILL]
+    evs = _events(log.messages)
+    done = steps_done(log)
+    try:
+        fleet = max(int(ep.get("fleet", 1) or 1), 1)
+    except ValueError:
+        fleet = 1
+    seen: dict[int, set[str]] = {}
+    for m in log.messages:
+        if m.topic == topics.OBSERVATION:
+            o = m.json()
+            seen.setdefault(int(o.get("t", 0)), set()).update(str(tr[0]) for tr in o.get("triples", ()) if tr)
+    try:
+        subjects = [str(t["condition"][0]) for t in json.loads(ep.get("tasks", "[]"))]
+    except (ValueError, TypeError, KeyError, IndexError):
+        subjects = []
+    found, cens = call_finding(evs, seen, subjects, done) if subjects else ([], [])
+    vehicles = [{"vehicle": k + 1,
+                 "skills": sum(1 for d in skills if d.get("vehicle", 1) == k + 1 and d.get("success")),
+                 "completed": sum(1 for e in evs if e["kind"] == "completion" and e.get("vehicle", 1) == k + 1
+                                  and e["t"] <= done)}
+                for k in range(fleet)]
     return {"file": str(path), "seed": seed, "agent": ep.get("agent", "?"),
+            "fleet": fleet, "vehicles": vehicles,
+            "find_latency": sum(found) / len(found) if found else None,
+            "find_latency_censored": sum(cens) / len(cens) if cens else None,
             "reasoner": ep.get("reasoner", "embedded"), "schedule": ep.get("schedule", "?"), "scale": scale,
             "env": ep.get("env", "?"),
             # drive: skills that ended where SUMO forced them, not where the skill table says
             "skills_off_table": sum("off_table" in d for d in skills),
             "teleports": sum(int(d.get("teleports", 0) or 0) for d in skills),
-            **_outcome(_events(log.messages), steps_done(log), ep)}
+            **_outcome(evs, done, ep)}
 
 def _pct(x) -> str:
     return "n/a" if x is None else f"{100 * x:.1f}%"
@@ -290,9 +314,13 @@ def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
         name = Path(r["file"]).relative_to(base).as_posix() if Path(r["file"]).is_relative_to(base) else r["file"]
         road = (f"  off-table skills {r['skills_off_table']}  teleports {r['teleports']}"
                 if r.get("env") == "drive" else "")
-        print(f"{name}: {r['agent']} {r['schedule']} scale {r['scale']} seed {r['seed']}: "
+        fleet = f" fleet {r['fleet']}" if r.get("fleet", 1) > 1 else ""
+        print(f"{name}: {r['agent']}{fleet} {r['schedule']} scale {r['scale']} seed {r['seed']}: "
               f"SR {_pct(r['sr'])} ({r['completed']}/{r['instances']})  PS {_f2(r['ps'])}  "
-              f"PS* {_f2(r['ps_censored'])}{road}", file=out)
+              f"PS* {_f2(r['ps_censored'])}{road}  find latency* {_f2(r.get('find_latency_censored'))}", file=out)
+        if r.get("fleet", 1) > 1:
+            for v in r["vehicles"]:
+                print(f"  vehicle {v['vehicle']}: {v['skills']} skills, {v['completed']} task(s) completed", file=out)
     if target.is_dir():
         groups = aggregate(rows)
         road = any(r.get("env") == "drive" for r in rows)

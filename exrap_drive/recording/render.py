@@ -25,6 +25,20 @@ from exrap_drive.recording.reader import read_log
 
 BG = (52, 70, 52)  # ground between the roads
 EGO = (255, 0, 255)
+# A fleet's vehicles, vehicle 1 first (the drive world's FLEET_COLOURS; magenta is the single ego's).
+FLEET = ((255, 0, 255), (0, 170, 255), (255, 140, 0), (0, 200, 90), (150, 80, 255), (230, 40, 40),
+         (0, 200, 200), (160, 110, 40))
+
+
+def fleet_colour(k: int) -> tuple[int, int, int]:
+    return FLEET[k % len(FLEET)]
+
+
+def _egos(poses: dict) -> list:
+    """The ego's pose, or every fleet vehicle's."""
+    if poses.get("fleet"):
+        return list(poses["fleet"])
+    return [poses["ego"]] if poses.get("ego") else []
 TRAFFIC = (210, 210, 210)
 
 
@@ -53,6 +67,10 @@ class _Steps:
             if m.topic in (topics.POSES, topics.TRUTH, topics.SKILL):
                 d = m.json()
                 rec = self.steps.setdefault(d["t"], {"sim_s": m.log_time / 1e9})
+                if m.topic == topics.SKILL and "vehicle" in d:  # a fleet: one per vehicle, kept in order
+                    first = rec.setdefault(m.topic, {**d, "fleet": []})
+                    first["fleet"].append(d.get("skill", ""))
+                    continue
                 rec[m.topic] = d
         self.env = self.meta.get("env", "")
 
@@ -205,12 +223,19 @@ class DriveRenderer:
         self.world.blit_onto(view, int(round(off[0])), int(round(off[1])))  # only the visible window
         self._vehicles(view, poses)
         self._buildings(view, state.get("calls", {}))
-        self._ego_ring(view, poses)
+        self._ego_ring(view, poses, state)
         frame.blit(view, (0, 0))
         cargo = ", ".join(g.replace("goods_", "") for g in state.get("cargo", [])) or "empty"
         steps = rec.get("steps")
         header = [f"t={rec.get('t', '?')}{f'/{steps}' if steps else ''}   {rec.get('sim_s', 0):.0f} s simulated   "
                   f"skill: {skill}   cargo: {cargo}"]
+        if state.get("fleet"):  # a fleet: each vehicle's number, skill and cargo
+            skills = rec.get(topics.SKILL, {}).get("fleet") or []
+            header = [f"t={rec.get('t', '?')}{f'/{steps}' if steps else ''}   {rec.get('sim_s', 0):.0f} s simulated"
+                      f"   fleet of {len(state['fleet'])}",
+                      "   ".join(f"{k + 1}: {skills[k] if k < len(skills) else '?'} "
+                                 f"[{', '.join(g.replace('goods_', '') for g in v.get('cargo', [])) or 'empty'}]"
+                                 for k, v in enumerate(state["fleet"]))]
         mm_w = 0
         if self.minimap is not None:
             surf, k = self.minimap
@@ -251,10 +276,10 @@ class DriveRenderer:
         m = 10.0  # [m] a car partly in view is drawn
         x_lo, x_hi, y_lo, y_hi = ox - m, ox + w / self.scale + m, oy - m, oy + h / self.scale + m
         drawn = [("", *v[1:]) for v in poses.get("vehicles", []) if x_lo <= v[1] <= x_hi and y_lo <= -v[2] <= y_hi]
-        if poses.get("ego"):
-            drawn.append(("ego", *poses["ego"]))
+        for k, pose in enumerate(_egos(poses)):
+            drawn.append((f"ego{k}", *pose))
         for vid, x, y, a in drawn:
-            colour = EGO if vid == "ego" else TRAFFIC
+            colour = fleet_colour(int(vid[3:])) if vid.startswith("ego") else TRAFFIC
             if self.scale < 1.5:  # a car would be a pixel: a dot instead
                 pg.draw.circle(view, colour, view.vec2pix((x, -y)), 4 if vid == "ego" else 2)
                 continue
@@ -265,13 +290,22 @@ class DriveRenderer:
             veh.color = colour
             VehicleGraphics.display(veh, view, offscreen=True)
 
-    def _ego_ring(self, view, poses: dict) -> None:
-        """Ring the ego so it stands out at any zoom (drawn last: no label covers it)."""
-        if poses.get("ego"):
-            c = view.vec2pix((poses["ego"][0], -poses["ego"][1]))
+    def _ego_ring(self, view, poses: dict, state: dict | None = None) -> None:
+        """Ring the ego so it stands out at any zoom (drawn last: no label covers it); in a
+        fleet each vehicle in its own colour, with its number and cargo beside the ring."""
+        egos = _egos(poses)
+        fleet = (state or {}).get("fleet") or []
+        for k, pose in enumerate(egos):
+            colour = fleet_colour(k)
+            c = view.vec2pix((pose[0], -pose[1]))
             if self.scale < 1.5:
-                self.pg.draw.circle(view, EGO, c, 4)
-            self.pg.draw.circle(view, EGO, c, max(9, int(6 * self.scale)), 2)
+                self.pg.draw.circle(view, colour, c, 4)
+            r = max(9, int(6 * self.scale))
+            self.pg.draw.circle(view, colour, c, r, 2)
+            if len(egos) > 1:
+                cargo = ",".join(g.replace("goods_", "") for g in fleet[k].get("cargo", [])) if k < len(fleet) else ""
+                label = self.font.render(f"{k + 1}" + (f" [{cargo}]" if cargo else ""), True, colour, (20, 20, 20))
+                view.blit(label, (c[0] + r + 2, c[1] - label.get_height() // 2))
 
     def _buildings(self, view, calls: dict) -> None:
         """Squares in the buildings' colours with their names beside (right, left, above or

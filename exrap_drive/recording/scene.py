@@ -102,7 +102,15 @@ def scene_step(layout: dict, snapshot: dict, poses: dict, ns: int) -> dict:
         traffic = [_cube(x, y, 0.8, 4.5, 2.0, 1.6, _rgba((200, 200, 200)), 90.0 - a)
                    for _, x, y, a in poses.get("vehicles", [])]
         entities.append(_entity(ns, "traffic", cubes=traffic))
-        if poses.get("ego"):
+        if poses.get("fleet"):  # every vehicle in its colour, with its number and cargo
+            from exrap_drive.recording.render import fleet_colour
+
+            for k, ((x, y, a), v) in enumerate(zip(poses["fleet"], snapshot.get("fleet", []))):
+                cargo = ",".join(g.replace("goods_", "") for g in v.get("cargo", []))
+                entities.append(_entity(ns, f"ego{k + 1}", cubes=[_cube(x, y, 1.0, 5.0, 2.4, 2.0,
+                                                                        _rgba(fleet_colour(k)), 90.0 - a)],
+                                        texts=[_text(x, y, 5.0, f"{k + 1} [{cargo}]" if cargo else f"{k + 1}")]))
+        elif poses.get("ego"):
             x, y, a = poses["ego"]
             cargo = ",".join(g.replace("goods_", "") for g in snapshot.get("cargo", []))
             entities.append(_entity(ns, "ego", cubes=[_cube(x, y, 1.0, 5.0, 2.4, 2.0, _rgba((255, 0, 255)), 90.0 - a)],
