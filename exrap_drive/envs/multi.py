@@ -42,14 +42,15 @@ class SumoFleetEnv(ParallelEnv):
             raise InputError("the fleet environment needs PettingZoo: pip install pettingzoo")
         from pathlib import Path
 
-        from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS, DeliveryEnv
+        from exrap_drive.envs.sumo.delivery import DeliveryEnv, delivery_instructions
         from exrap_drive.envs.sumo.network import load_network
 
         n = _count(fleet, "fleet", 1, MAX_FLEET)
         folder = network or Path(__file__).resolve().parents[2] / "networks" / "grid5x5"
-        self.world = DeliveryEnv(load_network(folder), traffic_period=traffic_period, fleet=n)
-        self.world.check_instructions(DRIVE_INSTRUCTION_SETS["drive"], where="exrap fleet env")
-        self.pool = compile_pool(tuple(DRIVE_INSTRUCTION_SETS["drive"]), self.world.vocab)
+        net = load_network(folder)
+        self.world = DeliveryEnv(net, traffic_period=traffic_period, fleet=n)
+        instructions = delivery_instructions(tuple(sorted(net.buildings)))  # the network's own buildings
+        self.pool = compile_pool(tuple(instructions), self.world.vocab)
         self.scale = _count(scale, "scale", 1, min(MAX_SCALE, len(self.pool)))
         self.steps = _count(steps, "steps", 1, MAX_STEPS)
         schedules = builtin_schedules()
