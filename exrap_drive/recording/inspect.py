@@ -106,7 +106,7 @@ def info(path: str | Path, out=sys.stdout) -> int:
           file=out)
     print(f"simulated time: {start / 1e9:.1f} s .. {end / 1e9:.1f} s ({(end - start) / 1e9:.1f} s)", file=out)
     print("episode: " + ", ".join(f"{k}={ep[k]}" for k in ("env", "profile", "agent", "reasoner", "schedule",
-                                                           "seed", "steps", "scale", "version") if ep.get(k)),
+                                                           "seed", "steps", "scale", "fleet", "version") if ep.get(k)),
           file=out)
     try:
         instructions = json.loads(ep.get("instructions", "[]"))
@@ -198,6 +198,7 @@ def events(path, out=sys.stdout) -> int:
         what = {"onset": "condition true in the world", "detection": "agent believes it",
                 "completion": "completed", "lapse": "lapsed"}[e["kind"]]
         extra = f" after {e['pending']} steps" if "pending" in e else ""
+        extra += f" by vehicle {e['vehicle']}" if "vehicle" in e else ""
         print(f"step {e['t']:>4}  {ns / 1e9:8.1f} s  {e['kind']:<10} task {e['task']}: {what}{extra}"
               f" - {e.get('instruction', '')}", file=out)
     return 0
