@@ -44,9 +44,13 @@ FLEET_MARK = "×"
 
 
 def fleet_of(label: str) -> tuple[str, int | None]:
-    """('exrap', 3) for 'exrap×3'; (label, None) off a fleet axis."""
+    """('exrap', 3) for 'exrap×3'; (label, None) off a fleet axis, and for a count no fleet
+    can have (a results table may come from anyone)."""
+    from exrap_drive.envs.limits import MAX_FLEET
+
     base, mark, n = label.rpartition(FLEET_MARK)
-    return (base, int(n)) if mark and n.isdigit() else (label, None)
+    ok = mark and base and n.isascii() and n.isdigit() and len(n) <= 2 and 1 <= int(n) <= MAX_FLEET
+    return (base, int(n)) if ok else (label, None)
 
 
 def log_name(job: Job) -> str:
