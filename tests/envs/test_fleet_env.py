@@ -112,7 +112,7 @@ def test_a_fleet_episode_runs_and_is_recorded(tmp_path, agent):
     rc = prepare(sc, agent, "high")
     try:
         r = run_episode(rc, agent, "high", 0, tmp_path / "ep.mcap")
-        again = run_episode(rc, agent, "high", 0, tmp_path / "again.mcap")
+        run_episode(rc, agent, "high", 0, tmp_path / "again.mcap")
     finally:
         rc.env.close()
     assert r["fleet"] == 2 and [v["vehicle"] for v in r["vehicles"]] == [1, 2]
@@ -178,8 +178,9 @@ def test_cli_run_and_compare_with_a_fleet(tmp_path):
 
 
 def test_cli_refuses_a_household_fleet(tmp_path):
-    out = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(ROOT / "scenarios" / "home-virtualhome.toml"),
-                          "--fleet", "2", "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=300)
+    home = ROOT / "scenarios" / "home-virtualhome.toml"
+    out = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(home), "--fleet", "2",
+                          "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=300)
     assert out.returncode == 2 and "household holds one robot" in out.stderr
     assert not (tmp_path / "x").exists()
     out = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(ROOT / "scenarios" / "drive.toml"),
