@@ -121,7 +121,8 @@ class SharedExrap(ExrapAgent):
         for k, step in enumerate(steps):
             own = own_triples(step.observation, agent)
             self.own[k] = own
-            shared = [tr for tr in step.observation if tr not in set(own)]
+            mine = set(own)
+            shared = [tr for tr in step.observation if tr not in mine]
             report = self.memory.update(shared, t, step.covers)
             changes += len((report.changes & self.subjects) - affected)
             exposure += sum(v for e, v in report.exposure.items() if e in self.subjects)
