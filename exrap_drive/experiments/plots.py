@@ -106,9 +106,9 @@ def plots(summary: dict, rows: list[dict], out: Path, scenario: str) -> list[Pat
 
 def fleet_plot(summary: dict, out: Path, plt, colours) -> list[Path]:
     """fleet_scale<S>.png: SR, PS* and the call-finding latency* against fleet size, a line per
-    agent and schedule (line style per schedule), mean with 95% interval bars."""
+    agent and schedule (a marker per schedule, references dashed), mean with 95% interval bars."""
     written = []
-    styles = ["-", "--", ":", "-."]
+    markers = ["o", "s", "^", "D"]
     for sc in summary["scales"]:
         cells = [c for c in summary["cells"] if c["scale"] == sc and c.get("fleet") is not None]
         if not cells:
@@ -133,9 +133,9 @@ def fleet_plot(summary: dict, out: Path, plt, colours) -> list[Path]:
                     hi = [(c[f"{key}_ci95_hi"] * k if c.get(f"{key}_ci95_hi") is not None else y) - y
                           for y, (_, c) in zip(ys, pts)]
                     colour = colours.get(pts[0][1]["agent"], "k")
-                    h = ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, color=colour,
-                                    linestyle=styles[j % len(styles)], linewidth=2.4 if b == "exrap" else 1.3,
-                                    label=f"{b}, {sch}")
+                    h = ax.errorbar(xs, ys, yerr=[lo, hi], marker=markers[j % len(markers)], capsize=3,
+                                    color=colour, linestyle="--" if is_reference(b) else "-",
+                                    linewidth=2.4 if b == "exrap" else 1.3, label=f"{b}, {sch}")
                     if ax is axes[0]:
                         handles.append(h)
             ax.set_xlabel("vehicles in the fleet")
@@ -144,7 +144,7 @@ def fleet_plot(summary: dict, out: Path, plt, colours) -> list[Path]:
             ax.grid(alpha=0.3)
         axes[0].set_ylim(bottom=0)
         fig.legend(handles=handles, labels=[h.get_label() for h in handles], loc="outside right center",
-                   title="agent, schedule", fontsize=8, title_fontsize=9, frameon=False)
+                   title="agent, schedule (dashed: reference)", fontsize=8, title_fontsize=9, frameon=False)
         ns = sorted({c["n"] for c in cells})
         fig.suptitle(f"{_title_name(summary)}: fleet size, scale {sc}, {ns[-1]} seeds per point; mean and 95% "
                      "interval (* censored: unfinished or unseen instances count with their elapsed skills)",
