@@ -1,0 +1,264 @@
+"""Stage 4, constraints: frames resolved into facts the world's skills can pursue.
+
+Pronouns are resolved against the other half of the clause, then every goal must be
+reachable with the world's skills (no skill makes a building call or moves a building; a TV
+has no door), a condition must be a state or place its subject can have, and a task must ask
+for something (not "ignore it", not "if it is on, leave it on"). A clause with no condition
+gets the negated goal as its condition: the task is due whenever its goal does not hold.
+"""
+
+from __future__ import annotations
+
+from exrap_drive.core.types import Fact
+from exrap_drive.core.understand.frames import Cond, Goal
+from exrap_drive.core.understand.refusals import Refuse
+from exrap_drive.core.understand.similarity import ACTION_PROTOTYPES, COND_PROTOTYPES
+from exrap_drive.core.understand.words import NONE, REF, World, listing
+
+Task = tuple[Fact, tuple[Fact, ...]]  # (condition, goal facts)
+
+
+class Constraints:
+    """Resolution and the checks against the skills for one world."""
+
+    def __init__(self, world: World, similarity):
+        self.world, self.sim = world, similarity
+
+    def check_task(self, cond: Fact, goal: tuple[Fact, ...]) -> None:
+        """Raise Refuse unless the task is one this world can pursue: the condition a state
+        or place its subject can have, every goal reachable by the skills, and not already
+        implied by the condition."""
+        self.check_condition(cond)
+        for g in goal:
+            self.check_goal(g)
+        if cond in goal:
+            raise Refuse("goal", f"nothing to do: when {cond.text()}, the goal already holds")
+
+    def check_condition(self, f: Fact) -> None:
+        v = self.world.vocab
+        if f.relation == v.state_relation:
+            if f.value not in self.world.states.get(f.subject, frozenset()):
+                raise Refuse("condition", f"{f.subject} is never {f.value}")
+        elif f.subject not in self.world.movables or f.value not in self.world.places or \
+                f.relation != v.place_relation.get(f.value):
+            raise Refuse("condition", f"{f.text()!r} is not a place of a thing that moves")
+
+    def check_goal(self, f: Fact) -> None:
+        v = self.world.vocab
+        if f.negated:
+            raise Refuse("goal", f"{f.text()!r} says what must not hold; say what should")
+        if f.relation == v.state_relation:
+            if f.value not in self.world.settable.get(f.subject, frozenset()):
+                raise Refuse("goal", f"no skill makes {f.subject} {f.value}")
+        elif f.subject not in self.world.movables or f.value not in self.world.places or \
+                f.relation != v.place_relation.get(f.value):
+            raise Refuse("goal", f"no skill puts {f.subject} {f.relation} {f.value}")
+
+    def resolve_goal(self, g: Goal, refs: list[str]) -> list[tuple[str, Fact]]:
+        # a pronoun points at what the goal can act on ("... other than the desk, bring it to
+        # the desk": the apple, not the desk)
+        fit = [r for r in refs if r != g.place and self._can_act(g, r)]
+        refs = fit or refs
+        subjects = []
+        for s in g.subjects:
+            if s in (REF, NONE):
+                subjects += [r for r in refs if r not in subjects]
+            elif s not in subjects:
+                subjects.append(s)
+        if not subjects:
+            if NONE in g.subjects:
+                raise Refuse("action", "it names nothing this world knows (things here: "
+                                        f"{listing(self.world.movables | set(self.world.states) | self.world.places)})")
+            raise Refuse("action", "it does not say which thing to act on ('it' points at nothing)")
+        v = self.world.vocab
+        out = []
+        if g.kind == "delivery":
+            for src in subjects:
+                if src not in v.cargo_of:
+                    if src in self.world.owner_of:
+                        src = self.world.owner_of[src]
+                    else:
+                        raise Refuse("action", f"{src} sends no goods in this world")
+                if src == g.place:
+                    raise Refuse("goal", f"the goods of {src} would be delivered to {src} itself")
+                out.append((src, Fact(v.cargo_of[src], v.place_relation[g.place], g.place)))
+            return out
+        if g.kind in ("loc", "home", "there"):
+            if g.negated:
+                raise Refuse("goal", "it says where a thing must not be; say where it should be")
+            for s in subjects:
+                if s not in self.world.movables:
+                    what = "a place" if s in self.world.places else "fixed"
+                    raise Refuse("goal", f"{s} cannot be carried ({what}); "
+                                         f"things that move: {listing(self.world.movables)}")
+                if g.kind == "home":
+                    home = v.home_of.get(s)
+                    if home is None:
+                        raise Refuse("goal", f"{s} has no place it belongs to in this world")
+                    out.append((s, Fact(s, home[0], home[1])))
+                    continue
+                if g.place is None:
+                    raise Refuse("action", "'there' points at no place")
+                if g.place == s:
+                    raise Refuse("goal", f"{s} cannot go in or on itself")
+                out.append((s, Fact(s, v.place_relation[g.place], g.place)))
+            return out
+        for s in subjects:
+            if s in self.world.owner_of and g.kind == "state":
+                s = self.world.owner_of[s]
+            if g.kind == "unknown":
+                allowed = self.world.settable.get(s, frozenset())
+                value = self.sim.fallback(s, g.words, ACTION_PROTOTYPES, allowed, "action")
+                vals = frozenset({value})
+                negated = g.negated
+            else:
+                vals, negated = g.values, g.negated
+            can = self.world.settable.get(s, frozenset())
+            pick = vals & can
+            if not pick:
+                if s in self.world.states and vals & self.world.states[s]:
+                    raise Refuse("goal", f"no skill makes {s} {'/'.join(sorted(vals & self.world.states[s]))}: "
+                                          "that state changes on its own")
+                raise Refuse("goal", f"{s} cannot be {'/'.join(sorted(vals))}"
+                                      + (f" (it can be: {', '.join(sorted(can))})" if can
+                                         else " (no skill changes it)"))
+            if len(pick) > 1:
+                groups = {self.world.vocab.group_of(x) for x in pick}
+                if len(groups) == 1:
+                    raise Refuse("goal", f"it asks for {s} to be {' and '.join(sorted(pick))} at once")
+                raise Refuse("goal", f"it is unclear which state of {s} to set ({', '.join(sorted(pick))})")
+            (value,) = pick
+            fact = Fact(s, v.state_relation, value)
+            if negated:
+                fact = self.flip(fact, "goal")
+            out.append((s, fact))
+        return out
+
+    def _can_act(self, g: Goal, e: str) -> bool:
+        if g.kind == "delivery":
+            return e in self.world.vocab.cargo_of or e in self.world.owner_of
+        if g.kind in ("loc", "home", "there"):
+            return e in self.world.movables
+        return e in self.world.settable or e in self.world.states
+
+    def flip(self, fact: Fact, part: str) -> Fact:
+        group = self.world.vocab.group_of(fact.value)
+        if group is None or len(group) != 2:
+            raise Refuse(part, f"'not {fact.value}' leaves several states of {fact.subject} possible")
+        (other,) = group - {fact.value}
+        return Fact(fact.subject, fact.relation, other)
+
+    def standing(self, goals: list[Goal]) -> list[tuple[Fact, tuple[Fact, ...]]]:
+        if self.world.delivery:
+            raise Refuse("condition", "a delivery needs a condition: goods wait only while their building "
+                                       "calls (say 'when the ... building calls')")
+        facts = []
+        for g in goals:
+            if g.alternatives and not g.negated:  # "never leave the oven or the microwave on": both
+                raise Refuse("action", "it joins things with 'or' but says no condition that picks one")
+            facts += self.resolve_goal(g, [])
+        return [(self.default_condition(f), (f,)) for _o, f in facts]
+
+    def default_condition(self, goal: Fact) -> Fact:
+        return self._positive(goal.negate())
+
+    def _positive(self, fact: Fact) -> Fact:
+        if fact.negated and fact.relation == self.world.vocab.state_relation:
+            group = self.world.vocab.group_of(fact.value)
+            if group is not None and len(group) == 2:
+                (other,) = group - {fact.value}
+                return Fact(fact.subject, fact.relation, other)
+        return fact
+
+    def combine(self, conds: list[Cond], goals: list[Goal]) -> list[tuple[Fact, tuple[Fact, ...]]]:
+        topics = [s for c in conds for s in c.subjects if s != REF]
+        # "put it there": the place the condition names
+        for g in goals:
+            if g.kind == "there":
+                where = [c.place for c in conds if c.kind == "loc"]
+                if len(set(where)) == 1:
+                    g.kind, g.place = "loc", where[0]
+        # the action's pronouns point at the condition's subjects
+        for g in goals:
+            refs = topics
+            if g.kind == "delivery":
+                refs = [self.world.owner_of.get(t, t) for t in topics]
+            g.facts = self.resolve_goal(g, refs)
+        owners = list(dict.fromkeys(o for g in goals for o, _f in g.facts))
+        gfacts = [(o, f) for g in goals for o, f in g.facts]
+        goal_subjects = {f.subject for _o, f in gfacts} | set(owners) | \
+            {f.value for _o, f in gfacts if f.relation != self.world.vocab.state_relation}
+        # the condition's pronouns point at the action's subjects
+        for c in conds:
+            if REF in c.subjects:
+                c.subjects = [s for s in c.subjects if s != REF] + [o for o in owners if o not in c.subjects]
+        if all(c.kind == "none" and not c.subjects for c in conds):
+            words = conds[0].words if conds else ""
+            raise Refuse("condition", f"'{words}' is nothing this world observes")
+        real = [c for c in conds if c.kind != "none"]
+        for c in conds:
+            if c.kind == "none" and any(s not in goal_subjects for s in c.subjects):
+                if real:
+                    raise Refuse("condition", f"it says something about {c.subjects[0]} that is not a state "
+                                               "this world observes")
+                # a condition about another thing, in words no list knows: ask the encoder
+                others = [s for s in c.subjects if s not in goal_subjects]
+                if len(others) != 1 or others[0] not in self.world.states:
+                    raise Refuse("condition", f"it names {others[0]} without a state this world observes")
+                value = self.sim.fallback(others[0], c.words, COND_PROTOTYPES, self.world.states[others[0]],
+                                          "condition")
+                c.kind, c.values, c.subjects = "state", frozenset({value}), others
+                real = [c]
+        if not real:
+            if self.world.delivery:
+                raise Refuse("condition", "a delivery needs a call condition: say 'when the ... building calls'")
+            if any(c.negated for c in conds):
+                raise Refuse("condition", "'unless' with no state to test")
+            return [(self.default_condition(f), (f,)) for _o, f in gfacts]
+        cfacts: list[tuple[str, Fact]] = []
+        for c in real:
+            for s in c.subjects:
+                cfacts.append((s, self._cond_fact(c, s)))
+        if len(cfacts) == 1:
+            tasks = [(cfacts[0][1], tuple(f for _o, f in gfacts))]
+        else:
+            per = []
+            covered = set()
+            for s, c in cfacts:
+                mine = tuple(f for o, f in gfacts if o == s or f.subject == s)
+                per.append((c, mine))
+                covered |= set(mine)
+            if all(m for _c, m in per) and covered == {f for _o, f in gfacts}:
+                tasks = per
+            elif len(real) == 1 and len({s for s, _c in cfacts}) == len(cfacts):
+                # "if the TV or the radio is on, close the fridge": each may trigger it
+                tasks = [(c, tuple(f for _o, f in gfacts)) for _s, c in cfacts]
+            else:
+                raise Refuse("condition", "a task has one condition; this one needs several at once")
+        for c, goal in tasks:
+            if c in goal:
+                raise Refuse("goal", f"nothing to do: when {c.text()}, the goal already holds")
+            if not goal:
+                raise Refuse("action", "it asks for no action")
+        return tasks
+
+    def _cond_fact(self, c: Cond, s: str) -> Fact:
+        v = self.world.vocab
+        if c.kind == "loc":
+            if s not in self.world.movables:
+                raise Refuse("condition", f"{s} is not something that moves")
+            if c.place not in self.world.places:
+                raise Refuse("condition", f"{c.place} is not a place things are put")
+            return Fact(s, v.place_relation[c.place], c.place, c.negated)
+        if s in self.world.owner_of and not (c.values & self.world.states.get(s, frozenset())):
+            s = self.world.owner_of[s]
+        can = self.world.states.get(s, frozenset())
+        pick = c.values & can
+        if not pick:
+            raise Refuse("condition", f"{s} is never {'/'.join(sorted(c.values))}"
+                                       + (f" (it can be: {', '.join(sorted(can))})" if can else ""))
+        if len(pick) > 1:
+            raise Refuse("condition", f"it is unclear which state of {s} it means")
+        (value,) = pick
+        fact = Fact(s, v.state_relation, value)
+        return self.flip(fact, "condition") if c.negated else fact

@@ -1,0 +1,594 @@
+"""Stage 3, frames: a clause's condition and action read into `Cond`s and `Goal`s.
+
+The condition is read into (subjects, predicate): a state value named by the world's state
+words or their synonyms ("rings", "requests a pickup" -> calling; "isn't on" -> off), a place
+("is on the bed"), or nothing the world can observe ("if you see towels"). The action is read
+into goals: a state to set ("switch it off"), a place to put a thing ("put them in the sink",
+"put it back"), or in a delivery world a source and a destination for goods ("pick up its
+goods and drop them at yellow"). Negators flip a two-valued state ("don't ever turn the TV on").
+Subjects stay unresolved here (REF for a pronoun, NONE for none named): constraints resolve
+them against the other half of the clause.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from itertools import pairwise
+
+from exrap_drive.core import lexicon as lx
+from exrap_drive.core.types import Fact
+from exrap_drive.core.understand.refusals import Refuse
+from exrap_drive.core.understand.words import (
+    NONE,
+    REF,
+    Unit,
+    World,
+    listing,
+    place_after,
+    starts_action,
+    stems,
+    strip_lead,
+)
+
+
+@dataclass
+class Cond:
+    """A condition as read: subjects (entities, REF, NONE) and what is said of them."""
+
+    subjects: list[str]
+    kind: str  # state | loc | none
+    values: frozenset[str] = frozenset()
+    place: str | None = None
+    negated: bool = False
+    words: str = ""
+
+
+@dataclass
+class Goal:
+    """An action as read: subjects, and the state, place or delivery it asks for."""
+
+    kind: str  # state | loc | home | there | delivery
+    subjects: list[str]  # for a delivery: the source places
+    values: frozenset[str] = frozenset()
+    place: str | None = None
+    negated: bool = False
+    words: str = ""
+    alternatives: bool = False  # subjects joined by "or": which one, unless a condition picks
+    facts: list[tuple[str, Fact]] = field(default_factory=list)  # (owner, fact), once resolved
+
+
+
+class Frames:
+    """Reads conditions and actions for one world; vague mentions go to the encoder."""
+
+    def __init__(self, world: World, similarity):
+        self.world, self.sim = world, similarity
+
+    def speaks_of_goods(self, units: list[Unit]) -> bool:
+        """Whether a condition speaks of goods ("when red has a delivery"): 'take them' means them."""
+        return any(x.kind == "cargo" or x.n in _GOODS_TALK for x in units)
+
+    def condition(self, units: list[Unit], negating: bool) -> list[Cond]:
+        bad = [x.w for x in units if x.kind == "w" and x.w in lx.DANGER_IN_CONDITION]
+        if bad:
+            raise Refuse("condition", f"the word {bad[0]!r} asks for something a task cannot say")
+        odd = self.unknown_thing(units)
+        if odd:
+            raise Refuse("condition", f"it names '{odd}', which is not in this world")
+        items: list[Cond] = []
+        pending: list[str] = []
+        seg = 0
+        consumed: set[int] = set()
+        locs = self.prep_places(units, condition=True)
+        for i, (_prep, j) in locs.items():
+            consumed.add(j)
+        values = self.value_spots(units)
+        i = 0
+        while i < len(units):
+            x = units[i]
+            if i in consumed:
+                i += 1
+                continue
+            pred = None
+            if x.is_ent or x.kind == "pron":
+                subj = self.subject_of(x)
+                if subj is not None:
+                    pending.append(subj)
+                # "has goods waiting" is a call
+                if x.kind == "cargo" and self.world.call_values and any(
+                        u.w in lx.WAITING for u in units[i + 1:i + 4]):
+                    pred = ("state", self.world.call_values)
+                    if x.owner not in (None, REF):
+                        pending[-1:] = [x.owner]  # the goods' owner is the one calling
+                    elif x.owner == REF and pending and pending[-1] == REF:
+                        pending.pop()  # "black has its goods waiting": black
+                else:
+                    i += 1
+                    continue
+            elif i in values:
+                pred = ("state", values[i])
+            elif i in locs:
+                pred = ("loc", units[locs[i][1]].ent)
+            elif self.world.call_values and x.w in lx.SERVICE_VERBS and any(
+                    u.n in lx.SERVICE_NOUNS or u.w in lx.SERVICE_NOUNS for u in units[i + 1:i + 7]):
+                pred = ("state", self.world.call_values)
+            if pred is None:
+                i += 1
+                continue
+            neg = parity(units, seg, i)
+            subs = list(pending)
+            if not subs:
+                # "if someone turns off the TV", "whenever there is a call from red"
+                for k in range(i + 1, len(units)):
+                    y = units[k]
+                    if k in values or k in locs:
+                        break
+                    if (y.is_ent or y.kind == "pron") and k not in consumed:
+                        s = self.subject_of(y)
+                        if s is not None:
+                            subs.append(s)
+                            consumed.add(k)
+            if not subs and items:
+                last = items[-1]
+                if not (pred[0] == last.kind == "state" and pred[1] & last.values):
+                    raise Refuse("condition", "a task has one condition; this one tests two things at once")
+                i += 1
+                continue
+            if not subs:
+                subs = [REF]
+            if pred[0] == "state":
+                items.append(Cond(subs, "state", values=pred[1], negated=neg != negating))
+            else:
+                items.append(Cond(subs, "loc", place=pred[1], negated=neg != negating))
+            pending = []
+            seg = i + 1
+            i += 1
+        topics = [s for s in pending if s is not None]
+        if not items:
+            words = " ".join(x.w if x.kind in ("w",) else "it" for x in units
+                             if x.kind not in ("punct",) and x.w not in lx.PEOPLE)
+            return [Cond(topics, "none", words=words, negated=negating)]
+        if topics:  # subjects after the last predicate with no predicate of their own
+            items.append(Cond(topics, "none", negated=negating))
+        return items
+
+    def subject_of(self, x: Unit) -> str | None:
+        if x.kind == "pron":
+            return REF
+        if x.kind == "cargo":
+            if x.owner == REF:
+                return REF
+            return self.world.vocab.cargo_of.get(x.owner) if x.owner else None
+        if x.kind == "vague":
+            return self.sim.ground_vague(x.text)
+        return x.ent
+
+    def value_spots(self, units: list[Unit]) -> dict[int, frozenset[str]]:
+        """index -> the state values a word there names (particles, adjectives, verbs)."""
+        strong: dict[int, frozenset[str]] = {}
+        weak: dict[int, frozenset[str]] = {}
+        for i, x in enumerate(units):
+            if x.kind != "w":
+                continue
+            w, n = x.w, x.n
+            if w in ("on", "off", "onto") and place_after(units, i + 1) is not None and \
+                    not (w != "onto" and particle_verb(units, i)):
+                continue  # a preposition: "on the bed" (but "switch off the stove")
+            if w in ("on", "off") and i + 1 < len(units) and (units[i + 1].w in ("top",) or (
+                    units[i + 1].w in lx.DETERMINERS and not particle_verb(units, i))):
+                continue  # "on the shelf": a preposition before a place this world does not know
+            verb = verb_before(units, i)
+            if w == "up" and verb in lx.UP_VERBS and "on" in self.world.values:
+                strong[i] = frozenset({"on"})
+                continue
+            if w == "down" and verb in lx.DOWN_VERBS and "off" in self.world.values:
+                strong[i] = frozenset({"off"})
+                continue
+            if w in ("shut", "close", "closes", "shuts", "closing", "shutting") and any(
+                    u.w in ("off", "down") for u in units[i + 1:i + 4]) and "off" in self.world.values:
+                continue  # "shut down", "shut it off": the particle says it
+            if w in lx.CALL_VALUE_WORDS and i + 1 < len(units) and units[i + 1].w in ("for",) and \
+                    not self.world.call_values:
+                continue
+            vals = self.world.value_words.get(n) or self.world.value_words.get(w)
+            if vals:
+                if w in lx.VERB_VALUES and (i == 0 or units[i - 1].w not in lx.COPULAS):
+                    weak[i] = vals
+                else:
+                    strong[i] = vals
+                continue
+            if w in lx.VERB_VALUES and lx.VERB_VALUES[w] in self.world.values:
+                nxt = units[i + 1] if i + 1 < len(units) else None
+                if w == "stop" and nxt is not None and (nxt.w.endswith("ing") or nxt.w == "to"):
+                    continue
+                weak[i] = frozenset({lx.VERB_VALUES[w]})
+        if strong:
+            # A verb's own value yields to an explicit one ("close it" vs "shut it off").
+            return {**{i: v for i, v in weak.items() if not any(v & s or self.world.same_group(v, s)
+                                                                   for s in strong.values())}, **strong}
+        return weak
+
+    def prep_places(self, units: list[Unit], condition: bool = False) -> dict[int, tuple[str, int]]:
+        """prep index -> (prep, index of the entity it governs), for 'in/on/to/at ... ENTITY'."""
+        out = {}
+        preps = lx.TO_PREPS | lx.AT_PREPS
+        for i, x in enumerate(units):
+            if x.kind != "w" or x.w not in preps:
+                continue
+            j = place_after(units, i + 1)
+            if j is None:
+                continue
+            if condition and self.world.delivery and not any(y.kind == "cargo" for y in units[:i]):
+                continue  # "a call from the red building", "a pickup at green": the caller
+            if x.w == "on" and particle_verb(units, i):
+                continue
+            out[i] = (x.w, j)
+        return out
+
+    def action(self, units: list[Unit], standing: bool, cond_cargo: bool = False) -> list[Goal]:
+        u = strip_lead(units)
+        u = cut_purpose(u)
+        if not u:
+            raise Refuse("action", "there is no action")
+        bad = [x.w for x in u if x.kind == "w" and x.w in lx.DANGER]
+        if bad:
+            raise Refuse("action", f"the word {bad[0]!r} asks for something a task cannot say")
+        if not directive(u):
+            raise Refuse("instruction", "it reads as a statement, not as something to do")
+        if self.world.delivery:
+            return [self._delivery(u, cond_cargo)]
+        goals: list[Goal] = []
+        for part in self._subactions(u):
+            g = self._subaction(part)
+            if g is not None:
+                goals.append(g)
+        if any(g.kind != "aside" for g in goals):
+            goals = [g for g in goals if g.kind != "aside"]  # "..., nobody is watching"
+        for g in goals:
+            if g.kind == "aside":
+                g.kind = "unknown"
+        if not goals:
+            raise Refuse("action", "it asks for no action")
+        # "put the mug on the desk and turn it on": a pronoun may point at the previous goal
+        for k in range(1, len(goals)):
+            if goals[k].kind == "there" and goals[k - 1].place is not None:
+                goals[k].kind, goals[k].place = "loc", goals[k - 1].place
+            if goals[k].subjects in ([REF], [NONE]) and goals[k - 1].subjects not in ([REF], [NONE]):
+                goals[k].subjects = list(goals[k - 1].subjects)
+        return goals
+
+    def _subactions(self, u: list[Unit]) -> list[list[Unit]]:
+        parts, cur = [], []
+        i = 0
+        while i < len(u):
+            x = u[i]
+            if x.w in ("and", ",", "then"):
+                j = i
+                while j < len(u) and u[j].w in ("and", ",", "then", "also"):
+                    j += 1
+                if j < len(u) and cur and (starts_action(strip_lead(u[j:])) or
+                                           self.unknown_verb(u, j)) and \
+                        u[j].w not in ("on", "off", "open", "closed", "shut"):
+                    parts.append(cur)
+                    cur = []
+                    i = j
+                    continue
+            cur.append(x)
+            i += 1
+        if cur:
+            parts.append(cur)
+        return parts
+
+    def unknown_thing(self, u: list[Unit]) -> str | None:
+        """A word no list knows, joined by and/or to a thing this world has ('the TV and the
+        lamp'): a thing the world lacks, which must not be dropped silently."""
+        for i, x in enumerate(u):
+            if x.w not in ("and", "or", ","):
+                continue
+            a = i - 1
+            b = i + 1
+            det_b = b < len(u) and u[b].w in lx.DETERMINERS
+            while b < len(u) and u[b].w in lx.DETERMINERS:
+                b += 1
+            after_b = u[b + 1].w if b + 1 < len(u) else ""
+            # "the TV and the lamp", "the lamp or the TV"; not "a book and does not tidy it"
+            right = det_b or after_b in ("", ",", ".", ";", "is", "are", "on", "off", "open", "closed")
+            left = a >= 1 and u[a - 1].w in lx.DETERMINERS
+            for near_ent, other, ok in ((a, b, right), (b, a, left)):
+                if ok and 0 <= near_ent < len(u) and 0 <= other < len(u) and u[near_ent].is_ent:
+                    y = u[other]
+                    if y.kind == "w" and y.w not in _KNOWN and y.n not in _KNOWN and \
+                            y.n not in self.world.value_words and y.w not in lx.PUNCT and y.w.isalpha():
+                        return y.w
+        return None
+
+    def unknown_verb(self, u: list[Unit], j: int) -> bool:
+        """A word no list knows, followed by an object: an action this reader cannot do
+        ("... and eat it")."""
+        if j + 1 >= len(u) or u[j].kind != "w" or u[j].w in _KNOWN or u[j].n in _KNOWN \
+                or u[j].n in self.world.value_words:
+            return False
+        nxt = u[j + 1]
+        return nxt.kind in ("pron", "ent", "cargo", "vague") or nxt.w in lx.DETERMINERS
+
+    def _subaction(self, u: list[Unit]) -> Goal | None:
+        u = strip_lead(u)
+        if not u:
+            return None
+        ws = [x.w for x in u if x.kind == "w"]
+        odd = self.unknown_thing(u)
+        if odd:
+            raise Refuse("action", f"it names '{odd}', which is not in this world")
+        locs = self.prep_places(u)
+        objects = {j for _p, j in locs.values()}
+        values = self.value_spots(u)
+        near = [x.w for i, x in enumerate(u) if x.kind == "w" and (x.w in lx.NEAR_WORDS or
+                (x.w == "close" and i + 1 < len(u) and u[i + 1].w == "to")) and
+                (j := place_after(u, i + 1 + (i + 1 < len(u) and u[i + 1].w in ("to", "of", "from"))))
+                is not None and u[j].ent in self.world.places]
+        subjects: list[str] = []
+        ents = [i for i, x in enumerate(u) if x.is_ent and i not in objects]
+        alternatives = any(u[k].w == "or" for k in range(ents[0], ents[-1])) if len(ents) > 1 else False
+        for i, x in enumerate(u):
+            if i in objects:
+                continue
+            if x.is_ent:
+                s = self.subject_of(x)
+                if s is not None and s not in subjects:
+                    subjects.append(s)
+            elif x.kind == "pron" and REF not in subjects and not subjects:
+                subjects.append(REF)
+        home = any(w in lx.HOME_WORDS for w in ws) or (ws and ws[0] in lx.HOME_VERBS) or \
+            any(a == "where" and b in ("it", "they") for a, b in pairwise(ws))
+        there = "there" in ws and not any(a == "there" and b in ("is", "are") for a, b in pairwise(ws))
+        if u[-1].kind == "w" and u[-1].w in ("in", "into", "inside") and not locs:
+            there = True  # "put it in": the place the condition names
+        first_value = min(values) if values else len(u)
+        neg = parity(u, 0, first_value)
+        words = " ".join(x.w if x.kind == "w" else "it" for x in u if x.kind != "punct")
+        if not values and not locs and not home and not there and (
+                any(w in lx.NO_ACTION for w in ws) or (ws and ws[0] in ("leave", "let") and len(subjects) <= 1)):
+            return None  # "ignore it", "leave it"
+        if near and not locs:
+            raise Refuse("action", f"'{near[0]} ...' is a relation to a place this world cannot say; "
+                                    "say in or on which place")
+        if locs or there or (home and not values):
+            neg = parity(u, 0, min(locs) if locs else len(u))
+            dests = []
+            for _i, (_p, j) in sorted(locs.items()):
+                d = u[j].ent if u[j].kind == "ent" else self.subject_of(u[j])
+                if d not in dests:
+                    dests.append(d)
+            bad = [d for d in dests if d not in self.world.places]
+            if bad:
+                raise Refuse("action", f"{bad[0]} is not a place to put things (places: {listing(self.world.places)})")
+            if len(dests) > 1:
+                raise Refuse("action", f"it names several destinations ({', '.join(dests)}); a thing goes to one")
+            if near:
+                raise Refuse("action", f"'{near[0]} ...' is a relation to a place this world cannot say")
+            kind = "loc" if dests else ("there" if there else "home")
+            if not subjects:
+                subjects = [NONE]
+            return Goal(kind, subjects, place=dests[0] if dests else None, negated=neg, words=words,
+                         alternatives=alternatives)
+        if values:
+            vals = set()
+            for v in values.values():
+                vals |= v
+            return Goal("state", subjects or [NONE], values=frozenset(vals), negated=neg, words=words,
+                         alternatives=alternatives)
+        if any(w in lx.NO_ACTION for w in ws):
+            return None
+        # a remark beside the action ("..., nobody is watching") states, it does not ask
+        aside = not any(x.kind == "w" and x.w in lx.ACTION_VERBS for x in u) and not self.unknown_verb(u, 0) \
+            and (any(x.w in ("is", "are", "was", "were", "'s") for x in u) or u[0].w == "not")
+        return Goal("aside" if aside else "unknown", subjects or [NONE], negated=neg, words=words)
+
+    def _delivery(self, u: list[Unit], cond_cargo: bool = False) -> Goal:
+        """A delivery: whose goods, to where. `cond_cargo`: the condition spoke of goods, so
+        'take them to ...' means them."""
+        ws = [x.w for x in u if x.kind == "w"]
+        neg = parity(u)
+        cargo = [x for x in u if x.kind == "cargo"]
+        srcs: list[str] = []
+        dsts: list[str] = []
+        moved = False
+        verbs = [x.w for x in u if x.kind == "w" and x.w in lx.ACTION_VERBS]
+        i = 0
+        last_verb = None
+        while i < len(u):
+            x = u[i]
+            if x.kind == "w" and (x.w in lx.ACTION_VERBS or x.n in lx.ACTION_VERBS):
+                last_verb = x.w if x.w in lx.ACTION_VERBS else x.n
+            if x.kind == "w" and x.w in {"from", "of", "for"} | lx.TO_PREPS | lx.AT_PREPS:
+                j = place_after(u, i + 1)
+                if j is not None and u[j].kind == "ent" and u[j].ent in self.world.places:
+                    group = [u[j].ent]
+                    k = j + 1
+                    while k + 1 < len(u) and u[k].w in (",", "or", "and"):
+                        k2 = place_after(u, k + 1)
+                        if k2 is None or u[k2].kind != "ent" or u[k2].ent not in self.world.places:
+                            break
+                        if u[k].w == "and" and x.w in lx.TO_PREPS | lx.AT_PREPS and u[k2 - 1].w in lx.TO_PREPS:
+                            break
+                        group.append(u[k2].ent)
+                        k = k2 + 1
+                    role = delivery_role(x.w, last_verb, cargo, dsts, u, i)
+                    if x.w == "of" and not (i and u[i - 1].kind == "cargo"):
+                        role = None
+                    if role == "src":
+                        srcs += [g for g in group if g not in srcs]
+                    elif role == "dst":
+                        dsts += [g for g in group if g not in dsts]
+                    elif role is None:
+                        raise Refuse("action", f"'{x.w} {group[0]}' says neither where goods come from "
+                                               "nor where they go")
+                    i = k
+                    continue
+            elif x.kind == "ent" and x.ent in self.world.places:
+                prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
+                if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS:
+                    moved = True
+                elif prev is not None and prev.kind == "w" and prev.w in ("reach", "reaches", "reaching"):
+                    if x.ent not in dsts:
+                        dsts.append(x.ent)  # "make sure its goods reach black"
+            elif x.kind == "pron" and x.w in ("it", "them") and not cargo and not cond_cargo:
+                prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
+                if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS - lx.DELIVER_VERBS:
+                    moved = True
+            i += 1
+        extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
+                 and self.unknown_verb(u, k + 1)]
+        if extra:
+            raise Refuse("action", f"it also asks to '{extra[0]} ...', which no skill here does")
+        values = self.value_spots(u)
+        named = [x.ent for x in u if x.kind == "ent" and x.ent in self.world.places]
+        if any(w in lx.NO_ACTION for w in ws) and not dsts:
+            raise Refuse("action", "it asks for no action")
+        if values and not cargo and not dsts:
+            vals = sorted(set().union(*values.values()))
+            who = ", ".join(dict.fromkeys(x.ent for x in u if x.kind == "ent")) or "a building"
+            raise Refuse("goal", f"no skill makes {who} {'/'.join(vals)}: in this world only the goods move, "
+                                  "and a building calls on its own")
+        if neg:
+            raise Refuse("action", "it says what not to deliver; say what to deliver, from where to where")
+        if moved and not cargo and not srcs:
+            raise Refuse("goal", "a building cannot be moved; only the goods it sends can")
+        implicit = bool(cargo) or any(w in lx.DELIVER_VERBS for w in verbs) or bool(srcs) or \
+            (cond_cargo and any(x.kind == "pron" for x in u))
+        if not implicit:
+            if dsts and (set(verbs) & lx.GO_VERBS or not verbs):
+                raise Refuse("goal", "driving somewhere is not a task here; say whose goods to take where")
+            if named or any(x.kind == "pron" for x in u):
+                raise Refuse("action", "it names no goods to deliver and no destination")
+            raise Refuse("action", "it names nothing this world knows")
+        owners = [x.owner for x in cargo if x.owner is not None]
+        for o in owners:
+            if o not in srcs:
+                srcs.append(o)  # REF: the caller's ("its goods and green's goods")
+        if srcs == [REF]:
+            srcs = []
+        if not dsts:
+            raise Refuse("action", "it says what to pick up but not where to deliver it")
+        if len(dsts) > 1:
+            raise Refuse("action", f"it names several destinations ({', '.join(dsts)}); goods go to one")
+        subjects = srcs or [REF]
+        return Goal("delivery", subjects, place=dsts[0], words=" ".join(ws))
+
+
+def parity(units: Sequence[Unit], start: int = 0, end: int | None = None) -> bool:
+    """Whether an odd number of negators stand in units[start:end] (a negating verb counts
+    when a gerund or 'to' follows it, even past `end`)."""
+    n = 0
+    end = len(units) if end is None else end
+    for k in range(start, end):
+        x = units[k]
+        if x.kind != "w":
+            continue
+        if x.w in lx.NEGATORS:
+            n += 1
+        elif x.w in lx.NEGATING_VERBS or x.n in lx.NEGATING_VERBS:
+            nxt = units[k + 1] if k + 1 < len(units) else None
+            gerund_after = nxt is not None and nxt.w in ("it", "them") and k + 2 < len(units) \
+                and units[k + 2].w.endswith("ing")
+            if nxt is not None and (nxt.w in ("to", "from") or gerund_after or
+                                    (nxt.kind == "w" and nxt.w.endswith("ing"))):
+                n += 1  # "stops calling", "forgets to close it", "keep it from being on"
+    return n % 2 == 1
+
+
+def particle_verb(units: list[Unit], i: int) -> bool:
+    """Whether on/off at i follows a switching verb ('turn on', 'switch the stove off')."""
+    for k in range(i - 1, max(-1, i - 4), -1):
+        x = units[k]
+        if x.kind == "w" and stems(x.w) & lx.PARTICLE_VERBS:
+            return True
+        if x.kind == "w" and x.w in lx.ACTION_VERBS:
+            return False
+    return False
+
+
+def verb_before(units: list[Unit], i: int) -> str | None:
+    for k in range(i - 1, max(-1, i - 5), -1):
+        if units[k].kind == "w" and (units[k].w in lx.UP_VERBS | lx.DOWN_VERBS or units[k].n in lx.UP_VERBS):
+            return units[k].n if units[k].n in lx.UP_VERBS | lx.DOWN_VERBS else units[k].w
+    return None
+
+
+def cut_purpose(u: list[Unit]) -> list[Unit]:
+    """Drop '... to sterilize them', '... for preheat', 'as shown', trailing fillers."""
+    for i in range(1, len(u)):
+        x = u[i]
+        if x.kind == "w" and x.w in lx.PURPOSE and i + 1 < len(u):
+            nxt = u[i + 1]
+            if x.w == "so" and nxt.w in ("that", "it", "they"):
+                return u[:i]
+            if x.w == "to" and (nxt.w in _TO_STATE or nxt.w in _TO_GOODS):
+                continue  # "allow the closet to stay closed", "send a truck to pick up its goods"
+            if x.w in ("to", "for") and nxt.kind == "w" and nxt.w not in lx.DETERMINERS and \
+                    nxt.w not in lx.PREP_SKIP and nxt.w not in ("where", "its", "their", "wherever", "whatever") \
+                    and place_after(u, i + 1) is None and nxt.w not in ("me", "you", "us") \
+                    and (any(y.is_ent or y.kind == "pron" for y in u[:i]) or x.w == "for"):
+                return u[:i]
+    changed = True
+    while u and changed:
+        changed = False
+        if u[-1].kind == "punct" or u[-1].w in _TRAILING:
+            u = u[:-1]
+            changed = True
+            continue
+        for phrase in _TRAILING_PHRASES:
+            k = len(phrase)
+            if len(u) > k and tuple(x.w for x in u[-k:]) == phrase:
+                u = u[:-k]
+                changed = True
+                break
+    return u
+
+
+def directive(u: list[Unit]) -> bool:
+    first = next((x for x in u if not (x.kind == "w" and x.w in lx.NEGATORS | {"do", "ever", "you"})), None)
+    if first is not None and first.kind == "w" and first.w in lx.ACTION_VERBS:
+        return True
+    return any(x.kind == "w" and (x.w in lx.MODALS or x.w in lx.NEGATORS) for x in u) or \
+        any(x.w == "i" for x in u)
+
+
+def delivery_role(prep: str, verb: str | None, cargo, dsts, u, i) -> str | None:
+    if prep in ("from", "of"):
+        return "src"
+    if prep in lx.TO_PREPS:
+        return "dst"
+    if prep == "for":
+        return "dst" if verb in lx.DELIVER_VERBS else None
+    if verb in lx.PICK_VERBS:
+        return "src"
+    if verb in lx.DROP_VERBS:
+        return "dst"
+    # "take the goods at green to red": an 'at' before a 'to' names the source
+    later_to = any(y.kind == "w" and y.w in lx.TO_PREPS for y in u[i + 1:])
+    return "src" if later_to else "dst"
+
+
+def negated(g: Goal) -> Goal:
+    return Goal(g.kind, g.subjects, g.values, g.place, not g.negated, g.words)
+
+
+_TRAILING = {"please", "now", "immediately", "too", "again", "quickly", "asap", "first", "then",
+             "also", "promptly", "instantly", "straightaway", "pronto"}
+_TRAILING_PHRASES = (("right", "away"), ("as", "well"), ("as", "shown"), ("at", "once"), ("at", "all", "times"),
+                     ("all", "the", "time"), ("for", "good"), ("right", "now"), ("straight", "away"),
+                     ("as", "quickly", "as", "possible"), ("as", "soon", "as", "possible"), ("if", "possible"),
+                     ("all", "day"), ("every", "day"))
+_KNOWN = (lx.ACTION_VERBS | lx.MODALS | lx.DETERMINERS | lx.PEOPLE | lx.NEGATORS | lx.COPULAS | lx.PRONOUNS
+          | lx.TO_PREPS | lx.AT_PREPS | lx.PREP_SKIP | lx.NEAR_WORDS | lx.HOME_WORDS | lx.NO_ACTION
+          | lx.CARGO_NOUNS | lx.PLACE_NOUNS | lx.WAITING | lx.SERVICE_VERBS | lx.GOOD_WORDS | lx.BAD_WORDS
+          | lx.NEGATING_VERBS | lx.PICK_VERBS | lx.DROP_VERBS | lx.GO_VERBS | lx.DELIVER_VERBS | lx.MOVE_VERBS
+          | {w for m in lx.COND_MARKERS for w in m} | {w for f in lx.LEAD_FILLERS for w in f}
+          | {"from", "of", "for", "with", "there", "where", "here", "too", "also", "again", "then", "so",
+             "and", "or", "as", "well", "ever", "up", "down", "over", "out", "off", "on", "is", "are", "be",
+             "does", "did", "has", "had", "was", "can", "could", "would", "will", "may", "might", "am"})
+_GOODS_TALK = {"delivery", "order", "pickup", "collection", "shipment"}
+_TO_GOODS = lx.MOVE_VERBS | lx.PICK_VERBS | lx.DROP_VERBS | lx.DELIVER_VERBS
+_TO_STATE = {"be", "stay", "remain", "get", "become", "keep", "go", "sit", "lie", "end"}

@@ -1,0 +1,309 @@
+"""Stage 1, words and mentions: the world's word tables and a sentence's units.
+
+`World` holds what the vocabulary says (places, things that move, the states each thing can be
+in and the ones a skill can set, the words for each state value, the names of things) and turns
+a sentence into `Unit`s: words, and the mentions of the world's entities found from the
+vocabulary alone (entity names, aliases, names written in two words, "the black building",
+"its goods", "purple's parcel", "something to read").
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from exrap_drive.core import lexicon as lx
+from exrap_drive.core.types import Vocabulary
+
+REF = "<ref>"  # a pronoun, resolved against the other half of the clause
+NONE = "<none>"  # no subject named at all ("turn on"): the condition's, if it has one
+
+
+@dataclass
+class Unit:
+    """A word of a sentence, or a mention of an entity (several words merged)."""
+
+    w: str  # surface word ("" for a merged mention)
+    n: str  # normal form
+    kind: str = "w"  # w | ent | cargo | pron | poss | vague | punct
+    ent: str | None = None
+    owner: str | None = None  # cargo: the place whose goods, or REF
+    text: str = ""
+
+    @property
+    def is_ent(self) -> bool:
+        return self.kind in ("ent", "vague", "cargo")
+
+
+class World:
+    """The vocabulary's tables, built once per interpreter."""
+
+    def __init__(self, vocab: Vocabulary):
+        self.vocab = v = vocab
+        self.delivery = bool(v.cargo_of)
+        self.places = set(v.place_relation)
+        values = frozenset().union(*v.exclusive_groups) if v.exclusive_groups else frozenset()
+        self.values = values
+        if v.movables:
+            self.movables = set(v.movables)
+        elif self.delivery:
+            self.movables = set(v.cargo_of.values())
+        else:
+            self.movables = set(v.home_of) or {e for e in v.entities if e not in self.places and e != v.agent}
+        if v.states_of:
+            self.states = {e: frozenset(s) for e, s in v.states_of.items()}
+        elif self.delivery:
+            self.states = {p: values for p in v.cargo_of}
+        else:
+            self.states = {e: values for e in v.entities}
+        if v.settable:
+            self.settable = {e: frozenset(s) for e, s in v.settable.items()}
+        elif self.delivery:
+            self.settable = {}
+        else:
+            self.settable = dict(self.states)
+        self.owner_of = {g: p for p, g in v.cargo_of.items()}
+        self._build_words()
+        self._build_aliases()
+
+    def _build_words(self) -> None:
+        v = self.vocab
+        table: dict[str, set[str]] = {}
+
+        def add(word: str, value: str) -> None:
+            for w in lx.words(word):
+                table.setdefault(lx.norm(w), set()).add(value)
+
+        for value in self.values:
+            add(value, value)
+            for syn in lx.VALUE_SYNONYMS.get(value, ()):
+                add(syn, value)
+        for word, value in v.state_words.items():
+            if value in self.values:
+                add(word, value)
+                # A world's own word for a value brings that value's synonyms along.
+                for name, syns in lx.VALUE_SYNONYMS.items():
+                    if lx.norm(word) in {lx.norm(s) for s in syns} and name not in self.values:
+                        for syn in syns:
+                            add(syn, value)
+        self.value_words = {w: frozenset(s) for w, s in table.items()}
+        self.call_values = self.value_words.get("call", frozenset())
+        # The world's own word for its goods ("goods_green" -> "goods").
+        cargo_words = set(lx.CARGO_NOUNS)
+        for place, goods in v.cargo_of.items():
+            rest = [w for w in lx.words(goods) if w not in lx.words(place)]
+            cargo_words.update(lx.norm(w) for w in rest)
+        self.cargo_words = {lx.norm(w) for w in cargo_words}
+
+    def _build_aliases(self) -> None:
+        v = self.vocab
+        aliases: dict[tuple[str, ...], str] = {}
+
+        def add(phrase: str, ent: str) -> None:
+            key = tuple(lx.norm(w) for w in lx.words(phrase))
+            if key and key not in aliases and not (len(key) == 1 and key[0] in _GRAMMAR_WORDS):
+                aliases[key] = ent
+
+        relevant = self.places | self.movables | set(self.states) | set(v.descriptions)
+        relevant -= set(v.cargo_of.values())
+        for ent in v.entities:
+            if ent in relevant or (not self.delivery and ent.isalpha() and ent != v.agent):
+                add(ent, ent)
+        for word, ent in v.object_types.items():
+            if ent in relevant or ent in v.entities:
+                add(word, ent)
+        for ent in sorted(relevant):
+            if ent.isalpha() and len(ent) >= 6:  # "coffee table" for coffeetable
+                for k in range(3, len(ent) - 2):
+                    add(f"{ent[:k]} {ent[k:]}", ent)
+        if self.delivery:
+            for place in self.places:
+                for noun in lx.PLACE_NOUNS:
+                    add(f"{place} {noun}", place)
+                    add(f"{place} 's {noun}", place)
+                    add(f"{place} coloured {noun}", place)
+                    add(f"{place} colored {noun}", place)
+                add(f"building {place}", place)
+        self._aliases = aliases
+        self._max_alias = max((len(a) for a in aliases), default=1)
+
+    # -- a sentence's units ----------------------------------------------------------------
+    def mentions(self, text: str) -> list[Unit]:
+        ws = lx.words(text)
+        ns = [lx.norm(w) for w in ws]
+        out: list[Unit] = []
+        i = 0
+        while i < len(ws):
+            for k in range(min(self._max_alias, len(ws) - i), 0, -1):
+                ent = self._aliases.get(tuple(ns[i:i + k]))
+                if ent is not None:
+                    out.append(Unit("", ent, "ent", ent, text=" ".join(ws[i:i + k])))
+                    i += k
+                    break
+            else:
+                w = ws[i]
+                if w in lx.PUNCT:
+                    out.append(Unit(w, w, "punct"))
+                elif w in lx.PRONOUNS:
+                    out.append(Unit(w, w, "pron"))
+                else:
+                    out.append(Unit(w, ns[i]))
+                i += 1
+        if not self.delivery:  # a delivery world's only things are its goods
+            out = self._vague(out)
+        out = self._possessives(out)
+        if self.delivery:
+            out = self._cargo(out)
+        return out
+
+    def _vague(self, units: list[Unit]) -> list[Unit]:
+        """'something to read lying around' -> one mention, grounded later by the encoder."""
+        out: list[Unit] = []
+        i = 0
+        while i < len(units):
+            u = units[i]
+            nxt = units[i + 1].w if i + 1 < len(units) else ""
+            if u.kind == "w" and u.w in ("something", "anything", "thing", "object") \
+                    and nxt in ("to", "for", "you", "that", "which", "used", "meant", "people", "we", "i"):
+                j = i + 1
+                while j < len(units) and units[j].kind in ("w", "pron") and units[j].w not in _VAGUE_STOP:
+                    if units[j].w in lx.TO_PREPS | lx.AT_PREPS and j + 2 < len(units) and \
+                            any(x.kind == "ent" for x in units[j + 1:j + 3]):
+                        break
+                    j += 1
+                phrase = " ".join(x.w for x in units[i:j])
+                out.append(Unit("", phrase, "vague", None, text=phrase))
+                i = j
+                continue
+            out.append(u)
+            i += 1
+        return out
+
+    def _possessives(self, units: list[Unit]) -> list[Unit]:
+        out: list[Unit] = []
+        for i, u in enumerate(units):
+            if u.w == "'s":
+                prev = units[i - 1] if i else None
+                nxt = units[i + 1] if i + 1 < len(units) else None
+                if prev is not None and prev.kind in ("ent", "pron") and nxt is not None and \
+                        (nxt.n in self.cargo_words or nxt.kind == "ent" or nxt.n in lx.PLACE_NOUNS
+                         or (self.delivery and nxt.w == "load")):
+                    out.append(Unit("'s", "'s", "poss"))
+                else:
+                    out.append(Unit("is", "is"))
+                continue
+            out.append(u)
+        return out
+
+    def _cargo(self, units: list[Unit]) -> list[Unit]:
+        """Goods mentions with their owner: 'its goods', 'purple's parcel', 'the red goods'."""
+        out: list[Unit] = []
+        for i, u in enumerate(units):
+            is_cargo = u.kind == "w" and (u.n in self.cargo_words or
+                                         (u.w == "load" and i and units[i - 1].kind in ("poss", "pron")))
+            if not is_cargo:
+                out.append(u)
+                continue
+            owner = None
+            j = len(out) - 1
+            while j >= 0 and out[j].kind == "w" and out[j].w in ("own", "waiting", "new", "latest",
+                                                                 "outgoing", "ready"):
+                j -= 1
+            if j >= 0 and out[j].kind == "poss" and j >= 1 and out[j - 1].kind == "ent" \
+                    and out[j - 1].ent in self.vocab.cargo_of:
+                owner = out[j - 1].ent
+                del out[j - 1:]
+            elif j >= 0 and out[j].kind == "ent" and out[j].ent in self.vocab.cargo_of:
+                owner = out[j].ent
+                del out[j:]
+            elif j >= 0 and out[j].kind == "pron" and out[j].w in ("its", "their"):
+                owner = REF
+                del out[j:]
+            elif j >= 0 and out[j].kind == "poss" and j >= 1 and out[j - 1].kind == "pron":
+                owner = REF
+                del out[j - 1:]
+            elif j >= 0 and out[j].w in ("caller", "callers"):
+                owner = REF
+                del out[j:]
+            out.append(Unit(u.w, u.n, "cargo", None, owner, text=u.w))
+        # "goods_green" written out, "the goods of green", "goods from the green building"
+        for i, u in enumerate(out):
+            if u.kind == "cargo" and u.owner is None and i + 1 < len(out) and out[i + 1].kind == "ent" \
+                    and out[i + 1].ent in self.vocab.cargo_of:
+                u.owner = out[i + 1].ent
+                out[i + 1] = Unit("", "", "punct-none")
+        return [u for u in out if u.kind != "punct-none"]
+
+    def same_group(self, a: frozenset[str], b: frozenset[str]) -> bool:
+        ga = {self.vocab.group_of(v) for v in a}
+        gb = {self.vocab.group_of(v) for v in b}
+        return bool(ga & gb)
+
+
+def strip_lead(units: list[Unit]) -> list[Unit]:
+    changed = True
+    while changed and units:
+        changed = False
+        while units and units[0].kind == "punct":
+            units = units[1:]
+            changed = True
+        for f in sorted(lx.LEAD_FILLERS, key=len, reverse=True):
+            k = len(f)
+            if len(units) > k and all(units[j].w == f[j] for j in range(k)):
+                units = units[k:]
+                changed = True
+                break
+        # A leading label: "Preheat: if the stove is off, ..."
+        colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
+        if colon is not None and not any(x.is_ent or x.kind == "pron" for x in units[:colon]):
+            units = units[colon + 1:]
+            changed = True
+            continue
+        # A leading purpose: "To wash dishes, place the plates ..."
+        if units and units[0].w == "to" and len(units) > 1 and units[1].kind == "w" and \
+                units[1].w not in lx.DETERMINERS:
+            cut = next((j for j, u in enumerate(units) if u.w == ","), None)
+            if cut is not None:
+                units = units[cut + 1:]
+                changed = True
+    return units
+
+
+def has_content(units: list[Unit]) -> bool:
+    return any(x.is_ent or x.kind == "pron" for x in units)
+
+
+def starts_action(units: list[Unit]) -> bool:
+    x = units[0]
+    return x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in ("never", "not", "do", "make", "ensure"))
+
+
+def place_after(units: list[Unit], j: int) -> int | None:
+    while j < len(units) and units[j].kind == "w" and units[j].w in lx.PREP_SKIP:
+        j += 1
+    if j < len(units) and units[j].kind in ("ent", "vague"):
+        return j
+    return None
+
+
+def listing(items) -> str:
+    """A short list of names for a message: the first 12, sorted."""
+    items = sorted(items)
+    return ", ".join(items[:12]) + (", ..." if len(items) > 12 else "")
+
+
+def stems(word: str) -> set[str]:
+    """The word and its forms without -ing/-ed/-es/-s (and a doubled consonant): 'flipped' -> flip."""
+    out = {word}
+    for suffix in ("ing", "ed", "es", "s"):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            base = word[:-len(suffix)]
+            out |= {base, base + "e"}
+            if len(base) > 2 and base[-1] == base[-2]:
+                out.add(base[:-1])
+    return out
+
+
+
+_GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a", "an", "and", "or", "if",
+                  "when", "from", "of", "by", "up", "down", "back", "not", "no", "all"}
+_VAGUE_STOP = {",", ";", ".", "and", "if", "when", "whenever", "once", "then"}
