@@ -203,3 +203,64 @@ COPULAS = {"is", "are", "was", "were", "be", "been", "being", "stay", "stays", "
            "remains", "remained", "left", "get", "gets", "got", "seem", "seems", "look", "looks",
            "kept", "keeps", "'s", "become", "becomes", "still", "always", "found", "sits",
            "sit", "lie", "lies", "lying", "sitting", "standing", "stands"}
+
+# -- the words people use for things -----------------------------------------------------------
+# Everyday names (British and American, brand-free) and near hypernyms for the kinds of thing a
+# household world has, keyed by the entity name a world uses; a world's own aliases come first,
+# and an entry counts only where the world has that entity. A hypernym is listed only where the
+# kind has a single member in the worlds here ("fruit": the apple); one that could mean several
+# things ("machine", "appliance", "device") is left out, so that it stays unknown and is refused.
+ENTITY_SYNONYMS = {
+    "tv": ("telly", "tele", "telie", "television set", "tv set", "telly set", "flatscreen"),
+    "stove": ("cooker", "hob", "cooktop", "stovetop", "oven"),
+    "cellphone": ("mobile", "mobile phone", "cell phone", "cell", "smartphone", "smart phone", "handset",
+                  "phone", "iphone", "telephone"),
+    "computer": ("laptop", "desktop", "pc", "notebook computer", "desktop computer", "laptop computer", "mac",
+                 "workstation"),
+    "fridge": ("refrigerator", "icebox", "fridge freezer", "fridgefreezer"),
+    "remotecontrol": ("remote", "clicker", "zapper", "remote control", "tv remote", "controller"),
+    "sofa": ("couch", "settee", "sofa bed", "loveseat", "divan"),
+    "bookshelf": ("bookcase", "book shelf", "book case"),
+    "sink": ("washbasin", "basin", "wash basin", "kitchen sink"),
+    "alarmclock": ("alarm", "alarm clock", "clock", "alarm thing"),
+    "mug": ("cup", "coffee cup", "coffee mug", "teacup", "tea cup", "mugs", "cups", "beaker"),
+    "apple": ("fruit",),
+    "closet": ("wardrobe", "armoire", "clothes cupboard"),
+    "cabinet": ("cupboard", "kitchen cupboard", "kitchen cabinet"),
+    "washingmachine": ("washer", "washing machine", "washer machine", "laundry machine", "washer door"),
+    "dishwasher": ("dish washer", "dishwashing machine"),
+    "microwave": ("microwave oven", "micro"),
+    "coffeetable": ("coffee table", "side table", "lounge table"),
+    "kitchentable": ("kitchen table", "dining table"),
+    "towel": ("bath towel", "hand towel"),
+    "paper": ("newspaper", "paper sheet", "sheet of paper"),
+    "plate": ("dinner plate", "dish", "dishes"),
+    "radio": ("wireless", "radio set", "stereo"),
+    "book": ("novel", "paperback", "hardback"),
+    "desk": ("writing desk", "work desk", "computer desk"),
+    "bed": ("bunk",),
+}
+# States said of one kind of thing only: an alarm "goes off" when it rings, a radio "blares".
+ENTITY_STATE_WORDS = {"alarmclock"}  # "goes off": rings
+# Verbs whose meaning is a state value, beyond VERB_VALUES (weak: an explicit particle wins).
+STATE_VERBS = {"kill": "off", "silence": "off", "mute": "off", "hush": "off", "quiet": "off",
+               "quieten": "off", "ignite": "on", "unplug": "off"}
+VERB_VALUES.update(STATE_VERBS)
+# A thing that sounds is on, in a world where nothing calls ("the alarm is ringing").
+SOUND_WORDS = {"ringing", "rings", "ring", "rang", "beeping", "beeps", "buzzing", "buzzes", "sounding",
+               "blaring", "blares", "blasting", "going", "playing"}
+# Verbs people use for putting a thing somewhere ("pop the cup back in the cupboard").
+PUT_VERBS = {"pop", "stick", "tuck", "shove", "chuck", "bung", "plonk", "slide", "sling", "slip", "stuff",
+             "lay", "park", "stow", "shuttle", "whisk", "ferry", "cart", "lug", "hang", "set"}
+# Function words and everyday words that spelling correction should know (never corrected, and
+# candidates for a misspelt word).
+COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "its", "is", "are", "to",
+                "in", "on", "off", "of", "at", "from", "into", "onto", "with", "there", "then", "this",
+                "that", "these", "those", "them", "they", "their", "each", "time", "every", "any",
+                "been", "left", "lying", "sitting", "put", "back", "please", "goods", "building",
+                "calls", "call", "take", "bring", "deliver", "turn", "switch", "close", "open", "shut",
+                "closed", "whenver", "drive", "once", "should", "would", "could", "you", "your", "my",
+                "our", "again", "also", "too", "same", "other", "one", "does", "do", "did", "has",
+                "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
+                "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which"}
+COMMON_WORDS.discard("whenver")

@@ -1,6 +1,6 @@
 """The interpreter's sentence set (tests/core/data/instructions.jsonl): worlds and scoring.
 
-Run `python -m tests.core.instruction_set [tune|test|all] [-v]` for the accuracy of a half (or
+Run `python -m tests.core.instruction_set [tune|test|new|all|every] [-v]` for the accuracy of a half (or
 of both) and the time per sentence, `python -m tests.core.instruction_set bench` for the time
 of 20 instructions with the encoder loaded.
 """
@@ -22,9 +22,21 @@ OTHER_NETWORKS = {"drive-custom": ("cyan", "magenta", "brown", "pink", "teal"),
                   "drive-colours": ("amber", "violet", "indigo", "crimson", "gold", "silver")}
 
 
+SPLITS = ("tune", "test", "new")
+FILES = ("instructions.jsonl", "instructions_new.jsonl")  # the second: issue 22's set, split "new"
+
+
 def load(split: str = "all") -> list[dict]:
-    rows = [json.loads(line) for line in (DATA / "instructions.jsonl").read_text().splitlines() if line.strip()]
-    return [r for r in rows if split == "all" or r["split"] == split]
+    """Rows of a split ("tune", "test", "new"), or of the first set ("all": tune and test), or
+    of every file ("every")."""
+    files = FILES if split in ("new", "every") else FILES[:1]
+    rows = [json.loads(line) for f in files for line in (DATA / f).read_text().splitlines() if line.strip()]
+    return [r for r in rows if split in ("all", "every") or r["split"] == split]
+
+
+def load_contradictions() -> list[dict]:
+    """Pairs of instructions of one scenario, each marked whether they contradict each other."""
+    return [json.loads(line) for line in (DATA / "contradictions.jsonl").read_text().splitlines() if line.strip()]
 
 
 @cache
@@ -73,10 +85,40 @@ def score(rows: list[dict], interpreters: dict) -> dict:
             "misread": misread, "wrong": wrong}
 
 
+def read_together(interp, texts: list[str]) -> list[dict]:
+    """Instructions given together, as `interpret` reads them (contradictions checked across)."""
+    together = getattr(interp, "read_all", None)
+    return together(texts) if together else [interp.read(t) for t in texts]
+
+
+def score_contradictions(rows: list[dict], interpreters: dict) -> dict:
+    """A contradiction is right when the instructions that contradict are refused, each naming another; a
+    compatible pair when both are understood. Accepting a contradiction is a silent misread."""
+    right, refused, misread = 0, [], []
+    for r in rows:
+        got = read_together(interpreters[r["world"]], r["instructions"])
+        errors = ["error" in g for g in got]
+        if r["contradiction"]:
+            texts = r["instructions"]
+            bad = [k for k, e in enumerate(errors) if e]
+            named = len(bad) >= 2 and all(any(texts[j] in got[k]["error"] for j in bad if j != k) for k in bad)
+            if named:
+                right += 1
+            elif any(errors):
+                refused.append((r, got))
+            else:
+                misread.append((r, got))
+        elif not any(errors):
+            right += 1
+        else:
+            refused.append((r, got))
+    return {"n": len(rows), "right": right, "refused": refused, "misread": misread}
+
+
 def interpreters() -> dict:
     from exrap_drive.core.understand import InstructionInterpreter
 
-    names = sorted({r["world"] for r in load()})
+    names = sorted({r["world"] for r in load("every")})
     return {n: InstructionInterpreter(world(n)) for n in names}
 
 
@@ -99,7 +141,15 @@ def main(argv: list[str]) -> int:
     if "bench" in argv:
         print(f"20 instructions interpreted in {bench():.3f} s (encoder loaded)")
         return 0
-    split = next((a for a in argv if a in ("tune", "test", "all")), "all")
+    if "contradictions" in argv:
+        s = score_contradictions(load_contradictions(), interpreters())
+        print(f"contradictions: {s['right']}/{s['n']} right, {len(s['refused'])} refused otherwise, "
+              f"{len(s['misread'])} accepted although they contradict")
+        if "-v" in argv:
+            for r, got in s["refused"] + s["misread"]:
+                print(f"  [{r['world']}] {r['instructions']} contradiction={r['contradiction']}\n     got  {got}")
+        return 0
+    split = next((a for a in argv if a in (*SPLITS, "all", "every")), "all")
     interps = interpreters()
     rows = load(split)
     t0 = time.perf_counter()

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Vocabulary
+from exrap_drive.core.understand.spelling import Speller
 
 REF = "<ref>"  # a pronoun, resolved against the other half of the clause
 NONE = "<none>"  # no subject named at all ("turn on"): the condition's, if it has one
@@ -62,8 +63,12 @@ class World:
         else:
             self.settable = dict(self.states)
         self.owner_of = {g: p for p, g in v.cargo_of.items()}
+        # rooms: where things are, which no skill puts anything in and nothing observes
+        self.rooms = {e for e in v.entities if e not in self.places | self.movables | set(self.states)
+                      | set(v.descriptions) and e != v.agent and not self.delivery}
         self._build_words()
         self._build_aliases()
+        self._build_speller()
 
     def _build_words(self) -> None:
         v = self.vocab
@@ -85,6 +90,9 @@ class World:
                     if lx.norm(word) in {lx.norm(s) for s in syns} and name not in self.values:
                         for syn in syns:
                             add(syn, value)
+        if "on" in self.values and "calling" not in self.values:
+            for word in lx.SOUND_WORDS:
+                add(word, "on")
         self.value_words = {w: frozenset(s) for w, s in table.items()}
         self.call_values = self.value_words.get("call", frozenset())
         # The world's own word for its goods ("goods_green" -> "goods").
@@ -111,6 +119,11 @@ class World:
         for word, ent in v.object_types.items():
             if ent in relevant or ent in v.entities:
                 add(word, ent)
+        if not self.delivery:  # the words people use for household things
+            for ent, syns in lx.ENTITY_SYNONYMS.items():
+                if ent in relevant:
+                    for phrase in syns:
+                        add(phrase, ent)
         for ent in sorted(relevant):
             if ent.isalpha() and len(ent) >= 6:  # "coffee table" for coffeetable
                 for k in range(3, len(ent) - 2):
@@ -126,9 +139,51 @@ class World:
         self._aliases = aliases
         self._max_alias = max((len(a) for a in aliases), default=1)
 
+    def _build_speller(self) -> None:
+        known = set(self.value_words) | self.cargo_words | _GRAMMAR_WORDS | _VAGUE_STOP
+        meaning: dict[str, str] = {}
+        for key, ent in self._aliases.items():
+            known.update(key)
+            if len(key) == 1:
+                meaning[key[0]] = ent
+        for w, vals in self.value_words.items():
+            meaning.setdefault(w, "/".join(sorted(vals)))
+        for name in dir(lx):
+            table = getattr(lx, name)
+            if isinstance(table, (set, frozenset)):
+                known.update(x for x in table if isinstance(x, str))
+            elif isinstance(table, dict):
+                known.update(x for x in table if isinstance(x, str))
+            elif isinstance(table, tuple):
+                for x in table:
+                    if isinstance(x, tuple):
+                        known.update(y for y in x if isinstance(y, str))
+        for syns in lx.ENTITY_SYNONYMS.values():
+            for phrase in syns:
+                known.update(lx.words(phrase))
+        self.known = {lx.norm(w) for w in known} | known
+        short = {w for key in self._aliases for w in key} | set(self.value_words) | lx.COMMON_WORDS | \
+            {w for m in lx.COND_MARKERS for w in m}
+        self.speller = Speller(self.known, meaning, short)
+
+    def spell(self, word: str) -> str:
+        """The word, or the known word it is a slip of (inflections of known words stay)."""
+        if word in self.known or lx.norm(word) in self.known or not word.isalpha() or \
+                any(s in self.known for s in stems(word)):
+            return word
+        return self.speller.correct(word) or word
+
     # -- a sentence's units ----------------------------------------------------------------
     def mentions(self, text: str) -> list[Unit]:
-        ws = lx.words(text)
+        """The units of a sentence: words (misspellings corrected) and entity mentions."""
+        raw = lx.words(text)
+        ws = [self.spell(w) for w in raw]
+        for i, w in enumerate(ws):
+            if w != raw[i] and (w,) in self._aliases and any(
+                    0 <= j < len(raw) and (raw[j],) in self._aliases for j in (i - 1, i + 1)):
+                ws[i] = raw[i]  # "the phone charger": no slip into another thing beside a thing
+            elif w == "of" and i and raw[i - 1] in ("it", "them") and (i + 1 == len(raw) or raw[i + 1] in lx.PUNCT):
+                ws[i] = "off"  # "turn it of."
         ns = [lx.norm(w) for w in ws]
         out: list[Unit] = []
         i = 0
@@ -148,12 +203,48 @@ class World:
                 else:
                     out.append(Unit(w, ns[i]))
                 i += 1
+        out = self._compounds(out)
         if not self.delivery:  # a delivery world's only things are its goods
             out = self._vague(out)
         out = self._possessives(out)
         if self.delivery:
             out = self._cargo(out)
         return out
+
+    def _compounds(self, units: list[Unit]) -> list[Unit]:
+        """'the bedroom wardrobe': a room before a thing names the thing; 'the phone charger', 'the
+        paper towels', 'the white van': a thing before another noun is not that thing (marked, and
+        refused by the clauses); 'the alarm goes off': an alarm that rings."""
+        out: list[Unit] = []
+        for i, u in enumerate(units):
+            nxt = units[i + 1] if i + 1 < len(units) else None
+            if u.kind == "ent" and nxt is not None and nxt.kind == "ent" and u.ent in self.rooms:
+                continue
+            after = units[i + 2] if i + 2 < len(units) else None
+            if u.kind == "ent" and nxt is not None and u.ent not in self.rooms and self._modifies(u, nxt, after):
+                u = Unit(u.w, u.n, "modified", u.ent, text=f"{u.text} {nxt.text or nxt.w}")
+            if u.kind == "w" and u.w == "off" and out and any(
+                    x.kind == "ent" and x.ent in lx.ENTITY_STATE_WORDS for x in out[-4:]) and \
+                    out[-1].w in ("goes", "going", "went", "gone", "go"):
+                u = Unit("ringing", "ringing")  # "the alarm goes off": it rings
+            out.append(u)
+        return out
+
+    def _modifies(self, u: Unit, nxt: Unit, after: Unit | None) -> bool:
+        """Whether the word after a mention makes it another thing ('phone charger'): a noun
+        that ends the phrase (before a verb, a preposition, a marker or the end)."""
+        if nxt.kind == "ent":
+            return not self.delivery and nxt.ent != u.ent
+        if nxt.kind != "w" or not nxt.w.isalpha() or nxt.w in _PART_NOUNS or nxt.w in _NOT_NOUNS:
+            return False
+        if after is not None and after.kind == "w" and not (after.w in lx.PUNCT or after.w in _PHRASE_END):
+            return False
+        if self.delivery:
+            return u.ent in self.places and nxt.w in lx.SERVICE_NOUNS - {"pickup", "picked", "pick", "collected",
+                                                                         "fetched", "collecting", "collection"}
+        if nxt.w in self.known or nxt.n in self.known or nxt.w.endswith(("ing", "ed", "ly")):
+            return False
+        return not any(s in self.known for s in stems(nxt.w))
 
     def _vague(self, units: list[Unit]) -> list[Unit]:
         """'something to read lying around' -> one mention, grounded later by the encoder."""
@@ -184,6 +275,10 @@ class World:
             if u.w == "'s":
                 prev = units[i - 1] if i else None
                 nxt = units[i + 1] if i + 1 < len(units) else None
+                if prev is not None and prev.kind == "ent" and nxt is not None and nxt.kind == "ent" and \
+                        not self.delivery and out and out[-1] is prev:
+                    out.pop()  # "the telly's remote": the remote
+                    continue
                 if prev is not None and prev.kind in ("ent", "pron") and nxt is not None and \
                         (nxt.n in self.cargo_words or nxt.kind == "ent" or nxt.n in lx.PLACE_NOUNS
                          or (self.delivery and nxt.w == "load")):
@@ -306,4 +401,11 @@ def stems(word: str) -> set[str]:
 
 _GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a", "an", "and", "or", "if",
                   "when", "from", "of", "by", "up", "down", "back", "not", "no", "all"}
+_PART_NOUNS = {"door", "doors", "lid", "hatch", "unit", "set", "itself", "again", "please", "now", "too"}
+_NOT_NOUNS = {"somewhere", "anywhere", "everywhere", "nowhere", "elsewhere", "around", "about", "lately",
+              "though", "also", "here", "there", "again", "instead", "anyway", "meanwhile", "then", "still",
+              "yet", "already", "together", "alone", "ever", "once", "twice", "often", "soon", "afterwards"}
+_PHRASE_END = (lx.COPULAS | lx.TO_PREPS | lx.AT_PREPS | {"and", "or", "off", "from", "when", "whenever", "if",
+                                                         "once", "out", "of", "should", "must", "needs", "need",
+                                                         "has", "have", "goes", "go"})
 _VAGUE_STOP = {",", ";", ".", "and", "if", "when", "whenever", "once", "then"}

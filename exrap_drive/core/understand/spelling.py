@@ -1,0 +1,93 @@
+"""Stage 1, words: spelling correction against the world's vocabulary and the function words.
+
+A word that no list knows is corrected to the one known word it is a single slip away from
+(an insertion, a deletion, a substitution or two letters swapped; two slips for words of eight
+letters or more), keeping its first letter. Words of three or four letters are corrected only
+for a swap or a missing letter ("teh", "opn", "wite"), never for a different letter ("pink" is
+not "sink"), and only into the world's names and state words and the function words. A word
+that is itself known is never corrected, so one entity of the world is never corrected into
+another; a word a slip away from two known words that mean different things is left alone (a
+vowel for a vowel counts half a slip: "grean" is green, not great); and a word beside a mention
+is never corrected into a thing ("the phone charger" stays a charger).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+_VOWELS = set("aeiouy")
+
+
+def slips(a: str, b: str, limit: float) -> float:
+    """Optimal-string-alignment distance, a vowel for a vowel costing 0.5; > limit: limit + 1."""
+    if abs(len(a) - len(b)) > limit:
+        return limit + 1
+    prev2: list[float] = []
+    prev = [float(j) for j in range(len(b) + 1)]
+    for i in range(1, len(a) + 1):
+        cur = [float(i)] + [0.0] * len(b)
+        for j in range(1, len(b) + 1):
+            if a[i - 1] == b[j - 1]:
+                sub = 0.0
+            elif a[i - 1] in _VOWELS and b[j - 1] in _VOWELS:
+                sub = 0.5
+            else:
+                sub = 1.0
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + sub)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        if min(cur) > limit:
+            return limit + 1
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+class Speller:
+    """Corrections into `known` words; `meaning` groups words that mean the same thing."""
+
+    def __init__(self, known: Iterable[str], meaning: dict[str, str] | None = None,
+                 short_targets: Iterable[str] = ()):
+        self.known = {w for w in known if w.isalpha()}
+        self.short_targets = set(short_targets)  # the only words a 3- or 4-letter slip becomes
+        self.meaning = meaning or {}
+        self._by_first: dict[str, list[str]] = {}
+        for w in self.known:
+            if len(w) >= 3:
+                self._by_first.setdefault(w[0], []).append(w)
+        self._cache: dict[str, str | None] = {}
+
+    def correct(self, word: str) -> str | None:
+        """The known word `word` is a slip of, or None (known, too short, unclear, or no match)."""
+        if word in self._cache:
+            return self._cache[word]
+        out = None
+        if word.isalpha() and len(word) >= 3 and word not in self.known:
+            out = self._best(word)
+        self._cache[word] = out
+        return out
+
+    def _best(self, word: str) -> str | None:
+        limit = 2.0 if len(word) >= 8 else 1.0
+        scored = []
+        for cand in self._by_first.get(word[0], ()):
+            if len(word) <= 4 and (cand not in self.short_targets or
+                                   not (len(cand) == len(word) + 1 or _swapped(word, cand))):
+                continue  # short words: a missing letter or a swap, into a name or a function word
+            d = slips(word, cand, limit)
+            if d <= limit:
+                scored.append((d, cand))
+        if not scored:
+            return None
+        scored.sort()
+        best = scored[0][0]
+        tied = {self.meaning.get(c, c) for d, c in scored if d == best}
+        if len(tied) > 1:
+            return None
+        return scored[0][1]
+
+
+def _swapped(a: str, b: str) -> bool:
+    if len(a) != len(b):
+        return False
+    diff = [i for i in range(len(a)) if a[i] != b[i]]
+    return len(diff) == 2 and diff[1] == diff[0] + 1 and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]]
