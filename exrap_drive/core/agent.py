@@ -13,8 +13,14 @@ from exrap_drive.core.config import ExrapConfig
 from exrap_drive.core.demos import DemoIndex
 from exrap_drive.core.evaluator import QueryEvaluation, QueryEvaluator, active_executions
 from exrap_drive.core.memory import TEKG
-from exrap_drive.core.planner import (MemoryGraph, agent_neighbours, choose, exploration_term,
-                                      mean_distance, reach_exploration)
+from exrap_drive.core.planner import (
+    MemoryGraph,
+    agent_neighbours,
+    choose,
+    exploration_term,
+    mean_distance,
+    reach_exploration,
+)
 from exrap_drive.core.protocols import Reasoner, SkillRequest, WorldModel
 from exrap_drive.core.retrieval import Retriever, TextEncoder
 from exrap_drive.core.types import Fact, Interpretation, Quad, Triple, Vocabulary

@@ -264,3 +264,8 @@ COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "
                 "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
                 "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which"}
 COMMON_WORDS.discard("whenver")
+# The agent's own perception: a condition in these words says no more than "wherever it is" ("if
+# you find a towel, put it in the washer"), so it is read as the goal's default condition.
+PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "sees", "seen", "saw", "spot",
+              "spots", "spotted", "discover", "discovers", "encounter", "come", "across", "visible", "lying",
+              "around", "somewhere", "else", "other", "than", "anywhere", "left", "out", "about", "ends", "end"}

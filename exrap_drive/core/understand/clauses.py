@@ -35,6 +35,12 @@ class Clauses:
 
     def cut(self, units: list[Unit]) -> Clause | None:
         """The clause's condition and action; None for a clause with nothing in it."""
+        for x in units:
+            if x.kind == "modified":
+                raise Refuse("object", f"'{x.text}' is not the {x.ent}, and this world has no such thing")
+            if x.kind == "noplace":
+                raise Refuse("object", f"there is no {x.text}; the {lx.norm(x.text.split()[-1])}s are "
+                                       f"{', '.join(sorted(self.world.places))}")
         words = [x.w for x in units if x.kind != "punct"]
         polite = len(words) > 1 and words[0] in ("could", "can", "would", "will") and words[1] == "you"
         u = strip_lead(units)

@@ -42,6 +42,7 @@ class Cond:
     place: str | None = None
     negated: bool = False
     words: str = ""
+    unknown: list[str] = field(default_factory=list)  # words no list knows ("dirty"): unobservable
 
 
 @dataclass
@@ -148,7 +149,8 @@ class Frames:
         if not items:
             words = " ".join(x.w if x.kind in ("w",) else "it" for x in units
                              if x.kind not in ("punct",) and x.w not in lx.PEOPLE)
-            return [Cond(topics, "none", words=words, negated=negating)]
+            odd = [x.w for x in units if x.kind == "w" and x.w.isalpha() and not self.world.is_known(x.w)]
+            return [Cond(topics, "none", words=words, negated=negating, unknown=odd)]
         if topics:  # subjects after the last predicate with no predicate of their own
             items.append(Cond(topics, "none", negated=negating))
         return items

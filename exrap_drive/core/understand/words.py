@@ -161,10 +161,15 @@ class World:
         for syns in lx.ENTITY_SYNONYMS.values():
             for phrase in syns:
                 known.update(lx.words(phrase))
+        known |= _NOT_NOUNS
         self.known = {lx.norm(w) for w in known} | known
         short = {w for key in self._aliases for w in key} | set(self.value_words) | lx.COMMON_WORDS | \
             {w for m in lx.COND_MARKERS for w in m}
         self.speller = Speller(self.known, meaning, short)
+
+    def is_known(self, word: str) -> bool:
+        """Whether some word list (or an inflection of a listed word) has the word."""
+        return word in self.known or lx.norm(word) in self.known or any(s in self.known for s in stems(word))
 
     def spell(self, word: str) -> str:
         """The word, or the known word it is a slip of (inflections of known words stay)."""
@@ -223,6 +228,9 @@ class World:
             after = units[i + 2] if i + 2 < len(units) else None
             if u.kind == "ent" and nxt is not None and u.ent not in self.rooms and self._modifies(u, nxt, after):
                 u = Unit(u.w, u.n, "modified", u.ent, text=f"{u.text} {nxt.text or nxt.w}")
+            if self.delivery and u.kind == "w" and u.w.isalpha() and u.w not in self.known and nxt is not None \
+                    and nxt.kind == "w" and nxt.n in lx.PLACE_NOUNS - {"one", "place", "spot", "point", "stop"}:
+                u = Unit(u.w, u.n, "noplace", None, text=f"{u.w} {nxt.w}")  # "the pink building"
             if u.kind == "w" and u.w == "off" and out and any(
                     x.kind == "ent" and x.ent in lx.ENTITY_STATE_WORDS for x in out[-4:]) and \
                     out[-1].w in ("goes", "going", "went", "gone", "go"):
