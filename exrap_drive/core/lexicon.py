@@ -57,6 +57,7 @@ COND_MARKERS: tuple[tuple[str, ...], ...] = tuple(sorted((
     ("the", "second"), ("provided", "that"), ("provided",), ("providing",), ("assuming", "that"),
     ("assuming",), ("supposing",), ("suppose",), ("every", "single", "time"), ("should",), ("after",),
 ), key=len, reverse=True))
+COND_MARKERS_FLAT = {m[0] for m in COND_MARKERS if len(m) == 1} | {"time", "case", "moment"}
 START_ONLY_MARKERS = {("should",), ("after",), ("suppose",), ("supposing",)}
 NEGATING_MARKERS = {("unless",)}
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Vocabulary
+from exrap_drive.core.understand.forms import unwrap
 from exrap_drive.core.understand.spelling import Speller
 
 REF = "<ref>"  # a pronoun, resolved against the other half of the clause
@@ -189,6 +190,7 @@ class World:
                 ws[i] = raw[i]  # "the phone charger": no slip into another thing beside a thing
             elif w == "of" and i and raw[i - 1] in ("it", "them") and (i + 1 == len(raw) or raw[i + 1] in lx.PUNCT):
                 ws[i] = "off"  # "turn it of."
+        ws = unwrap(ws)
         ns = [lx.norm(w) for w in ws]
         out: list[Unit] = []
         i = 0
@@ -245,11 +247,11 @@ class World:
             return not self.delivery and nxt.ent != u.ent
         if nxt.kind != "w" or not nxt.w.isalpha() or nxt.w in _PART_NOUNS or nxt.w in _NOT_NOUNS:
             return False
-        if after is not None and after.kind == "w" and not (after.w in lx.PUNCT or after.w in _PHRASE_END):
-            return False
-        if self.delivery:
+        if self.delivery:  # "the white van": no building
             return u.ent in self.places and nxt.w in lx.SERVICE_NOUNS - {"pickup", "picked", "pick", "collected",
                                                                          "fetched", "collecting", "collection"}
+        if after is not None and after.kind == "w" and not (after.w in lx.PUNCT or after.w in _PHRASE_END):
+            return False
         if nxt.w in self.known or nxt.n in self.known or nxt.w.endswith(("ing", "ed", "ly")):
             return False
         return not any(s in self.known for s in stems(nxt.w))

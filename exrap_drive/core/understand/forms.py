@@ -1,0 +1,140 @@
+"""Stage 1, words: polite, indirect and passive forms rewritten as plain imperatives.
+
+This works on the words of a sentence, before mentions are found:
+
+- A polite or indirect wrapper at the start of a clause is dropped ("would you mind switching
+  ...", "I'd appreciate it if you ...", "be a dear and ...", "if it's no bother, ...", "could you
+  ...?"); a question that was only a polite request ends as a statement.
+- A passive is turned round: "the radio is to be switched on whenever it is off" -> "switch the
+  radio on whenever it is off"; "goods from white are to be taken to red" -> "take goods from
+  white to red"; "its cargo gets dropped off at purple", "the TV got turned off", "Orange's
+  goods are to end up at blue" alike.
+"""
+
+from __future__ import annotations
+
+from exrap_drive.core import lexicon as lx
+
+# Wrappers, longest first: dropped where a clause starts.
+_POLITE = tuple(sorted((tuple(p.split()) for p in (
+    "would you mind", "would you be so kind as to", "would you kindly", "would you please", "would you",
+    "could you please", "could you possibly", "could you kindly", "could you", "can you please", "can you",
+    "will you please", "will you", "any chance you could", "any chance you can", "is there any chance you could",
+    "i would appreciate it if you could", "i would appreciate it if you would", "i would appreciate it if you",
+    "i would love it if you could", "i would love it if you", "i would like it if you could",
+    "i would like it if you", "i would be grateful if you could", "i would be grateful if you",
+    "it would be great if you could", "it would be great if you", "it would be nice if you could",
+    "it would be nice if you", "it would help if you could", "it would help if you",
+    "it would be great if", "it would be nice if", "it would be lovely if", "it would help if",
+    "do me a favour and", "do me a favor and", "be a dear and", "be so kind as to", "please be so kind as to",
+    "would it be possible to", "would it be possible for you to",
+    "if it is not too much trouble ,", "if it is not too much trouble", "if it is no trouble ,",
+    "if it is no bother ,", "if it is not a bother ,", "if you do not mind ,", "if you would not mind ,",
+    "if you get a chance ,", "if you get the chance ,", "if you have a moment ,", "if you can ,",
+    "if you could ,", "if possible ,", "when you get a chance ,", "i need you to", "i would like you to",
+    "i want you to", "i would ask you to", "you could", "please ,", "please", "kindly",
+)), key=len, reverse=True))
+_BOUNDARY = {",", ";", ".", "!", "?", ":", "and", "then"}
+# Auxiliaries that open a passive, longest first: "is to be", "should be", "gets", "got".
+_PASSIVE = tuple(sorted((tuple(p.split()) for p in (
+    "is to be", "are to be", "should be", "ought to be", "must be", "needs to be", "need to be", "has to be",
+    "have to be", "will be", "is going to be", "are going to be", "want to be", "wants to be", "get", "gets",
+    "got", "are to be properly", "should always be", "must always be", "should get", "should always get",
+)), key=len, reverse=True))
+# "X is to end up at Y", "X should go to Y", "X got to Y": a thing arriving, said of the thing.
+_ARRIVE = tuple(sorted((tuple(p.split()) for p in (
+    "is to end up", "are to end up", "should end up", "must end up", "ought to end up", "needs to end up",
+    "is to go", "are to go", "should go", "must go", "ought to go", "needs to go", "need to go",
+    "got", "get", "gets", "should get", "must get", "is to get", "are to get",
+)), key=len, reverse=True))
+_IRREGULAR = {"taken": "take", "took": "take", "brought": "bring", "driven": "drive", "drove": "drive",
+              "put": "put", "shut": "shut", "set": "set", "left": "leave", "kept": "keep", "got": "get",
+              "gotten": "get", "given": "give", "sent": "send", "thrown": "throw", "hung": "hang",
+              "made": "make", "stuck": "stick", "done": "do", "carried": "carry", "ferried": "ferry",
+              "emptied": "empty", "dried": "dry", "run": "run", "ran": "run", "laid": "lay"}
+
+
+def base_verb(word: str) -> str | None:
+    """'switched' -> 'switch', 'taken' -> 'take', 'dropped' -> 'drop'; None if no verb is known."""
+    verbs = _VERBS
+    if word in _IRREGULAR:
+        return _IRREGULAR[word]
+    cands = []
+    for suffix in ("ed", "d", "ing"):
+        if word.endswith(suffix) and len(word) > len(suffix) + 2:
+            stem = word[:-len(suffix)]
+            cands += [stem, stem + "e"]
+            if len(stem) > 2 and stem[-1] == stem[-2]:
+                cands.append(stem[:-1])
+            if stem.endswith("i"):
+                cands.append(stem[:-1] + "y")
+    return next((c for c in cands if c in verbs), None)
+
+
+def unwrap(words: list[str]) -> list[str]:
+    """Polite wrappers dropped and passives turned round (see the module's docstring)."""
+    out, polite = _drop_polite(words)
+    if polite and out and out[-1] == "?":
+        out[-1] = "."
+    return _active(out)
+
+
+def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
+    out: list[str] = []
+    polite = False
+    i = 0
+    while i < len(words):
+        if not out or out[-1] in _BOUNDARY:
+            hit = next((p for p in _POLITE if tuple(words[i:i + len(p)]) == p), None)
+            if hit is not None and i + len(hit) < len(words):
+                i += len(hit)
+                polite = True
+                if hit[0] == "would" and hit[-1] == "mind" and i < len(words):
+                    words = words[:i] + [base_verb(words[i]) or words[i]] + words[i + 1:]  # "mind switching"
+                continue
+        out.append(words[i])
+        i += 1
+    return out, polite
+
+
+def _active(words: list[str]) -> list[str]:
+    """'X is to be VERBed REST' -> 'VERB X REST', within each stretch between boundaries."""
+    out: list[str] = []
+    start = 0
+    for i in range(len(words) + 1):
+        if i == len(words) or words[i] in (",", ";", ".", "!", "?"):
+            out += _turn(words[start:i])
+            if i < len(words):
+                out.append(words[i])
+            start = i + 1
+    return out
+
+
+def _turn(seg: list[str]) -> list[str]:
+    if "means" in seg[1:]:  # "any call from black means black's goods go to red"
+        i = seg.index("means")
+        rest = seg[i + 1:]
+        rest = rest[1:] if rest[:1] == ["that"] else rest
+        return ["whenever"] + seg[:i] + [","] + _turn(rest)
+    for i in range(1, len(seg)):
+        if seg[i - 1] in lx.COND_MARKERS_FLAT:
+            break  # "whenever it is ...": a condition, not a passive order
+        for aux in _PASSIVE:
+            k = len(aux)
+            if tuple(seg[i:i + k]) == aux and i + k < len(seg):
+                verb = base_verb(seg[i + k])
+                if verb is not None and verb not in ("leave", "keep"):
+                    return [verb] + seg[:i] + seg[i + k + 1:]
+        for arrive in _ARRIVE:
+            k = len(arrive)
+            if tuple(seg[i:i + k]) == arrive and i + k < len(seg):
+                j = i + k
+                while j < len(seg) and seg[j] in ("up", "back", "over"):
+                    j += 1
+                if j < len(seg) and seg[j] in lx.TO_PREPS | lx.AT_PREPS:
+                    return ["take"] + seg[:i] + seg[j:]
+    return seg
+
+
+_VERBS = (lx.ACTION_VERBS | lx.PUT_VERBS | lx.MOVE_VERBS | lx.DELIVER_VERBS | lx.PICK_VERBS | lx.DROP_VERBS
+          | set(lx.VERB_VALUES) | lx.PARTICLE_VERBS | {"end"})
