@@ -30,7 +30,8 @@ _SUBS = (
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
-    (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "), (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
+    (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
+    (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
 )
 _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
@@ -247,12 +248,16 @@ ENTITY_STATE_WORDS = {"alarmclock"}  # "goes off": rings
 STATE_VERBS = {"kill": "off", "silence": "off", "mute": "off", "hush": "off", "quiet": "off",
                "quieten": "off", "ignite": "on", "unplug": "off"}
 VERB_VALUES.update(STATE_VERBS)
+ACTION_VERBS.update(STATE_VERBS)
 # A thing that sounds is on, in a world where nothing calls ("the alarm is ringing").
 SOUND_WORDS = {"ringing", "rings", "ring", "rang", "beeping", "beeps", "buzzing", "buzzes", "sounding",
                "blaring", "blares", "blasting", "going", "playing"}
 # Verbs people use for putting a thing somewhere ("pop the cup back in the cupboard").
 PUT_VERBS = {"pop", "stick", "tuck", "shove", "chuck", "bung", "plonk", "slide", "sling", "slip", "stuff",
              "lay", "park", "stow", "shuttle", "whisk", "ferry", "cart", "lug", "hang", "set"}
+ACTION_VERBS.update(PUT_VERBS)
+DROP_VERBS.update(PUT_VERBS - MOVE_VERBS)
+ACTION_VERBS.update({"flick", "pop", "shuttle"})
 # Function words and everyday words that spelling correction should know (never corrected, and
 # candidates for a misspelt word).
 COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "its", "is", "are", "to",

@@ -193,6 +193,8 @@ class Frames:
             if w in lx.CALL_VALUE_WORDS and i + 1 < len(units) and units[i + 1].w in ("for",) and \
                     not self.world.call_values:
                 continue
+            if w == "powered" and i + 1 < len(units) and units[i + 1].w in ("down", "off", "up", "on"):
+                continue  # "powered down": the particle says it
             vals = self.world.value_words.get(n) or self.world.value_words.get(w)
             if vals:
                 if w in lx.VERB_VALUES and (i == 0 or units[i - 1].w not in lx.COPULAS):
@@ -271,7 +273,8 @@ class Frames:
                     j += 1
                 if j < len(u) and cur and (starts_action(strip_lead(u[j:])) or
                                            self.unknown_verb(u, j)) and \
-                        u[j].w not in ("on", "off", "open", "closed", "shut"):
+                        (u[j].w not in ("on", "off", "open", "closed", "shut") or
+                         (j + 1 < len(u) and (u[j + 1].kind in ("pron", "ent") or u[j + 1].w in lx.DETERMINERS))):
                     parts.append(cur)
                     cur = []
                     i = j
@@ -513,8 +516,10 @@ def particle_verb(units: list[Unit], i: int) -> bool:
 
 def verb_before(units: list[Unit], i: int) -> str | None:
     for k in range(i - 1, max(-1, i - 5), -1):
-        if units[k].kind == "w" and (units[k].w in lx.UP_VERBS | lx.DOWN_VERBS or units[k].n in lx.UP_VERBS):
-            return units[k].n if units[k].n in lx.UP_VERBS | lx.DOWN_VERBS else units[k].w
+        if units[k].kind == "w":
+            hit = stems(units[k].w) & (lx.UP_VERBS | lx.DOWN_VERBS)
+            if hit:  # "powered down", "shutting down"
+                return units[k].w if units[k].w in hit else sorted(hit)[0]
     return None
 
 
