@@ -53,7 +53,7 @@ class Clauses:
             raise Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self.marker_at(u, i, i == 0))]
         if not marks:
-            return Clause(u, units=units)
+            return self._where(Clause(u, units=units))
         i, m = marks[0]
         negating = m in lx.NEGATING_MARKERS
         if i == 0:
@@ -74,7 +74,64 @@ class Clauses:
             lead = evaluative(act_u)
             if lead is not None:  # "It is good for maintenance if the microwave is always open."
                 return Clause(cond_u, flip=lead is False, units=units)
-        return Clause(act_u, cond_u, negating, units=units)
+        return self._where(Clause(act_u, self._has_on_it(cond_u), negating, units=units))
+
+    # -- where a thing is, said beside the action ----------------------------------------
+    def _where(self, clause: Clause) -> Clause:
+        """'Put any cups you find on the sofa into the sink', 'move the mug from the desk to the
+        sink': a phrase that says where the thing is, before its destination, is the condition
+        (it replaces a condition that only points back: 'whenever it's there')."""
+        w = self.world
+        if w.delivery or not w.movables:
+            return clause
+        u = clause.action
+        for i, x in enumerate(u):
+            if x.kind != "ent" or x.ent not in w.movables:
+                continue
+            j = i + 1
+            while j < len(u) and u[j].kind == "w" and (u[j].w in _WHERE_FILLERS or u[j].w in lx.PEOPLE):
+                j += 1
+            k = j
+            if k < len(u) and u[k].w == "out" and k + 1 < len(u) and u[k + 1].w == "of":
+                k += 1
+            if k >= len(u) or u[k].kind != "w" or u[k].w not in _WHERE_PREPS:
+                continue
+            p = k + 1
+            while p < len(u) and u[p].kind == "w" and u[p].w in lx.PREP_SKIP:
+                p += 1
+            if p >= len(u) or u[p].kind != "ent" or u[p].ent not in w.places:
+                continue
+            rest = u[p + 1:]
+            strong = j > i + 1 or u[k].w in ("from", "off", "of")  # "left on", "you find on", "from"
+            subject = all(y.kind == "w" and y.w in lx.DETERMINERS | {"whatever", "whichever"} for y in u[:i])
+            head = [y.w for y in rest[:2]]
+            if not (strong or subject) or (head[:1] in (["or"], ["and"], [","]) and (
+                    not strong or (len(head) > 1 and head[1] in lx.TO_PREPS | lx.AT_PREPS))):
+                continue  # "put the mug in the sink or in the dishwasher": two destinations
+            dest = any(y.kind == "w" and y.w in lx.TO_PREPS | lx.AT_PREPS | {"back"} for y in rest) and \
+                any(y.kind == "ent" and y.ent in w.places for y in rest)
+            if not dest:
+                continue
+            action = u[:i + 1] + [y for y in rest if not (y.kind == "w" and y.w == "and" and rest.index(y) == 0)]
+            where = [Unit("", x.ent, "ent", x.ent, text=x.text), Unit("is", "is"), Unit("at", "at"),
+                     Unit("", u[p].ent, "ent", u[p].ent, text=u[p].text)]
+            if clause.condition is None or _points_back(clause.condition):
+                return Clause(action, where, False, units=clause.units)
+            return Clause(action, clause.condition, clause.negating, clause.flip, clause.units)
+        return clause
+
+    def _has_on_it(self, u: list[Unit]) -> list[Unit]:
+        """'the bookcase has a cup on it' -> 'a cup is at the bookcase'."""
+        w = self.world
+        ents = [i for i, x in enumerate(u) if x.kind == "ent"]
+        if w.delivery or len(ents) != 2:
+            return u
+        a, b = ents
+        if u[a].ent in w.places and u[b].ent in w.movables and any(x.w in ("has", "have", "had") for x in u[a:b]) \
+                and any(x.kind == "w" and x.w in ("on", "in", "inside") for x in u[b + 1:b + 3]) \
+                and any(x.kind == "pron" for x in u[b + 1:b + 4]):
+            return [u[b], Unit("is", "is"), Unit("at", "at"), u[a]]
+        return u
 
     def marker_at(self, units: list[Unit], i: int, clause_start: bool) -> tuple[str, ...] | None:
         for m in lx.COND_MARKERS:
@@ -168,5 +225,19 @@ def evaluative(units: list[Unit]) -> bool | None:
     return None
 
 
+_WHERE_FILLERS = {"found", "left", "lying", "sitting", "sat", "standing", "that", "which", "is", "are", "you",
+                  "find", "see", "spot", "notice", "still", "lie", "sit", "lies", "sits", "currently", "just",
+                  "back", "up", "away"}
+_WHERE_PREPS = {"on", "in", "inside", "at", "from", "off", "of", "within"}
+
+
+def _points_back(cond: list[Unit]) -> bool:
+    """A condition that names nothing of its own: 'whenever it's there', 'when you see it there'."""
+    return not any(x.kind in ("ent", "cargo", "vague") for x in cond) and \
+        all(x.kind in ("pron", "punct") or x.w in _BACK_WORDS for x in cond)
+
+
+_BACK_WORDS = {"it", "is", "are", "there", "in", "one", "that", "happens", "you", "see", "find", "them", "they",
+               "does", "do", "so", "here", "lying", "sitting", "left"}
 _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "why", "what", "where",
                     "who", "which", "how"}
