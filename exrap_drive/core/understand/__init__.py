@@ -22,8 +22,9 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
-from exrap_drive.core.understand.clauses import Clause, Clauses
+from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, points_back
 from exrap_drive.core.understand.constraints import Constraints, Task
 from exrap_drive.core.understand.frames import Cond, Frames, Goal, negated
 from exrap_drive.core.understand.refusals import Refusal, Refuse, Suggestions
@@ -104,11 +105,7 @@ class InstructionInterpreter:
             raise Refusal(instruction, "instruction", "it is empty")
         units = self.world.mentions(instruction)
         try:
-            out: list[Task] = []
-            for part in self.clauses.split(units):
-                clause = self.clauses.cut(part)
-                if clause is not None:
-                    out.extend(self._tasks(clause))
+            out = self._read(units)
             if not out:
                 raise Refuse("instruction", "it asks for no action")
         except Refuse as r:
@@ -123,6 +120,60 @@ class InstructionInterpreter:
         """A canonical English sentence for a task."""
         return self.suggestions.say(cond, goal)
 
+    def _read(self, units: list[Unit]) -> list[Task]:
+        """The clauses of one instruction in order: an elliptical clause repeats the previous one
+        for other things ("..., and the radio too"); a statement that only sets the scene ("The
+        radio sometimes gets switched off.") lends its subject and its predicate to the next
+        clause ("When it does, turn it back on.")."""
+        out: list[Task] = []
+        prev: Clause | None = None
+        scene: list[Unit] | None = None
+        parts = self.clauses.split(units)
+        for n, part in enumerate(parts):
+            frag = self.clauses.fragment(part) if prev is not None else None
+            if frag is not None:
+                out.extend(self._ellipsis(frag, prev, out))
+                continue
+            try:
+                clause = self.clauses.cut(part)
+                if clause is None:
+                    continue
+                if scene is not None:
+                    clause = _in_scene(clause, scene)
+                tasks = self._tasks(clause)
+            except Refuse:
+                if n + 1 < len(parts) and prev is None and scene is None and _sets_scene(part):
+                    scene = part
+                    continue
+                raise
+            out.extend(tasks)
+            prev, scene = clause, None
+        return out
+
+    def _ellipsis(self, frag: Fragment, prev: Clause, done: list[Task]) -> list[Task]:
+        """The previous clause again, for the fragment's things (and its destination)."""
+        if not done:
+            raise Refuse("instruction", "'the same' points at no task before it")
+        topic = done[-1][0].subject
+        topic = self.world.owner_of.get(topic, topic)
+        news = list(frag.subjects)
+        own = frag.condition is not None and not points_back(frag.condition, named_ok=True)
+        if not news and frag.condition is not None:
+            news = [x.ent for x in frag.condition if x.kind == "ent"][:1]
+        if not news:
+            raise Refuse("instruction", "the elliptical clause names nothing to do it for")
+        out: list[Task] = []
+        for new in news:
+            action = _substitute(prev.action, topic, new, frag.dest, self.world)
+            if own:
+                cond = frag.condition
+            elif prev.condition is not None:
+                cond = _substitute(prev.condition, topic, new, None, self.world)
+            else:
+                cond = None
+            out.extend(self._tasks(Clause(action, cond, prev.negating, prev.flip)))
+        return out
+
     def _tasks(self, clause: Clause) -> list[Task]:
         """Frames, then constraints, for one cut clause."""
         if clause.condition is None:
@@ -134,3 +185,54 @@ class InstructionInterpreter:
         goals = self.frames.action(clause.action, standing=False,
                                    cond_cargo=self.frames.speaks_of_goods(clause.condition))
         return self.constraints.combine(conds, goals)
+
+
+_SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
+               "now", "and", "then", "every", "so", "again", "old", "busy", "there", "is", "are", "that", "keeps",
+               "keep", "tends", "to", "seems", "meant", "supposed"}
+
+
+def _sets_scene(part: list[Unit]) -> bool:
+    """A statement about a thing, not an order: 'The radio sometimes gets switched off.'"""
+    words = [x for x in part if x.kind != "punct"]
+    if not any(x.kind in ("ent", "cargo") for x in words):
+        return False
+    first = words[0]
+    watch = [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
+        first.w in ("watch", "monitor")
+    return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
+
+
+def _in_scene(clause: Clause, scene: list[Unit]) -> Clause:
+    """The clause after a scene-setting statement: 'when it does' is the statement's predicate,
+    and 'it' its subject."""
+    ent = next(x for x in scene if x.kind in ("ent", "cargo"))
+    if clause.condition is not None and points_back(clause.condition):
+        cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP)]
+        return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)
+    if any(x.kind in ("ent", "cargo") for x in (clause.condition or []) + clause.action):
+        return clause
+    half = clause.condition if clause.condition is not None else clause.action
+    k = next((i for i, x in enumerate(half) if x.kind == "pron" and x.w in ("it", "they", "them")), None)
+    if k is None:
+        return clause
+    half = half[:k] + [Unit("", ent.ent or ent.n, ent.kind, ent.ent, ent.owner, ent.text)] + half[k + 1:]
+    if clause.condition is not None:
+        return Clause(clause.action, half, clause.negating, clause.flip, clause.units)
+    return Clause(half, None, clause.negating, clause.flip, clause.units)
+
+
+def _substitute(units: list[Unit], topic: str, new: str | None, dest: str | None, world: World) -> list[Unit]:
+    """Units with the topic's mentions (and its goods) made the new thing's, and the destination
+    after a preposition made `dest`."""
+    out = []
+    for i, x in enumerate(units):
+        if new and x.kind == "ent" and x.ent == topic:
+            x = Unit("", new, "ent", new, text=new)
+        elif new and x.kind == "cargo" and x.owner == topic:
+            x = Unit(x.w, x.n, "cargo", None, new, x.text)
+        elif dest and x.kind == "ent" and x.ent in world.places and x.ent != topic and i and \
+                any(y.kind == "w" and y.w in lx.TO_PREPS | lx.AT_PREPS for y in units[max(0, i - 3):i]):
+            x = Unit("", dest, "ent", dest, text=dest)
+        out.append(x)
+    return out

@@ -27,6 +27,16 @@ class Clause:
     units: list[Unit] = field(default_factory=list)  # the whole clause, as split
 
 
+@dataclass
+class Fragment:
+    """An elliptical clause: the things it names instead of the previous clause's, a new
+    destination, and its own condition if it states one."""
+
+    subjects: list[str]
+    dest: str | None = None
+    condition: list[Unit] | None = None
+
+
 class Clauses:
     """Clause splitting and condition markers for one world."""
 
@@ -75,6 +85,51 @@ class Clauses:
             if lead is not None:  # "It is good for maintenance if the microwave is always open."
                 return Clause(cond_u, flip=lead is False, units=units)
         return self._where(Clause(act_u, self._has_on_it(cond_u), negating, units=units))
+
+    # -- ellipsis ------------------------------------------------------------------------
+    def fragment(self, units: list[Unit]) -> Fragment | None:
+        """A clause that only names other things ('and the radio too', 'do the same for red',
+        "black's to purple when black calls", 'when green calls, to black'); None otherwise."""
+        u = [x for x in units if x.kind != "punct"]
+        while u and u[0].kind == "w" and u[0].w in _ELLIPSIS_LEAD | {"and", "also", "then"}:
+            u = u[1:]
+        marks = [i for i in range(len(u)) if self.marker_at(u, i, i == 0)]
+        cond: list[Unit] | None = None
+        if marks:
+            i = marks[0]
+            m = self.marker_at(u, i, i == 0)
+            if i == 0:  # "when green calls, to black"
+                cut = next((k for k, x in enumerate(units) if x.w == ","), None)
+                if cut is None:
+                    return None
+                body = [x for x in units[cut + 1:] if x.kind != "punct"]
+                cond = [x for x in units[:cut] if x.kind != "punct"][len(m):]
+                while cond and cond[0].w in _ELLIPSIS_LEAD | {"and", "also"} | set(m):
+                    cond = cond[1:]
+            else:
+                body, cond = u[:i], u[i + len(m):]
+        else:
+            body = u
+        subjects, dest, prep = [], None, False
+        for x in body:
+            if x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS:
+                prep = True
+            elif x.kind in ("ent", "cargo"):
+                e = x.ent if x.kind == "ent" else x.owner
+                if e is None:
+                    continue
+                if prep:
+                    dest = e
+                else:
+                    subjects.append(e)
+            elif x.kind == "poss" or x.kind == "pron" and x.w in ("its", "their"):
+                continue
+            elif not (x.kind == "w" and (x.w in _ELLIPSIS_WORDS or x.w in lx.DETERMINERS
+                                         or x.n in self.world.cargo_words)):
+                return None
+        if not subjects and dest is None:
+            return None
+        return Fragment(subjects, dest, cond)
 
     # -- where a thing is, said beside the action ----------------------------------------
     def _where(self, clause: Clause) -> Clause:
@@ -160,6 +215,22 @@ class Clauses:
                 cur = []
                 i += 1
                 continue
+            if u.w == "," and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
+                j = i + 1
+                while j < len(units) and units[j].w in ("and", "also", "then"):
+                    j += 1
+                rest = []
+                for y in units[j:]:
+                    if y.w in lx.CLAUSE_END:
+                        break
+                    rest.append(y)
+                if j > i + 1 or (rest and rest[0].w in _ELLIPSIS_LEAD):
+                    shared = self.has_marker(rest) and not self.has_marker(cur)  # "..., whenever they call"
+                    if rest and not shared and self.fragment(rest) is not None:
+                        out.append(cur)
+                        cur = []
+                        i = j
+                        continue
             comma_and = u.w == "," and i + 1 < len(units) and units[i + 1].w in ("and", "also")
             if u.w in ("and", "also", "plus") or comma_and:
                 j = i + 1
@@ -225,10 +296,25 @@ def evaluative(units: list[Unit]) -> bool | None:
     return None
 
 
+_ELLIPSIS_LEAD = {"likewise", "similarly", "same", "do", "the", "and", "also", "as"}
+_ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same", "do", "does", "goes", "go", "for",
+                   "with", "applies", "apply", "thing", "please", "and", "then", "ditto", "one", "'s"}
 _WHERE_FILLERS = {"found", "left", "lying", "sitting", "sat", "standing", "that", "which", "is", "are", "you",
                   "find", "see", "spot", "notice", "still", "lie", "sit", "lies", "sits", "currently", "just",
                   "back", "up", "away"}
 _WHERE_PREPS = {"on", "in", "inside", "at", "from", "off", "of", "within"}
+
+
+def points_back(cond: list[Unit], named_ok: bool = False) -> bool:
+    """A condition that says nothing of its own: 'whenever it's there', 'when that happens'
+    (with `named_ok`, one that names its subject only: 'whenever red does')."""
+    named = {"ent", "cargo", "vague"} - ({"ent", "cargo"} if named_ok else set())
+    return not any(x.kind in named for x in cond) and \
+        all(x.kind in ("pron", "punct", "ent", "cargo", "poss") or x.w in _BACK_WORDS for x in cond) and \
+        any(x.kind == "pron" or x.w in ("does", "do", "happens", "there", "so") for x in cond) \
+        if not named_ok else all(x.kind in ("pron", "punct", "ent", "cargo", "poss") or x.w in ("does", "do", "happens",
+                                                                                               "so", "too")
+                                 for x in cond) and any(x.w in ("does", "do", "happens", "so") for x in cond)
 
 
 def _points_back(cond: list[Unit]) -> bool:
