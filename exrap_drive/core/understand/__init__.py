@@ -146,6 +146,9 @@ class InstructionInterpreter:
                     scene = part
                     continue
                 raise
+            if not tasks and n + 1 < len(parts) and prev is None and _sets_scene(part):
+                scene = part  # "Keep an eye on the fridge." asks for nothing by itself
+                continue
             out.extend(tasks)
             prev, scene = clause, None
         return out
@@ -210,9 +213,9 @@ def _in_scene(clause: Clause, scene: list[Unit]) -> Clause:
     if clause.condition is not None and points_back(clause.condition):
         cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP)]
         return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)
-    if any(x.kind in ("ent", "cargo") for x in (clause.condition or []) + clause.action):
-        return clause
     half = clause.condition if clause.condition is not None else clause.action
+    if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half):
+        return clause  # the clause names its own subject
     k = next((i for i, x in enumerate(half) if x.kind == "pron" and x.w in ("it", "they", "them")), None)
     if k is None:
         return clause

@@ -289,6 +289,10 @@ class World:
                         not self.delivery and out and out[-1] is prev:
                     out.pop()  # "the telly's remote": the remote
                     continue
+                if self.delivery and prev is not None and prev.kind == "ent" and \
+                        (nxt is None or nxt.w in ("as", "to", "too", "when", "whenever", "if", ",", ".", "once")):
+                    out.append(Unit("'s", "'s", "poss"))  # "and orange's as well": its goods
+                    continue
                 if prev is not None and prev.kind in ("ent", "pron") and nxt is not None and \
                         (nxt.n in self.cargo_words or nxt.kind == "ent" or nxt.n in lx.PLACE_NOUNS
                          or (self.delivery and nxt.w == "load")):
