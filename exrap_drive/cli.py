@@ -55,7 +55,10 @@ def cmd_interpret(args: argparse.Namespace) -> int:
     sc = load_scenario(args.scenario)
     texts = list(args.instruction) if args.instruction else list(sc.instructions)
     interp = InstructionInterpreter(scenario_vocabulary(sc))
-    results = [interp.read(t) for t in texts]
+    # Sentences given together, or a scenario whose instructions are all active at once, are
+    # checked against each other; a larger pool is drawn from without pairs that fight.
+    together = bool(args.instruction) or sc.scale >= len(texts)
+    results = interp.read_all(texts) if together else [interp.read(t) for t in texts]
     if args.json:
         print(json.dumps({"instructions": results}))
     else:

@@ -108,6 +108,8 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
     pool = compile_pool(scenario.instructions, env.vocab)
     if scenario.scale > len(pool):
         raise InputError(f"{scenario.path}: scale {scenario.scale} exceeds the {len(pool)} instructions")
+    if scenario.scale >= len(pool):  # every instruction active at once: none may contradict another
+        check_together(scenario.instructions, env.vocab, scenario.path)
     parse_lm(lm)  # a bad --lm is bad input, before anything loads
     needs_encoder = agent_name not in ("oracle", "random")
     encoder = build_encoder(scenario, env.vocab) if needs_encoder else LexicalEncoder()
@@ -119,6 +121,15 @@ def prepare(scenario: Scenario, agent_name: str, schedule: str, lm: str = "embed
     demos = load_demo_index(scenario) if needs_encoder else None
     ctx = AgentContext(reasoner, encoder, demos, scenario.agent_config)
     return RunContext(scenario, env, pool, ctx, name, factory, interpretation)
+
+
+def check_together(instructions, vocab, where) -> None:
+    """Raise InputError naming both instructions of the first pair that contradict each other."""
+    from exrap_drive.core.interpreter import InstructionInterpreter
+
+    for r in InstructionInterpreter(vocab).read_all(list(instructions)):
+        if "error" in r:
+            raise InputError(f"{where}: field 'instructions': {r['error']}")
 
 
 def check_world(rc: RunContext, seed: int) -> None:

@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
 from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, points_back
-from exrap_drive.core.understand.constraints import Constraints, Task
+from exrap_drive.core.understand.constraints import Constraints, Task, contradictions
 from exrap_drive.core.understand.frames import Cond, Frames, Goal, negated
 from exrap_drive.core.understand.refusals import Refusal, Refuse, Suggestions
 from exrap_drive.core.understand.similarity import (
@@ -89,6 +89,33 @@ class InstructionInterpreter:
         return {"instruction": instruction,
                 "tasks": [{"condition": c.text(), "goal": " and ".join(g.text() for g in goal)}
                           for c, goal in pairs]}
+
+    def read_all(self, instructions: Sequence[str]) -> list[dict]:
+        """Instructions given together (the `--instruction`s of `interpret`, a scenario whose
+        instructions are all active at once), as `read` writes each; two that contradict each
+        other (tasks due at once whose goals cannot both hold) are both refused, each naming
+        the other."""
+        results, readings = [], []
+        for text in instructions:
+            try:
+                readings.append(self.parse(text))
+                results.append(None)
+            except GroundingError as exc:
+                readings.append([])
+                results.append({"instruction": text, "error": str(exc)})
+        clashes = contradictions(readings, self.vocab)
+        out = []
+        for k, text in enumerate(instructions):
+            if results[k] is not None:
+                out.append(results[k])
+            elif k in clashes:
+                j, why = clashes[k][0]
+                err = Refusal(text, "instruction", f"it contradicts {instructions[j]!r}: {why}")
+                out.append({"instruction": text, "error": str(err)})
+            else:
+                out.append({"instruction": text, "tasks": [
+                    {"condition": c.text(), "goal": " and ".join(g.text() for g in goal)} for c, goal in readings[k]]})
+        return out
 
     def check(self, instruction: str, cond: Fact, goal: tuple[Fact, ...]) -> None:
         """Raise Refusal unless the task is one this world can pursue: the condition a state

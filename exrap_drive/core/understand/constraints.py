@@ -272,3 +272,50 @@ class Constraints:
         (value,) = pick
         fact = Fact(s, v.state_relation, value)
         return self.flip(fact, "condition") if c.negated else fact
+
+
+def fight(a: Fact, b: Fact, vocab) -> bool:
+    """Whether two goal facts cannot both hold: one thing in two places, or two values of one
+    exclusive group."""
+    if a.subject != b.subject or a == b:
+        return False
+    place_a, place_b = a.relation in vocab.place_relation.values(), b.relation in vocab.place_relation.values()
+    if place_a and place_b:
+        return a.value != b.value
+    if place_a or place_b:
+        return False
+    group = vocab.group_of(a.value)
+    return group is not None and b.value in group and a.value != b.value
+
+
+def exclusive(a: Fact, b: Fact, vocab) -> bool:
+    """Whether two conditions can never hold at once (so their tasks are never due together)."""
+    if a.subject != b.subject:
+        return False
+    if a.negated or b.negated:
+        return a.negate() == b or b.negate() == a
+    return fight(a, b, vocab)
+
+
+def contradictions(readings: list[list[Task]], vocab) -> dict[int, list[tuple[int, str]]]:
+    """For instructions given together: index -> [(other index, why)] for each pair whose tasks
+    can be due at once and ask for goals that cannot both hold."""
+    out: dict[int, list[tuple[int, str]]] = {}
+    for i, tasks_i in enumerate(readings):
+        for j in range(i + 1, len(readings)):
+            why = None
+            for ci, gi in tasks_i:
+                for cj, gj in readings[j]:
+                    if exclusive(ci, cj, vocab):
+                        continue
+                    clash = next(((a, b) for a in gi for b in gj if fight(a, b, vocab)), None)
+                    if clash is not None:
+                        when = ci.text() if ci == cj else f"{ci.text()} and {cj.text()}"
+                        why = f"when {when}, one asks {clash[0].text()} and the other {clash[1].text()}"
+                        break
+                if why:
+                    break
+            if why:
+                out.setdefault(i, []).append((j, why))
+                out.setdefault(j, []).append((i, why))
+    return out

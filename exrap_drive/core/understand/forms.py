@@ -57,6 +57,8 @@ _IRREGULAR = {"taken": "take", "took": "take", "brought": "bring", "driven": "dr
 def base_verb(word: str) -> str | None:
     """'switched' -> 'switch', 'taken' -> 'take', 'dropped' -> 'drop'; None if no verb is known."""
     verbs = _VERBS
+    if word in verbs:
+        return word
     if word in _IRREGULAR:
         return _IRREGULAR[word]
     cands = []
@@ -73,10 +75,30 @@ def base_verb(word: str) -> str | None:
 
 def unwrap(words: list[str]) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring)."""
+    words = _phrases(words)
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
     return _active(out)
+
+
+_PHRASES = {("come", "across"): ("find",), ("comes", "across"): ("finds",), ("came", "across"): ("found",),
+            ("stumble", "upon"): ("find",), ("run", "across"): ("find",)}
+
+
+def _phrases(words: list[str]) -> list[str]:
+    """Two-word verbs said in one word ('come across' -> 'find')."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        hit = _PHRASES.get(tuple(words[i:i + 2]))
+        if hit:
+            out += hit
+            i += 2
+            continue
+        out.append(words[i])
+        i += 1
+    return out
 
 
 def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
@@ -89,8 +111,8 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
             if hit is not None and i + len(hit) < len(words):
                 i += len(hit)
                 polite = True
-                if hit[0] == "would" and hit[-1] == "mind" and i < len(words):
-                    words = words[:i] + [base_verb(words[i]) or words[i]] + words[i + 1:]  # "mind switching"
+                if i < len(words) and base_verb(words[i]) not in (None, words[i]):
+                    words = words[:i] + [base_verb(words[i])] + words[i + 1:]  # "mind switching", "if you delivered"
                 continue
         out.append(words[i])
         i += 1
