@@ -13,6 +13,7 @@ four letters or more (`norm`), the same rule the retriever's tokenizer uses.
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 
 def norm(word: str) -> str:
@@ -39,10 +40,15 @@ _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
 
 def words(text: str) -> list[str]:
     """Lower-case words, "'s" and punctuation of a text, contractions expanded."""
+    return list(_words(text))
+
+
+@lru_cache(maxsize=4096)
+def _words(text: str) -> tuple[str, ...]:
     t = text.lower()
     for pattern, repl in _SUBS:
         t = re.sub(pattern, repl, t)
-    return _TOKEN.findall(t)
+    return tuple(_TOKEN.findall(t))
 
 
 PUNCT = {",", ";", ":", ".", "!", "?"}

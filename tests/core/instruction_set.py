@@ -159,7 +159,8 @@ def main(argv: list[str]) -> int:
           f"{len(s['misread'])} misread; {1e3 * dt / max(s['n'], 1):.1f} ms a sentence")
     if "-v" in argv:
         for r, got in s["wrong"]:
-            print(f"  [{r['split']}/{r['world']}] {r['instruction']}\n     want {r.get('tasks', 'REFUSE')}\n     got  {got}")
+            print(f"  [{r['split']}/{r['world']}] {r['instruction']}\n     want {r.get('tasks', 'REFUSE')}\n"
+                  f"     got  {got}")
             if got is None:
                 try:
                     interps[r["world"]].parse(r["instruction"])

@@ -252,6 +252,9 @@ class World:
                                                                          "fetched", "collecting", "collection"}
         if after is not None and after.kind == "w" and not (after.w in lx.PUNCT or after.w in _PHRASE_END):
             return False
+        if nxt.w.endswith("s") and not nxt.w.endswith("ss") and after is not None and \
+                not (after.w in lx.PUNCT or after.w in lx.COPULAS):
+            return False  # "the microwave tends to ...": a verb
         if nxt.w in self.known or nxt.n in self.known or nxt.w.endswith(("ing", "ed", "ly")):
             return False
         return not any(s in self.known for s in stems(nxt.w))

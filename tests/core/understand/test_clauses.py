@@ -1,0 +1,101 @@
+"""Stage 2: clauses, where a thing is, ellipsis and scenes."""
+
+from __future__ import annotations
+
+import pytest
+
+from exrap_drive.core.understand import InstructionInterpreter
+from exrap_drive.core.understand.refusals import Refuse
+from tests.core.instruction_set import read, world
+
+
+@pytest.fixture(scope="module")
+def home():
+    return InstructionInterpreter(world("home"))
+
+
+@pytest.fixture(scope="module")
+def drive():
+    return InstructionInterpreter(world("drive"))
+
+
+def cut(interp, text):
+    (part,) = interp.clauses.split(interp.world.mentions(text))
+    return interp.clauses.cut(part)
+
+
+def words(units):
+    return [u.ent or u.w for u in units]
+
+
+def test_a_clause_is_cut_at_its_marker_on_either_side(home):
+    c = cut(home, "Close the fridge whenever it is open.")
+    assert words(c.condition) == ["it", "is", "open"] and words(c.action)[:2] == ["close", "the"]
+    c = cut(home, "If the TV is on, turn it off.")
+    assert words(c.condition) == ["the", "tv", "is", "on"] and words(c.action) == ["turn", "it", "off"]
+    assert cut(home, "Never leave the oven on.").condition is None  # a standing order
+
+
+def test_where_a_thing_is_becomes_the_condition(home):
+    c = cut(home, "Put any cups you find on the desk into the sink.")
+    assert words(c.condition) == ["mug", "is", "at", "desk"]
+    assert "desk" not in words(c.action) and "sink" in words(c.action)
+    c = cut(home, "Take the book from the bed to the bookshelf when it is there.")
+    assert words(c.condition) == ["book", "is", "at", "bed"]
+    c = cut(home, "Whenever the desk has a mug on it, move the mug to the sink.")
+    assert words(c.condition) == ["mug", "is", "at", "desk"]
+    # two destinations are not a place and a destination
+    assert cut(home, "Put the mug in the sink or in the dishwasher.").condition is None
+
+
+def test_a_fragment_names_other_things(home, drive):
+    f = home.clauses.fragment(home.world.mentions("and the radio too"))
+    assert f.subjects == ["radio"] and f.dest is None and f.condition is None
+    f = drive.clauses.fragment(drive.world.mentions("and black's to purple when black calls"))
+    assert f.subjects == ["black"] and f.dest == "purple" and words(f.condition) == ["black", "calls"]
+    f = drive.clauses.fragment(drive.world.mentions("when green calls, to black"))
+    assert f.subjects == [] and f.dest == "black"
+    assert home.clauses.fragment(home.world.mentions("and turn the radio off")) is None
+
+
+@pytest.mark.parametrize("world_name,text,want", [
+    ("home", "Switch the lamp... no wait: turn the TV on when it's off, and the computer as well.",
+     None),
+    ("home", "Shut the fridge whenever it is open, and likewise the closet.",
+     [("fridge is open", "fridge is closed"), ("closet is open", "closet is closed")]),
+    ("home", "If the book is on the bed, put it on the bookshelf, and the paper too.",
+     [("book on bed", "book on bookshelf"), ("paper on bed", "paper on bookshelf")]),
+    ("drive", "When yellow calls, take its goods to red, and do the same for orange.",
+     [("yellow is calling", "goods_yellow at red"), ("orange is calling", "goods_orange at red")]),
+    ("drive", "When white calls, bring its goods to green; when green calls, to white.",
+     [("white is calling", "goods_white at green"), ("green is calling", "goods_green at white")]),
+    ("drive", "Take purple's goods to black whenever purple calls, and orange's whenever orange does.",
+     [("purple is calling", "goods_purple at black"), ("orange is calling", "goods_orange at black")]),
+])
+def test_ellipsis_repeats_the_previous_clause(world_name, text, want):
+    got = read(InstructionInterpreter(world(world_name)), text)
+    assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
+
+
+@pytest.mark.parametrize("world_name,text,want", [
+    ("home", "The microwave tends to be left open. When that happens, close it.",
+     [("microwave is open", "microwave is closed")]),
+    ("home", "Keep an eye on the closet. If it's open, shut it.", [("closet is open", "closet is closed")]),
+    ("drive", "Black is a busy customer. Whenever it rings, take its goods to white.",
+     [("black is calling", "goods_black at white")]),
+])
+def test_a_scene_lends_its_subject_to_the_next_sentence(world_name, text, want):
+    got = read(InstructionInterpreter(world(world_name)), text)
+    assert [(t["condition"], t["goal"]) for t in got] == want
+
+
+def test_a_scene_that_no_order_follows_is_refused(home):
+    assert read(home, "The microwave tends to be left open.") is None
+    assert read(home, "Feed the cat. Turn off the TV.") is None  # an order no skill does is never a scene
+
+
+def test_refusals_of_modified_and_unknown_things(home, drive):
+    with pytest.raises(Refuse, match="not the cellphone"):
+        cut(home, "Put the phone charger on the desk.")
+    with pytest.raises(Refuse, match="there is no pink building; the buildings are black, blue"):
+        cut(drive, "When the pink building calls, take its goods to red.")

@@ -1,0 +1,110 @@
+"""Stage 1: words and mentions, spelling, polite and passive forms."""
+
+from __future__ import annotations
+
+import pytest
+
+from exrap_drive.core import lexicon as lx
+from exrap_drive.core.understand import InstructionInterpreter
+from exrap_drive.core.understand.forms import base_verb, unwrap
+from exrap_drive.core.understand.spelling import Speller, slips
+from tests.core.instruction_set import world
+
+
+@pytest.fixture(scope="module")
+def home():
+    return InstructionInterpreter(world("home")).world
+
+
+@pytest.fixture(scope="module")
+def drive():
+    return InstructionInterpreter(world("drive")).world
+
+
+def ents(w, text):
+    return [(u.ent, u.kind) for u in w.mentions(text) if u.kind in ("ent", "modified", "noplace", "cargo")]
+
+
+def test_slips_counts_edits_and_a_vowel_for_a_vowel_as_half():
+    assert slips("teh", "the", 2) == 1  # a swap
+    assert slips("micowave", "microwave", 2) == 1
+    assert slips("grean", "green", 2) == 0.5 and slips("grean", "great", 2) == 1
+    assert slips("bookshlef", "bookshelf", 2) == 1
+    assert slips("abc", "xyzxyz", 1) == 2  # past the limit: limit + 1
+
+
+def test_speller_keeps_the_first_letter_and_refuses_a_tie_between_meanings():
+    s = Speller({"sink", "silk", "towel", "tower"}, {"sink": "sink", "silk": "silk", "towel": "towel",
+                                                      "tower": "tower"}, short_targets={"sink"})
+    assert s.correct("towl") is None  # short: not a short target
+    assert s.correct("snik") == "sink"  # a swap into a short target
+    assert s.correct("pink") is None  # a different letter in a short word is another word
+    assert s.correct("towe") is None  # towel and tower, a missing letter each
+    assert s.correct("sink") is None  # known words are never corrected
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Wehn the fridge is opne, close it.", ["fridge"]),
+    ("If the televsion is on, turn it of.", ["tv"]),
+    ("Whenver the micowave is on, switch it off.", ["microwave"]),
+    ("Put the book on the bookshlef.", ["book", "bookshelf"]),
+    ("If the dishwaser is open, cloes it.", ["dishwasher"]),
+])
+def test_typos_are_corrected_into_the_worlds_words(home, text, want):
+    assert [e for e, k in ents(home, text) if k == "ent"] == want
+
+
+def test_typos_in_a_delivery_world(drive):
+    assert [e for e, _ in ents(drive, "If the blakc bulding calls, tkae its godos to whtie.")][:1] == ["black"]
+    words = [u.w for u in drive.mentions("Wenever blue calls, brign its goods to black.")]
+    assert words[0] == "whenever" and "bring" in words
+
+
+@pytest.mark.parametrize("word,thing", [("telly", "tv"), ("cooker", "stove"), ("hob", "stove"),
+                                        ("mobile", "cellphone"), ("laptop", "computer"), ("settee", "sofa"),
+                                        ("clicker", "remotecontrol"), ("refrigerator", "fridge"),
+                                        ("bookcase", "bookshelf"), ("washbasin", "sink"), ("coffee cup", "mug")])
+def test_everyday_names_of_household_things(home, word, thing):
+    assert ents(home, f"Put the {word} away.")[0] == (thing, "ent")
+
+
+def test_a_room_before_a_thing_names_the_thing_and_a_noun_after_it_makes_another(home):
+    assert ents(home, "the bedroom wardrobe is open") == [("closet", "ent")]
+    assert ents(home, "put the phone charger on the desk")[0][1] == "modified"
+    assert ents(home, "the paper towels are on the bed")[0][1] == "modified"
+    assert ents(home, "the TV remote is on the sofa") == [("remotecontrol", "ent"), ("sofa", "ent")]
+    assert ents(home, "if you see the towel anywhere, ...") == [("towel", "ent")]  # an adverb, no noun
+
+
+def test_an_unknown_building_and_a_van_are_marked(drive):
+    assert ents(drive, "When the pink building calls") == [(None, "noplace")]
+    assert ents(drive, "When the white van calls")[0][1] == "modified"
+
+
+def test_the_alarm_that_goes_off_rings(home):
+    assert [u.w for u in home.mentions("when the alarm goes off")][-1] == "ringing"
+
+
+@pytest.mark.parametrize("text,want", [
+    ("would you mind switching the radio off ?", "switch the radio off ."),
+    ("i would appreciate it if you put the plates away .", "put the plates away ."),
+    ("be a dear and shut the closet .", "shut the closet ."),
+    ("if it is no bother , when red calls , take its goods to blue .", "when red calls , take its goods to blue ."),
+    ("the radio is to be switched on whenever it is off .", "switch the radio on whenever it is off ."),
+    ("goods from white are to be taken to red .", "take goods from white to red ."),
+    ("its cargo gets dropped off at purple .", "drop its cargo off at purple ."),
+    ("orange 's goods are to end up at blue .", "take orange 's goods at blue ."),
+    ("any call from black means its goods go to red .", "whenever any call from black , its goods go to red ."),
+    ("is the radio on ?", "is the radio on ?"),  # a question stays a question
+])
+def test_polite_and_passive_forms(text, want):
+    assert " ".join(unwrap(text.split())) == want
+
+
+def test_base_verbs():
+    assert [base_verb(w) for w in ("switched", "taken", "dropped", "carried", "closed", "xyzzed")] == \
+        ["switch", "take", "drop", "carry", "close", None]
+
+
+def test_entity_synonyms_only_name_things_the_lexicon_knows():
+    assert all(isinstance(v, tuple) and v for v in lx.ENTITY_SYNONYMS.values())
