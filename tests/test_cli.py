@@ -196,6 +196,26 @@ def test_interpret_reads_the_scenarios_own_instructions(lexical_scenario):
     assert "19 of 19 instruction(s) understood" in plain.stdout
 
 
+def test_interpret_refuses_two_instructions_that_contradict_naming_both(lexical_scenario):
+    a, b = "When the TV is on, turn the radio on.", "Whenever the telly is on, switch the radio off."
+    r = _run("interpret", str(lexical_scenario), "--json", "--instruction", a, "--instruction", b,
+             "--instruction", "Put the mugs in the sink.")
+    assert r.returncode == 2, r.stderr
+    first, second, fine = json.loads(r.stdout)["instructions"]
+    assert b in first["error"] and a in second["error"] and "contradicts" in first["error"]
+    assert fine["tasks"] == [{"condition": "mug not inside sink", "goal": "mug inside sink"}]
+
+
+def test_run_refuses_a_scenario_whose_instructions_all_active_contradict(tmp_path):
+    sc = tmp_path / "scenarios" / "clash.toml"
+    sc.parent.mkdir()
+    sc.write_text('env = "home"\nprofile = "virtualhome"\nscale = 2\nsteps = 3\nseeds = 1\nretriever = "lexical"\n'
+                  'instructions = ["When the TV is on, turn the radio on.", "If the TV is on, switch the radio off."]\n')
+    r = _run("run", str(sc), "--agent", "random", "--out", str(tmp_path / "o"))
+    assert r.returncode == 2 and "contradicts" in r.stderr and "clash.toml" in r.stderr, r.stderr
+    assert not (tmp_path / "o").exists()
+
+
 @pytest.mark.slow
 def test_interpret_uses_the_scenarios_network(tmp_path):
     sc = tmp_path / "d.toml"

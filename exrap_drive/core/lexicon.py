@@ -280,4 +280,7 @@ COMMON_WORDS.discard("whenver")
 # you find a towel, put it in the washer"), so it is read as the goal's default condition.
 PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "sees", "seen", "saw", "spot",
               "spots", "spotted", "discover", "discovers", "encounter", "come", "across", "visible", "lying",
-              "around", "somewhere", "else", "other", "than", "anywhere", "left", "out", "about", "ends", "end"}
+              "around", "somewhere", "else", "other", "than", "anywhere", "left", "out", "about", "ends", "end",
+              # out of place: what the goal's default condition says ("a book somewhere unorganized")
+              "unorganized", "unorganised", "disorganized", "disorganised", "untidy", "messy", "misplaced",
+              "scattered", "astray", "loose", "stray", "lost"}

@@ -1,7 +1,8 @@
 import pytest
 
 from exrap_drive.core.planner import MemoryGraph, exploration_term, mean_distance
-from exrap_drive.core.types import Quad, Triple as T
+from exrap_drive.core.types import Quad
+from exrap_drive.core.types import Triple as T
 
 
 def _graph(vocab):

@@ -10,7 +10,8 @@ from exrap_drive.core.types import Fact
 from exrap_drive.core.understand import InstructionInterpreter, Refusal
 from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS
 from home_sim.catalog import ALFRED_INSTRUCTIONS, VIRTUALHOME_INSTRUCTIONS
-from tests.core.instruction_set import DATA, bench, interpreters, load, read, score, world
+from tests.core.instruction_set import (DATA, bench, interpreters, load, load_contradictions, read, score,
+                                        score_contradictions, world)
 
 PINNED = json.loads((DATA / "pinned_interpretations.json").read_text())
 
@@ -51,6 +52,31 @@ def test_test_half_accuracy_and_no_silent_misread(interps):
     assert s["accuracy"] >= 0.95, wrong
 
 
+def test_the_new_set_is_what_was_asked_for():
+    rows = load("new")
+    assert len(rows) >= 150 and {r["split"] for r in rows} == {"new"}
+    assert sum(bool(r.get("refuse")) for r in rows) >= 20 and {"home", "drive"} <= {r["world"] for r in rows}
+    assert not {r["instruction"] for r in rows} & {r["instruction"] for r in load("all")}
+    pairs = load_contradictions()
+    assert sum(r["contradiction"] for r in pairs) >= 5 and sum(not r["contradiction"] for r in pairs) >= 5
+
+
+@pytest.mark.slow
+def test_new_set_accuracy_and_no_silent_misread(interps):
+    """Issue 22's set (synonyms, typos, polite, passive, ellipsis, context, places as conditions,
+    modifiers, unobservable conditions): 117/271 on first sight, 253/271 after."""
+    s = score(load("new"), interps)
+    wrong = [(r["instruction"], got) for r, got in s["wrong"]]
+    assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
+    assert s["accuracy"] >= 0.9, wrong
+
+
+def test_no_contradiction_is_accepted(interps):
+    s = score_contradictions(load_contradictions(), interps)
+    assert not s["misread"], [r["instructions"] for r, _ in s["misread"]]
+    assert s["right"] >= s["n"] - 2
+
+
 @pytest.mark.slow
 def test_tuning_half_has_no_silent_misread(interps):
     s = score(load("tune"), interps)
@@ -76,7 +102,8 @@ def test_the_issue_examples():
         [(F("green", "is", "calling"), (F("goods_green", "at", "blue"),))]
     assert drive.parse("Whenever the blue building is calling, pick up its goods and drop them at the "
                        "yellow building.") == [(F("blue", "is", "calling"), (F("goods_blue", "at", "yellow"),))]
-    assert home.parse("Switch the radio on whenever it is off.") == [(F("radio", "is", "off"), (F("radio", "is", "on"),))]
+    assert home.parse("Switch the radio on whenever it is off.") == \
+        [(F("radio", "is", "off"), (F("radio", "is", "on"),))]
     assert home.parse("Make sure the cupboard is shut if someone leaves it open.") == \
         [(F("cabinet", "is", "open"), (F("cabinet", "is", "closed"),))]
     assert home.parse("Don't ever turn the TV on.") == [(F("tv", "is", "on"), (F("tv", "is", "off"),))]
@@ -109,7 +136,8 @@ def test_refusals_say_why_and_show_the_closest_readings(sentence, needle):
 def test_refusing_the_impossible_in_the_household():
     home = InstructionInterpreter(world("home"))
     for sentence, needle in [("Open the TV.", "tv cannot be open"), ("Put the fridge on the bed.", "cannot be carried"),
-                             ("If the TV is on, leave it on.", "nothing to do"), ("Feed the cat.", "nothing this world")]:
+                             ("If the TV is on, leave it on.", "nothing to do"),
+                             ("Feed the cat.", "nothing this world")]:
         with pytest.raises(Refusal, match=needle):
             home.parse(sentence)
 
@@ -119,6 +147,22 @@ def test_a_network_with_other_building_names():
     assert read(d, "Whenever crimson rings, haul its cargo to gold.") == \
         [{"condition": "crimson is calling", "goal": "goods_crimson at gold"}]
     assert read(d, "If the green building calls, take its goods to gold.") is None
+
+
+def test_the_lm_path_falls_back_to_the_embedded_reading_of_the_words_people_use(tmp_path):
+    """--lm with a model whose JSON does not ground: the embedded interpreter reads the sentence."""
+    from exrap_drive.reasoners.cache import CallCache
+    from exrap_drive.reasoners.lm import LMReasoner
+
+    class Answers:
+        backend, model = "test", "no-json"
+
+        def generate(self, prompt, max_new_tokens):
+            return "I would rather not say.", 1
+
+    r = LMReasoner(Answers(), world("home"), CallCache(tmp_path / "c.sqlite"))
+    q = r.interpret(["Wehn the telly's been left on, would you mind switching it off?"])
+    assert q.queries[0].fact == Fact("tv", "is", "on") and q.executions[0].goal == (Fact("tv", "is", "off"),)
 
 
 def test_lm_readings_are_checked_against_the_skills():
