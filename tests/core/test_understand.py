@@ -10,8 +10,17 @@ from exrap_drive.core.types import Fact
 from exrap_drive.core.understand import InstructionInterpreter, Refusal
 from exrap_drive.envs.sumo.delivery import DRIVE_INSTRUCTION_SETS
 from home_sim.catalog import ALFRED_INSTRUCTIONS, VIRTUALHOME_INSTRUCTIONS
-from tests.core.instruction_set import (DATA, bench, interpreters, load, load_contradictions, read, score,
-                                        score_contradictions, world)
+from tests.core.instruction_set import (
+    DATA,
+    bench,
+    interpreters,
+    load,
+    load_contradictions,
+    read,
+    score,
+    score_contradictions,
+    world,
+)
 
 PINNED = json.loads((DATA / "pinned_interpretations.json").read_text())
 
