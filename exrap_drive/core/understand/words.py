@@ -125,6 +125,7 @@ class World:
                 if ent in relevant:
                     for phrase in syns:
                         add(phrase, ent)
+        spoken = set(aliases)  # the names as people write them (not the splits below)
         for ent in sorted(relevant):
             if ent.isalpha() and len(ent) >= 6:  # "coffee table" for coffeetable
                 for k in range(3, len(ent) - 2):
@@ -138,15 +139,16 @@ class World:
                     add(f"{place} colored {noun}", place)
                 add(f"building {place}", place)
         self._aliases = aliases
+        self._spoken = spoken | {key for key in aliases if len(key) > 1 and key[-1] in lx.PLACE_NOUNS}
         self._max_alias = max((len(a) for a in aliases), default=1)
 
     def _build_speller(self) -> None:
         known = set(self.value_words) | self.cargo_words | _GRAMMAR_WORDS | _VAGUE_STOP
         meaning: dict[str, str] = {}
-        for key, ent in self._aliases.items():
+        for key in self._spoken:
             known.update(key)
             if len(key) == 1:
-                meaning[key[0]] = ent
+                meaning[key[0]] = self._aliases[key]
         for w, vals in self.value_words.items():
             meaning.setdefault(w, "/".join(sorted(vals)))
         for name in dir(lx):
@@ -164,18 +166,18 @@ class World:
                 known.update(lx.words(phrase))
         known |= _NOT_NOUNS
         self.known = {lx.norm(w) for w in known} | known
-        short = {w for key in self._aliases for w in key} | set(self.value_words) | lx.COMMON_WORDS | \
+        short = {w for key in self._spoken for w in key} | set(self.value_words) | lx.COMMON_WORDS | \
             {w for m in lx.COND_MARKERS for w in m}
         self.speller = Speller(self.known, meaning, short)
 
     def is_known(self, word: str) -> bool:
         """Whether some word list (or an inflection of a listed word) has the word."""
-        return word in self.known or lx.norm(word) in self.known or any(s in self.known for s in stems(word))
+        return word in self.known or lx.norm(word) in self.known or \
+            any(len(s) >= 4 and s in self.known for s in stems(word))
 
     def spell(self, word: str) -> str:
         """The word, or the known word it is a slip of (inflections of known words stay)."""
-        if word in self.known or lx.norm(word) in self.known or not word.isalpha() or \
-                any(s in self.known for s in stems(word)):
+        if not word.isalpha() or self.is_known(word):
             return word
         return self.speller.correct(word) or word
 
