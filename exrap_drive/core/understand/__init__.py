@@ -161,6 +161,7 @@ class InstructionInterpreter:
             if frag is not None:
                 out.extend(self._ellipsis(frag, prev, out))
                 continue
+            clause = None
             try:
                 clause = self.clauses.cut(part)
                 if clause is None:
@@ -172,7 +173,13 @@ class InstructionInterpreter:
                 if n + 1 < len(parts) and prev is None and scene is None and _sets_scene(part):
                     scene = part
                     continue
-                raise
+                if prev is None or clause is None:
+                    raise
+                # "The book belongs on the shelf. Put it back whenever ...": 'it' is the last subject
+                again = _in_scene(clause, prev.units)
+                if again is clause:
+                    raise
+                tasks = self._tasks(again)
             if not tasks and n + 1 < len(parts) and prev is None and _sets_scene(part):
                 scene = part  # "Keep an eye on the fridge." asks for nothing by itself
                 continue

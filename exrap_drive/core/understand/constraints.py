@@ -10,7 +10,7 @@ gets the negated goal as its condition: the task is due whenever its goal does n
 from __future__ import annotations
 
 from exrap_drive.core.types import Fact
-from exrap_drive.core.understand.frames import Cond, Goal
+from exrap_drive.core.understand.frames import OTHER, Cond, Goal
 from exrap_drive.core.understand.refusals import Refuse
 from exrap_drive.core.understand.similarity import ACTION_PROTOTYPES, COND_PROTOTYPES
 from exrap_drive.core.understand.words import NONE, REF, World, listing
@@ -79,9 +79,15 @@ class Constraints:
                         src = self.world.owner_of[src]
                     else:
                         raise Refuse("action", f"{src} sends no goods in this world")
-                if src == g.place:
+                place = g.place
+                if place == OTHER:
+                    others = [r for r in dict.fromkeys(refs) if r != src and r in self.world.places]
+                    if len(others) != 1:
+                        raise Refuse("action", "'the other' needs exactly two buildings in the condition")
+                    (place,) = others
+                if src == place:
                     raise Refuse("goal", f"the goods of {src} would be delivered to {src} itself")
-                out.append((src, Fact(v.cargo_of[src], v.place_relation[g.place], g.place)))
+                out.append((src, Fact(v.cargo_of[src], v.place_relation[place], place)))
             return out
         if g.kind in ("loc", "home", "there"):
             if g.negated:

@@ -79,7 +79,7 @@ def unwrap(words: list[str]) -> list[str]:
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
-    return _active(out)
+    return _active(out, polite)
 
 
 _PHRASES = {("come", "across"): ("find",), ("comes", "across"): ("finds",), ("came", "across"): ("found",),
@@ -119,31 +119,37 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
     return out, polite
 
 
-def _active(words: list[str]) -> list[str]:
-    """'X is to be VERBed REST' -> 'VERB X REST', within each stretch between boundaries."""
+def _active(words: list[str], polite: bool = False) -> list[str]:
+    """'X is to be VERBed REST' -> 'VERB X REST', within each stretch between boundaries. A bare
+    'X gets VERBed' is turned only in a sentence that is an order (polite, or with a condition):
+    'The radio sometimes gets switched off.' states what happens."""
     out: list[str] = []
-    start = 0
+    start, sentence = 0, 0
     for i in range(len(words) + 1):
         if i == len(words) or words[i] in (",", ";", ".", "!", "?"):
-            out += _turn(words[start:i])
+            end = next((k for k in range(i, len(words)) if words[k] in (";", ".", "!", "?")), len(words))
+            order = polite or any(w in lx.COND_MARKERS_FLAT or w == "means" for w in words[sentence:end])
+            out += _turn(words[start:i], order)
             if i < len(words):
                 out.append(words[i])
+                if words[i] in (";", ".", "!", "?"):
+                    sentence = i + 1
             start = i + 1
     return out
 
 
-def _turn(seg: list[str]) -> list[str]:
+def _turn(seg: list[str], order: bool = True) -> list[str]:
     if "means" in seg[1:]:  # "any call from black means black's goods go to red"
         i = seg.index("means")
         rest = seg[i + 1:]
         rest = rest[1:] if rest[:1] == ["that"] else rest
-        return ["whenever"] + seg[:i] + [","] + _turn(rest)
+        return ["whenever"] + seg[:i] + [","] + _turn(rest, True)
     for i in range(1, len(seg)):
         if seg[i - 1] in lx.COND_MARKERS_FLAT:
             break  # "whenever it is ...": a condition, not a passive order
         for aux in _PASSIVE:
             k = len(aux)
-            if tuple(seg[i:i + k]) == aux and i + k < len(seg):
+            if tuple(seg[i:i + k]) == aux and i + k < len(seg) and (order or aux[0] not in ("get", "gets", "got")):
                 verb = base_verb(seg[i + k])
                 if verb is not None and verb not in ("leave", "keep"):
                     return [verb] + seg[:i] + seg[i + k + 1:]

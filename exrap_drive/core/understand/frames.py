@@ -60,6 +60,9 @@ class Goal:
 
 
 
+OTHER = "<other>"  # "to the other one": the other of the two buildings the condition names
+
+
 class Frames:
     """Reads conditions and actions for one world; vague mentions go to the encoder."""
 
@@ -475,7 +478,17 @@ class Frames:
         if srcs == [REF]:
             srcs = []
         if not dsts:
-            raise Refuse("action", "it says what to pick up but not where to deliver it")
+            if any(a.w == "the" and b.w == "other" for a, b in pairwise(u)):
+                dsts = [OTHER]  # "take its goods to the other one": the other of the two that may call
+            else:
+                where = next((u[k + 1] for k in range(len(u) - 1) if u[k].w in lx.TO_PREPS and u[k + 1].kind == "w"
+                              and u[k + 1].w not in lx.DETERMINERS | lx.PREP_SKIP), None) or next(
+                    (u[k + 2] for k in range(len(u) - 2) if u[k].w in lx.TO_PREPS and u[k + 1].w in lx.DETERMINERS
+                     and u[k + 2].kind == "w" and u[k + 2].w.isalpha() and not self.world.is_known(u[k + 2].w)), None)
+                if where is not None and where.w.isalpha() and not self.world.is_known(where.w):
+                    raise Refuse("action", f"there is no {where.w} in this world to deliver to; the buildings are "
+                                           f"{', '.join(sorted(self.world.places))}")
+                raise Refuse("action", "it says what to pick up but not where to deliver it")
         if len(dsts) > 1:
             raise Refuse("action", f"it names several destinations ({', '.join(dsts)}); goods go to one")
         subjects = srcs or [REF]

@@ -42,7 +42,7 @@ def test_perception_is_not_a_condition(home):
 def test_an_unreachable_goal_in_a_delivery_world(drive):
     with pytest.raises(Refusal, match="calls on its own"):
         drive.parse("Make the green building call.")
-    with pytest.raises(Refusal, match="not where to deliver"):
+    with pytest.raises(Refusal, match="there is no moon in this world to deliver to; the buildings are black"):
         drive.parse("When red calls, deliver its goods to the moon.")
 
 
@@ -71,3 +71,10 @@ def test_read_all_refuses_both_of_a_contradicting_pair(drive):
     assert "error" in got[0] and b in got[0]["error"] and "error" in got[1] and a in got[1]["error"]
     assert got[2]["tasks"] == [{"condition": "blue is calling", "goal": "goods_blue at red"}]
     assert all("tasks" in r for r in drive.read_all([a, c]))
+
+
+def test_the_other_of_two_buildings(drive):
+    assert read(drive, "Whenever white or black rings, haul its cargo over to the other one.") == [
+        {"condition": "white is calling", "goal": "goods_white at black"},
+        {"condition": "black is calling", "goal": "goods_black at white"}]
+    assert read(drive, "When white calls, take its goods to the other one.") is None  # which other?

@@ -92,7 +92,8 @@ def test_the_alarm_that_goes_off_rings(home):
     ("if it is no bother , when red calls , take its goods to blue .", "when red calls , take its goods to blue ."),
     ("the radio is to be switched on whenever it is off .", "switch the radio on whenever it is off ."),
     ("goods from white are to be taken to red .", "take goods from white to red ."),
-    ("its cargo gets dropped off at purple .", "drop its cargo off at purple ."),
+    ("when green calls , its cargo gets dropped off at purple .", "when green calls , drop its cargo off at purple ."),
+    ("the radio sometimes gets switched off .", "the radio sometimes gets switched off ."),  # a statement
     ("orange 's goods are to end up at blue .", "take orange 's goods at blue ."),
     ("any call from black means its goods go to red .", "whenever any call from black , its goods go to red ."),
     ("is the radio on ?", "is the radio on ?"),  # a question stays a question
