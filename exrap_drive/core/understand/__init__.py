@@ -189,6 +189,8 @@ class InstructionInterpreter:
 
     def _ellipsis(self, frag: Fragment, prev: Clause, done: list[Task]) -> list[Task]:
         """The previous clause again, for the fragment's things (and its destination)."""
+        if frag.unknown:
+            raise Refuse("object", f"it names '{frag.unknown[0]}', which is not in this world")
         if not done:
             raise Refuse("instruction", "'the same' points at no task before it")
         topic = done[-1][0].subject

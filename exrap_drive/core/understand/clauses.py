@@ -35,6 +35,7 @@ class Fragment:
     subjects: list[str]
     dest: str | None = None
     condition: list[Unit] | None = None
+    unknown: list[str] = field(default_factory=list)  # words for things this world lacks
 
 
 class Clauses:
@@ -87,6 +88,15 @@ class Clauses:
         return self._where(Clause(act_u, self._has_on_it(cond_u), negating, units=units))
 
     # -- ellipsis ------------------------------------------------------------------------
+    def _marked_tail(self, units: list[Unit], j: int) -> bool:
+        """Whether the clause's rest from j says it repeats ('... too', '... as well', 'likewise')."""
+        rest = []
+        for y in units[j:]:
+            if y.w in lx.CLAUSE_END or y.w == ",":
+                break
+            rest.append(y.w)
+        return bool(rest) and (rest[-1] in ("too", "also") or rest[-2:] == ["as", "well"] or rest[0] == "likewise")
+
     def fragment(self, units: list[Unit]) -> Fragment | None:
         """A clause that only names other things ('and the radio too', 'do the same for red',
         "black's to purple when black calls", 'when green calls, to black'); None otherwise."""
@@ -110,7 +120,7 @@ class Clauses:
                 body, cond = u[:i], u[i + len(m):]
         else:
             body = u
-        subjects, dest, prep = [], None, False
+        subjects, dest, prep, unknown = [], None, False, []
         for x in body:
             if x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS:
                 prep = True
@@ -124,12 +134,14 @@ class Clauses:
                     subjects.append(e)
             elif x.kind == "poss" or x.kind == "pron" and x.w in ("its", "their"):
                 continue
+            elif x.kind == "w" and x.w.isalpha() and not self.world.is_known(x.w) and not unknown:
+                unknown.append(x.w)  # "and the lamp too": a thing this world lacks, never dropped
             elif not (x.kind == "w" and (x.w in _ELLIPSIS_WORDS or x.w in lx.DETERMINERS
                                          or x.n in self.world.cargo_words)):
                 return None
-        if not subjects and dest is None:
+        if not subjects and dest is None and not unknown:
             return None
-        return Fragment(subjects, dest, cond)
+        return Fragment(subjects, dest, cond, unknown)
 
     # -- where a thing is, said beside the action ----------------------------------------
     def _where(self, clause: Clause) -> Clause:
@@ -215,7 +227,8 @@ class Clauses:
                 cur = []
                 i += 1
                 continue
-            if u.w == "," and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
+            tail = u.w == "and" and cur and self._marked_tail(units, i + 1)  # "... and the microwave too"
+            if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
                 j = i + 1
                 while j < len(units) and units[j].w in ("and", "also", "then"):
                     j += 1

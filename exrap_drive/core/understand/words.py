@@ -257,7 +257,9 @@ class World:
         if nxt.w.endswith("s") and not nxt.w.endswith("ss") and after is not None and \
                 not (after.w in lx.PUNCT or after.w in lx.COPULAS):
             return False  # "the microwave tends to ...": a verb
-        if nxt.w in self.known or nxt.n in self.known or nxt.w.endswith(("ing", "ed", "ly")):
+        if nxt.w in _NOUNS or nxt.n in _NOUNS:  # "the phone case", "the radio station"
+            return True
+        if (nxt.w in self.known or nxt.n in self.known or nxt.w.endswith(("ing", "ed", "ly"))):
             return False
         return not any(s in self.known for s in stems(nxt.w))
 
@@ -421,6 +423,10 @@ def stems(word: str) -> set[str]:
 _GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a", "an", "and", "or", "if",
                   "when", "from", "of", "by", "up", "down", "back", "not", "no", "all"}
 _PART_NOUNS = {"door", "doors", "lid", "hatch", "unit", "set", "itself", "again", "please", "now", "too"}
+_NOUNS = (lx.CARGO_NOUNS | lx.SERVICE_NOUNS | lx.PLACE_NOUNS | {"case", "cover", "charger", "cable", "table", "shelf",
+                                                              "screen", "button", "plug", "stand", "holder"}) \
+    - {"one", "place", "spot", "point", "stop", "side", "pickup", "pick", "picked", "collected", "fetched",
+       "collecting", "collection", "visit", "service", "delivery"}
 _NOT_NOUNS = {"somewhere", "anywhere", "everywhere", "nowhere", "elsewhere", "around", "about", "lately",
               "though", "also", "here", "there", "again", "instead", "anyway", "meanwhile", "then", "still",
               "yet", "already", "together", "alone", "ever", "once", "twice", "often", "soon", "afterwards"}

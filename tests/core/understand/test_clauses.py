@@ -99,3 +99,19 @@ def test_refusals_of_modified_and_unknown_things(home, drive):
         cut(home, "Put the phone charger on the desk.")
     with pytest.raises(Refuse, match="there is no pink building; the buildings are black, blue"):
         cut(drive, "When the pink building calls, take its goods to red.")
+
+
+@pytest.mark.parametrize("world_name,text", [
+    ("home", "If the fridge is open, close it, and the lamp too."),  # a thing the world lacks, never dropped
+    ("drive", "When red calls, take its goods to blue, and do the same for the moon."),
+    ("home", "If the phone case is on the bed, put it on the desk."),  # a case is not the phone
+    ("drive", "When the red truck calls, take its goods to blue."),
+    ("home", "When the TV is on, turn it off; do the same for the lamp."),
+])
+def test_no_silent_drop_in_ellipsis_or_modifiers(world_name, text):
+    assert read(InstructionInterpreter(world(world_name)), text) is None
+
+
+def test_a_bare_and_with_too_is_an_ellipsis(home):
+    assert read(home, "If the cooker's on, switch it off and the microwave too.") == [
+        {"condition": "stove is on", "goal": "stove is off"}, {"condition": "microwave is on", "goal": "microwave is off"}]
