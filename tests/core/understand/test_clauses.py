@@ -114,4 +114,5 @@ def test_no_silent_drop_in_ellipsis_or_modifiers(world_name, text):
 
 def test_a_bare_and_with_too_is_an_ellipsis(home):
     assert read(home, "If the cooker's on, switch it off and the microwave too.") == [
-        {"condition": "stove is on", "goal": "stove is off"}, {"condition": "microwave is on", "goal": "microwave is off"}]
+        {"condition": "stove is on", "goal": "stove is off"},
+        {"condition": "microwave is on", "goal": "microwave is off"}]
