@@ -40,7 +40,10 @@ _PASSIVE = tuple(sorted((tuple(p.split()) for p in (
     "is to be", "are to be", "should be", "ought to be", "must be", "needs to be", "need to be", "has to be",
     "have to be", "will be", "is going to be", "are going to be", "want to be", "wants to be", "get", "gets",
     "got", "are to be properly", "should always be", "must always be", "should get", "should always get",
+    "were", "was", "be",
 )), key=len, reverse=True))
+# "it would be lovely if the radio were switched off": a passive only after a polite wrapper
+_SUBJUNCTIVE = {("were",), ("was",), ("be",)}
 # "X is to end up at Y", "X should go to Y", "X got to Y": a thing arriving, said of the thing.
 _ARRIVE = tuple(sorted((tuple(p.split()) for p in (
     "is to end up", "are to end up", "should end up", "must end up", "ought to end up", "needs to end up",
@@ -129,7 +132,7 @@ def _active(words: list[str], polite: bool = False) -> list[str]:
         if i == len(words) or words[i] in (",", ";", ".", "!", "?"):
             end = next((k for k in range(i, len(words)) if words[k] in (";", ".", "!", "?")), len(words))
             order = polite or any(w in lx.COND_MARKERS_FLAT or w == "means" for w in words[sentence:end])
-            out += _turn(words[start:i], order)
+            out += _turn(words[start:i], order, polite)
             if i < len(words):
                 out.append(words[i])
                 if words[i] in (";", ".", "!", "?"):
@@ -138,7 +141,7 @@ def _active(words: list[str], polite: bool = False) -> list[str]:
     return out
 
 
-def _turn(seg: list[str], order: bool = True) -> list[str]:
+def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]:
     if "means" in seg[1:]:  # "any call from black means black's goods go to red"
         i = seg.index("means")
         rest = seg[i + 1:]
@@ -149,7 +152,8 @@ def _turn(seg: list[str], order: bool = True) -> list[str]:
             break  # "whenever it is ...": a condition, not a passive order
         for aux in _PASSIVE:
             k = len(aux)
-            if tuple(seg[i:i + k]) == aux and i + k < len(seg) and (order or aux[0] not in ("get", "gets", "got")):
+            if tuple(seg[i:i + k]) == aux and i + k < len(seg) and (order or aux[0] not in ("get", "gets", "got")) \
+                    and (polite or aux not in _SUBJUNCTIVE):
                 verb = base_verb(seg[i + k])
                 if verb is not None and verb not in ("leave", "keep"):
                     return [verb] + seg[:i] + seg[i + k + 1:]

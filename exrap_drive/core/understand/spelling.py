@@ -7,7 +7,8 @@ for a swap or a missing letter ("teh", "opn", "wite"), never for a different let
 not "sink"), and only into the world's names and state words and the function words. A word
 that is itself known is never corrected, so one entity of the world is never corrected into
 another; a word a slip away from two known words that mean different things is left alone (a
-vowel for a vowel counts half a slip: "grean" is green, not great); and a word beside a mention
+vowel for a vowel counts half a slip, a swap 0.9: "grean" is green, not great; "closte" is the
+closet, not close); and a word beside a mention
 is never corrected into a thing ("the phone charger" stays a charger).
 """
 
@@ -19,7 +20,8 @@ _VOWELS = set("aeiouy")
 
 
 def slips(a: str, b: str, limit: float) -> float:
-    """Optimal-string-alignment distance, a vowel for a vowel costing 0.5; > limit: limit + 1."""
+    """Optimal-string-alignment distance, a vowel for a vowel costing 0.5 and a swap 0.9; > limit:
+    limit + 1."""
     if abs(len(a) - len(b)) > limit:
         return limit + 1
     prev2: list[float] = []
@@ -35,7 +37,7 @@ def slips(a: str, b: str, limit: float) -> float:
                 sub = 1.0
             cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + sub)
             if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
-                cur[j] = min(cur[j], prev2[j - 2] + 1)
+                cur[j] = min(cur[j], prev2[j - 2] + 0.9)  # a swap, the commonest slip, a little less
         if min(cur) > limit:
             return limit + 1
         prev2, prev = prev, cur

@@ -26,10 +26,10 @@ def ents(w, text):
 
 
 def test_slips_counts_edits_and_a_vowel_for_a_vowel_as_half():
-    assert slips("teh", "the", 2) == 1  # a swap
+    assert slips("teh", "the", 2) == 0.9  # a swap
     assert slips("micowave", "microwave", 2) == 1
     assert slips("grean", "green", 2) == 0.5 and slips("grean", "great", 2) == 1
-    assert slips("bookshlef", "bookshelf", 2) == 1
+    assert slips("bookshlef", "bookshelf", 2) == 0.9
     assert slips("abc", "xyzxyz", 1) == 2  # past the limit: limit + 1
 
 
@@ -109,3 +109,13 @@ def test_base_verbs():
 
 def test_entity_synonyms_only_name_things_the_lexicon_knows():
     assert all(isinstance(v, tuple) and v for v in lx.ENTITY_SYNONYMS.values())
+
+
+def test_a_swap_beats_a_missing_letter():
+    home = InstructionInterpreter(world("home")).world
+    assert [home.spell(w) for w in ("towl", "bde", "closte", "micorwave")] == ["towel", "bed", "closet", "microwave"]
+
+
+def test_a_subjunctive_passive_only_after_a_polite_wrapper():
+    assert " ".join(unwrap("it would be lovely if the radio were switched off .".split())) == "switch the radio off ."
+    assert " ".join(unwrap("the radio was switched off .".split())) == "the radio was switched off ."
