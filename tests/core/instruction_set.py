@@ -122,12 +122,21 @@ def interpreters() -> dict:
     return {n: InstructionInterpreter(world(n)) for n in names}
 
 
-def bench() -> float:
-    """Seconds to interpret 20 sentences of the test half, with the encoder loaded."""
+def encoder_load_s() -> float:
+    """Seconds to load the sentence encoder (0 when this process has loaded it already)."""
+    from exrap_drive.core.understand import shared_minilm
+
+    t0 = time.perf_counter()
+    shared_minilm().encode(["warm up"])
+    return time.perf_counter() - t0
+
+
+def bench(split: str = "test") -> float:
+    """Seconds to interpret 20 sentences of a split, with the encoder loaded."""
     from exrap_drive.core.understand import _VECTORS, InstructionInterpreter, shared_minilm
 
     shared_minilm().encode(["warm up"])
-    rows = load("test")
+    rows = load(split)
     rows = rows[::max(1, len(rows) // 20)][:20]
     _VECTORS.clear()
     interps = {w: InstructionInterpreter(world(w)) for w in {r["world"] for r in rows}}
@@ -139,7 +148,9 @@ def bench() -> float:
 
 def main(argv: list[str]) -> int:
     if "bench" in argv:
-        print(f"20 instructions interpreted in {bench():.3f} s (encoder loaded)")
+        print(f"encoder loaded in {encoder_load_s():.2f} s")
+        for split in ("test", "new"):
+            print(f"20 instructions ({split}) interpreted in {bench(split):.3f} s (encoder loaded)")
         return 0
     if "contradictions" in argv:
         s = score_contradictions(load_contradictions(), interpreters())

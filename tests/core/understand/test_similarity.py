@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from exrap_drive.core.understand import InstructionInterpreter
+from exrap_drive.core.understand import InstructionInterpreter, similarity
 from exrap_drive.core.understand.refusals import Refuse
 from exrap_drive.core.understand.similarity import ACTION_PROTOTYPES, OTHER_ACTIONS
 from tests.core.instruction_set import world
@@ -29,6 +29,12 @@ class Fake:
             v[keys.index(target) if target in keys else -1] = 1.0
             out.append(v)
         return out
+
+
+@pytest.fixture(autouse=True)
+def own_vectors(monkeypatch):
+    """The fake's vectors must not meet the real encoder's in the process-wide cache."""
+    monkeypatch.setattr(similarity, "_VECTORS", {})
 
 
 def test_no_encoder_for_sentences_the_lists_read():
