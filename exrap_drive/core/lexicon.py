@@ -13,6 +13,7 @@ four letters or more (`norm`), the same rule the retriever's tokenizer uses.
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 
 def norm(word: str) -> str:
@@ -30,7 +31,8 @@ _SUBS = (
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
-    (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "), (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
+    (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
+    (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
 )
 _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
@@ -38,10 +40,15 @@ _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
 
 def words(text: str) -> list[str]:
     """Lower-case words, "'s" and punctuation of a text, contractions expanded."""
+    return list(_words(text))
+
+
+@lru_cache(maxsize=4096)
+def _words(text: str) -> tuple[str, ...]:
     t = text.lower()
     for pattern, repl in _SUBS:
         t = re.sub(pattern, repl, t)
-    return _TOKEN.findall(t)
+    return tuple(_TOKEN.findall(t))
 
 
 PUNCT = {",", ";", ":", ".", "!", "?"}
@@ -57,6 +64,7 @@ COND_MARKERS: tuple[tuple[str, ...], ...] = tuple(sorted((
     ("the", "second"), ("provided", "that"), ("provided",), ("providing",), ("assuming", "that"),
     ("assuming",), ("supposing",), ("suppose",), ("every", "single", "time"), ("should",), ("after",),
 ), key=len, reverse=True))
+COND_MARKERS_FLAT = {m[0] for m in COND_MARKERS if len(m) == 1} | {"time", "case", "moment"}
 START_ONLY_MARKERS = {("should",), ("after",), ("suppose",), ("supposing",)}
 NEGATING_MARKERS = {("unless",)}
 
@@ -203,3 +211,76 @@ COPULAS = {"is", "are", "was", "were", "be", "been", "being", "stay", "stays", "
            "remains", "remained", "left", "get", "gets", "got", "seem", "seems", "look", "looks",
            "kept", "keeps", "'s", "become", "becomes", "still", "always", "found", "sits",
            "sit", "lie", "lies", "lying", "sitting", "standing", "stands"}
+
+# -- the words people use for things -----------------------------------------------------------
+# Everyday names (British and American, brand-free) and near hypernyms for the kinds of thing a
+# household world has, keyed by the entity name a world uses; a world's own aliases come first,
+# and an entry counts only where the world has that entity. A hypernym is listed only where the
+# kind has a single member in the worlds here ("fruit": the apple); one that could mean several
+# things ("machine", "appliance", "device") is left out, so that it stays unknown and is refused.
+ENTITY_SYNONYMS = {
+    "tv": ("telly", "tele", "telie", "television set", "tv set", "telly set", "flatscreen"),
+    "stove": ("cooker", "hob", "cooktop", "stovetop", "oven"),
+    "cellphone": ("mobile", "mobile phone", "cell phone", "cell", "smartphone", "smart phone", "handset",
+                  "phone", "iphone", "telephone"),
+    "computer": ("laptop", "desktop", "pc", "notebook computer", "desktop computer", "laptop computer", "mac",
+                 "workstation"),
+    "fridge": ("refrigerator", "icebox", "fridge freezer", "fridgefreezer"),
+    "remotecontrol": ("remote", "clicker", "zapper", "remote control", "tv remote", "controller"),
+    "sofa": ("couch", "settee", "sofa bed", "loveseat", "divan"),
+    "bookshelf": ("bookcase", "book shelf", "book case"),
+    "sink": ("washbasin", "basin", "wash basin", "kitchen sink"),
+    "alarmclock": ("alarm", "alarm clock", "clock", "alarm thing"),
+    "mug": ("cup", "coffee cup", "coffee mug", "teacup", "tea cup", "mugs", "cups", "beaker"),
+    "apple": ("fruit",),
+    "closet": ("wardrobe", "armoire", "clothes cupboard"),
+    "cabinet": ("cupboard", "kitchen cupboard", "kitchen cabinet"),
+    "washingmachine": ("washer", "washing machine", "washer machine", "laundry machine", "washer door"),
+    "dishwasher": ("dish washer", "dishwashing machine"),
+    "microwave": ("microwave oven", "micro"),
+    "coffeetable": ("coffee table", "side table", "lounge table"),
+    "kitchentable": ("kitchen table", "dining table"),
+    "towel": ("bath towel", "hand towel"),
+    "paper": ("newspaper", "paper sheet", "sheet of paper"),
+    "plate": ("dinner plate", "dish", "dishes"),
+    "radio": ("wireless", "radio set", "stereo"),
+    "book": ("novel", "paperback", "hardback"),
+    "desk": ("writing desk", "work desk", "computer desk"),
+    "bed": ("bunk",),
+}
+# States said of one kind of thing only: an alarm "goes off" when it rings, a radio "blares".
+ENTITY_STATE_WORDS = {"alarmclock"}  # "goes off": rings
+# Verbs whose meaning is a state value, beyond VERB_VALUES (weak: an explicit particle wins).
+STATE_VERBS = {"kill": "off", "silence": "off", "mute": "off", "hush": "off", "quiet": "off",
+               "quieten": "off", "ignite": "on", "unplug": "off"}
+VERB_VALUES.update(STATE_VERBS)
+ACTION_VERBS.update(STATE_VERBS)
+# A thing that sounds is on, in a world where nothing calls ("the alarm is ringing").
+SOUND_WORDS = {"ringing", "rings", "ring", "rang", "beeping", "beeps", "buzzing", "buzzes", "sounding",
+               "blaring", "blares", "blasting", "going", "playing"}
+# Verbs people use for putting a thing somewhere ("pop the cup back in the cupboard").
+PUT_VERBS = {"pop", "stick", "tuck", "shove", "chuck", "bung", "plonk", "slide", "sling", "slip", "stuff",
+             "lay", "park", "stow", "shuttle", "whisk", "ferry", "cart", "lug", "hang", "set"}
+ACTION_VERBS.update(PUT_VERBS)
+DROP_VERBS.update(PUT_VERBS - MOVE_VERBS)
+ACTION_VERBS.update({"flick", "pop", "shuttle"})
+# Function words and everyday words that spelling correction should know (never corrected, and
+# candidates for a misspelt word).
+COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "its", "is", "are", "to",
+                "in", "on", "off", "of", "at", "from", "into", "onto", "with", "there", "then", "this",
+                "that", "these", "those", "them", "they", "their", "each", "time", "every", "any",
+                "been", "left", "lying", "sitting", "put", "back", "please", "goods", "building",
+                "calls", "call", "take", "bring", "deliver", "turn", "switch", "close", "open", "shut",
+                "closed", "whenver", "drive", "once", "should", "would", "could", "you", "your", "my",
+                "our", "again", "also", "too", "same", "other", "one", "does", "do", "did", "has",
+                "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
+                "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which"}
+COMMON_WORDS.discard("whenver")
+# The agent's own perception: a condition in these words says no more than "wherever it is" ("if
+# you find a towel, put it in the washer"), so it is read as the goal's default condition.
+PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "sees", "seen", "saw", "spot",
+              "spots", "spotted", "discover", "discovers", "encounter", "come", "across", "visible", "lying",
+              "around", "somewhere", "else", "other", "than", "anywhere", "left", "out", "about", "ends", "end",
+              # out of place: what the goal's default condition says ("a book somewhere unorganized")
+              "unorganized", "unorganised", "disorganized", "disorganised", "untidy", "messy", "misplaced",
+              "scattered", "astray", "loose", "stray", "lost"}

@@ -1,0 +1,277 @@
+"""The embedded instruction interpreter: a user's own words -> (condition, goal) tasks, or a refusal.
+
+No language model; offline; about a millisecond a sentence. One sentence goes through six
+stages, one module each, which meet at small dataclasses:
+
+1. `words`: the world's word tables (`World`) and the sentence's `Unit`s (words and entity
+   mentions found from the vocabulary alone).
+2. `clauses`: units -> `Clause`s (split at ";", "." and "and when ..."; each cut at its
+   condition marker into condition and action).
+3. `frames`: a clause's halves -> `Cond`s and `Goal`s (states, places, deliveries, negation,
+   "or" lists), subjects still unresolved.
+4. `constraints`: frames -> (condition, goal) `Task`s, pronouns resolved, every goal reachable
+   with the world's skills and every condition observable.
+5. `similarity`: the sentence encoder, only for words no list knows ("silence the radio") and
+   vague mentions ("something to read"), with a floor and a margin over the runner-up.
+6. `refusals`: a `Refusal` names the part that failed and shows the closest readings.
+
+Anything that cannot be read is refused, never guessed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from exrap_drive.core import lexicon as lx
+from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
+from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, points_back
+from exrap_drive.core.understand.constraints import Constraints, Task, contradictions
+from exrap_drive.core.understand.frames import Cond, Frames, Goal, negated
+from exrap_drive.core.understand.refusals import Refusal, Refuse, Suggestions
+from exrap_drive.core.understand.similarity import (
+    _VECTORS,
+    ACTION_PROTOTYPES,
+    COND_PROTOTYPES,
+    Similarity,
+    shared_minilm,
+)
+from exrap_drive.core.understand.words import NONE, REF, Unit, World
+from exrap_drive.errors import GroundingError
+
+__all__ = ["ACTION_PROTOTYPES", "COND_PROTOTYPES", "NONE", "REF", "Clause", "Cond", "Goal", "InstructionInterpreter",
+           "Refusal", "Task", "Unit", "World", "_VECTORS", "shared_minilm"]
+
+
+class InstructionInterpreter:
+    """Phi_I for the embedded reasoner: robust to wording, refuses what it cannot read.
+
+    Args:
+        vocab: the world's vocabulary.
+        encoder: a sentence encoder for unknown words, vague mentions ("something to read")
+            and the ranking of suggestions; None: the shared MiniLM, loaded on first use (if
+            the package is installed). A non-semantic encoder (lexical) is not used.
+        margin, floor: the encoder fallback accepts its best reading only with at least this
+            lead over the runner-up and at least this similarity.
+        min_similarity: the least similarity a vague mention needs to ground.
+    """
+
+    def __init__(self, vocab: Vocabulary, encoder=None, margin: float | None = None,
+                 floor: float | None = None, min_similarity: float | None = None):
+        self.vocab = vocab
+        self.encoder = encoder
+        self.world = World(vocab)
+        self.similarity = Similarity(self.world, encoder, margin, floor, min_similarity)
+        self.clauses = Clauses(self.world)
+        self.frames = Frames(self.world, self.similarity)
+        self.constraints = Constraints(self.world, self.similarity)
+        self.suggestions = Suggestions(self.world, self.similarity, self.constraints)
+
+    # -- public ----------------------------------------------------------------------------
+    def interpret(self, instructions: Sequence[str]) -> Interpretation:
+        """Phi_I: queries, executions and C(q_j) = e_j (same index); raises Refusal."""
+        queries: list[Query] = []
+        executions: list[Execution] = []
+        sources: list[int] = []
+        for k, instruction in enumerate(instructions):
+            for cond, goal in self.parse(instruction):
+                i = len(queries)
+                queries.append(Query(i, cond, cond.text()))
+                executions.append(Execution(i, goal, " and ".join(g.text() for g in goal)))
+                sources.append(k)
+        return Interpretation(tuple(instructions), tuple(queries), tuple(executions), tuple(sources))
+
+    def read(self, instruction: str) -> dict:
+        """One instruction as `exrap-drive interpret --json` writes it: its tasks, or an error."""
+        try:
+            pairs = self.parse(instruction)
+        except GroundingError as exc:
+            return {"instruction": instruction, "error": str(exc)}
+        return {"instruction": instruction,
+                "tasks": [{"condition": c.text(), "goal": " and ".join(g.text() for g in goal)}
+                          for c, goal in pairs]}
+
+    def read_all(self, instructions: Sequence[str]) -> list[dict]:
+        """Instructions given together (the `--instruction`s of `interpret`, a scenario whose
+        instructions are all active at once), as `read` writes each; two that contradict each
+        other (tasks due at once whose goals cannot both hold) are both refused, each naming
+        the other."""
+        results, readings = [], []
+        for text in instructions:
+            try:
+                readings.append(self.parse(text))
+                results.append(None)
+            except GroundingError as exc:
+                readings.append([])
+                results.append({"instruction": text, "error": str(exc)})
+        clashes = contradictions(readings, self.vocab)
+        out = []
+        for k, text in enumerate(instructions):
+            if results[k] is not None:
+                out.append(results[k])
+            elif k in clashes:
+                j, why = clashes[k][0]
+                err = Refusal(text, "instruction", f"it contradicts {instructions[j]!r}: {why}")
+                out.append({"instruction": text, "error": str(err)})
+            else:
+                out.append({"instruction": text, "tasks": [
+                    {"condition": c.text(), "goal": " and ".join(g.text() for g in goal)} for c, goal in readings[k]]})
+        return out
+
+    def check(self, instruction: str, cond: Fact, goal: tuple[Fact, ...]) -> None:
+        """Raise Refusal unless the task is one this world can pursue: the condition a state
+        or place its subject can have, every goal reachable by the skills, and not already
+        implied by the condition. (For readings from elsewhere, e.g. a language model.)"""
+        try:
+            self.constraints.check_task(cond, goal)
+        except Refuse as r:
+            raise Refusal(instruction, r.part, r.detail) from None
+
+    def parse(self, instruction: str) -> list[Task]:
+        """(condition, goal) pairs of one instruction; raises Refusal when it cannot read it."""
+        if not instruction.strip():
+            raise Refusal(instruction, "instruction", "it is empty")
+        units = self.world.mentions(instruction)
+        try:
+            out = self._read(units)
+            if not out:
+                raise Refuse("instruction", "it asks for no action")
+        except Refuse as r:
+            raise Refusal(instruction, r.part, r.detail, self.suggestions.suggest(instruction, units)) from None
+        return list(dict.fromkeys(out))
+
+    def suggest(self, instruction: str, k: int = 3) -> list[Task]:
+        """The readings the vocabulary allows for what the sentence mentions, closest first."""
+        return self.suggestions.suggest(instruction, None, k)
+
+    def say(self, cond: Fact, goal: tuple[Fact, ...]) -> str:
+        """A canonical English sentence for a task."""
+        return self.suggestions.say(cond, goal)
+
+    def _read(self, units: list[Unit]) -> list[Task]:
+        """The clauses of one instruction in order: an elliptical clause repeats the previous one
+        for other things ("..., and the radio too"); a statement that only sets the scene ("The
+        radio sometimes gets switched off.") lends its subject and its predicate to the next
+        clause ("When it does, turn it back on.")."""
+        out: list[Task] = []
+        prev: Clause | None = None
+        scene: list[Unit] | None = None
+        parts = self.clauses.split(units)
+        for n, part in enumerate(parts):
+            frag = self.clauses.fragment(part) if prev is not None else None
+            if frag is not None:
+                out.extend(self._ellipsis(frag, prev, out))
+                continue
+            clause = None
+            try:
+                clause = self.clauses.cut(part)
+                if clause is None:
+                    continue
+                if scene is not None:
+                    clause = _in_scene(clause, scene)
+                tasks = self._tasks(clause)
+            except Refuse:
+                if n + 1 < len(parts) and prev is None and scene is None and _sets_scene(part):
+                    scene = part
+                    continue
+                if prev is None or clause is None:
+                    raise
+                # "The book belongs on the shelf. Put it back whenever ...": 'it' is the last subject
+                again = _in_scene(clause, prev.units)
+                if again is clause:
+                    raise
+                tasks = self._tasks(again)
+            if not tasks and n + 1 < len(parts) and prev is None and _sets_scene(part):
+                scene = part  # "Keep an eye on the fridge." asks for nothing by itself
+                continue
+            out.extend(tasks)
+            prev, scene = clause, None
+        return out
+
+    def _ellipsis(self, frag: Fragment, prev: Clause, done: list[Task]) -> list[Task]:
+        """The previous clause again, for the fragment's things (and its destination)."""
+        if frag.unknown:
+            raise Refuse("object", f"it names '{frag.unknown[0]}', which is not in this world")
+        if not done:
+            raise Refuse("instruction", "'the same' points at no task before it")
+        topic = done[-1][0].subject
+        topic = self.world.owner_of.get(topic, topic)
+        news = list(frag.subjects)
+        own = frag.condition is not None and not points_back(frag.condition, named_ok=True)
+        if not news and frag.condition is not None:
+            news = [x.ent for x in frag.condition if x.kind == "ent"][:1]
+        if not news:
+            raise Refuse("instruction", "the elliptical clause names nothing to do it for")
+        out: list[Task] = []
+        for new in news:
+            action = _substitute(prev.action, topic, new, frag.dest, self.world)
+            if own:
+                cond = frag.condition
+            elif prev.condition is not None:
+                cond = _substitute(prev.condition, topic, new, None, self.world)
+            else:
+                cond = None
+            out.extend(self._tasks(Clause(action, cond, prev.negating, prev.flip)))
+        return out
+
+    def _tasks(self, clause: Clause) -> list[Task]:
+        """Frames, then constraints, for one cut clause."""
+        if clause.condition is None:
+            goals = self.frames.action(clause.action, standing=True)
+            if clause.flip:
+                goals = [negated(g) for g in goals]
+            return self.constraints.standing(goals)
+        conds = self.frames.condition(clause.condition, clause.negating)
+        goals = self.frames.action(clause.action, standing=False,
+                                   cond_cargo=self.frames.speaks_of_goods(clause.condition))
+        return self.constraints.combine(conds, goals)
+
+
+_SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
+               "now", "and", "then", "every", "so", "again", "old", "busy", "there", "is", "are", "that", "keeps",
+               "keep", "tends", "to", "seems", "meant", "supposed"}
+
+
+def _sets_scene(part: list[Unit]) -> bool:
+    """A statement about a thing, not an order: 'The radio sometimes gets switched off.'"""
+    words = [x for x in part if x.kind != "punct"]
+    if not any(x.kind in ("ent", "cargo") for x in words):
+        return False
+    first = words[0]
+    watch = [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
+        first.w in ("watch", "monitor")
+    return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
+
+
+def _in_scene(clause: Clause, scene: list[Unit]) -> Clause:
+    """The clause after a scene-setting statement: 'when it does' is the statement's predicate,
+    and 'it' its subject."""
+    ent = next(x for x in scene if x.kind in ("ent", "cargo"))
+    if clause.condition is not None and points_back(clause.condition):
+        cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP)]
+        return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)
+    half = clause.condition if clause.condition is not None else clause.action
+    if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half):
+        return clause  # the clause names its own subject
+    k = next((i for i, x in enumerate(half) if x.kind == "pron" and x.w in ("it", "they", "them")), None)
+    if k is None:
+        return clause
+    half = half[:k] + [Unit("", ent.ent or ent.n, ent.kind, ent.ent, ent.owner, ent.text)] + half[k + 1:]
+    if clause.condition is not None:
+        return Clause(clause.action, half, clause.negating, clause.flip, clause.units)
+    return Clause(half, None, clause.negating, clause.flip, clause.units)
+
+
+def _substitute(units: list[Unit], topic: str, new: str | None, dest: str | None, world: World) -> list[Unit]:
+    """Units with the topic's mentions (and its goods) made the new thing's, and the destination
+    after a preposition made `dest`."""
+    out = []
+    for i, x in enumerate(units):
+        if new and x.kind == "ent" and x.ent == topic:
+            x = Unit("", new, "ent", new, text=new)
+        elif new and x.kind == "cargo" and x.owner == topic:
+            x = Unit(x.w, x.n, "cargo", None, new, x.text)
+        elif dest and x.kind == "ent" and x.ent in world.places and x.ent != topic and i and \
+                any(y.kind == "w" and y.w in lx.TO_PREPS | lx.AT_PREPS for y in units[max(0, i - 3):i]):
+            x = Unit("", dest, "ent", dest, text=dest)
+        out.append(x)
+    return out

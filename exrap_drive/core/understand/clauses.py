@@ -1,0 +1,342 @@
+"""Stage 2, clauses: a sentence's units split into clauses, each cut into condition and action.
+
+A sentence splits at ";", "." and at "and" before a new condition ("..., and when the red
+building calls, ..."). In each clause a condition marker ("if", "when", "whenever", "once", "in
+case", "each time", "as soon as", "should" at the start, "unless", ...) separates the condition
+from the action, whichever comes first. A clause without a marker is a standing order ("never
+leave the oven on"); "it is good if X" states X as one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from exrap_drive.core import lexicon as lx
+from exrap_drive.core.understand.refusals import Refuse
+from exrap_drive.core.understand.words import Unit, World, has_content, starts_action, strip_lead
+
+
+@dataclass
+class Clause:
+    """One clause, cut: the action's units and, unless it is a standing order, the condition's."""
+
+    action: list[Unit]
+    condition: list[Unit] | None = None  # None: a standing order
+    negating: bool = False  # the marker negates the condition ("unless")
+    flip: bool = False  # a standing order stated as bad ("it is annoying if the TV is on")
+    units: list[Unit] = field(default_factory=list)  # the whole clause, as split
+
+
+@dataclass
+class Fragment:
+    """An elliptical clause: the things it names instead of the previous clause's, a new
+    destination, and its own condition if it states one."""
+
+    subjects: list[str]
+    dest: str | None = None
+    condition: list[Unit] | None = None
+    unknown: list[str] = field(default_factory=list)  # words for things this world lacks
+
+
+class Clauses:
+    """Clause splitting and condition markers for one world."""
+
+    def __init__(self, world: World):
+        self.world = world
+
+    def cut(self, units: list[Unit]) -> Clause | None:
+        """The clause's condition and action; None for a clause with nothing in it."""
+        for x in units:
+            if x.kind == "modified":
+                raise Refuse("object", f"'{x.text}' is not the {x.ent}, and this world has no such thing")
+            if x.kind == "noplace":
+                raise Refuse("object", f"there is no {x.text}; the {lx.norm(x.text.split()[-1])}s are "
+                                       f"{', '.join(sorted(self.world.places))}")
+        words = [x.w for x in units if x.kind != "punct"]
+        polite = len(words) > 1 and words[0] in ("could", "can", "would", "will") and words[1] == "you"
+        u = strip_lead(units)
+        if not u:
+            return None
+        bad = [x.w for x in u if x.kind == "w" and (x.w in lx.DANGER_IN_CONDITION or any(ch.isdigit() for ch in x.w))]
+        if bad:
+            raise Refuse("instruction", f"the word {bad[0]!r} asks for something a task cannot say")
+        if not polite and (units[-1].w == "?" or u[0].w in _QUESTION_STARTS):
+            raise Refuse("instruction", "it is a question, not an instruction")
+        marks = [(i, m) for i in range(len(u)) if (m := self.marker_at(u, i, i == 0))]
+        if not marks:
+            return self._where(Clause(u, units=units))
+        i, m = marks[0]
+        negating = m in lx.NEGATING_MARKERS
+        if i == 0:
+            b, skip = self._boundary(u, len(m))
+            cond_u, act_u = u[len(m):b], strip_lead(u[b + skip:])
+            later = [(j, mm) for j, mm in marks if j >= b + skip]
+            if later:
+                raise Refuse("condition", "it states two conditions for one action")
+            if not act_u:
+                raise Refuse("action", "there is a condition but no action")
+        else:
+            act_u, cond_u = u[:i], u[i + len(m):]
+            later = [(j, mm) for j, mm in marks if j > i]
+            if later:
+                raise Refuse("condition", "it states two conditions for one action")
+            while cond_u and cond_u[-1].kind == "punct":
+                cond_u = cond_u[:-1]
+            lead = evaluative(act_u)
+            if lead is not None:  # "It is good for maintenance if the microwave is always open."
+                return Clause(cond_u, flip=lead is False, units=units)
+        return self._where(Clause(act_u, self._has_on_it(cond_u), negating, units=units))
+
+    # -- ellipsis ------------------------------------------------------------------------
+    def _marked_tail(self, units: list[Unit], j: int) -> bool:
+        """Whether the clause's rest from j says it repeats ('... too', '... as well', 'likewise')."""
+        rest = []
+        for y in units[j:]:
+            if y.w in lx.CLAUSE_END or y.w == ",":
+                break
+            rest.append(y.w)
+        return bool(rest) and (rest[-1] in ("too", "also") or rest[-2:] == ["as", "well"] or rest[0] == "likewise")
+
+    def fragment(self, units: list[Unit]) -> Fragment | None:
+        """A clause that only names other things ('and the radio too', 'do the same for red',
+        "black's to purple when black calls", 'when green calls, to black'); None otherwise."""
+        u = [x for x in units if x.kind != "punct"]
+        while u and u[0].kind == "w" and u[0].w in _ELLIPSIS_LEAD | {"and", "also", "then"}:
+            u = u[1:]
+        marks = [i for i in range(len(u)) if self.marker_at(u, i, i == 0)]
+        cond: list[Unit] | None = None
+        if marks:
+            i = marks[0]
+            m = self.marker_at(u, i, i == 0)
+            if i == 0:  # "when green calls, to black"
+                cut = next((k for k, x in enumerate(units) if x.w == ","), None)
+                if cut is None:
+                    return None
+                body = [x for x in units[cut + 1:] if x.kind != "punct"]
+                cond = [x for x in units[:cut] if x.kind != "punct"][len(m):]
+                while cond and cond[0].w in _ELLIPSIS_LEAD | {"and", "also"} | set(m):
+                    cond = cond[1:]
+            else:
+                body, cond = u[:i], u[i + len(m):]
+        else:
+            body = u
+        subjects, dest, prep, unknown = [], None, False, []
+        for x in body:
+            if x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS:
+                prep = True
+            elif x.kind in ("ent", "cargo"):
+                e = x.ent if x.kind == "ent" else x.owner
+                if e is None:
+                    continue
+                if prep:
+                    dest = e
+                else:
+                    subjects.append(e)
+            elif x.kind == "poss" or x.kind == "pron" and x.w in ("its", "their"):
+                continue
+            elif x.kind == "w" and x.w.isalpha() and not self.world.is_known(x.w) and not unknown:
+                unknown.append(x.w)  # "and the lamp too": a thing this world lacks, never dropped
+            elif not (x.kind == "w" and (x.w in _ELLIPSIS_WORDS or x.w in lx.DETERMINERS
+                                         or x.n in self.world.cargo_words)):
+                return None
+        if not subjects and dest is None and not unknown:
+            return None
+        return Fragment(subjects, dest, cond, unknown)
+
+    # -- where a thing is, said beside the action ----------------------------------------
+    def _where(self, clause: Clause) -> Clause:
+        """'Put any cups you find on the sofa into the sink', 'move the mug from the desk to the
+        sink': a phrase that says where the thing is, before its destination, is the condition
+        (it replaces a condition that only points back: 'whenever it's there')."""
+        w = self.world
+        if w.delivery or not w.movables:
+            return clause
+        u = clause.action
+        for i, x in enumerate(u):
+            if x.kind != "ent" or x.ent not in w.movables:
+                continue
+            j = i + 1
+            while j < len(u) and u[j].kind == "w" and (u[j].w in _WHERE_FILLERS or u[j].w in lx.PEOPLE):
+                j += 1
+            k = j
+            if k < len(u) and u[k].w == "out" and k + 1 < len(u) and u[k + 1].w == "of":
+                k += 1
+            if k >= len(u) or u[k].kind != "w" or u[k].w not in _WHERE_PREPS:
+                continue
+            p = k + 1
+            while p < len(u) and u[p].kind == "w" and u[p].w in lx.PREP_SKIP:
+                p += 1
+            if p >= len(u) or u[p].kind != "ent" or u[p].ent not in w.places:
+                continue
+            rest = u[p + 1:]
+            strong = j > i + 1 or u[k].w in ("from", "off", "of")  # "left on", "you find on", "from"
+            subject = all(y.kind == "w" and y.w in lx.DETERMINERS | {"whatever", "whichever"} for y in u[:i])
+            head = [y.w for y in rest[:2]]
+            if not (strong or subject) or (head[:1] in (["or"], ["and"], [","]) and (
+                    not strong or (len(head) > 1 and head[1] in lx.TO_PREPS | lx.AT_PREPS))):
+                continue  # "put the mug in the sink or in the dishwasher": two destinations
+            dest = any(y.kind == "w" and y.w in lx.TO_PREPS | lx.AT_PREPS | {"back"} for y in rest) and \
+                any(y.kind == "ent" and y.ent in w.places for y in rest)
+            if not dest:
+                continue
+            action = u[:i + 1] + [y for y in rest if not (y.kind == "w" and y.w == "and" and rest.index(y) == 0)]
+            where = [Unit("", x.ent, "ent", x.ent, text=x.text), Unit("is", "is"), Unit("at", "at"),
+                     Unit("", u[p].ent, "ent", u[p].ent, text=u[p].text)]
+            if clause.condition is None or _points_back(clause.condition):
+                return Clause(action, where, False, units=clause.units)
+            return Clause(action, clause.condition, clause.negating, clause.flip, clause.units)
+        return clause
+
+    def _has_on_it(self, u: list[Unit]) -> list[Unit]:
+        """'the bookcase has a cup on it' -> 'a cup is at the bookcase'."""
+        w = self.world
+        ents = [i for i, x in enumerate(u) if x.kind == "ent"]
+        if w.delivery or len(ents) != 2:
+            return u
+        a, b = ents
+        if u[a].ent in w.places and u[b].ent in w.movables and any(x.w in ("has", "have", "had") for x in u[a:b]) \
+                and any(x.kind == "w" and x.w in ("on", "in", "inside") for x in u[b + 1:b + 3]) \
+                and any(x.kind == "pron" for x in u[b + 1:b + 4]):
+            return [u[b], Unit("is", "is"), Unit("at", "at"), u[a]]
+        return u
+
+    def marker_at(self, units: list[Unit], i: int, clause_start: bool) -> tuple[str, ...] | None:
+        for m in lx.COND_MARKERS:
+            k = len(m)
+            if i + k <= len(units) and all(units[i + j].kind == "w" and units[i + j].w == m[j] for j in range(k)):
+                if m in lx.START_ONLY_MARKERS and not clause_start:
+                    continue
+                if m == ("once",) and i and units[i - 1].w == "at":
+                    continue
+                return m
+        # "on a call from the green building", "with every request from red"
+        if clause_start and units[i].w in ("on", "with", "at", "for") and i + 2 < len(units) and \
+                units[i + 1].w in ("a", "any", "every", "each") and units[i + 2].n in self.world.call_values:
+            return (units[i].w,)
+        return None
+
+    def split(self, units: list[Unit]) -> list[list[Unit]]:
+        out, cur = [], []
+        i = 0
+        while i < len(units):
+            u = units[i]
+            if u.w in lx.CLAUSE_END:
+                if u.w == "?":
+                    cur.append(u)
+                out.append(cur)
+                cur = []
+                i += 1
+                continue
+            tail = u.w == "and" and cur and self._marked_tail(units, i + 1)  # "... and the microwave too"
+            if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
+                j = i + 1
+                while j < len(units) and units[j].w in ("and", "also", "then"):
+                    j += 1
+                rest = []
+                for y in units[j:]:
+                    if y.w in lx.CLAUSE_END:
+                        break
+                    rest.append(y)
+                if j > i + 1 or (rest and rest[0].w in _ELLIPSIS_LEAD):
+                    shared = self.has_marker(rest) and not self.has_marker(cur)  # "..., whenever they call"
+                    if rest and not shared and self.fragment(rest) is not None:
+                        out.append(cur)
+                        cur = []
+                        i = j
+                        continue
+            comma_and = u.w == "," and i + 1 < len(units) and units[i + 1].w in ("and", "also")
+            if u.w in ("and", "also", "plus") or comma_and:
+                j = i + 1
+                while j < len(units) and units[j].w in ("and", "also", ",", "then", "plus"):
+                    j += 1
+                if cur and j < len(units) and self.marker_at(units, j, True) and self.has_marker(cur):
+                    out.append(cur)
+                    cur = []
+                    i = j
+                    continue
+                rest = []
+                for y in units[j:]:
+                    if y.w in lx.CLAUSE_END:
+                        break
+                    rest.append(y)
+                if cur and rest and starts_action(rest) and self.has_marker(rest) and \
+                        self.marker_at(cur, 0, True) is None and self.has_marker(cur):
+                    out.append(cur)  # "close the fridge when it is open and open the closet when ..."
+                    cur = []
+                    i = j
+                    continue
+            cur.append(u)
+            i += 1
+        out.append(cur)
+        return [c for c in out if any(u.kind != "punct" for u in c)]
+
+    def has_marker(self, units: list[Unit]) -> bool:
+        return any(self.marker_at(units, i, i == 0) for i in range(len(units)))
+
+    def _boundary(self, u: list[Unit], start: int) -> tuple[int, int]:
+        """Where the condition that opens a clause ends: (index, units to skip)."""
+        cands = [i for i in range(start, len(u)) if u[i].w in (",", ":") or u[i].w == "then"]
+        for i in cands:
+            rest = strip_lead(u[i + 1:])
+            if rest and starts_action(rest):
+                return i, 1
+        for i in cands:
+            rest = strip_lead(u[i + 1:])
+            if rest and has_content(u[start:i]):
+                return i, 1
+        for i in range(start + 1, len(u)):
+            x = u[i]
+            if x.kind == "w" and x.w in lx.ACTION_VERBS and has_content(u[start:i]):
+                prev = u[i - 1]
+                if prev.w in lx.COPULAS or prev.w in ("to", "not", "and", "or", "it") or prev.kind == "pron" \
+                        or prev.w in lx.NEGATORS:
+                    continue
+                if x.w in ("open", "close", "shut", "have", "let", "see", "keep", "leave", "call", "stop"):
+                    continue  # too often part of the condition itself
+                return i, 0
+        return len(u), 0
+
+
+def evaluative(units: list[Unit]) -> bool | None:
+    """True for 'it is good ...', False for 'it is bad ...', None when it is an action."""
+    ws = [x.w for x in units if x.kind == "w"]
+    if not ws or any(x.is_ent for x in units) or (ws[0] in lx.ACTION_VERBS and ws[0] not in ("like", "want")):
+        return None
+    if any(w in lx.BAD_WORDS for w in ws):
+        return False
+    if any(w in lx.GOOD_WORDS for w in ws):
+        return True
+    return None
+
+
+_ELLIPSIS_LEAD = {"likewise", "similarly", "same", "do", "the", "and", "also", "as"}
+_ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same", "do", "does", "goes", "go", "for",
+                   "with", "applies", "apply", "thing", "please", "and", "then", "ditto", "one", "'s"}
+_WHERE_FILLERS = {"found", "left", "lying", "sitting", "sat", "standing", "that", "which", "is", "are", "you",
+                  "find", "see", "spot", "notice", "still", "lie", "sit", "lies", "sits", "currently", "just",
+                  "back", "up", "away"}
+_WHERE_PREPS = {"on", "in", "inside", "at", "from", "off", "of", "within"}
+
+
+def points_back(cond: list[Unit], named_ok: bool = False) -> bool:
+    """A condition that says nothing of its own: 'whenever it's there', 'when that happens'
+    (with `named_ok`, one that names its subject only: 'whenever red does')."""
+    named = {"ent", "cargo", "vague"} - ({"ent", "cargo"} if named_ok else set())
+    return not any(x.kind in named for x in cond) and \
+        all(x.kind in ("pron", "punct", "ent", "cargo", "poss") or x.w in _BACK_WORDS for x in cond) and \
+        any(x.kind == "pron" or x.w in ("does", "do", "happens", "there", "so") for x in cond) \
+        if not named_ok else all(x.kind in ("pron", "punct", "ent", "cargo", "poss") or x.w in ("does", "do", "happens",
+                                                                                               "so", "too")
+                                 for x in cond) and any(x.w in ("does", "do", "happens", "so") for x in cond)
+
+
+def _points_back(cond: list[Unit]) -> bool:
+    """A condition that names nothing of its own: 'whenever it's there', 'when you see it there'."""
+    return not any(x.kind in ("ent", "cargo", "vague") for x in cond) and \
+        all(x.kind in ("pron", "punct") or x.w in _BACK_WORDS for x in cond)
+
+
+_BACK_WORDS = {"it", "is", "are", "there", "in", "one", "that", "happens", "you", "see", "find", "them", "they",
+               "does", "do", "so", "here", "lying", "sitting", "left"}
+_QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "why", "what", "where",
+                    "who", "which", "how"}
