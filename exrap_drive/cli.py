@@ -329,6 +329,11 @@ def cmd_compare(args: argparse.Namespace) -> int:
             import distributed  # noqa: F401
         except ImportError as exc:
             raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+    identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
+                "schedules": schedules, "scales": scales, "seeds": seeds, "lms": [redact_lm(x) for x in lms]}
+    folder = OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
+                          resumable=("agents", "schedules", "scales", "seeds", "lms"), same_run_ok=False)
+    folder.check()  # a refused folder is refused before any output (the interpretation is long)
     # Every input checked here, in the parent, before any worker starts or anything is written.
     rc = prepare(replace(sc, scale=min(scales)), "oracle", schedules[0])
     for notice in getattr(rc.env, "notices", ()):
@@ -346,10 +351,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         _say_tasks(lambda *a: print(*a, flush=True), rc.interpretation, who)
     argv = [_redact_arg(a) for a in (getattr(args, "argv", None) or sys.argv[1:])]
     command = "exrap-drive " + " ".join(shlex.quote(a) for a in argv)
-    identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
-                "schedules": schedules, "scales": scales, "seeds": seeds, "lms": [redact_lm(x) for x in lms]}
-    with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
-                      resumable=("agents", "schedules", "scales", "seeds", "lms"), same_run_ok=False):
+    with folder:
         summary = compare(args.scenario, agents, schedules, scales, seeds, out, args.jobs,
                           args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
                           args.steps, command=command, gifs=not args.no_gifs)
@@ -362,7 +364,10 @@ def cmd_compare(args: argparse.Namespace) -> int:
         for d in diffs:
             print("  " + d)
     print(f"legend: {METRICS_LEGEND}")
-    print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; report: {out / 'report.html'}")
+    if summary["interrupted"]:  # no plots and no report.html were written: name only what is there
+        print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; no report (interrupted)")
+    else:
+        print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; report: {out / 'report.html'}")
     if summary["interrupted"]:
         print("interrupted: run again with --resume to finish", file=sys.stderr)
         return 130

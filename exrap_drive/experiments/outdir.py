@@ -103,6 +103,16 @@ class OutputFolder:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
+    def check(self) -> None:
+        """The refusals of `open` that need nothing written, raised now: a command calls this
+        before its first line of output, so that a refused folder is the only thing it says."""
+        check_out_path(self.path, self.flag)
+        if self.path.is_symlink() and not self.path.is_dir():
+            raise InputError(f"{self.flag} {self.path} is a link to nothing")
+        if self.path.exists():
+            self._not_in_use()
+            self._check(dry=True)
+
     def open(self) -> None:
         """Check, lock, check again, record. A folder that is refused is left exactly as it was
         (checked before anything is written, its lock file included), and a folder made here

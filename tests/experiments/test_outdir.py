@@ -75,6 +75,18 @@ def test_compare_over_an_earlier_sweep_needs_resume_or_force(lexical_scenario, t
     assert len(list((out / "logs").glob("*.mcap"))) == 1  # no orphan logs of the old sweep
 
 
+def test_a_refused_folder_is_the_only_thing_compare_says(lexical_scenario, tmp_path):
+    """Without --quiet, compare prints the interpretation of every instruction: a folder that
+    is refused must be refused before it, so the one-line error is not buried."""
+    out = tmp_path / "mine"
+    out.mkdir()
+    (out / "notes.txt").write_text("mine")
+    r = _cli("compare", str(lexical_scenario), "--agents", "random", "--schedules", "medium", "--seeds", "1",
+             "--steps", "3", "--out", str(out))
+    assert r.returncode == 2 and "holds no record of an exrap-drive run" in r.stderr
+    assert r.stdout == "" and len(r.stderr.strip().splitlines()) == 1, (r.stdout, r.stderr)
+
+
 def test_the_same_run_again_is_rerun_in_place_and_resume_keeps_finished_seeds(lexical_scenario, tmp_path):
     """The README quick start run twice: its default folder holds the same run."""
     argv = ["run", str(lexical_scenario), "--quiet"]

@@ -225,7 +225,9 @@ def test_ctrl_c_records_every_finished_episode_and_exits_fast(lexical_scenario, 
     assert {m.name for m in (out / "logs").glob("*.mcap")} <= logged  # no log left unrecorded
     ok = {(r["agent"], r["seed"]) for r in rows if r["status"] == "ok"}
     assert ok and len(ok) < 12
-    assert "| exrap |" in p.stdout.read()  # the table holds what finished
+    stdout = p.stdout.read()
+    assert "| exrap |" in stdout  # the table holds what finished
+    assert not (out / "report.html").exists() and "report:" not in stdout and "no report (interrupted)" in stdout
     kept = {Path(r["mcap"]).name: Path(r["mcap"]).stat().st_mtime_ns for r in rows if r["status"] == "ok"}
     r = _compare(*args, "--resume")
     assert r.returncode == 0, r.stderr
