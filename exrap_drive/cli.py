@@ -263,8 +263,12 @@ def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_
 
     iv = lambda k, pct=False: fmt_interval(summary[f"{k}_mean"], summary[f"{k}_ci95_lo"],  # noqa: E731
                                            summary[f"{k}_ci95_hi"], pct)
-    print(f"{agent}: SR {iv('sr', True)}  PS {iv('ps')}  PS* {iv('ps_censored')}  "
-          f"over {len(episodes)} seed(s) (mean [95% interval]); summary: {out / 'summary.json'}")
+    if len(episodes) == 1:  # no spread over seeds to speak of: SR's interval is its task instances' (Wilson)
+        over = "1 seed (SR [95% Wilson interval over its task instances]; PS and PS* of the one episode)"
+    else:
+        over = f"over {len(episodes)} seeds (mean [95% interval over seeds])"
+    print(f"{agent}: SR {iv('sr', True)}  PS {iv('ps')}  PS* {iv('ps_censored')}  {over}; "
+          f"summary: {out / 'summary.json'}")
     if interrupted:
         return 130
     return 1 if failed else 0
@@ -589,17 +593,20 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--lm", default="embedded",
                    help="reasoner: embedded, smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
     r.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
+    # grammar and lm+grammar, the older names, are still accepted but no longer shown.
     r.add_argument("--lm-interpreter", choices=["lm+embedded", "lm", "embedded", "grammar", "lm+grammar"],
+                   metavar="{lm+embedded,lm,embedded}",
                    help="who reads the instructions for a language-model reasoner: lm+embedded (default:"
                         " the model, and the embedded interpreter where its answer does not ground), lm"
                         " (the model only; an answer that does not ground stops the run), embedded"
-                        " (grammar and lm+grammar are older names)")
+                        " (the embedded interpreter only, never the model)")
     r.add_argument("--render", action="store_true",
                    help="also write rendered frames into each MCAP (foxglove.CompressedImage)")
     r.add_argument("--gui", action="store_true",
                    help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
-    it = sub.add_parser("interpret", help="show how instructions are understood (tasks), or why not")
+    it = sub.add_parser("interpret", help="show how instructions are understood (tasks), or why not",
+                        epilog=EXIT_CODES, **kw)
     it.add_argument("scenario", help="scenario TOML file (its world, network and instructions)")
     it.add_argument("--instruction", action="append", metavar="TEXT",
                     help="an instruction to interpret (repeatable; default: the scenario's own)")

@@ -38,6 +38,9 @@ def test_help_lists_defaults_agents_and_every_exit_code():
     for text in (comp, run):
         assert all(f"\n  {a} " in text for a in REGISTRY), "every agent is listed"
         assert "130" in text
+    assert "grammar" not in run  # the older names of --lm-interpreter are accepted, not shown
+    interpret = _run("interpret", "--help").stdout
+    assert "exit codes:" in interpret and "\n  2 " in interpret
     render = _run("logs", "render", "--help").stdout
     cat = _run("logs", "cat", "--help").stdout
     assert "exclusive" in " ".join(render.split()) and "exclusive" in " ".join(cat.split())
@@ -164,6 +167,9 @@ def test_bad_lm_spec_exits_2(lexical_scenario, tmp_path):
 def test_run_takes_a_seed_list_or_range(lexical_scenario, tmp_path):
     r = _run("run", str(lexical_scenario), "--seeds", "3,5", "--steps", "3", "--out", str(tmp_path / "a"), "--quiet")
     assert r.returncode == 0, r.stderr
+    assert "over 2 seeds (mean [95% interval over seeds])" in r.stdout
+    one = _run("run", str(lexical_scenario), "--seed", "4", "--steps", "3", "--out", str(tmp_path / "o"), "--quiet")
+    assert "over seeds" not in one.stdout and "1 seed (SR [95% Wilson interval over its task instances]" in one.stdout
     assert json.loads((tmp_path / "a" / "summary.json").read_text())["seeds"] == [3, 5]
     r = _run("run", str(lexical_scenario), "--seeds", "7-8", "--steps", "3", "--out", str(tmp_path / "b"), "--quiet")
     assert r.returncode == 0 and sorted(p.name for p in (tmp_path / "b").glob("*.mcap")) == \
@@ -180,7 +186,8 @@ def test_interpret_prints_one_json_object_and_exits_2_on_a_refusal(lexical_scena
     data = json.loads(r.stdout)  # exactly one object: anything else on stdout would not parse
     assert list(data) == ["instructions"]
     ok, refused, loc = data["instructions"]
-    assert ok == {"instruction": "Don't ever turn the TV on.", "tasks": [{"condition": "tv is on", "goal": "tv is off"}]}
+    assert ok == {"instruction": "Don't ever turn the TV on.",
+                  "tasks": [{"condition": "tv is on", "goal": "tv is off"}]}
     assert set(refused) == {"instruction", "error"} and "did you mean" in refused["error"]
     assert loc["tasks"] == [{"condition": "mug not inside sink", "goal": "mug inside sink"}]
 

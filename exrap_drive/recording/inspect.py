@@ -116,14 +116,25 @@ def info(path: str | Path, out=sys.stdout) -> int:
         print(f"  instruction {i}: {text}", file=out)
     if done is not None:
         o = _outcome(evs, done, ep)
-        print(f"outcome: SR {o['sr']} ({o['completed']}/{o['instances']}), PS {o['ps']}, PS* {o['ps_censored']},"
-              f" steps done {done}" + ("" if "outcome" in meta else " (the run did not finish)"), file=out)
+        print(f"outcome: SR {_pct(o['sr'])} ({o['completed']}/{o['instances']}), PS {_steps(o['ps'])},"
+              f" PS* {_steps(o['ps_censored'])}, steps done {done}"
+              + ("" if "outcome" in meta else " (the run did not finish)"), file=out)
     else:
         print("outcome: none recorded (the run did not finish)", file=out)
     print("channels:", file=out)
     for topic in sorted(counts):
         print(f"  {topic:<22} {counts[topic]:>7} msgs  {schemas.get(topic, '')}", file=out)
     return 0
+
+
+def _pct(x) -> str:
+    """SR as every other command prints it: 47.4%."""
+    return "n/a" if x is None else f"{100 * x:.1f}%"
+
+
+def _steps(x) -> str:
+    """PS in skill steps, two decimals (n/a with nothing completed)."""
+    return "n/a" if x is None else f"{x:.2f}"
 
 
 def _outcome(evs: list[dict], done: int, ep: dict) -> dict:
@@ -296,10 +307,12 @@ def metrics(target, as_json: bool = False, out=sys.stdout) -> int:
     if target.is_dir():
         groups = aggregate(rows)
         road = any(r.get("env") == "drive" for r in rows)
-        table = [("agent", "schedule", "scale", "episodes", "SR", "PS", "PS*") + (("off-table skills",) if road else ())]
+        table = [("agent", "schedule", "scale", "episodes", "SR", "PS", "PS*")
+                 + (("off-table skills",) if road else ())]
         for g in groups:
             table.append((g["agent"], g["schedule"], str(g["scale"]), str(g["episodes"]),
-                          _iv(g["sr_mean"], g["sr_ci95_lo"], g["sr_ci95_hi"], True) + f" ({g['completed']}/{g['instances']})",
+                          _iv(g["sr_mean"], g["sr_ci95_lo"], g["sr_ci95_hi"], True)
+                          + f" ({g['completed']}/{g['instances']})",
                           _iv(g["ps_mean"], g["ps_ci95_lo"], g["ps_ci95_hi"]),
                           _iv(g["ps_censored_mean"], g["ps_censored_ci95_lo"], g["ps_censored_ci95_hi"]))
                          + ((str(g["skills_off_table"]),) if road else ()))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -114,7 +115,10 @@ def test_info_cat_events_doctor_diff(lexical_scenario, tmp_path):
                     "--quiet").returncode == 0
     a, b = (tmp_path / n / "exrap-medium-seed3.mcap" for n in ("a", "b"))
     r = _cli("logs", "info", str(a))
-    assert r.returncode == 0 and "complete: yes" in r.stdout and "/agent/skill" in r.stdout and "outcome: SR" in r.stdout
+    assert r.returncode == 0 and "complete: yes" in r.stdout and "/agent/skill" in r.stdout
+    # SR as every other command prints it (47.4%), PS and PS* with two decimals or n/a
+    assert re.search(r"^outcome: SR \d{1,3}\.\d% \(\d+/\d+\), PS (\d+\.\d\d|n/a), PS\* (\d+\.\d\d|n/a), ",
+                     r.stdout, re.M), r.stdout
     r = _cli("logs", "cat", str(a), "--topics", "/agent/skill", "--start", "2", "--end", "5", "--format", "ndjson")
     lines = [json.loads(x) for x in r.stdout.splitlines()]
     assert [x["data"]["t"] for x in lines] == [2, 3, 4] and all(x["topic"] == "/agent/skill" for x in lines)
