@@ -61,6 +61,26 @@ MIN_FIT = 0.2  # [px/m]: under this the whole network does not fit legibly; auto
 PANEL_BG = (18, 20, 24)
 DUE = (255, 214, 40)
 WAITING = (150, 156, 165)
+FURNITURE = (150, 110, 60)
+OBJECTS = (120, 190, 245)
+# What the frame's marks mean, drawn in the panel (glyph, colour, text).
+DRIVE_LEGEND = [("ring", EGO, "ego"), ("dot", TRAFFIC, "traffic"), ("square", (128, 128, 128), "building"),
+                ("frame", DUE, "calling")]
+HOME_LEGEND = [("disc", EGO, "agent"), ("square", FURNITURE, "furniture (state)"),
+               ("text", OBJECTS, "objects on/in it"), ("frame", EGO, "agent's room")]
+
+
+def ui_font(pg, px: int):
+    """The frames' font at the size pygame's default font has at `px`: DejaVu Sans, shipped with
+    matplotlib (a dependency, so the same file and the same pixels on every machine). pygame's
+    own freesansbold spaces letters badly at these sizes ("bookshel f", "goods f rom")."""
+    import matplotlib
+
+    path = Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf"
+    if not path.is_file():
+        return pg.font.Font(None, px)
+    # pygame scales its default font by 0.6875; DejaVu Sans is a little wider, so a little less
+    return pg.font.Font(str(path), max(6, round(px * 0.65)))
 
 
 def task_labels(tasks: list[dict]) -> list[tuple[str, str, list[int]]]:
@@ -79,17 +99,32 @@ def task_labels(tasks: list[dict]) -> list[tuple[str, str, list[int]]]:
     return list(out.values())
 
 
+def _legend_glyph(pg, view, glyph: str, colour, x: int, cy: int, r: int) -> None:
+    """One legend glyph centred on row `cy` from `x`, 2r wide."""
+    if glyph == "ring":
+        pg.draw.circle(view, colour, (x + r, cy), r, 2)
+    elif glyph == "dot":
+        pg.draw.circle(view, colour, (x + r, cy), max(2, r // 2))
+    elif glyph == "disc":
+        pg.draw.circle(view, colour, (x + r, cy), r)
+    elif glyph == "square":
+        pg.draw.rect(view, colour, (x + 2, cy - r + 2, 2 * r - 4, 2 * r - 4))
+    elif glyph == "frame":
+        pg.draw.rect(view, (128, 128, 128), (x + 3, cy - r + 3, 2 * r - 6, 2 * r - 6))
+        pg.draw.rect(view, colour, (x, cy - r, 2 * r, 2 * r), 2)
+
+
 class _Panel:
     """The text panel below the picture: step, skill, what is carried or held, and the active
     instructions with which are due (a condition of theirs holds in the world now). It never
     covers the picture: the picture gets the rest of the frame."""
 
-    def __init__(self, pg, size, tasks: list[dict] | None, extra_lines: int = 1):
+    def __init__(self, pg, size, tasks: list[dict] | None, extra_lines: int = 2):
         self.pg = pg
         self.size = size
         self.labels = task_labels(tasks or [])
         self.fs = int(max(13, min(20, min(size) / 34)))
-        self.font = pg.font.Font(None, self.fs + 2)
+        self.font = ui_font(pg, self.fs + 2)
         self.lh = self.fs + 1
         n = extra_lines + (1 + len(self.labels) if self.labels else 0)
         self.height = min(int(size[1] * 0.45), 8 + n * self.lh)
@@ -97,7 +132,10 @@ class _Panel:
     def fit(self, text: str, width: int) -> str:
         return _fit(self.font, text, width)
 
-    def draw(self, view, header: list[str], conditions: list[bool], text_width: int | None = None) -> None:
+    def draw(self, view, header: list[str], conditions: list[bool], text_width: int | None = None,
+             legend: list[tuple[str, tuple[int, int, int], str]] = ()) -> None:
+        """`legend`: (glyph, colour, text) drawn in one line under the header; glyph one of
+        "ring", "dot", "square", "frame", "text" (the text itself in the colour)."""
         pg = self.pg
         w, h = self.size
         y0 = h - self.height
@@ -108,6 +146,9 @@ class _Panel:
         for line in header:
             view.blit(self.font.render(self.fit(line, tw), True, (255, 255, 255)), (8, y))
             y += self.lh
+        if legend:
+            self._legend(view, legend, y, 8 + tw)
+            y += self.lh
         if not self.labels:
             return
         due = [any(i < len(conditions) and conditions[i] for i in idx) for _t, _c, idx in self.labels]
@@ -116,15 +157,33 @@ class _Panel:
         y += self.lh
         room = max(0, (h - y) // self.lh)
         shown = len(self.labels) if room >= len(self.labels) else max(0, room - 1)
+        indent = self.font.size("DUE ")[0]  # every instruction starts at one indent, due or not
         for (text, compact, _idx), is_due in zip(self.labels[:shown], due[:shown]):
-            mark = "DUE " if is_due else "      "
-            body = text if self.font.size(mark + text)[0] <= tw else compact
-            view.blit(self.font.render(self.fit(mark + body, tw), True, DUE if is_due else WAITING), (8, y))
+            body = text if self.font.size(text)[0] <= tw - indent else compact
+            if is_due:
+                view.blit(self.font.render("DUE", True, DUE), (8, y))
+            view.blit(self.font.render(self.fit(body, tw - indent), True, DUE if is_due else WAITING), (8 + indent, y))
             y += self.lh
         if shown < len(self.labels):
             rest = due[shown:]
             view.blit(self.font.render(self.fit(f"... and {len(rest)} more ({sum(rest)} due)", tw), True,
                                        DUE if any(rest) else WAITING), (8, y))
+
+    def _legend(self, view, items, y: int, right: int) -> None:
+        pg, font = self.pg, self.font
+        r = max(4, self.lh // 2 - 1)
+        x = 8
+        text = font.render("legend:", True, (200, 205, 212))
+        view.blit(text, (x, y))
+        x += text.get_width() + 8
+        for glyph, colour, label in items:
+            surf = font.render(label, True, colour if glyph == "text" else (200, 205, 212))
+            gw = 0 if glyph == "text" else 2 * r + 4
+            if x + gw + surf.get_width() > right:
+                break
+            _legend_glyph(pg, view, glyph, colour, x, y + self.lh // 2, r)
+            view.blit(surf, (x + gw, y))
+            x += gw + surf.get_width() + 14
 
 
 class DriveRenderer:
@@ -169,7 +228,7 @@ class DriveRenderer:
         self.world = _RoadLayer(pg, self.net.shapes, rn, (self.x0, self.y0), self.scale,
                                 (int(span_x * self.scale) + 1, int(span_y * self.scale) + 1),
                                 LaneGraphics, WorldSurface)
-        self.font = pg.font.Font(None, int(max(14, min(20, min(size) / 36))) + 2)
+        self.font = ui_font(pg, int(max(14, min(20, min(size) / 36))) + 2)
         self.minimap = self._minimap() if self.follow == "ego" else None
 
     def _minimap(self):
@@ -204,7 +263,7 @@ class DriveRenderer:
         off = (view.origin - np.array([self.x0, self.y0])) * self.scale
         self.world.blit_onto(view, int(round(off[0])), int(round(off[1])))  # only the visible window
         self._vehicles(view, poses)
-        self._buildings(view, state.get("calls", {}))
+        self._buildings(view, state.get("calls", {}), self._ring_rect(view, poses))
         self._ego_ring(view, poses)
         frame.blit(view, (0, 0))
         cargo = ", ".join(g.replace("goods_", "") for g in state.get("cargo", [])) or "empty"
@@ -215,7 +274,7 @@ class DriveRenderer:
         if self.minimap is not None:
             surf, k = self.minimap
             mm_w = surf.get_width() + 10
-        self.panel.draw(frame, header, truth.get("conditions", []), self.size[0] - mm_w)
+        self.panel.draw(frame, header, truth.get("conditions", []), self.size[0] - mm_w, legend=DRIVE_LEGEND)
         if self.minimap is not None:
             surf, k = self.minimap
             mm = surf.copy()
@@ -265,18 +324,33 @@ class DriveRenderer:
             veh.color = colour
             VehicleGraphics.display(veh, view, offscreen=True)
 
+    def _ring_radius(self) -> int:
+        return max(9, int(6 * self.scale))
+
+    def _ring_rect(self, view, poses: dict):
+        """Where the ego's ring is, for the labels to keep clear of (None without an ego)."""
+        if not poses.get("ego"):
+            return None
+        cx, cy = view.vec2pix((poses["ego"][0], -poses["ego"][1]))
+        r = self._ring_radius() + 2
+        return self.pg.Rect(cx - r, cy - r, 2 * r, 2 * r)
+
     def _ego_ring(self, view, poses: dict) -> None:
-        """Ring the ego so it stands out at any zoom (drawn last: no label covers it)."""
+        """Ring the ego so it stands out at any zoom: drawn last, over everything, in magenta
+        with a dark edge either side so that it shows on a label's black box and on tarmac alike."""
         if poses.get("ego"):
             c = view.vec2pix((poses["ego"][0], -poses["ego"][1]))
             if self.scale < 1.5:
                 self.pg.draw.circle(view, EGO, c, 4)
-            self.pg.draw.circle(view, EGO, c, max(9, int(6 * self.scale)), 2)
+            r = self._ring_radius()
+            self.pg.draw.circle(view, (20, 20, 20), c, r + 2, 1)
+            self.pg.draw.circle(view, EGO, c, r + 1, 3)
+            self.pg.draw.circle(view, (20, 20, 20), c, r - 2, 1)
 
-    def _buildings(self, view, calls: dict) -> None:
+    def _buildings(self, view, calls: dict, keep_clear=None) -> None:
         """Squares in the buildings' colours with their names beside (right, left, above or
-        below: the first place that covers no other square or name); a yellow frame and CALL
-        while one calls."""
+        below: the first place that covers no other square, no other name and not the ego's
+        ring `keep_clear`); a yellow frame and CALL while one calls."""
         pg = self.pg
         r = max(5, min(14, int(9 * self.scale)))
         w, h = view.get_size()
@@ -293,6 +367,9 @@ class DriveRenderer:
                 pg.draw.rect(view, DUE, (cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8), 3)
             placed.append(pg.Rect(cx - r - 4, cy - r - 4, 2 * r + 8, 2 * r + 8))
             todo.append((b, cx, cy, calling))
+        if keep_clear is not None:
+            placed.append(keep_clear)
+        self.label_rects: dict[str, Any] = {}  # building -> its label's box, for tests
         for b, cx, cy, calling in todo:
             label = self.font.render(b.name + (" CALL" if calling else ""), True, DUE if calling else (255, 255, 255))
             lw, lh = label.get_size()
@@ -303,6 +380,7 @@ class DriveRenderer:
             free = [rc for rc in rects if rc.collidelist([p for p in placed if p != own]) < 0]
             rc = (free or rects)[0]
             placed.append(rc)
+            self.label_rects[b.name] = rc
             pg.draw.rect(view, (0, 0, 0), rc)
             view.blit(label, (rc.x + 2, rc.y + 1))
 
@@ -405,7 +483,7 @@ class HomeRenderer:
 
     def _font(self, px: int):
         if px not in self._fonts:
-            self._fonts[px] = self.pg.font.Font(None, px)
+            self._fonts[px] = ui_font(self.pg, px)
         return self._fonts[px]
 
     @staticmethod
@@ -469,7 +547,7 @@ class HomeRenderer:
                 fx = rect[0] + 6 + sq + 6  # the agent marker goes left of it
                 if f == near:
                     pg.draw.circle(view, EGO, (rect[0] + 6 + sq // 2, yy + lh // 2), sq // 2 + 1)
-                pg.draw.rect(view, (150, 110, 60), (fx, yy + (lh - sq) // 2, sq, sq))
+                pg.draw.rect(view, FURNITURE, (fx, yy + (lh - sq) // 2, sq, sq))
                 text = f + (f" ({'/'.join(status[f])})" if f in status else "")
                 label = font.render(_fit(font, text, rect[2] - (fx - rect[0]) - sq - 10), True, (232, 212, 170))
                 put(label, (fx + sq + 5, yy))
@@ -478,20 +556,20 @@ class HomeRenderer:
                     used = fx + sq + 5 + label.get_width()
                     right = rect[0] + rect[2] - 8
                     if font.size(": " + objs)[0] <= right - used:
-                        put(font.render(": " + objs, True, (120, 190, 245)), (used, yy))
+                        put(font.render(": " + objs, True, OBJECTS), (used, yy))
                     elif spare == 0 and right - used > 30:  # no row to spare: as much as fits
-                        put(font.render(_fit(font, ": " + objs, right - used), True, (120, 190, 245)), (used, yy))
+                        put(font.render(_fit(font, ": " + objs, right - used), True, OBJECTS), (used, yy))
                     elif spare > 0:
                         spare -= 1
                         yy += lh
-                        put(font.render(_fit(font, objs, right - fx - sq - 5), True, (120, 190, 245)),
+                        put(font.render(_fit(font, objs, right - fx - sq - 5), True, OBJECTS),
                             (fx + sq + 5, yy))
                 yy += lh
         skill = rec.get(topics.SKILL, {}).get("skill", "")
         held = state.get("holding") or "nothing"
         steps = rec.get("steps")
         header = [f"t={rec.get('t')}{f'/{steps}' if steps else ''}   skill: {skill}   holds: {held}"]
-        self.panel.draw(view, header, truth.get("conditions", []))
+        self.panel.draw(view, header, truth.get("conditions", []), legend=HOME_LEGEND)
         return np.transpose(pg.surfarray.array3d(view), (1, 0, 2)).copy()
 
 

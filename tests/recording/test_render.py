@@ -25,7 +25,8 @@ def drive_log(tmp_path_factory):
     d = tmp_path_factory.mktemp("drive")
     sc = d / "d.toml"
     sc.write_text(f'env = "drive"\nnetwork = "{GRID4}"\nscale = 2\nsteps = 8\nretriever = "lexical"\n'
-                  'instructions = ["If the green building calls, load the goods from the green building to the red building.",'
+                  'instructions = ["If the green building calls, load the goods from the green building to the red'
+                  ' building.",'
                   ' "If the blue building calls, load the goods from the blue building to the yellow building."]\n'
                   "[traffic]\nperiod = 3.0\nhorizon_s = 3000\n")
     r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "run", str(sc), "--seed", "1", "--render",
@@ -187,3 +188,46 @@ def test_render_makes_the_output_folder(drive_log, tmp_path):
     r = subprocess.run([sys.executable, "-m", "exrap_drive.cli", "logs", "render", str(drive_log), "-o",
                         str(tmp_path / "afile" / "x.gif")], capture_output=True, text=True, timeout=300)
     assert r.returncode == 2 and "is not a folder" in r.stderr
+
+
+def test_frames_use_dejavu_sans_whose_letters_are_evenly_spaced():
+    """pygame's default font spaced 'bookshel f' and 'goods f rom'; the frames use DejaVu Sans
+    from matplotlib, the same file on every machine."""
+    from exrap_drive.recording.render import _pygame, ui_font
+
+    font = ui_font(_pygame(), 20)
+    assert font.name == "DejaVu Sans"
+    # an 'f' before another letter advances no further than it does at the end of a word
+    def w(text):
+        return font.size(text)[0]
+
+    # (pygame's FreeSans at this size: 7 px for an 'f' after 'el', 6 px for an 'f' alone)
+    assert w("elf") - w("el") <= w("f") and w("from") - w("rom") <= w("f")
+
+
+def test_no_label_covers_the_ego_and_the_panel_has_a_legend(drive_log):
+    """The ego parked where a building's label would go: the label moves elsewhere and the
+    ring shows whole; the panel's legend draws the ring, the traffic dot and the call frame."""
+    steps = _Steps(drive_log)
+    rec = json.loads(json.dumps({**steps.steps[3], "t": 3}))
+    r = DriveRenderer(GRID4, (480, 480), follow="none")
+    b = sorted(r.net.buildings.values(), key=lambda b: b.name)[0]
+    # just right of the square: the first place its label is tried
+    poses = rec[topics.POSES]
+    poses["ego"] = [b.xy[0] + 40 / r.scale, b.xy[1], 0.0]
+    img = r.frame(rec)
+    ring = r._ring_rect(_view_for(r, poses), poses)
+    assert not r.label_rects[b.name].colliderect(ring)
+    assert _near(img, r.to_pixel(poses, *poses["ego"][:2]), EGO, r._ring_radius() + 2)
+    panel = img[r.map_size[1] + 2:]
+    assert (np.abs(panel.astype(int) - np.array(EGO)).sum(axis=2) < 60).any()  # the legend's ring
+    assert (np.abs(panel.astype(int) - np.array(DUE)).sum(axis=2) < 60).any()  # the legend's call frame
+
+
+def _view_for(r, poses):
+    from highway_env.road.graphics import WorldSurface
+
+    view = WorldSurface(r.map_size, 0, r.pg.Surface(r.map_size))
+    view.scaling = r.scale
+    view.origin = r.view_origin(poses)
+    return view
