@@ -198,7 +198,9 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
             shares[a] = sh
         top = max(max(sh.values()) for sh in shares.values())
         norm = matplotlib.colors.Normalize(0, 100 * top)
-        cmap = plt.get_cmap("inferno_r")
+        # inferno_r without its palest fifth: the least-driven street is a clear orange-yellow,
+        # never mistaken for the grey, dotted "never"
+        cmap = matplotlib.colors.ListedColormap(plt.get_cmap("inferno_r")(np.linspace(0.2, 1.0, 256)))
         n = len(agents)
         cols = min(4, n)
         rws = (n + cols - 1) // cols
@@ -214,8 +216,11 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
                     continue
                 v = sh.get(e, 0.0)
                 xs, ys = zip(*pts)
-                ax.plot(xs, ys, color=cmap(norm(100 * v)) if v else (0.85, 0.85, 0.85),
-                        linewidth=1.2 + 4.5 * v / top, solid_capstyle="round", zorder=2)
+                if v:
+                    ax.plot(xs, ys, color=cmap(norm(100 * v)), linewidth=1.2 + 4.5 * v / top,
+                            solid_capstyle="round", zorder=2)
+                else:
+                    ax.plot(xs, ys, color=(0.72, 0.72, 0.72), linewidth=1.0, linestyle=(0, (2, 2)), zorder=2)
             for b in net.buildings.values():
                 ax.scatter([b.xy[0]], [b.xy[1]], color=[tuple(v / 255 for v in b.colour)], marker="s", s=46,
                            edgecolors="k", linewidths=0.8, zorder=3)
@@ -229,8 +234,9 @@ def heatmaps(rows: list[dict], out: Path, agents: list[str], scenario: str,
             ax.set_yticks([])
         for ax in list(axes.flat)[n:]:
             ax.axis("off")
+        # two short lines: one long line ran past the bar's ends and was cut at the figure's edge
         fig.colorbar(matplotlib.cm.ScalarMappable(norm=norm, cmap=cmap), ax=axes, shrink=0.8,
-                     label="share of the agent's skill steps on the street [%] (grey: never)")
+                     label="share of the agent's skill steps\non the street [%] (grey dotted: never)")
         fig.suptitle(f"{_title_name(summary or {})}: where each agent drove (squares: buildings)\n{what}",
                      fontsize=10)
     else:

@@ -41,7 +41,7 @@ tr.bound td { color: #5b6470; font-style: italic; }
 .note { color: #4a5562; font-size: 0.92em; } .warn { color: #8a4b00; font-weight: 600; }
 figure { margin: 10px 0 22px; } figure img { max-width: 100%; border: 1px solid #d4d9df; background: white; }
 figcaption { color: #4a5562; font-size: 0.9em; margin-top: 4px; }
-.films { display: flex; flex-wrap: wrap; gap: 14px; } .films figure { margin: 0; width: 330px; }
+.films { display: grid; gap: 14px; } .films figure { margin: 0; } .films figure img { width: 100%; height: auto; }
 ul.diffs li { font-family: Menlo, Consolas, 'DejaVu Sans Mono', monospace; font-size: 0.9em; margin: 2px 0; }
 .better { color: #0b6b2f; } .worse { color: #a3261b; }
 """
@@ -244,7 +244,9 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
     if films:
         parts.append(f"<p class='note'>Schedule {_e(highest_schedule(summary))}, lowest seed; the first "
                      f"{GIF_MAX_FRAMES} skill steps at most, {GIF_FPS:g} frames per second, drawn from the MCAP "
-                     "by <code>exrap-drive logs render</code>.</p><div class='films'>")
+                     "by <code>exrap-drive logs render</code>.</p>"
+                     f"<div class='films' style='grid-template-columns: repeat({film_columns(len(films))}, "
+                     f"minmax(0, {GIF_SIZE[0] + 10}px))'>")
         for r, gif in films:
             mcap = _rel(r["mcap"], out)
             parts.append(f"<figure><img alt='{_e(r['agent'])}' src='{_data_uri(gif, 'image/gif')}'>"
@@ -279,6 +281,13 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
     parts.append("<p class='note'>Also in this folder: results.csv (one row per episode), summary.json (the cells "
                  "above with their intervals), table.md.</p></body></html>")
     return "\n".join(parts) + "\n"
+
+
+def film_columns(n: int, most: int = 4) -> int:
+    """Films per row: rows as even as can be (4 films in one row, 7 as 4 + 3, 16 as 4 x 4), never
+    more than `most` (a 320-px film stays legible at a page width of 1320 px)."""
+    rows = -(-n // most)
+    return max(1, -(-n // rows))
 
 
 def _pct(v) -> str:

@@ -127,3 +127,10 @@ def test_logs_metrics_on_a_compare_folder(compare_dir):
     assert "0.47619047619047616" not in r.stdout and "None" not in r.stdout
     rows = json.loads(_cli("logs", "metrics", str(compare_dir), "--json").stdout)
     assert len(rows) == 8 and {"agent", "schedule", "scale", "seed", "sr"} <= set(rows[0])
+
+
+def test_films_fill_even_rows():
+    """Four films in one row, not 3 + 1 with a blank row's worth of page; never more than four."""
+    from exrap_drive.experiments.report import film_columns
+
+    assert [film_columns(n) for n in (1, 3, 4, 5, 7, 8, 9, 16)] == [1, 3, 4, 3, 4, 4, 3, 4]
