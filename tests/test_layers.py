@@ -11,6 +11,11 @@ ALLOWED = {
     "core": {"core"},
     "envs": {"core", "envs"},
     "reasoners": {"core", "reasoners"},
+    "agents": {"core", "agents"},  # agents know no world and no reasoner but through the core
+    # recording reads what the worlds and the runner write; of experiments, only its statistics
+    # (see test_recording_takes_only_statistics_from_experiments)
+    "recording": {"core", "envs", "recording", "experiments"},
+    "experiments": {"core", "envs", "reasoners", "agents", "recording", "experiments"},  # all but cli
 }
 SHARED = {"errors", "safeio", "interrupts", ""}  # "": the package root (exrap_drive/__init__.py)
 SUBMODULES = {p.stem if p.is_file() else p.name for p in PKG.iterdir()
@@ -60,6 +65,20 @@ def test_a_layer_imports_only_the_layers_below_it(layer):
         if up:
             bad[str(path.relative_to(PKG))] = sorted(up)
     assert not bad, f"imports up the layers: {bad}"
+
+
+def test_home_sim_knows_nothing_of_exrap():
+    bad = {str(p.relative_to(PKG.parent)): sorted(_imports(p, ["home_sim"]))
+           for p in sorted((PKG.parent / "home_sim").rglob("*.py")) if _imports(p, ["home_sim"])}
+    assert not bad, f"home_sim imports exrap_drive: {bad}"
+
+
+def test_recording_takes_only_statistics_from_experiments():
+    graph = _module_graph()
+    stats = "exrap_drive.experiments.stats"
+    bad = {m: sorted(d for d in deps if d.startswith("exrap_drive.experiments") and d != stats)
+           for m, deps in graph.items() if m.startswith("exrap_drive.recording")}
+    assert not {m: d for m, d in bad.items() if d}
 
 
 @pytest.mark.parametrize("line", [

@@ -55,14 +55,33 @@ def test_first_draw_follows_the_softmax():
     assert share == pytest.approx(0.7310, abs=0.03)
 
 
-def test_common_random_numbers_across_memories():
-    """Adding a quadruple changes a draw only where the memories differ."""
+def test_the_order_of_the_memory_does_not_change_a_draw():
     r = _retriever(k=1, temperature=10.0)  # nearly uniform, so the noise decides
     base = [Quad("tv", "is", "on", 1), Quad("radio", "is", "off", 2)]
     for seed in range(50):
+        assert r.sample(base, [0], (seed,)) == r.sample(list(reversed(base)), [0], (seed,))  # ids do
+
+
+@pytest.mark.parametrize("k", [1, 2])
+def test_adding_a_quadruple_changes_a_draw_only_where_the_memories_differ(k):
+    """Common random numbers: with one quadruple added, a draw either is the old draw, or holds
+    the new quadruple in place of the old draw's last (never another old one)."""
+    r = _retriever(k=k, temperature=10.0)
+    base = [Quad("tv", "is", "on", 1), Quad("radio", "is", "off", 2), Quad("apple", "on", "desk", 3)]
+    extra = Quad("tv", "is", "off", 4)
+    r.prepare(base + [extra])  # the same ids for both memories
+    same = changed = 0
+    for seed in range(200):
         a = r.sample(base, [0], (seed,))
-        b = r.sample(list(reversed(base)), [0], (seed,))
-        assert a == b  # order of the memory does not matter, ids do
+        b = r.sample(base + [extra], [0], (seed,))
+        if extra in b:
+            changed += 1
+            assert [q for q in b if q != extra] == [q for q in a if q in b]  # the rest kept, in order
+            assert set(a) - set(b) <= {a[-1]}  # only the old draw's last made room
+        else:
+            same += 1
+            assert b == a
+    assert same > 20 and changed > 20  # both happen, so both branches were checked
 
 
 def test_lexical_encoder_cosine_by_hand():

@@ -48,11 +48,25 @@ def test_seeded_rollout_is_deterministic(env_id):
     assert _rollout(env_id) == _rollout(env_id)
 
 
-def test_home_env_pickles():
-    env = gym.make("exrap/Home-v0")
-    env.reset(seed=1)
-    clone = pickle.loads(pickle.dumps(env.unwrapped))
-    assert clone.skills == env.unwrapped.skills
+def test_home_env_pickles_mid_episode_and_the_clone_goes_on_the_same():
+    """A pickled environment is the same episode: after the round trip, the same actions give
+    the same observations, masks, rewards and facts as the original (the world, the schedule,
+    the tasks and the random state all travel)."""
+    env = gym.make("exrap/Home-v0", steps=20).unwrapped
+    obs, _ = env.reset(seed=1)
+    rng = np.random.default_rng(5)
+    for _ in range(4):  # into the episode: the resident has had time to change things
+        obs, *_ = env.step(int(rng.choice(np.flatnonzero(obs["mask"]))))
+    clone = pickle.loads(pickle.dumps(env))
+    assert clone.skills == env.skills
+    for _ in range(10):
+        action = int(rng.choice(np.flatnonzero(obs["mask"])))
+        obs, reward, term, trunc, info = env.step(action)
+        c_obs, c_reward, c_term, c_trunc, c_info = clone.step(action)
+        assert all(np.array_equal(obs[k], c_obs[k]) for k in obs)
+        assert (reward, term, trunc) == (c_reward, c_term, c_trunc)
+        assert sorted(map(tuple, info["triples"])) == sorted(map(tuple, c_info["triples"]))
+        assert info.get("truths") == c_info.get("truths")
 
 
 def _fresh(code: str) -> subprocess.CompletedProcess:

@@ -68,14 +68,26 @@ def test_load_and_unload_serve_a_call(env):
     assert any(t == ("green", "is", "idle") for t in env.observe().triples)  # and the driver told
 
 
-def test_calls_are_seen_only_near_the_building(env):
+# grid4x4's buildings: green on A0A1, red on D2D3, blue on B1C1, yellow on C3B3. A call is
+# seen from the building's own edge and from the edges that turn onto it; worked by hand:
+SEEN_FROM = {
+    "A0A1": {"green"},  # its own edge
+    "D1D2": {"red"},  # D2's exits: D2C2, D2D3 (red)
+    "A1B1": {"blue"},  # B1's exits: B1B0, B1B2, B1C1 (blue)
+    "D3C3": {"yellow"},  # C3's exits: C3B3 (yellow), C3C2
+    "B2B3": set(),  # beside yellow's street, but C3B3 runs into B3, not out of it
+    "B2C2": set(),  # C2's exits hold no building
+}
+
+
+@pytest.mark.parametrize("edge", sorted(SEEN_FROM))
+def test_calls_are_seen_only_near_the_building(env, edge):
     env.reset(2, 1002)
     for b in env.net.buildings.values():
         env.state.calls[b.name] = "calling"
+    env.state.edge, env.state.before = edge, ()
     seen = {t[0] for t in env.observe().triples if t[1] == "is"}
-    near = {env.net.building_on[e] for e in [env.state.edge, *env.net.turns[env.state.edge].values()]
-            if e in env.net.building_on}
-    assert seen == near
+    assert seen == SEEN_FROM[edge]
 
 
 def test_bad_network_folders_are_named(tmp_path):
