@@ -203,7 +203,8 @@ def test_network_without_turnarounds_keeps_its_strongly_connected_part(tmp_path)
     assert all(net.turns[e] and set(net.turns[e].values()) <= set(net.edges) for e in net.edges)
     text = (folder / "buildings.add.xml").read_text()
     lane = next(e for e in net.dropped if net.length_m[e] > 30) + "_0"
-    (folder / "buildings.add.xml").write_text(text.replace('lane="' + net.buildings["red"].lane + '"', f'lane="{lane}"'))
+    red = 'lane="' + net.buildings["red"].lane + '"'
+    (folder / "buildings.add.xml").write_text(text.replace(red, f'lane="{lane}"'))
     with pytest.raises(NetworkError, match="red .edge .* cannot be reached and left again"):
         load_network(folder)
 
