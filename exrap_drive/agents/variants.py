@@ -39,8 +39,9 @@ def _eq11(ctx):
     return _variant(ctx, "exrap-eq11", explore_form="eq11")
 
 
-@register("exrap-llm", "ablation: exploration by prompting 'explore' instead of v_R (the "
-                       "embedded reasoner answers: go where memory is stalest)")
+@register("exrap-llm", "ablation: exploration by 'explore' instead of v_R, answered by the agent "
+                       "itself whatever the reasoner (go where memory is stalest); no reasoner is "
+                       "asked")
 def _llm(ctx):
     return _variant(ctx, "exrap-llm", explore="prompt")
 
@@ -85,7 +86,8 @@ def _greedy(ctx):
 
 
 @register("multi-instruction-first", "heuristic: prefer skills that progress the most believed-due "
-                                     "tasks at once (sum over E_t), with exrap's exploration")
+                                     "tasks at once (unweighted sum over E_t: no evidence weights), "
+                                     "with exrap's exploration")
 def _multi(ctx):
     return _variant(ctx, "multi-instruction-first", aggregate="sum", demos=False)
 

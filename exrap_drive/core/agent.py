@@ -343,9 +343,10 @@ class ExrapAgent:
         return [float(now[subject] - d.get(subject, now[subject])) for _, d in after]
 
     def _stalest_place(self, t: int, current: list[Quad], belief: Any, skills: Sequence[str]) -> list[float]:
-        """exrap-llm's "explore" answered by the embedded reasoner: go where the memory is
-        stalest: the share of the episode since the agent was last at the place a skill
-        leads to (1 for a place never visited)."""
+        """exrap-llm's "explore", answered here by the agent whatever its reasoner (no reasoner
+        is asked: an hf or openai reasoner explores exactly as the embedded one): go where the
+        memory is stalest, the share of the episode since the agent was last at the place a
+        skill leads to (1 for a place never visited)."""
         visited = self._visits()
         graph, _, after = self._moves(current, belief, skills)
         out = []

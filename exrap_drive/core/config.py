@@ -59,7 +59,10 @@ class ExrapConfig:
     explore_gamma: Annotated[float, Interval(gt=0.0, lt=1.0)] = 0.6
     explore_depth: Annotated[int, Interval(ge=1, le=6)] = 3
     temporal_consistency: bool = True  # off in the exrap-tc ablation
-    exploration: bool = True  # off in the exrap-exp ablation
+    # v_R on or off for an agent that explores by value. No registered agent turns it off:
+    # exrap-exp keeps it on and explores by "find" instead (ExrapAgent's explore mode), so v_R
+    # is never computed for it.
+    exploration: bool = True
     memory: bool = True  # off in the exrap-ma-estimate and exrap-ma-strict ablations
 
     def __post_init__(self) -> None:
