@@ -194,7 +194,9 @@ def test_info_and_metrics_agree_on_an_interrupted_episode(lexical_scenario, tmp_
     inspect.info(mcap, out=buf)
     line = next(x for x in buf.getvalue().splitlines() if x.startswith("outcome:"))
     m = inspect.episode_metrics(mcap)
-    assert f"SR {m['sr']} ({m['completed']}/{m['instances']}), PS {m['ps']}, PS* {m['ps_censored']}" in line
+    fmt = lambda x, pct=False: "n/a" if x is None else f"{100 * x:.1f}%" if pct else f"{x:.2f}"  # noqa: E731
+    assert (f"SR {fmt(m['sr'], True)} ({m['completed']}/{m['instances']}), PS {fmt(m['ps'])}, "
+            f"PS* {fmt(m['ps_censored'])}") in line
     assert "steps done 25" in line
     log = read_log(mcap)
     outcome = {k: json.loads(v) for k, v in log.metadata["outcome"].items() if k != "steps_done"}
