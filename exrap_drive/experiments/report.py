@@ -38,6 +38,7 @@ table { border-collapse: collapse; margin: 8px 0 14px; font-size: 0.92em; backgr
 th, td { border: 1px solid #d4d9df; padding: 4px 9px; text-align: left; vertical-align: top; }
 th { background: #e9edf2; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 tr.bound td { color: #5b6470; font-style: italic; }
+.iv { color: #5b6470; font-size: 0.88em; } .wide { overflow-x: auto; }
 .note { color: #4a5562; font-size: 0.92em; } .warn { color: #8a4b00; font-weight: 600; }
 figure { margin: 10px 0 22px; } figure img { max-width: 100%; border: 1px solid #d4d9df; background: white; }
 figcaption { color: #4a5562; font-size: 0.9em; margin-top: 4px; }
@@ -70,16 +71,19 @@ def _md_table_to_html(block: str) -> str:
 
     def cell_html(text: str) -> str:
         t = _e(text)
+        # the interval under its mean, smaller: nine numeric columns then fit the page
+        t = re.sub(r" (\[[-0-9., ]+\])", r"<br><span class='iv'>\1</span>", t)
         return re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", t)
 
     head = cells(rows[0])
-    out.append("<table><thead><tr>" + "".join(f"<th>{_e(h)}</th>" for h in head) + "</tr></thead><tbody>")
+    out.append("<div class='wide'><table><thead><tr>" + "".join(f"<th>{_e(h)}</th>" for h in head)
+               + "</tr></thead><tbody>")
     for line in rows[2:]:
         cs = cells(line)
         cls = " class='bound'" if "(reference)" in cs[0] else ""
         out.append(f"<tr{cls}><td>{_e(cs[0])}</td>" + "".join(f"<td class='num'>{cell_html(c)}</td>" for c in cs[1:])
                    + "</tr>")
-    out.append("</tbody></table>")
+    out.append("</tbody></table></div>")
     return "\n".join(out)
 
 
