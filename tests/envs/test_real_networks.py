@@ -75,7 +75,8 @@ def test_short_edges_are_driven_through_and_bus_lanes_are_closed(short_net):
     assert set(g.turns) == {"we", "ee", "back", "up", "down", "in"}  # the decision edges
     # from we: straight through both short pieces to ee, left through s1 onto the northern street
     assert g.paths["we"] == {"turn_left": ("we", "s1", "up"), "go_straight": ("we", "s1", "s2", "ee")}
-    assert g.turns["in"] == {"go_straight": "up", "turn_right": "ee"} and g.paths["in"]["turn_right"] == ("in", "s2", "ee")
+    assert g.turns["in"] == {"go_straight": "up", "turn_right": "ee"}
+    assert g.paths["in"]["turn_right"] == ("in", "s2", "ee")
 
 
 def test_headings_and_stand_lengths_by_hand():
@@ -178,7 +179,8 @@ def test_network_command_from_a_net_xml_and_its_bad_inputs(short_net, tmp_path):
     assert sorted(load_network(tmp_path / "made").buildings) == ["blue", "green", "red"]
     # bad input: exit 2, one line, nothing left behind
     foot = tmp_path / "foot"
-    _netconvert(foot, NODES, EDGES.replace(" allow=\"bus\"", "").replace("numLanes=\"1\"", "numLanes=\"1\" allow=\"pedestrian bus\""))
+    _netconvert(foot, NODES, EDGES.replace(" allow=\"bus\"", "")
+                .replace("numLanes=\"1\"", "numLanes=\"1\" allow=\"pedestrian bus\""))
     cases = [
         ([str(foot / "short.net.xml")], "no drivable edges"),
         ([str(short_net), "--buildings", "9"], "can hold a building"),
@@ -214,7 +216,8 @@ def test_network_command_from_a_sumocfg_keeps_its_traffic_and_drops_what_writes(
     r = _cli("network", str(src / "run.sumocfg"), "--out", str(tmp_path / "made"), "--buildings", "4")
     assert r.returncode == 0, r.stderr
     prov = json.loads((tmp_path / "made" / "provenance.json").read_text())
-    assert prov["traffic"] == {**prov["traffic"], "routes": ["demand/cars.rou.xml"], "additional": ["demand/tls.add.xml"]}
+    assert prov["traffic"] == {**prov["traffic"], "routes": ["demand/cars.rou.xml"],
+                               "additional": ["demand/tls.add.xml"]}
     dropped = {d["file"]: d["why"] for d in prov["left_out"]["files"]}
     assert set(dropped) == {"det.add.xml", "gone.add.xml"} and "e1Detector" in dropped["det.add.xml"]
     assert "routes =" in r.stdout

@@ -766,7 +766,8 @@ class DeliveryEnv:
     def layout(self) -> dict[str, Any]:
         """Static geometry for pictures: road centre lines and buildings."""
         return {"kind": "roads",
-                "edges": {e: [[round(x, 2), round(y, 2)] for x, y in pts] for e, pts in sorted(self.net.shapes.items())},
+                "edges": {e: [[round(x, 2), round(y, 2)] for x, y in pts]
+                          for e, pts in sorted(self.net.shapes.items())},
                 "buildings": {b.name: {"xy": list(b.xy), "colour": list(b.colour), "edge": b.edge}
                               for b in sorted(self.net.buildings.values(), key=lambda b: b.name)},
                 "network": str(self.net.folder)}
