@@ -284,8 +284,12 @@ def _run_seeds(args, rc, sc, agent, schedule, seeds, out, folder, fmt, progress_
 
     iv = lambda k, pct=False: fmt_interval(summary[f"{k}_mean"], summary[f"{k}_ci95_lo"],  # noqa: E731
                                            summary[f"{k}_ci95_hi"], pct)
-    print(f"{agent}: SR {iv('sr', True)}  PS {iv('ps')}  PS* {iv('ps_censored')}  "
-          f"over {len(episodes)} seed(s) (mean [95% interval]); summary: {out / 'summary.json'}")
+    if len(episodes) == 1:  # no spread over seeds to speak of: SR's interval is its task instances' (Wilson)
+        over = "1 seed (SR [95% Wilson interval over its task instances]; PS and PS* of the one episode)"
+    else:
+        over = f"over {len(episodes)} seeds (mean [95% interval over seeds])"
+    print(f"{agent}: SR {iv('sr', True)}  PS {iv('ps')}  PS* {iv('ps_censored')}  {over}; "
+          f"summary: {out / 'summary.json'}")
     if interrupted:
         return 130
     return 1 if failed else 0
@@ -351,6 +355,13 @@ def cmd_compare(args: argparse.Namespace) -> int:
             import distributed  # noqa: F401
         except ImportError as exc:
             raise InputError("--executor dask needs Dask distributed: pip install 'exrap-drive[dask]'") from exc
+    identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
+                "schedules": schedules, "scales": scales, "seeds": seeds, "lms": [redact_lm(x) for x in lms]}
+    if fleets is not None:
+        identity["fleets"] = fleets
+    folder = OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
+                          resumable=("agents", "schedules", "scales", "seeds", "lms", "fleets"), same_run_ok=False)
+    folder.check()  # a refused folder is refused before any output (the interpretation is long)
     # Every input checked here, in the parent, before any worker starts or anything is written.
     rc = prepare(replace(sc, scale=min(scales)), "oracle", schedules[0])
     for notice in getattr(rc.env, "notices", ()):
@@ -368,12 +379,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         _say_tasks(lambda *a: print(*a, flush=True), rc.interpretation, who)
     argv = [_redact_arg(a) for a in (getattr(args, "argv", None) or sys.argv[1:])]
     command = "exrap-drive " + " ".join(shlex.quote(a) for a in argv)
-    identity = {"command": "compare", **scenario_identity(sc), "steps": args.steps or sc.steps, "agents": agents,
-                "schedules": schedules, "scales": scales, "seeds": seeds, "lms": [redact_lm(x) for x in lms]}
-    if fleets is not None:
-        identity["fleets"] = fleets
-    with OutputFolder(out, identity, "--out", resume=args.resume, force=args.force,
-                      resumable=("agents", "schedules", "scales", "seeds", "lms", "fleets"), same_run_ok=False):
+    with folder:
         summary = compare(args.scenario, agents, schedules, scales, seeds, out, args.jobs,
                           args.executor, args.scheduler, args.resume, args.quiet, lms, not args.no_cache,
                           args.steps, command=command, gifs=not args.no_gifs, fleets=fleets)
@@ -389,7 +395,10 @@ def cmd_compare(args: argparse.Namespace) -> int:
         for d in diffs:
             print("  " + d)
     print(f"legend: {METRICS_LEGEND}")
-    print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; report: {out / 'report.html'}")
+    if summary["interrupted"]:  # no plots and no report.html were written: name only what is there
+        print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; no report (interrupted)")
+    else:
+        print(f"results: {out / 'results.csv'}; summary: {out / 'summary.json'}; report: {out / 'report.html'}")
     if summary["interrupted"]:
         print("interrupted: run again with --resume to finish", file=sys.stderr)
         return 130
@@ -613,17 +622,20 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--lm", default="embedded",
                    help="reasoner: embedded, smollm2, hf:PATH_OR_ID, openai:MODEL@URL")
     r.add_argument("--no-cache", action="store_true", help="do not use the language-model call cache")
+    # grammar and lm+grammar, the older names, are still accepted but no longer shown.
     r.add_argument("--lm-interpreter", choices=["lm+embedded", "lm", "embedded", "grammar", "lm+grammar"],
+                   metavar="{lm+embedded,lm,embedded}",
                    help="who reads the instructions for a language-model reasoner: lm+embedded (default:"
                         " the model, and the embedded interpreter where its answer does not ground), lm"
                         " (the model only; an answer that does not ground stops the run), embedded"
-                        " (grammar and lm+grammar are older names)")
+                        " (the embedded interpreter only, never the model)")
     r.add_argument("--render", action="store_true",
                    help="also write rendered frames into each MCAP (foxglove.CompressedImage)")
     r.add_argument("--gui", action="store_true",
                    help="drive: the same episode through TraCI and sumo-gui (needs a display)")
     r.set_defaults(func=cmd_run)
-    it = sub.add_parser("interpret", help="show how instructions are understood (tasks), or why not")
+    it = sub.add_parser("interpret", help="show how instructions are understood (tasks), or why not",
+                        epilog=EXIT_CODES, **kw)
     it.add_argument("scenario", help="scenario TOML file (its world, network and instructions)")
     it.add_argument("--instruction", action="append", metavar="TEXT",
                     help="an instruction to interpret (repeatable; default: the scenario's own)")

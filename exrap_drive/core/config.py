@@ -59,7 +59,10 @@ class ExrapConfig:
     explore_gamma: Annotated[float, Interval(gt=0.0, lt=1.0)] = 0.6
     explore_depth: Annotated[int, Interval(ge=1, le=6)] = 3
     temporal_consistency: bool = True  # off in the exrap-tc ablation
-    exploration: bool = True  # off in the exrap-exp ablation
+    # v_R on or off for an agent that explores by value. No registered agent turns it off:
+    # exrap-exp keeps it on and explores by "find" instead (ExrapAgent's explore mode), so v_R
+    # is never computed for it.
+    exploration: bool = True
     memory: bool = True  # off in the exrap-ma-estimate and exrap-ma-strict ablations
     # Not in the paper (core/fleet.py): a fleet's task assignment scores vehicle i for task k by
     # w_k fleet_gamma^cost-to-go (the embedded reasoner's EXPLOIT_GAMMA).

@@ -38,10 +38,11 @@ table { border-collapse: collapse; margin: 8px 0 14px; font-size: 0.92em; backgr
 th, td { border: 1px solid #d4d9df; padding: 4px 9px; text-align: left; vertical-align: top; }
 th { background: #e9edf2; } td.num { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 tr.bound td { color: #5b6470; font-style: italic; }
+.iv { color: #5b6470; font-size: 0.88em; } .wide { overflow-x: auto; }
 .note { color: #4a5562; font-size: 0.92em; } .warn { color: #8a4b00; font-weight: 600; }
 figure { margin: 10px 0 22px; } figure img { max-width: 100%; border: 1px solid #d4d9df; background: white; }
 figcaption { color: #4a5562; font-size: 0.9em; margin-top: 4px; }
-.films { display: flex; flex-wrap: wrap; gap: 14px; } .films figure { margin: 0; width: 330px; }
+.films { display: grid; gap: 14px; } .films figure { margin: 0; } .films figure img { width: 100%; height: auto; }
 ul.diffs li { font-family: Menlo, Consolas, 'DejaVu Sans Mono', monospace; font-size: 0.9em; margin: 2px 0; }
 .better { color: #0b6b2f; } .worse { color: #a3261b; }
 """
@@ -70,16 +71,19 @@ def _md_table_to_html(block: str) -> str:
 
     def cell_html(text: str) -> str:
         t = _e(text)
+        # the interval under its mean, smaller: nine numeric columns then fit the page
+        t = re.sub(r" (\[[-0-9., ]+\])", r"<br><span class='iv'>\1</span>", t)
         return re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", t)
 
     head = cells(rows[0])
-    out.append("<table><thead><tr>" + "".join(f"<th>{_e(h)}</th>" for h in head) + "</tr></thead><tbody>")
+    out.append("<div class='wide'><table><thead><tr>" + "".join(f"<th>{_e(h)}</th>" for h in head)
+               + "</tr></thead><tbody>")
     for line in rows[2:]:
         cs = cells(line)
         cls = " class='bound'" if "(reference)" in cs[0] else ""
         out.append(f"<tr{cls}><td>{_e(cs[0])}</td>" + "".join(f"<td class='num'>{cell_html(c)}</td>" for c in cs[1:])
                    + "</tr>")
-    out.append("</tbody></table>")
+    out.append("</tbody></table></div>")
     return "\n".join(out)
 
 
@@ -254,7 +258,9 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
     if films:
         parts.append(f"<p class='note'>Schedule {_e(highest_schedule(summary))}, lowest seed; the first "
                      f"{GIF_MAX_FRAMES} skill steps at most, {GIF_FPS:g} frames per second, drawn from the MCAP "
-                     "by <code>exrap-drive logs render</code>.</p><div class='films'>")
+                     "by <code>exrap-drive logs render</code>.</p>"
+                     f"<div class='films' style='grid-template-columns: repeat({film_columns(len(films))}, "
+                     f"minmax(0, {GIF_SIZE[0] + 10}px))'>")
         for r, gif in films:
             mcap = _rel(r["mcap"], out)
             parts.append(f"<figure><img alt='{_e(r['agent'])}' src='{_data_uri(gif, 'image/gif')}'>"
@@ -289,6 +295,13 @@ def build_html(out: Path, summary: dict, rows: list[dict], films: list[tuple[dic
     parts.append("<p class='note'>Also in this folder: results.csv (one row per episode), summary.json (the cells "
                  "above with their intervals), table.md.</p></body></html>")
     return "\n".join(parts) + "\n"
+
+
+def film_columns(n: int, most: int = 4) -> int:
+    """Films per row: rows as even as can be (4 films in one row, 7 as 4 + 3, 16 as 4 x 4), never
+    more than `most` (a 320-px film stays legible at a page width of 1320 px)."""
+    rows = -(-n // most)
+    return max(1, -(-n // rows))
 
 
 def _pct(v) -> str:
