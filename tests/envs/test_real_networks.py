@@ -353,7 +353,7 @@ def test_a_stop_the_ego_cannot_brake_for_fails_without_ending_the_episode(tmp_pa
             s = env.state
             if s.edge == goal and s.before:
                 speed = env._sumo.vehicle.getSpeed("ego")
-                out = env._stop("load")  # as if admissible: what matters is SUMO's answer
+                out = env.run_steps(env._stop("load"))  # as if admissible: what matters is SUMO's answer
                 refused += out and speed > 20
                 assert "ego" in env._sumo.vehicle.getIDList() and not env.state.before
             lane = {"B0B1": "B1B2", "B1B2": "B2B3"}.get(s.edge)  # straight up column B, gathering speed
@@ -436,17 +436,17 @@ def test_an_edge_without_room_for_minutes_sends_the_ego_on_not_the_episode_down(
         real = DeliveryEnv._add_ego
         tried = []
 
-        def full_on_ee(self, r, factor, wait_s):
+        def full_on_ee(self, r, factor, wait_s):  # skill code is a generator of simulation steps
             tried.append(r[0])
             if r[0] == "ee":  # the skill's edge never has room
                 for _ in range(int(wait_s)):
-                    self._sumo.simulationStep()
+                    yield
                 return False
-            return real(self, r, factor, wait_s)
+            return (yield from real(self, r, factor, wait_s))
 
         monkeypatch.setattr(DeliveryEnv, "_add_ego", full_on_ee)
         env._sumo.vehicle.remove("ego")
-        j = env._place(route, route.index("ee"), None)
+        j = env.run_steps(env._place(route, route.index("ee"), None))
         assert tried[0] == "ee" and route[j] == tried[-1] != "ee" and j > route.index("ee")
         assert env._sumo.vehicle.getRoadID("ego") == route[j]
         assert delivery.LAND_WAIT_S * 1 <= env._now()  # it waited for ee first
@@ -472,16 +472,16 @@ def test_a_jam_teleport_waits_for_room_on_the_skills_edge_as_long_as_the_cap_lea
         def full_on_ee_for_a_while(self, r, factor, wait_s):
             if r[0] == "ee":
                 for _ in range(int(wait_s)):
-                    self._sumo.simulationStep()
+                    yield
                     if self._now() >= opens:
-                        return real(self, r, factor, wait_s)
+                        return (yield from real(self, r, factor, wait_s))
                 return False
-            return real(self, r, factor, wait_s)
+            return (yield from real(self, r, factor, wait_s))
 
         monkeypatch.setattr(DeliveryEnv, "_add_ego", full_on_ee_for_a_while)
         env._sumo.vehicle.remove("ego")
         k = route.index("ee")
-        assert env._place(route, k, None, hold=k, budget=delivery.DRIVE_CAP_S) == k
+        assert env.run_steps(env._place(route, k, None, hold=k, budget=delivery.DRIVE_CAP_S)) == k
         assert env._sumo.vehicle.getRoadID("ego") == "ee" and env._now() >= opens
     finally:
         env.close()

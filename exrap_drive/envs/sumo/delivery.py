@@ -701,6 +701,21 @@ class DeliveryEnv:
             gen.close()
         return ends, sorted(waiting)
 
+    def run_steps(self, steps: Steps[T], vehicle: int = 0) -> T:
+        """Drive one vehicle's piece of skill code (a generator of `Steps`) to its end, alone,
+        and return its value (for tools and tests that call a part of a skill directly)."""
+        self._v = self._vs[vehicle]
+        try:
+            next(steps)
+            while True:
+                self._sumo.simulationStep()
+                self._v = self._vs[vehicle]
+                steps.send(None)
+        except StopIteration as done:
+            return done.value
+        finally:
+            self._v = self._vs[0]
+
     def _start_wait(self, k: int) -> Steps[None]:
         self._v = self._vs[k]
         gen = self._wait()
