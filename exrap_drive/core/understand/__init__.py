@@ -193,7 +193,7 @@ class InstructionInterpreter:
             raise Refuse("object", f"it names '{frag.unknown[0]}', which is not in this world")
         if not done:
             raise Refuse("instruction", "'the same' points at no task before it")
-        topic = done[-1][0].subject
+        topic = done[-1][1][0].subject  # what the previous clause acted on ("turn the radio on, and the TV too")
         topic = self.world.owner_of.get(topic, topic)
         news = list(frag.subjects)
         own = frag.condition is not None and not points_back(frag.condition, named_ok=True)

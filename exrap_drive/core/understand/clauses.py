@@ -177,7 +177,9 @@ class Clauses:
                 continue  # "put the mug in the sink or in the dishwasher": two destinations
             dest = any(y.kind == "w" and y.w in lx.TO_PREPS | lx.AT_PREPS | {"back"} for y in rest) and \
                 any(y.kind == "ent" and y.ent in w.places for y in rest)
-            if not dest:
+            home = any(y.kind == "w" and (y.w in lx.HOME_WORDS or y.w in lx.HOME_VERBS) for y in u)
+            seen = any(u[m].w in _SEEN for m in range(i + 1, j))  # "left on", "found on", "you find on"
+            if not dest and not (seen and home):  # "books left on the sofa should be shelved": home
                 continue
             action = u[:i + 1] + [y for y in rest if not (y.kind == "w" and y.w == "and" and rest.index(y) == 0)]
             where = [Unit("", x.ent, "ent", x.ent, text=x.text), Unit("is", "is"), Unit("at", "at"),
@@ -315,6 +317,7 @@ _ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same",
 _WHERE_FILLERS = {"found", "left", "lying", "sitting", "sat", "standing", "that", "which", "is", "are", "you",
                   "find", "see", "spot", "notice", "still", "lie", "sit", "lies", "sits", "currently", "just",
                   "back", "up", "away"}
+_SEEN = {"found", "left", "lying", "sitting", "sat", "standing", "find", "see", "spot", "notice"}
 _WHERE_PREPS = {"on", "in", "inside", "at", "from", "off", "of", "within"}
 
 

@@ -77,7 +77,7 @@ class Frames:
         bad = [x.w for x in units if x.kind == "w" and x.w in lx.DANGER_IN_CONDITION]
         if bad:
             raise Refuse("condition", f"the word {bad[0]!r} asks for something a task cannot say")
-        odd = self.unknown_thing(units)
+        odd = self.unknown_thing(units) or self.unknown_noun(units)
         if odd:
             raise Refuse("condition", f"it names '{odd}', which is not in this world")
         items: list[Cond] = []
@@ -311,6 +311,31 @@ class Frames:
                         return y.w
         return None
 
+    def unknown_noun(self, u: list[Unit]) -> str | None:
+        """A word no list knows after 'the'/'a' and before a verb, particle or the end ('if the dog
+        is on the sofa', 'turn the lights off'): a thing the world lacks, never replaced by a
+        pronoun's guess. (Before a mention it is an adjective: 'the dirty plate'.)"""
+        for i in range(len(u) - 1):
+            x, y = u[i], u[i + 1]
+            after_prep = i > 0 and u[i - 1].kind == "w" and (u[i - 1].w in lx.TO_PREPS | lx.AT_PREPS | lx.NEAR_WORDS
+                                                               or u[i - 1].w in ("from", "of", "off", "for", "with"))
+            if x.kind == "w" and x.w in ("the", "a", "an", "my", "your", "our", "this", "that") and y.kind == "w" \
+                    and y.w.isalpha() and not after_prep and (not self.world.is_known(y.w) or self._verb_as_noun(y)):
+                nxt = u[i + 2] if i + 2 < len(u) else None
+                if nxt is None or nxt.kind in ("w", "punct", "pron"):
+                    return y.w
+        return None
+
+    def _verb_as_noun(self, y: Unit) -> bool:
+        """'the lights', 'the fire': a word the lists know only as a verb, used as a noun."""
+        w = self.world
+        if w.delivery or y.w in lx.SERVICE_NOUNS:  # a delivery world's things are its places and goods
+            return False
+        if y.w in w.value_words or y.n in w.cargo_words or y.w in lx.COMMON_WORDS | lx.DETERMINERS | lx.PREP_SKIP \
+                | lx.PERCEPTION | lx.PLACE_NOUNS | lx.PEOPLE:
+            return False
+        return bool((stems(y.w) | {y.w}) & (lx.ACTION_VERBS | lx.UP_VERBS | lx.DOWN_VERBS))
+
     def unknown_verb(self, u: list[Unit], j: int) -> bool:
         """A word no list knows, followed by an object: an action this reader cannot do
         ("... and eat it")."""
@@ -325,7 +350,7 @@ class Frames:
         if not u:
             return None
         ws = [x.w for x in u if x.kind == "w"]
-        odd = self.unknown_thing(u)
+        odd = self.unknown_thing(u) or self.unknown_noun(u)
         if odd:
             raise Refuse("action", f"it names '{odd}', which is not in this world")
         locs = self.prep_places(u)

@@ -116,3 +116,8 @@ def test_a_bare_and_with_too_is_an_ellipsis(home):
     assert read(home, "If the cooker's on, switch it off and the microwave too.") == [
         {"condition": "stove is on", "goal": "stove is off"},
         {"condition": "microwave is on", "goal": "microwave is off"}]
+
+
+def test_an_ellipsis_repeats_for_what_the_previous_clause_acted_on(home):
+    assert read(home, "If the tv's on, turn the radio on, and the computer too.") == [
+        {"condition": "tv is on", "goal": "radio is on"}, {"condition": "tv is on", "goal": "computer is on"}]

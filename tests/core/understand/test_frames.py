@@ -58,3 +58,24 @@ def test_a_delivery_frame(drive):
 def test_no_subject_named(home):
     _, (goal,) = frames(home, "Turn on.")
     assert goal.subjects == [NONE]
+
+
+@pytest.mark.parametrize("text,word", [
+    ("If the dog is on the sofa, put the towel on the bed.", "dog"),  # never a pronoun's guess
+    ("If the window is open, close the fridge.", "window"),
+    ("Turn the lights off when the tv is on.", "lights"),  # a verb of the lists used as a noun
+])
+def test_a_thing_the_world_lacks_is_named(home, text, word):
+    from exrap_drive.core.understand import Refusal
+
+    with pytest.raises(Refusal, match=f"it names '{word}', which is not in this world"):
+        home.parse(text)
+
+
+def test_a_place_the_world_lacks_after_a_preposition_is_no_subject(home):
+    from tests.core.instruction_set import read
+
+    assert read(home, "Put the paper in the cabinet, not on the floor.") == \
+        [{"condition": "paper not inside cabinet", "goal": "paper inside cabinet"}]
+    assert read(home, "Books left on the sofa should be shelved.") == \
+        [{"condition": "book on sofa", "goal": "book on bookshelf"}]
