@@ -146,7 +146,7 @@ def test_refusing_the_impossible_in_the_household():
     home = InstructionInterpreter(world("home"))
     for sentence, needle in [("Open the TV.", "tv cannot be open"), ("Put the fridge on the bed.", "cannot be carried"),
                              ("If the TV is on, leave it on.", "nothing to do"),
-                             ("Feed the cat.", "nothing this world")]:
+                             ("Feed the cat.", "names 'cat', which is not in this world")]:
         with pytest.raises(Refusal, match=needle):
             home.parse(sentence)
 
