@@ -421,14 +421,24 @@ class DeliveryEnv:
             sim.route.add(rid, v.route)
             sim.vehicle.add(v.id, rid, departPos="0", departSpeed="0")
             sim.vehicle.setColor(v.id, (*FLEET_COLOURS[k % len(FLEET_COLOURS)], 255))
-        for _ in range(300):
+        # A fleet's vehicles that are in stand at the start of their edge until all are (a vehicle
+        # driving on meanwhile would reach its short route's end and leave the simulation), and
+        # each may wait its own 300 s for room; one ego never stands (it is in, or not yet).
+        standing: set[str] = set()
+        for _ in range(300 * len(self._vs)):
             sim.simulationStep()
             present = set(sim.vehicle.getIDList())
             if all(v.id in present for v in self._vs):
                 break
+            for v in self._vs:
+                if v.id in present and v.id not in standing:
+                    sim.vehicle.setSpeed(v.id, 0.0)
+                    standing.add(v.id)
         else:
             late = [f"{v.id} on {e}" for v, e in zip(self._vs, chosen) if v.id not in sim.vehicle.getIDList()]
             raise RuntimeError(f"the ego could not enter the network: {', '.join(late)}")
+        for vid in sorted(standing):
+            sim.vehicle.setSpeed(vid, -1)
         self._t0 = sim.simulation.getTime()
         calls: dict[str, str] = {}
         goods_at: dict[str, str] = {}
