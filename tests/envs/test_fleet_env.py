@@ -201,3 +201,27 @@ def test_the_fleet_is_a_pettingzoo_parallel_env():
         assert set(obs) == {"vehicle_1", "vehicle_2"} and "triples" in infos["vehicle_1"]
     finally:
         env.close()
+
+
+@pytest.mark.slow
+def test_a_vehicle_that_enters_late_finds_the_others_standing_where_they_began():
+    """grid5x5, seed 18's world: vehicle 3's start edge has no room for 300 s. The two already in
+    stand at the start of their edges meanwhile (driving on, they reached their short routes'
+    end and left the simulation: the episode could not start), then all three are released."""
+    from exrap_drive.envs.episode import EVAL_SETTING_OFFSET
+
+    env = DeliveryEnv(load_network(ROOT / "networks" / "grid5x5"), fleet=3)
+    try:
+        env.reset(18, EVAL_SETTING_OFFSET + 18)
+        sim = env._sumo
+        departs = [sim.vehicle.getDeparture(v) for v in fleet_ids(3)]
+        assert max(departs) - min(departs) > 100  # the case this test is about
+        for k, vid in enumerate(fleet_ids(3)):
+            assert sim.vehicle.getRoadID(vid) == env.truth(k).edge  # on its own start edge, a decision edge
+            assert env.truth(k).edge in env.net.index
+            assert sim.vehicle.getSpeedMode(vid) is not None and vid in sim.vehicle.getIDList()
+        outs = env.step_fleet([next(z for z in env.observe(k).admissible if z.startswith(("turn", "go")))
+                               for k in range(3)])
+        assert all(o.success for o in outs)
+    finally:
+        env.close()
