@@ -121,8 +121,8 @@ class SharedExrap(ExrapAgent):
         for k, step in enumerate(steps):
             own = own_triples(step.observation, agent)
             self.own[k] = own
-            mine = set(own)
-            shared = [tr for tr in step.observation if tr not in mine]
+            own_set = set(own)
+            shared = [tr for tr in step.observation if tr not in own_set]
             report = self.memory.update(shared, t, step.covers)
             changes += len((report.changes & self.subjects) - affected)
             exposure += sum(v for e, v in report.exposure.items() if e in self.subjects)
