@@ -32,6 +32,14 @@ def _count(value: Any, name: str, lo: int, hi: int) -> int:
     return int(value)
 
 
+def _schedule(name: str):
+    """A built-in schedule by name, or InputError listing them."""
+    schedules = builtin_schedules()
+    if name not in schedules:
+        raise InputError(f"schedule must be one of {', '.join(sorted(schedules))}, got {name!r}")
+    return schedules[name]
+
+
 class _ExrapEnv(gym.Env):
     metadata = {"render_modes": []}
 
@@ -40,10 +48,7 @@ class _ExrapEnv(gym.Env):
         self.pool = compile_pool(tuple(instructions), env.vocab)
         self.scale = _count(scale, "scale", 1, min(MAX_SCALE, len(self.pool)))
         self.steps = _count(steps, "steps", 1, MAX_STEPS)
-        schedules = builtin_schedules()
-        if schedule not in schedules:
-            raise InputError(f"schedule must be one of {', '.join(sorted(schedules))}, got {schedule!r}")
-        self.schedule = schedules[schedule]
+        self.schedule = _schedule(schedule)
         self.skills = tuple(env.skills)
         self.action_space = spaces.Discrete(len(self.skills))
         self.observation_space = spaces.Dict({

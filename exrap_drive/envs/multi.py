@@ -20,9 +20,8 @@ import numpy as np
 from gymnasium import spaces
 
 from exrap_drive.envs.episode import EVAL_SETTING_OFFSET, EpisodeWorld, compile_pool, draw_tasks
-from exrap_drive.envs.gym import _count
+from exrap_drive.envs.gym import _count, _schedule
 from exrap_drive.envs.limits import MAX_FLEET, MAX_SCALE, MAX_STEPS
-from exrap_drive.envs.schedules import builtin_schedules
 from exrap_drive.errors import InputError
 
 try:
@@ -53,10 +52,7 @@ class SumoFleetEnv(ParallelEnv):
         self.pool = compile_pool(tuple(instructions), self.world.vocab)
         self.scale = _count(scale, "scale", 1, min(MAX_SCALE, len(self.pool)))
         self.steps = _count(steps, "steps", 1, MAX_STEPS)
-        schedules = builtin_schedules()
-        if schedule not in schedules:
-            raise InputError(f"schedule must be one of {', '.join(sorted(schedules))}, got {schedule!r}")
-        self.schedule = schedules[schedule]
+        self.schedule = _schedule(schedule)
         self.skills = tuple(self.world.skills)
         self.possible_agents = [f"vehicle_{k + 1}" for k in range(n)]
         self.agents: list[str] = []

@@ -452,15 +452,26 @@ def _record_fleet_step(writer, t, sim_before, sim_s, obs, decisions, outcomes, t
                                           "data": base64.b64encode(png_bytes(painter(rec))).decode()})
     writer.write(topics.TF, ns1, scene.agent_transform(layout, snap, poses, ns1))
     for k, (d, o) in enumerate(zip(decisions, outcomes)):
-        if not o.success or o.capped:
-            why = "failed" if not o.success else "hit its time cap"
-            writer.write(topics.LOG, ns1, scene.log_message(ns1, f"vehicle {k + 1}: skill {d.skill} {why}",
-                                                            scene.LOG_WARNING))
-        if o.off_table is not None or o.teleports:
-            where = f"ended off its skill table: {o.off_table}" if o.off_table else "ended as planned"
-            tele = f" ({o.teleports} teleport(s))" if o.teleports else ""
-            writer.write(topics.LOG, ns1, scene.log_message(ns1, f"vehicle {k + 1}: skill {d.skill} {where}{tele}",
-                                                            scene.LOG_WARNING))
+        _skill_warnings(writer, ns1, d, o, f"vehicle {k + 1}: ")
+    _events_and_metrics(writer, ns1, t, events, tasks, all_events)
+    writer.end_step()
+
+
+def _skill_warnings(writer, ns1, decision, outcome, who: str = "") -> None:
+    """/log warnings for a skill that failed, hit its cap, ended off its table or was teleported."""
+    if not outcome.success or outcome.capped:
+        why = "failed" if not outcome.success else "hit its time cap"
+        writer.write(topics.LOG, ns1, scene.log_message(ns1, f"{who}skill {decision.skill} {why}", scene.LOG_WARNING))
+    if outcome.off_table is not None or outcome.teleports:
+        where = f"ended off its skill table: {outcome.off_table}" if outcome.off_table else "ended as planned"
+        tele = f" ({outcome.teleports} teleport(s))" if outcome.teleports else ""
+        writer.write(topics.LOG, ns1, scene.log_message(ns1, f"{who}skill {decision.skill} {where}{tele}",
+                                                        scene.LOG_WARNING))
+
+
+def _events_and_metrics(writer, ns1, t, events, tasks, all_events) -> None:
+    """The step's task events (with a /log line each, naming the vehicle of a fleet's completion)
+    and the running metrics."""
     for ev in events:
         writer.write(topics.TASK_EVENTS, ns1, {**ev, "instruction": tasks[ev["task"]].instruction})
         who = f"vehicle {ev['vehicle']}: " if "vehicle" in ev else ""
@@ -468,7 +479,6 @@ def _record_fleet_step(writer, t, sim_before, sim_s, obs, decisions, outcomes, t
     m = metrics_from_events(all_events, t)
     writer.write(topics.METRICS, ns1, {"t": t, "instances": m["instances"], "completed": m["completed"],
                                        "sr": m["sr"], "ps": m["ps"], "ps_censored": m["ps_censored"]})
-    writer.end_step()
 
 
 def _places(triples, vocab: Vocabulary) -> list[str]:
@@ -537,10 +547,7 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
     writer.write(topics.OBSERVATION, ns0, {"t": t, "triples": [list(x) for x in obs.triples],
                                            "covers": list(obs.covers)})
     if decision.queries:
-        writer.write(topics.QUERY_EVALS, ns0, {"t": t, "active": decision.active, "queries": [
-            {"query": q.query, "text": q.text, "p": q.p, "entropy": q.entropy, "prior": q.prior,
-             "kept": q.kept, "samples": q.samples, "projected": q.projected, "refined": q.refined,
-             "retrieved": [list(x) for x in q.retrieved]} for q in decision.queries]})
+        writer.write(topics.QUERY_EVALS, ns0, _query_message(t, decision))
     writer.write(topics.SKILL, ns1, skill_message(t, decision, outcome, obs))
     if decision.memory:
         writer.write(topics.MEMORY, ns1, {"t": t, **decision.memory})
@@ -562,20 +569,8 @@ def _record_step(writer, t, sim_before, sim_s, obs, decision, outcome, tasks, tr
         writer.write(topics.RENDER, ns1, {"timestamp": scene.stamp(ns1), "frame_id": "agent", "format": "png",
                                           "data": base64.b64encode(png_bytes(painter(rec))).decode()})
     writer.write(topics.TF, ns1, scene.agent_transform(layout, snap, poses, ns1))
-    if not outcome.success or outcome.capped:
-        why = "failed" if not outcome.success else "hit its time cap"
-        writer.write(topics.LOG, ns1, scene.log_message(ns1, f"skill {decision.skill} {why}", scene.LOG_WARNING))
-    if outcome.off_table is not None or outcome.teleports:
-        where = f"ended off its skill table: {outcome.off_table}" if outcome.off_table else "ended as planned"
-        tele = f" ({outcome.teleports} teleport(s))" if outcome.teleports else ""
-        writer.write(topics.LOG, ns1, scene.log_message(ns1, f"skill {decision.skill} {where}{tele}",
-                                                        scene.LOG_WARNING))
-    for ev in events:
-        writer.write(topics.TASK_EVENTS, ns1, {**ev, "instruction": tasks[ev["task"]].instruction})
-        writer.write(topics.LOG, ns1, scene.log_message(ns1, _describe(ev, tasks)))
-    m = metrics_from_events(all_events, t)
-    writer.write(topics.METRICS, ns1, {"t": t, "instances": m["instances"], "completed": m["completed"],
-                                       "sr": m["sr"], "ps": m["ps"], "ps_censored": m["ps_censored"]})
+    _skill_warnings(writer, ns1, decision, outcome)
+    _events_and_metrics(writer, ns1, t, events, tasks, all_events)
     writer.end_step()
 
 
