@@ -2,7 +2,8 @@
 
 Run `python -m tests.core.instruction_set [tune|test|new|all|every] [-v]` for the accuracy of a half (or
 of both) and the time per sentence, `python -m tests.core.instruction_set bench` for the time
-of 20 instructions with the encoder loaded.
+of 20 instructions with the encoder loaded, `python -m tests.core.instruction_set prototypes` to
+embed the similarity stage's fixed prototypes again (after editing them).
 """
 
 from __future__ import annotations
@@ -131,26 +132,35 @@ def encoder_load_s() -> float:
     return time.perf_counter() - t0
 
 
-def bench(split: str = "test") -> float:
-    """Seconds to interpret 20 sentences of a split, with the encoder loaded."""
+def bench(split: str = "test") -> tuple[float, int]:
+    """Seconds to interpret 20 sentences of a split, and the texts the encoder embedded for
+    them, with the encoder loaded and no text embedded yet (as in a fresh process)."""
+    from exrap_drive.core import retrieval
     from exrap_drive.core.understand import _VECTORS, InstructionInterpreter, shared_minilm
 
     shared_minilm().encode(["warm up"])
     rows = load(split)
     rows = rows[::max(1, len(rows) // 20)][:20]
     _VECTORS.clear()
+    retrieval._VECTORS.clear()
     interps = {w: InstructionInterpreter(world(w)) for w in {r["world"] for r in rows}}
     t0 = time.perf_counter()
     for r in rows:
         read(interps[r["world"]], r["instruction"])
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, len(retrieval._VECTORS)
 
 
 def main(argv: list[str]) -> int:
+    if "prototypes" in argv:
+        from exrap_drive.core.understand.similarity import PROTOTYPE_FILE, write_prototype_vectors
+
+        print(f"{write_prototype_vectors()} prototype vectors written to {PROTOTYPE_FILE}")
+        return 0
     if "bench" in argv:
         print(f"encoder loaded in {encoder_load_s():.2f} s")
         for split in ("test", "new"):
-            print(f"20 instructions ({split}) interpreted in {bench(split):.3f} s (encoder loaded)")
+            dt, texts = bench(split)
+            print(f"20 instructions ({split}) interpreted in {dt:.3f} s (encoder loaded), {texts} texts embedded")
         return 0
     if "contradictions" in argv:
         s = score_contradictions(load_contradictions(), interpreters())

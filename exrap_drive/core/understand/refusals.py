@@ -41,6 +41,10 @@ class Refuse(Exception):
 
 
 
+RANKED = 12  # candidates, by word overlap with the sentence, that the encoder ranks (24 gave the same
+#              suggestions for all 334 refusals of the sentence sets; 8 changed 10 of them)
+
+
 class Suggestions:
     """The closest readings of a refused sentence, and canonical sentences for tasks."""
 
@@ -102,7 +106,7 @@ class Suggestions:
             return len(words & {lx.norm(w) for w in lx.words(self.say(cond, goal))})
 
         cands.sort(key=overlap, reverse=True)
-        cands = cands[:24]
+        cands = cands[:RANKED]
         vecs = None
         try:
             vecs = self.sim.encode([instruction] + [self.say(c, g) for c, g in cands])

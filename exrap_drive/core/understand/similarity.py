@@ -5,11 +5,19 @@ values its subject can take and of things one does that set none; its best readi
 only above a floor and with a margin over the runner-up. A vague mention ("something to read")
 is compared with the world's descriptions of its things. The encoder (MiniLM) loads on first
 use, once per process, and never when no sentence needs it.
+
+The prototypes below are fixed texts, so their vectors ship with the package
+(`exrap_drive/data/prototype_vectors.npz`, made by `python -m tests.core.instruction_set
+prototypes` with the MiniLM it names, one text at a time as `MiniLMEncoder.encode` embeds): a fresh process
+embeds only the sentence's own phrase, not the ~90 prototypes (~2 s on a 2-core machine). They
+are used only with the MiniLM package and version they were made with; otherwise the
+prototypes are embedded like any other text.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -44,6 +52,11 @@ ACTION_PROTOTYPES = {
     "open": ("open it", "leave it open"),
     "closed": ("close it", "shut it"),
 }
+
+# Every fixed text the fallback compares a phrase with: the vectors shipped for them.
+PROTOTYPE_TEXTS = tuple(sorted({t for d in (COND_PROTOTYPES, ACTION_PROTOTYPES) for v in d.values() for t in v}
+                               | set(OTHER_ACTIONS) | set(OTHER_STATES)))
+PROTOTYPE_FILE = Path(__file__).resolve().parents[2] / "data" / "prototype_vectors.npz"
 
 
 class Similarity:
@@ -85,11 +98,12 @@ class Similarity:
         enc = self._semantic()
         if enc is None:
             return None
-        todo = [t for t in dict.fromkeys(texts) if t not in _VECTORS]
+        shipped = shipped_vectors(getattr(enc, "model_id", lambda: "")())
+        todo = [t for t in dict.fromkeys(texts) if t not in _VECTORS and t not in shipped]
         if todo:
             for t, vec in zip(todo, enc.encode(todo)):
                 _VECTORS[t] = vec
-        return np.stack([_VECTORS[t] for t in texts])
+        return np.stack([_VECTORS[t] if t in _VECTORS else shipped[t] for t in texts])
 
     def fallback(self, subject: str, words: str, prototypes: dict, allowed: frozenset[str], part: str) -> str:
         """The value an unknown phrase names, if the encoder is clear enough; else refuse."""
@@ -139,6 +153,34 @@ class Similarity:
 
 _VECTORS: dict[str, np.ndarray] = {}
 _SHARED = []
+_SHIPPED: dict[str, dict[str, np.ndarray]] = {}
+
+
+def shipped_vectors(model_id: str) -> dict[str, np.ndarray]:
+    """The prototypes' shipped vectors, if they were made with this model (else none)."""
+    if model_id not in _SHIPPED:
+        out: dict[str, np.ndarray] = {}
+        try:
+            with np.load(PROTOTYPE_FILE, allow_pickle=False) as z:
+                if model_id and str(z["model"]) == model_id:
+                    out = {str(t): v for t, v in zip(z["texts"], z["vectors"].astype(np.float32))}
+        except (OSError, KeyError, ValueError):
+            out = {}
+        _SHIPPED[model_id] = out
+    return _SHIPPED[model_id]
+
+
+def write_prototype_vectors(path: Path = PROTOTYPE_FILE) -> int:
+    """Embed PROTOTYPE_TEXTS one at a time with the installed MiniLM and write them to `path`."""
+    from exrap_drive.core.retrieval import MiniLMEncoder
+
+    enc = MiniLMEncoder()
+    vecs = np.stack([enc.encode([t])[0] for t in PROTOTYPE_TEXTS]).astype(np.float32)
+    tmp = path.with_suffix(".tmp.npz")
+    np.savez(tmp, model=np.array(enc.model_id()), texts=np.array(PROTOTYPE_TEXTS), vectors=vecs)
+    tmp.replace(path)
+    _SHIPPED.clear()
+    return len(PROTOTYPE_TEXTS)
 
 
 def shared_minilm():
@@ -160,6 +202,9 @@ class _Lazy:
 
     def __init__(self, factory):
         self._factory, self._enc = factory, None
+
+    def model_id(self) -> str:
+        return self._factory.model_id()
 
     def encode(self, texts):
         if self._enc is None:
