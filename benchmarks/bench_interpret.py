@@ -26,4 +26,6 @@ if __name__ == "__main__":
         print(f"{split}: {s['right']}/{s['n']} right ({100 * s['accuracy']:.1f}%), {s['refused']} refused "
               f"although readable, {len(s['misread'])} misread; {1e3 * dt / len(rows):.1f} ms a sentence")
     for split in ("test", "new"):
-        print(f"20 instructions ({split}) interpreted in {bench(split):.3f} s (encoder loaded, fresh interpreters)")
+        dt, texts = bench(split)
+        print(f"20 instructions ({split}) interpreted in {dt:.3f} s (encoder loaded, fresh interpreters and"
+              f" vector caches), {texts} texts embedded")
