@@ -26,6 +26,6 @@ if __name__ == "__main__":
         print(f"{split}: {s['right']}/{s['n']} right ({100 * s['accuracy']:.1f}%), {s['refused']} refused "
               f"although readable, {len(s['misread'])} misread; {1e3 * dt / len(rows):.1f} ms a sentence")
     for split in ("test", "new"):
-        dt, texts = bench(split)
+        dt, alone, batched = bench(split)
         print(f"20 instructions ({split}) interpreted in {dt:.3f} s (encoder loaded, fresh interpreters and"
-              f" vector caches), {texts} texts embedded")
+              f" vector caches), texts embedded: {alone} alone, {batched} in batches")

@@ -32,6 +32,9 @@ class TextEncoder(Protocol):
 
 _MINILM = None
 _VECTORS: dict[str, np.ndarray] = {}  # text -> vector, shared by every episode of a process
+# Texts MiniLM has run this process: "alone" (one per forward pass) and "batched" (several per
+# pass); the interpreter's bench reports them, since they, not the parsing, decide its time.
+EMBEDDED: Counter = Counter()
 _MAX_CACHED = 500_000
 
 
@@ -89,6 +92,8 @@ class MiniLMEncoder:
                 if not _BATCH_OK or len(chunk) < 2:
                     self.encode(chunk)
                     continue
+                EMBEDDED["batched"] += len(chunk)
+                EMBEDDED["alone"] += 2
                 vecs = np.asarray(self._model.encode(chunk, normalize_embeddings=True, show_progress_bar=False,
                                                      batch_size=len(chunk)), dtype=np.float32)
                 alone = [np.asarray(self._model.encode([chunk[i]], normalize_embeddings=True,
@@ -103,6 +108,17 @@ class MiniLMEncoder:
                     _VECTORS[t] = v
         return len(new)
 
+    def encode_batch(self, texts: Sequence[str]) -> np.ndarray:
+        """The texts in one padded batch, cached nowhere: a text's low bits then depend on its
+        batch (~1e-7 from `encode`), so this is for rankings that are only shown, and the same
+        texts always give the same bits. A short text costs about what streaming the weights
+        does, so one batch of 13 costs about 4 texts embedded alone."""
+        if not texts:
+            return np.zeros((0, 384), dtype=np.float32)
+        EMBEDDED["batched"] += len(texts)
+        return np.asarray(self._model.encode(list(texts), normalize_embeddings=True, show_progress_bar=False,
+                                             batch_size=len(texts)), dtype=np.float32)
+
     def encode(self, texts: Sequence[str]) -> np.ndarray:
         if not texts:
             return np.zeros((0, 384), dtype=np.float32)
@@ -110,6 +126,7 @@ class MiniLMEncoder:
             if text not in _VECTORS:
                 if len(_VECTORS) >= _MAX_CACHED:
                     _VECTORS.clear()
+                EMBEDDED["alone"] += 1
                 vec = self._model.encode([text], normalize_embeddings=True, show_progress_bar=False)
                 _VECTORS[text] = np.asarray(vec[0], dtype=np.float32)
         return np.stack([_VECTORS[t] for t in texts])

@@ -132,9 +132,10 @@ def encoder_load_s() -> float:
     return time.perf_counter() - t0
 
 
-def bench(split: str = "test") -> tuple[float, int]:
+def bench(split: str = "test") -> tuple[float, int, int]:
     """Seconds to interpret 20 sentences of a split, and the texts the encoder embedded for
-    them, with the encoder loaded and no text embedded yet (as in a fresh process)."""
+    them alone and in batches, with the encoder loaded and no text embedded yet (as in a fresh
+    process)."""
     from exrap_drive.core import retrieval
     from exrap_drive.core.understand import _VECTORS, InstructionInterpreter, shared_minilm
 
@@ -144,10 +145,12 @@ def bench(split: str = "test") -> tuple[float, int]:
     _VECTORS.clear()
     retrieval._VECTORS.clear()
     interps = {w: InstructionInterpreter(world(w)) for w in {r["world"] for r in rows}}
+    before = dict(retrieval.EMBEDDED)
     t0 = time.perf_counter()
     for r in rows:
         read(interps[r["world"]], r["instruction"])
-    return time.perf_counter() - t0, len(retrieval._VECTORS)
+    dt = time.perf_counter() - t0
+    return dt, *(retrieval.EMBEDDED[k] - before.get(k, 0) for k in ("alone", "batched"))
 
 
 def main(argv: list[str]) -> int:
@@ -159,8 +162,9 @@ def main(argv: list[str]) -> int:
     if "bench" in argv:
         print(f"encoder loaded in {encoder_load_s():.2f} s")
         for split in ("test", "new"):
-            dt, texts = bench(split)
-            print(f"20 instructions ({split}) interpreted in {dt:.3f} s (encoder loaded), {texts} texts embedded")
+            dt, alone, batched = bench(split)
+            print(f"20 instructions ({split}) interpreted in {dt:.3f} s (encoder loaded), texts embedded:"
+                  f" {alone} alone, {batched} in batches")
         return 0
     if "contradictions" in argv:
         s = score_contradictions(load_contradictions(), interpreters())

@@ -186,10 +186,10 @@ def test_lm_readings_are_checked_against_the_skills():
 @pytest.mark.slow
 def test_twenty_instructions_embed_few_texts():
     """The time of 20 instructions is the encoder's: `python -m tests.core.instruction_set bench`
-    prints it (<= 1 s on an idle 2-core machine). What this pins is what decides it, and does
-    not flake: from an empty vector cache a spread of the test half (refusals, whose suggestions
-    cost the most, included) embeds few texts (101 before the prototypes shipped and the
-    suggestions were cut to 12)."""
-    dt, texts = bench()
-    print(f"20 instructions interpreted in {dt:.3f} s, {texts} texts embedded")
-    assert texts <= 50
+    prints it. What this pins is what decides it, and does not flake: from an empty vector cache
+    a spread of the test half (refusals, whose suggestions cost the most, included) embeds few
+    texts (101, all alone, before the prototypes shipped and the suggestions were cut to 12
+    ranked in one batch)."""
+    dt, alone, batched = bench()
+    print(f"20 instructions interpreted in {dt:.3f} s; texts embedded: {alone} alone, {batched} in batches")
+    assert alone <= 20 and alone + batched <= 50

@@ -162,12 +162,20 @@ class InstructionInterpreter:
                 out.extend(self._ellipsis(frag, prev, out))
                 continue
             clause = None
+            if _joint(part):  # "The computer and the TV shouldn't both be on."
+                if n + 1 < len(parts) and prev is None and scene is None:
+                    scene = part  # sets the scene for "If the computer is on, switch off the other one."
+                    continue
+                raise Refuse("instruction", "it says two things must not both hold; say what to change"
+                                            " when one does")
             try:
                 clause = self.clauses.cut(part)
                 if clause is None:
                     continue
                 if scene is not None:
                     clause = _in_scene(clause, scene)
+                clause = _the_other(clause, units, self.world)
+                clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
             except Refuse:
                 if n + 1 < len(parts) and prev is None and scene is None and _sets_scene(part):
@@ -231,6 +239,33 @@ _SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "la
                "keep", "tends", "to", "seems", "meant", "supposed"}
 
 
+def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
+    """'The remote keeps wandering onto the desk. When you spot it there, ...': a 'there' in the
+    condition that names no place of its own is the last place named before; with none it is
+    refused, never dropped. ('there is/are' is no place: 'if there is a mug on the sofa'; 'when
+    it's not there' is the goal's place, read by the frames.)"""
+    cond = clause.condition
+    if not cond or world.delivery:
+        return clause
+    k = next((i for i, x in enumerate(cond) if x.kind == "w" and x.w == "there" and not (
+        i + 1 < len(cond) and cond[i + 1].w in ("is", "are", "was", "were", "'s")) and not (
+        i and (cond[i - 1].w in lx.COPULAS or cond[i - 1].w == "not"))), None)  # "it's (not) there": the goal's place
+    if k is None or any(x.kind == "ent" and x.ent in world.places for x in cond):
+        return clause
+    places = [x.ent for x in before if x.kind == "ent" and x.ent in world.places]
+    if not places:
+        raise Refuse("condition", "'there' points at no place: name it")
+    at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
+    return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _joint(part: list[Unit]) -> bool:
+    """A rule about two things together ('X and Y should not both be on', 'never both open')."""
+    words = [x.w for x in part]
+    return "both" in words and any(w in ("not", "never", "no") for w in words) and \
+        sum(x.kind == "ent" for x in part) >= 2
+
+
 def _sets_scene(part: list[Unit]) -> bool:
     """A statement about a thing, not an order: 'The radio sometimes gets switched off.'"""
     words = [x for x in part if x.kind != "punct"]
@@ -238,7 +273,9 @@ def _sets_scene(part: list[Unit]) -> bool:
         return False
     first = words[0]
     watch = [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
-        first.w in ("watch", "monitor")
+        [x.w for x in words[:2]] in (["you", "know"], ["look", "out"], ["remember", "the"]) or \
+        first.w in ("watch", "monitor", "notice") or \
+        first.w == "see" and part[-1].w == "?"  # "See the dishwasher? If it's left open, ..."
     return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
 
 
@@ -250,15 +287,33 @@ def _in_scene(clause: Clause, scene: list[Unit]) -> Clause:
         cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP)]
         return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)
     half = clause.condition if clause.condition is not None else clause.action
-    if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half):
-        return clause  # the clause names its own subject
     k = next((i for i, x in enumerate(half) if x.kind == "pron" and x.w in ("it", "they", "them")), None)
     if k is None:
         return clause
+    if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half[:k]):
+        return clause  # the clause names its own subject before the pronoun (after it: a place, "if it's on the sofa")
     half = half[:k] + [Unit("", ent.ent or ent.n, ent.kind, ent.ent, ent.owner, ent.text)] + half[k + 1:]
     if clause.condition is not None:
         return Clause(clause.action, half, clause.negating, clause.flip, clause.units)
     return Clause(half, None, clause.negating, clause.flip, clause.units)
+
+
+def _the_other(clause: Clause, units: list[Unit], world: World) -> Clause:
+    """'If the computer is on, switch off the other one': of the two things the instruction
+    names, the one the condition does not (refused unless exactly one is left). In a delivery
+    world 'the other one' is the frames' (the other of two buildings)."""
+    act = clause.action
+    k = next((i for i, x in enumerate(act) if x.kind == "w" and x.w == "other"), None)
+    if k is None or world.delivery:
+        return clause
+    named = [x.ent for x in (clause.condition or []) + act[:k] if x.kind == "ent"]
+    pool = [x.ent for x in units if x.kind == "ent" and (x.ent in world.states or x.ent in world.movables)]
+    left = [e for e in dict.fromkeys(pool) if e not in named]
+    if not named or len(left) != 1:
+        raise Refuse("action", "'the other one' points at no one thing: name it")
+    end = k + 1 + (k + 1 < len(act) and act[k + 1].kind == "pron" and act[k + 1].w == "one")
+    return Clause(act[:k] + [Unit("", left[0], "ent", left[0], text=left[0])] + act[end:], clause.condition,
+                  clause.negating, clause.flip, clause.units)
 
 
 def _substitute(units: list[Unit], topic: str, new: str | None, dest: str | None, world: World) -> list[Unit]:

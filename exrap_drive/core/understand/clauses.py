@@ -134,8 +134,9 @@ class Clauses:
                     subjects.append(e)
             elif x.kind == "poss" or x.kind == "pron" and x.w in ("its", "their"):
                 continue
-            elif x.kind == "w" and x.w.isalpha() and not self.world.is_known(x.w) and not unknown:
-                unknown.append(x.w)  # "and the lamp too": a thing this world lacks, never dropped
+            elif x.kind == "w" and x.w.isalpha() and not unknown and (not self.world.is_known(x.w) or prep and (
+                    x.w not in lx.DETERMINERS and x.w not in lx.PREP_SKIP and x.w not in _ELLIPSIS_WORDS)):
+                unknown.append(x.w)  # "and the lamp too", "and the book on the ledge": never dropped
             elif not (x.kind == "w" and (x.w in _ELLIPSIS_WORDS or x.w in lx.DETERMINERS
                                          or x.n in self.world.cargo_words)):
                 return None

@@ -109,7 +109,7 @@ class Suggestions:
         cands = cands[:RANKED]
         vecs = None
         try:
-            vecs = self.sim.encode([instruction] + [self.say(c, g) for c, g in cands])
+            vecs = self.sim.rank([instruction] + [self.say(c, g) for c, g in cands])
         except Exception:  # noqa: BLE001 (suggestions are a courtesy; never fail a refusal)
             vecs = None
         if vecs is not None:

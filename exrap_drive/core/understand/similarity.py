@@ -105,6 +105,15 @@ class Similarity:
                 _VECTORS[t] = vec
         return np.stack([_VECTORS[t] if t in _VECTORS else shipped[t] for t in texts])
 
+    def rank(self, texts: Sequence[str]) -> np.ndarray | None:
+        """Vectors for a ranking that is only shown (suggestions): one batch with MiniLM, which
+        gives the same texts the same bits whatever was embedded before; `encode` otherwise."""
+        enc = self._semantic()
+        if enc is None:
+            return None
+        batch = getattr(enc, "encode_batch", None)
+        return np.asarray(batch(texts)) if batch is not None else self.encode(texts)
+
     def fallback(self, subject: str, words: str, prototypes: dict, allowed: frozenset[str], part: str) -> str:
         """The value an unknown phrase names, if the encoder is clear enough; else refuse."""
         options = sorted(allowed)
@@ -206,7 +215,13 @@ class _Lazy:
     def model_id(self) -> str:
         return self._factory.model_id()
 
-    def encode(self, texts):
+    def _load(self):
         if self._enc is None:
             self._enc = self._factory()
-        return self._enc.encode(texts)
+        return self._enc
+
+    def encode(self, texts):
+        return self._load().encode(texts)
+
+    def encode_batch(self, texts):
+        return self._load().encode_batch(texts)

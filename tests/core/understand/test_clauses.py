@@ -121,3 +121,44 @@ def test_a_bare_and_with_too_is_an_ellipsis(home):
 def test_an_ellipsis_repeats_for_what_the_previous_clause_acted_on(home):
     assert read(home, "If the tv's on, turn the radio on, and the computer too.") == [
         {"condition": "tv is on", "goal": "radio is on"}, {"condition": "tv is on", "goal": "computer is on"}]
+
+
+@pytest.mark.parametrize("text,want", [
+    # the pronoun comes before the only thing the clause names, which is a place: the scene's subject
+    ("My mobile keeps going missing. If it's on the bed, put it on the desk.", [("cellphone on bed", "cellphone on desk")]),
+    ("Mind the towel. When it's on the sofa, hang it in the closet.", [("towel on sofa", "towel inside closet")]),
+    ("Notice the radio? Whenever it's off, turn it on.", [("radio is off", "radio is on")]),
+])
+def test_a_scene_subject_reaches_a_pronoun_before_a_place(home, text, want):
+    got = read(home, text)
+    assert got is not None and [(t["condition"], t["goal"]) for t in got] == want
+
+
+def test_the_other_one_is_the_thing_the_condition_does_not_name(home):
+    assert read(home, "The radio and the telly should not both be on. When the radio is on, turn the other one off.") \
+        == [{"condition": "radio is on", "goal": "tv is off"}]
+    assert read(home, "Keep an eye on the stove and the fridge. If the fridge is open, switch the other one off.") == \
+        [{"condition": "fridge is open", "goal": "stove is off"}]
+    # no second thing, or two left over: refused, never the condition's own subject
+    assert read(home, "If the radio is on, switch off the other one.") is None
+    assert read(home, "With the tv, the radio and the computer: if the tv is on, turn the other one off.") is None
+    # a rule about two things together asks for no one task
+    assert read(home, "The radio and the tv should never both be on.") is None
+
+
+def test_there_in_a_condition_is_the_place_named_before_or_refused(home):
+    assert read(home, "Plates pile up on the sofa. Whenever you find one there, take it to the sink.") == \
+        [{"condition": "plate on sofa", "goal": "plate inside sink"}]
+    assert read(home, "Whenever you find the plate there, take it to the sink.") is None  # no place before
+    # 'there is' and 'it's (not) there' are not this 'there'
+    assert read(home, "If there is a mug on the desk, put it in the sink.") == \
+        [{"condition": "mug on desk", "goal": "mug inside sink"}]
+    assert read(home, "Put the mug back in the cabinet whenever it isn't there.") == \
+        [{"condition": "mug not inside cabinet", "goal": "mug inside cabinet"}]
+
+
+def test_an_ellipsis_with_a_place_this_world_lacks_is_refused(home):
+    assert read(home, "Put the towel in the closet, and the book on the windowsill.") is None
+    assert read(home, "Put the towel in the closet, and the book on the bookshelf.") == [
+        {"condition": "towel not inside closet", "goal": "towel inside closet"},
+        {"condition": "book not on bookshelf", "goal": "book on bookshelf"}]
