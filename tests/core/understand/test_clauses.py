@@ -125,7 +125,8 @@ def test_an_ellipsis_repeats_for_what_the_previous_clause_acted_on(home):
 
 @pytest.mark.parametrize("text,want", [
     # the pronoun comes before the only thing the clause names, which is a place: the scene's subject
-    ("My mobile keeps going missing. If it's on the bed, put it on the desk.", [("cellphone on bed", "cellphone on desk")]),
+    ("My mobile keeps going missing. If it's on the bed, put it on the desk.",
+     [("cellphone on bed", "cellphone on desk")]),
     ("Mind the towel. When it's on the sofa, hang it in the closet.", [("towel on sofa", "towel inside closet")]),
     ("Notice the radio? Whenever it's off, turn it on.", [("radio is off", "radio is on")]),
 ])
