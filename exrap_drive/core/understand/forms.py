@@ -21,6 +21,7 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "could you please", "could you possibly", "could you kindly", "could you", "can you please", "can you",
     "will you please", "will you", "any chance you could", "any chance you can", "is there any chance you could",
     "i would appreciate it if you could", "i would appreciate it if you would", "i would appreciate it if you",
+    "i would appreciate it if", "i would be grateful if", "i would love it if", "i would like it if",
     "i would love it if you could", "i would love it if you", "i would like it if you could",
     "i would like it if you", "i would be grateful if you could", "i would be grateful if you",
     "it would be great if you could", "it would be great if you", "it would be nice if you could",
@@ -48,7 +49,7 @@ _SUBJUNCTIVE = {("were",), ("was",), ("be",)}
 _ARRIVE = tuple(sorted((tuple(p.split()) for p in (
     "is to end up", "are to end up", "should end up", "must end up", "ought to end up", "needs to end up",
     "is to go", "are to go", "should go", "must go", "ought to go", "needs to go", "need to go",
-    "got", "get", "gets", "should get", "must get", "is to get", "are to get",
+    "got", "get", "gets", "should get", "must get", "is to get", "are to get", "end up", "ends up",
 )), key=len, reverse=True))
 _IRREGULAR = {"taken": "take", "took": "take", "brought": "bring", "driven": "drive", "drove": "drive",
               "put": "put", "shut": "shut", "set": "set", "left": "leave", "kept": "keep", "got": "get",
@@ -104,15 +105,45 @@ def _phrases(words: list[str]) -> list[str]:
     return out
 
 
+# Adverbs a wrapper may carry ("I'd really appreciate it if", "could you just"): skipped in matching.
+_SOFTENERS = {"really", "truly", "just", "so", "very", "much", "possibly", "perhaps", "maybe", "ever", "also"}
+# Wrappers that say "see that it happens", dropped only before a condition ("please make sure
+# that whenever blue calls, its goods end up at green"); before a state they are the order itself.
+_SEE_THAT = tuple(tuple(p.split()) for p in ("please make sure that", "please make sure", "make sure that",
+                                              "make sure", "please ensure that", "ensure that", "see to it that"))
+_COND_START = {"when", "whenever", "if", "once", "each", "every", "any", "should"}
+
+
+def _wrapper_at(words: list[str], i: int) -> int:
+    """How many words from i make a polite wrapper (softeners inside it included), or 0."""
+    for p in _POLITE:
+        j, k = i, 0
+        while k < len(p) and j < len(words):
+            if words[j] == p[k]:
+                j, k = j + 1, k + 1
+            elif k and words[j] in _SOFTENERS:
+                j += 1
+            else:
+                break
+        if k == len(p):
+            while j < len(words) and words[j] in _SOFTENERS:  # "could you just ..."
+                j += 1
+            return j - i
+    for p in _SEE_THAT:
+        if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words) and words[i + len(p)] in _COND_START:
+            return len(p)
+    return 0
+
+
 def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
     out: list[str] = []
     polite = False
     i = 0
     while i < len(words):
         if not out or out[-1] in _BOUNDARY:
-            hit = next((p for p in _POLITE if tuple(words[i:i + len(p)]) == p), None)
-            if hit is not None and i + len(hit) < len(words):
-                i += len(hit)
+            n = _wrapper_at(words, i)
+            if n and i + n < len(words):
+                i += n
                 polite = True
                 if i < len(words) and base_verb(words[i]) not in (None, words[i]):
                     words = words[:i] + [base_verb(words[i])] + words[i + 1:]  # "mind switching", "if you delivered"
@@ -156,7 +187,7 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                     and (polite or aux not in _SUBJUNCTIVE):
                 verb = base_verb(seg[i + k])
                 if verb is not None and verb not in ("leave", "keep"):
-                    return [verb] + seg[:i] + seg[i + k + 1:]
+                    return [verb] + _located(seg[:i]) + seg[i + k + 1:]
         for arrive in _ARRIVE:
             k = len(arrive)
             if tuple(seg[i:i + k]) == arrive and i + k < len(seg):
@@ -164,8 +195,16 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                 while j < len(seg) and seg[j] in ("up", "back", "over"):
                     j += 1
                 if j < len(seg) and seg[j] in lx.TO_PREPS | lx.AT_PREPS:
-                    return ["take"] + seg[:i] + seg[j:]
+                    return ["take"] + _located(seg[:i]) + seg[j:]
     return seg
+
+
+def _located(subject: list[str]) -> list[str]:
+    """The subject of a passive, with a place it is at marked as where it is, not where it goes:
+    'books on the kitchen table (should go back on the shelf)' -> 'books that are on the kitchen
+    table', which the clauses stage reads as the condition."""
+    k = next((i for i in range(1, len(subject)) if subject[i] in ("on", "in", "inside", "at")), None)
+    return subject if k is None else subject[:k] + ["that", "are"] + subject[k:]
 
 
 _VERBS = (lx.ACTION_VERBS | lx.PUT_VERBS | lx.MOVE_VERBS | lx.DELIVER_VERBS | lx.PICK_VERBS | lx.DROP_VERBS

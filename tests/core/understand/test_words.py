@@ -8,7 +8,7 @@ from exrap_drive.core import lexicon as lx
 from exrap_drive.core.understand import InstructionInterpreter
 from exrap_drive.core.understand.forms import base_verb, unwrap
 from exrap_drive.core.understand.spelling import Speller, slips
-from tests.core.instruction_set import world
+from tests.core.instruction_set import read, world
 
 
 @pytest.fixture(scope="module")
@@ -119,3 +119,30 @@ def test_a_swap_beats_a_missing_letter():
 def test_a_subjunctive_passive_only_after_a_polite_wrapper():
     assert " ".join(unwrap("it would be lovely if the radio were switched off .".split())) == "switch the radio off ."
     assert " ".join(unwrap("the radio was switched off .".split())) == "the radio was switched off ."
+
+
+@pytest.mark.parametrize("text,want", [
+    # a softener inside a wrapper ("really", "just", "possibly")
+    ("i would really appreciate it if the stove got switched off whenever it 's on .",
+     "switch the stove off whenever it 's on ."),
+    ("could you just close the fridge ?", "close the fridge ."),
+    # "make sure that" is a wrapper before a condition, and the order itself before a state
+    ("please make sure that whenever blue calls , its goods end up at green .",
+     "whenever blue calls , take its goods at green ."),
+    ("make sure the fridge is closed .", "make sure the fridge is closed ."),
+    # a place the passive's subject is at is where it is, not where it goes
+    ("books on the kitchen table should go back on the bookshelf .",
+     "take books that are on the kitchen table on the bookshelf ."),
+    ("a towel in the washing machine should be hung back in the closet .",
+     "hang a towel that are in the washing machine back in the closet ."),
+])
+def test_softened_wrappers_and_located_passive_subjects(text, want):
+    assert " ".join(unwrap(text.split())) == want
+
+
+def test_located_passive_subjects_read_as_conditions():
+    home = InstructionInterpreter(world("home"))
+    assert read(home, "Mugs in the sink are to be put in the dishwasher.") == \
+        [{"condition": "mug inside sink", "goal": "mug inside dishwasher"}]
+    assert read(home, "The mug is to be put in the sink.") == \
+        [{"condition": "mug not inside sink", "goal": "mug inside sink"}]
