@@ -303,7 +303,8 @@ def _the_other(clause: Clause, units: list[Unit], world: World) -> Clause:
     names, the one the condition does not (refused unless exactly one is left). In a delivery
     world 'the other one' is the frames' (the other of two buildings)."""
     act = clause.action
-    k = next((i for i, x in enumerate(act) if x.kind == "w" and x.w == "other"), None)
+    k = next((i for i, x in enumerate(act) if x.kind == "w" and x.w == "other" and not (
+        i + 1 < len(act) and act[i + 1].w == "than")), None)  # "anywhere other than ...": no thing
     if k is None or world.delivery:
         return clause
     named = [x.ent for x in (clause.condition or []) + act[:k] if x.kind == "ent"]
