@@ -3,7 +3,8 @@
 Run `python -m tests.core.instruction_set [tune|test|new|all|every] [-v]` for the accuracy of a half (or
 of both) and the time per sentence, `python -m tests.core.instruction_set bench` for the time
 of 20 instructions with the encoder loaded, `python -m tests.core.instruction_set prototypes` to
-embed the similarity stage's fixed prototypes again (after editing them).
+embed the similarity stage's fixed prototypes and the household's descriptions again (after
+editing either).
 """
 
 from __future__ import annotations
@@ -23,16 +24,16 @@ OTHER_NETWORKS = {"drive-custom": ("cyan", "magenta", "brown", "pink", "teal"),
                   "drive-colours": ("amber", "violet", "indigo", "crimson", "gold", "silver")}
 
 
-SPLITS = ("tune", "test", "new", "held26")
+SPLITS = ("tune", "test", "new", "held26", "held27")
 # the second: issue 22's set (split "new"); the third: 150 sentences written blind after those
 # changes and scored once before any further change (split "held26")
-FILES = ("instructions.jsonl", "instructions_new.jsonl", "instructions_held26.jsonl")
+FILES = ("instructions.jsonl", "instructions_new.jsonl", "instructions_held26.jsonl", "instructions_held27.jsonl")
 
 
 def load(split: str = "all") -> list[dict]:
     """Rows of a split ("tune", "test", "new"), or of the first set ("all": tune and test), or
     of every file ("every")."""
-    files = FILES if split in ("new", "held26", "every") else FILES[:1]
+    files = FILES if split in ("new", "held26", "held27", "every") else FILES[:1]
     rows = [json.loads(line) for f in files for line in (DATA / f).read_text().splitlines() if line.strip()]
     return [r for r in rows if split in ("all", "every") or r["split"] == split]
 
@@ -57,6 +58,13 @@ def world(name: str):
 
     folder = "grid4x4" if name == "drive-grid4x4" else "grid5x5"
     return drive_vocabulary(load_network(ROOT / "networks" / folder))
+
+
+def shipped_descriptions() -> list[str]:
+    """The bundled household's texts for vague mentions, shipped with the prototypes' vectors."""
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    return list(InstructionInterpreter(world("home")).similarity.described().values())
 
 
 def read(interp, text: str) -> list[dict] | None:
@@ -159,7 +167,8 @@ def main(argv: list[str]) -> int:
     if "prototypes" in argv:
         from exrap_drive.core.understand.similarity import PROTOTYPE_FILE, write_prototype_vectors
 
-        print(f"{write_prototype_vectors()} prototype vectors written to {PROTOTYPE_FILE}")
+        n = write_prototype_vectors(shipped_descriptions())
+        print(f"{n} prototype and description vectors written to {PROTOTYPE_FILE}")
         return 0
     if "bench" in argv:
         print(f"encoder loaded in {encoder_load_s():.2f} s")

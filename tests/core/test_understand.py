@@ -95,6 +95,21 @@ def test_a_set_written_after_the_changes_reads_without_a_silent_misread(interps)
     assert s["accuracy"] >= 0.88, [(r["instruction"], got) for r, got in s["wrong"]]
 
 
+@pytest.mark.slow
+def test_a_fourth_blind_set_reads_without_a_silent_misread(interps):
+    """150 harder sentences (chat style, typos, telegraphic orders, two or three phenomena at
+    once; 56 to refuse) written blind in session 11 by someone who had read neither the
+    interpreter nor the earlier sets: 104/150 (69.3%) and 12 silent misreads on first sight
+    (105 and 11 under the sets' convention of one task for one condition's goals, to which three
+    rows were relabelled; see their "revised")."""
+    rows = load("held27")
+    assert len(rows) == 150 and {r["split"] for r in rows} == {"held27"}
+    assert not {r["instruction"] for r in rows} & {r["instruction"] for r in load("every") if r["split"] != "held27"}
+    s = score(rows, interps)
+    assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
+    assert s["accuracy"] >= 0.82, [(r["instruction"], got) for r, got in s["wrong"]]
+
+
 def test_no_contradiction_is_accepted(interps):
     s = score_contradictions(load_contradictions(), interps)
     assert not s["misread"], [r["instructions"] for r, _ in s["misread"]]

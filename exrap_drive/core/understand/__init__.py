@@ -155,10 +155,23 @@ class InstructionInterpreter:
         out: list[Task] = []
         prev: Clause | None = None
         scene: list[Unit] | None = None
+        asked: list[Unit] | None = None
         parts = self.clauses.split(units)
         for n, part in enumerate(parts):
+            if asked is None and n + 1 < len(parts) and _asks_whether(part):
+                asked = [x for x in part if x.kind != "punct"]  # "Fruit on the sofa? Put it ..."
+                asked = asked[1:] if asked[0].w in _QUESTION_VERBS else asked
+                continue
             frag = self.clauses.fragment(part) if prev is not None else None
             if frag is not None:
+                if frag.other:  # "..., and the other one as well": the instruction's one thing left
+                    named = {x.ent for x in prev.units if x.kind == "ent"}
+                    pool = [x.ent for x in units if x.kind == "ent" and (x.ent in self.world.states or
+                                                                           x.ent in self.world.movables)]
+                    left = [e for e in dict.fromkeys(pool) if e not in named]
+                    if len(left) != 1 or frag.subjects:
+                        raise Refuse("action", "'the other one' points at no one thing: name it")
+                    frag.subjects = left
                 out.extend(self._ellipsis(frag, prev, out))
                 continue
             clause = None
@@ -172,8 +185,13 @@ class InstructionInterpreter:
                 clause = self.clauses.cut(part)
                 if clause is None:
                     continue
+                if asked is not None:
+                    if clause.condition is not None:
+                        raise Refuse("condition", "it states two conditions for one action")
+                    clause = Clause(clause.action, asked, False, clause.flip, clause.units)
+                    asked = None
                 if scene is not None:
-                    clause = _in_scene(clause, scene)
+                    clause = _in_scene(clause, scene, self.world)
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
@@ -184,7 +202,7 @@ class InstructionInterpreter:
                 if prev is None or clause is None:
                     raise
                 # "The book belongs on the shelf. Put it back whenever ...": 'it' is the last subject
-                again = _in_scene(clause, prev.units)
+                again = _in_scene(clause, prev.units, self.world)
                 if again is clause:
                     raise
                 tasks = self._tasks(again)
@@ -236,7 +254,8 @@ class InstructionInterpreter:
 
 _SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
                "now", "and", "then", "every", "so", "again", "old", "busy", "there", "is", "are", "that", "keeps",
-               "keep", "tends", "to", "seems", "meant", "supposed"}
+               "keep", "tends", "to", "seems", "meant", "supposed", "ending", "getting", "wandering", "living",
+               "room"}
 
 
 def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
@@ -259,6 +278,19 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
 
 
+_QUESTION_VERBS = {"is", "are", "has", "have", "did", "does"}
+
+
+def _asks_whether(part: list[Unit]) -> bool:
+    """'Fruit on the sofa?', 'Is the TV on?', 'Red called?': a question whether something holds,
+    which is the condition of the order after it (not a request: 'could you ...?')."""
+    words = [x for x in part if x.kind != "punct"]
+    if not words or part[-1].w != "?" or not any(x.is_ent or x.kind == "pron" for x in words):
+        return False
+    first = words[0]
+    return first.kind != "w" or first.w in _QUESTION_VERBS or first.w in lx.DETERMINERS
+
+
 def _joint(part: list[Unit]) -> bool:
     """A rule about two things together ('X and Y should not both be on', 'never both open')."""
     words = [x.w for x in part]
@@ -274,28 +306,55 @@ def _sets_scene(part: list[Unit]) -> bool:
     first = words[0]
     watch = [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
         [x.w for x in words[:2]] in (["you", "know"], ["look", "out"], ["remember", "the"]) or \
-        first.w in ("watch", "monitor", "notice") or \
+        first.w in ("watch", "monitor", "notice", "check") or \
         first.w == "see" and part[-1].w == "?"  # "See the dishwasher? If it's left open, ..."
     return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
 
 
-def _in_scene(clause: Clause, scene: list[Unit]) -> Clause:
+def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
     """The clause after a scene-setting statement: 'when it does' is the statement's predicate,
-    and 'it' its subject."""
+    and 'it' its subject (the statement's words no list knows, 'plates pile up on the sofa',
+    left out)."""
     ent = next(x for x in scene if x.kind in ("ent", "cargo"))
     if clause.condition is not None and points_back(clause.condition):
-        cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP)]
+        cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and (
+            x.w in _SCENE_DROP or x.w.isalpha() and not world.is_known(x.w)))]
         return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)
     half = clause.condition if clause.condition is not None else clause.action
     k = next((i for i, x in enumerate(half) if x.kind == "pron" and x.w in ("it", "they", "them")), None)
-    if k is None:
-        return clause
+    if k is None or clause.condition is not None and _names_subject(clause.action) and _first(clause.action, clause):
+        return clause  # "Close the microwave when it's open": the clause's own thing, named before
     if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half[:k]):
         return clause  # the clause names its own subject before the pronoun (after it: a place, "if it's on the sofa")
     half = half[:k] + [Unit("", ent.ent or ent.n, ent.kind, ent.ent, ent.owner, ent.text)] + half[k + 1:]
     if clause.condition is not None:
         return Clause(clause.action, half, clause.negating, clause.flip, clause.units)
     return Clause(half, None, clause.negating, clause.flip, clause.units)
+
+
+def _first(half: list[Unit], clause: Clause) -> bool:
+    """Whether this half of the clause comes before the other in the sentence."""
+    other = clause.condition if half is clause.action else clause.action
+    at = {id(x): i for i, x in enumerate(clause.units or [])}
+    a = min((at[id(x)] for x in half if id(x) in at), default=None)
+    b = min((at[id(x)] for x in other or [] if id(x) in at), default=None)
+    return a is not None and b is not None and a < b
+
+
+def _names_subject(action: list[Unit]) -> bool:
+    """Whether an action names the thing it acts on (not only a destination: 'hang it in the
+    closet', 'take its goods to white')."""
+    for i, x in enumerate(action):
+        if x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF):
+            k = i - 1
+            while k >= 0 and action[k].kind == "w" and action[k].w in lx.DETERMINERS:
+                k -= 1
+            if not (k >= 0 and action[k].kind == "w" and action[k].w in _PLACE_PREPS):
+                return True
+    return False
+
+
+_PLACE_PREPS = lx.TO_PREPS | lx.AT_PREPS | {"in", "into", "on", "onto", "inside", "from", "off", "of", "for", "near"}
 
 
 def _the_other(clause: Clause, units: list[Unit], world: World) -> Clause:

@@ -36,6 +36,7 @@ class Fragment:
     dest: str | None = None
     condition: list[Unit] | None = None
     unknown: list[str] = field(default_factory=list)  # words for things this world lacks
+    other: bool = False  # "and the other one as well"
 
 
 class Clauses:
@@ -120,10 +121,12 @@ class Clauses:
                 body, cond = u[:i], u[i + len(m):]
         else:
             body = u
-        subjects, dest, prep, unknown = [], None, False, []
+        subjects, dest, prep, unknown, other = [], None, False, [], False
         for x in body:
             if x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS:
                 prep = True
+            elif x.kind == "w" and x.w == "other" and not self.world.delivery and not prep:
+                other = True
             elif x.kind in ("ent", "cargo"):
                 e = x.ent if x.kind == "ent" else x.owner
                 if e is None:
@@ -132,7 +135,7 @@ class Clauses:
                     dest = e
                 else:
                     subjects.append(e)
-            elif x.kind == "poss" or x.kind == "pron" and x.w in ("its", "their"):
+            elif x.kind == "poss" or x.kind == "pron" and (x.w in ("its", "their") or x.w == "one" and other):
                 continue
             elif x.kind == "w" and x.w.isalpha() and not unknown and (not self.world.is_known(x.w) or prep and (
                     x.w not in lx.DETERMINERS and x.w not in lx.PREP_SKIP and x.w not in _ELLIPSIS_WORDS)):
@@ -140,9 +143,9 @@ class Clauses:
             elif not (x.kind == "w" and (x.w in _ELLIPSIS_WORDS or x.w in lx.DETERMINERS
                                          or x.n in self.world.cargo_words)):
                 return None
-        if not subjects and dest is None and not unknown:
+        if not subjects and dest is None and not unknown and not other:
             return None
-        return Fragment(subjects, dest, cond, unknown)
+        return Fragment(subjects, dest, cond, unknown, other)
 
     # -- where a thing is, said beside the action ----------------------------------------
     def _where(self, clause: Clause) -> Clause:
@@ -278,7 +281,8 @@ class Clauses:
 
     def _boundary(self, u: list[Unit], start: int) -> tuple[int, int]:
         """Where the condition that opens a clause ends: (index, units to skip)."""
-        cands = [i for i in range(start, len(u)) if u[i].w in (",", ":") or u[i].w == "then"]
+        # "then" ends the condition, but not "and then" ("if it is open close it and then ...")
+        cands = [i for i in range(start, len(u)) if u[i].w in (",", ":") or u[i].w == "then" and u[i - 1].w != "and"]
         for i in cands:
             rest = strip_lead(u[i + 1:])
             if rest and starts_action(rest):
@@ -294,7 +298,9 @@ class Clauses:
                 if prev.w in lx.COPULAS or prev.w in ("to", "not", "and", "or", "it") or prev.kind == "pron" \
                         or prev.w in lx.NEGATORS:
                     continue
-                if x.w in ("open", "close", "shut", "have", "let", "see", "keep", "leave", "call", "stop"):
+                if x.w in ("open", "close", "shut", "have", "let", "see", "keep", "leave", "call", "stop") and not (
+                        prev.kind == "w" and prev.w in self.world.value_words and i + 1 < len(u)
+                        and u[i + 1].kind == "pron"):  # "if the fridge is open close it": the order
                     continue  # too often part of the condition itself
                 return i, 0
         return len(u), 0

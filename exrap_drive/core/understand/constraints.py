@@ -205,7 +205,7 @@ class Constraints:
         odd = [w for c in conds if c.kind == "none" for w in c.unknown]
         if odd and not real:  # "once they are dirty": never dropped, refused
             raise Refuse("condition", f"'{odd[0]}' is nothing this world observes (it observes "
-                                      f"{self._observes()})")
+                                      f"{self.world.observes()})")
         for c in conds:
             if c.kind == "none" and any(s not in goal_subjects for s in c.subjects):
                 if real:
@@ -251,12 +251,6 @@ class Constraints:
             if not goal:
                 raise Refuse("action", "it asks for no action")
         return tasks
-
-    def _observes(self) -> str:
-        """What conditions can speak of, for a message."""
-        values = sorted(self.world.values)
-        where = " and where things are" if self.world.movables and not self.world.delivery else ""
-        return f"{'/'.join(values)}{where}"
 
     def _cond_fact(self, c: Cond, s: str) -> Fact:
         v = self.world.vocab

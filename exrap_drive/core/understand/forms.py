@@ -79,11 +79,46 @@ def base_verb(word: str) -> str | None:
 
 def unwrap(words: list[str]) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring)."""
-    words = _phrases(words)
+    words = _trailing(_phrases([w for w in words if w not in _INTERJECTIONS]))
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
     return _active(out, polite)
+
+
+# Words that carry no instruction wherever they stand ("okay um if the stove is open close it
+# thanks", "kill the telly pls").
+_INTERJECTIONS = {"um", "umm", "uh", "uhh", "erm", "er", "hmm", "hm", "yo", "hey", "hi", "hiya", "pls", "plz",
+                  "plse", "thx", "thanks", "thankyou", "ty", "cheers", "ta", "lol", "btw", "okay", "ok", "oh",
+                  "ah", "xx", "x"}
+# Polite tails before the end of a clause ("turn off the telly whenever you get a chance"): no
+# condition, a courtesy.
+_TAILS = tuple(sorted((tuple(p.split()) for p in (
+    "whenever you get a chance", "when you get a chance", "if you get a chance", "whenever you get the chance",
+    "when you get the chance", "if you get the chance", "when you have a moment", "when you have a minute",
+    "if you have a moment", "when you can", "whenever you can", "if you can", "if you could", "if possible",
+    "at some point", "for me", "thank you", "if you would", "if you do not mind", "if you would not mind",
+    "please",
+)), key=len, reverse=True))
+
+
+def _trailing(words: list[str]) -> list[str]:
+    """Polite tails dropped where a clause ends (before a boundary or the end)."""
+    out = list(words)
+    i = 0
+    while i < len(out):
+        for p in _TAILS:
+            k = len(p)
+            if tuple(out[i:i + k]) == p and (i + k == len(out) or out[i + k] in (",", ";", ".", "!", "?")) \
+                    and i > 0:
+                del out[i:i + k]
+                while i > 0 and i <= len(out) and out[i - 1] == "," and (i == len(out) or out[i] in _BOUNDARY):
+                    del out[i - 1]
+                    i -= 1
+                break
+        else:
+            i += 1
+    return out
 
 
 _PHRASES = {("come", "across"): ("find",), ("comes", "across"): ("finds",), ("came", "across"): ("found",),
@@ -137,14 +172,19 @@ def _wrapper_at(words: list[str], i: int) -> int:
 
 def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
     out: list[str] = []
-    polite = False
+    polite = asking = False
     i = 0
     while i < len(words):
+        if words[i] == "?" and asking:  # "Could you check the fridge? ...": a request, not a question
+            out.append(".")
+            asking = False
+            i += 1
+            continue
         if not out or out[-1] in _BOUNDARY:
             n = _wrapper_at(words, i)
             if n and i + n < len(words):
                 i += n
-                polite = True
+                polite = asking = True
                 if i < len(words) and base_verb(words[i]) not in (None, words[i]):
                     words = words[:i] + [base_verb(words[i])] + words[i + 1:]  # "mind switching", "if you delivered"
                 continue

@@ -18,6 +18,7 @@ from itertools import pairwise
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Fact
+from exrap_drive.core.understand.forms import base_verb
 from exrap_drive.core.understand.refusals import Refuse
 from exrap_drive.core.understand.words import (
     NONE,
@@ -80,6 +81,10 @@ class Frames:
         odd = self.unknown_thing(units) or self.unknown_noun(units)
         if odd:
             raise Refuse("condition", f"it names '{odd}', which is not in this world")
+        stray = self.stray(units)
+        if stray:  # "if it's raining when red calls", "after dark": never dropped
+            raise Refuse("condition", f"'{stray}' is nothing this world observes (it observes "
+                                      f"{self.world.observes()})")
         items: list[Cond] = []
         pending: list[str] = []
         seg = 0
@@ -157,6 +162,17 @@ class Frames:
         if topics:  # subjects after the last predicate with no predicate of their own
             items.append(Cond(topics, "none", negated=negating))
         return items
+
+    def stray(self, units: list[Unit]) -> str | None:
+        """A word of a condition that no list knows, and not an adjective before a thing ('the
+        alram clock'): something the world does not observe, which must not be dropped."""
+        for k, x in enumerate(units):
+            if x.kind == "w" and x.w.isalpha() and x.w not in _BENIGN_IN_CONDITION and not x.w.endswith("ly") \
+                    and not self.world.is_known(x.w) and not (k + 1 < len(units) and units[k + 1].is_ent) \
+                    and not (x.w.endswith("ing") and k >= 2 and units[k - 1].w == "and"
+                             and units[k - 2].n in self.world.value_words):
+                return x.w  # (the paper's "if your microwave is on and spinning": what 'on' looks like)
+        return None
 
     def subject_of(self, x: Unit) -> str | None:
         if x.kind == "pron":
@@ -241,6 +257,7 @@ class Frames:
         bad = [x.w for x in u if x.kind == "w" and x.w in lx.DANGER]
         if bad:
             raise Refuse("action", f"the word {bad[0]!r} asks for something a task cannot say")
+        u = self._telegraphic(u)
         if not directive(u):
             raise Refuse("instruction", "it reads as a statement, not as something to do")
         if self.world.delivery:
@@ -264,6 +281,26 @@ class Frames:
             if goals[k].subjects in ([REF], [NONE]) and goals[k - 1].subjects not in ([REF], [NONE]):
                 goals[k].subjects = list(goals[k - 1].subjects)
         return goals
+
+    def _telegraphic(self, u: list[Unit]) -> list[Unit]:
+        """An order without its verb: "green's goods to purple", "into the sink with it", "back
+        on the shelf" -> take / put ... (only where no word of it is a verb)."""
+        if any(x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in lx.COPULAS or x.w in lx.MODALS or
+                                  base_verb(x.w) is not None or x.w in lx.NEGATORS) for x in u):
+            return u
+        to = [i for i, x in enumerate(u) if x.kind == "w" and x.w in lx.TO_PREPS | {"on", "in", "inside", "onto"}
+              and place_after(u, i + 1) is not None]
+        if not to:
+            return u
+        if self.world.delivery:
+            if any(x.kind == "cargo" for x in u[:to[0]]) and u[0].kind in ("cargo", "w"):
+                return [Unit("take", "take")] + u
+            return u
+        lead = [x for x in u[:to[0]] if not (x.kind == "w" and x.w in ("back", "straight"))]
+        rest = [x.w for x in u[place_after(u, to[0] + 1) + 1:] if x.kind != "punct"]
+        if not lead and rest in ([], ["with", "it"], ["with", "them"]):
+            return [Unit("put", "put")] + u
+        return u
 
     def _subactions(self, u: list[Unit]) -> list[list[Unit]]:
         parts, cur = [], []
@@ -318,7 +355,8 @@ class Frames:
         for i in range(len(u) - 1):
             x, y = u[i], u[i + 1]
             after_prep = i > 0 and u[i - 1].kind == "w" and (u[i - 1].w in lx.TO_PREPS | lx.AT_PREPS | lx.NEAR_WORDS
-                                                               or u[i - 1].w in ("from", "of", "off", "for", "with"))
+                                                               or u[i - 1].w in ("from", "of", "off", "for", "with")) \
+                and not (u[i - 1].w in ("on", "off") and particle_verb(u, i - 1))  # "turn off the lights"
             if x.kind == "w" and x.w in ("the", "a", "an", "my", "your", "our", "this", "that") and y.kind == "w" \
                     and y.w.isalpha() and not after_prep and (not self.world.is_known(y.w) or self._verb_as_noun(y)):
                 nxt = u[i + 2] if i + 2 < len(u) else None
@@ -637,3 +675,7 @@ _KNOWN = (lx.ACTION_VERBS | lx.MODALS | lx.DETERMINERS | lx.PEOPLE | lx.NEGATORS
 _GOODS_TALK = {"delivery", "order", "pickup", "collection", "shipment"}
 _TO_GOODS = lx.MOVE_VERBS | lx.PICK_VERBS | lx.DROP_VERBS | lx.DELIVER_VERBS
 _TO_STATE = {"be", "stay", "remain", "get", "become", "keep", "go", "sit", "lie", "end"}
+
+# Words of a condition that no list knows but that say nothing to observe ("when that happens").
+_BENIGN_IN_CONDITION = {"happens", "happen", "happened", "happening", "something", "anything", "whatever",
+                        "receiving", "receive", "receives", "received", "gone", "wide", "ever", "anyway"}

@@ -143,13 +143,18 @@ class Similarity:
         raise Refuse(part, f"'{words}' is not a way this world knows to say what {subject} should be "
                             f"({', '.join(options)})")
 
-    def ground_vague(self, phrase: str) -> str:
+    def described(self) -> dict[str, str]:
+        """The things a vague mention can name, each with the text the encoder compares it with
+        ("book: a book to read"; the shipped vectors hold those of the bundled household)."""
         v = self.world.vocab
-        descs = {e: d for e, d in v.descriptions.items() if e not in self.world.places}
+        return {e: f"{e}: {d}" for e, d in sorted(v.descriptions.items()) if e not in self.world.places}
+
+    def ground_vague(self, phrase: str) -> str:
+        descs = self.described()
         if not descs:
             raise Refuse("object", f"{phrase!r}: this world has no descriptions to match it against")
-        names = sorted(descs)
-        vecs = self.encode([phrase] + [f"{n}: {descs[n]}" for n in names])
+        names = list(descs)
+        vecs = self.encode([phrase] + [descs[n] for n in names])
         if vecs is None:
             raise Refuse("object", f"{phrase!r}: a vague mention needs the sentence encoder")
         sims = vecs[1:] @ vecs[0]
@@ -179,17 +184,19 @@ def shipped_vectors(model_id: str) -> dict[str, np.ndarray]:
     return _SHIPPED[model_id]
 
 
-def write_prototype_vectors(path: Path = PROTOTYPE_FILE) -> int:
-    """Embed PROTOTYPE_TEXTS one at a time with the installed MiniLM and write them to `path`."""
+def write_prototype_vectors(extra: Sequence[str] = (), path: Path = PROTOTYPE_FILE) -> int:
+    """Embed PROTOTYPE_TEXTS and then the `extra` texts (a bundled world's descriptions), one
+    at a time with the installed MiniLM, and write them to `path`."""
     from exrap_drive.core.retrieval import MiniLMEncoder
 
     enc = MiniLMEncoder()
-    vecs = np.stack([enc.encode([t])[0] for t in PROTOTYPE_TEXTS]).astype(np.float32)
+    texts = list(dict.fromkeys((*PROTOTYPE_TEXTS, *extra)))
+    vecs = np.stack([enc.encode([t])[0] for t in texts]).astype(np.float32)
     tmp = path.with_suffix(".tmp.npz")
-    np.savez(tmp, model=np.array(enc.model_id()), texts=np.array(PROTOTYPE_TEXTS), vectors=vecs)
+    np.savez(tmp, model=np.array(enc.model_id()), texts=np.array(texts), vectors=vecs)
     tmp.replace(path)
     _SHIPPED.clear()
-    return len(PROTOTYPE_TEXTS)
+    return len(texts)
 
 
 def shared_minilm():

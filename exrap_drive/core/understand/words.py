@@ -170,6 +170,12 @@ class World:
             {w for m in lx.COND_MARKERS for w in m}
         self.speller = Speller(self.known, meaning, short)
 
+    def observes(self) -> str:
+        """What conditions can speak of, for a message."""
+        values = sorted(self.values)
+        where = " and where things are" if self.movables and not self.delivery else ""
+        return f"{'/'.join(values)}{where}"
+
     def is_known(self, word: str) -> bool:
         """Whether some word list (or an inflection of a listed word) has the word."""
         return word in self.known or lx.norm(word) in self.known or \
@@ -300,6 +306,11 @@ class World:
                         (nxt is None or nxt.w in ("as", "to", "too", "when", "whenever", "if", ",", ".", "once")):
                     out.append(Unit("'s", "'s", "poss"))  # "and orange's as well": its goods
                     continue
+                if prev is not None and prev.kind == "ent" and out and out[-1] is prev and nxt is not None and \
+                        self._unknown_noun(nxt):
+                    # "the remote's batteries", "the orange building's manager": another thing
+                    out[-1] = Unit(prev.w, prev.n, "modified", prev.ent, text=f"{prev.text}'s {nxt.w}")
+                    continue
                 if prev is not None and prev.kind in ("ent", "pron") and nxt is not None and \
                         (nxt.n in self.cargo_words or nxt.kind == "ent" or nxt.n in lx.PLACE_NOUNS
                          or (self.delivery and nxt.w == "load")):
@@ -309,6 +320,13 @@ class World:
                 continue
             out.append(u)
         return out
+
+    def _unknown_noun(self, x: Unit) -> bool:
+        """A word no list knows (nor its stem), which after a possessive names another thing."""
+        if x.kind == "w" and self.delivery and x.w in _SUBPLACES:
+            return True  # "the red building's car park"
+        return x.kind == "w" and x.w.isalpha() and x.w not in _PART_NOUNS and x.w not in _NOT_NOUNS and \
+            not self.is_known(x.w) and not x.w.endswith("ly")
 
     def _cargo(self, units: list[Unit]) -> list[Unit]:
         """Goods mentions with their owner: 'its goods', 'purple's parcel', 'the red goods'."""
@@ -422,6 +440,9 @@ def stems(word: str) -> set[str]:
 
 _GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a", "an", "and", "or", "if",
                   "when", "from", "of", "by", "up", "down", "back", "not", "no", "all"}
+# What a building has that is not the building ("the red building's car park").
+_SUBPLACES = {"car", "parking", "lot", "roof", "garage", "yard", "manager", "owner", "staff", "boss", "office",
+              "lobby", "basement", "neighbour", "neighbor", "tenant", "tenants", "customer", "customers"}
 _PART_NOUNS = {"door", "doors", "lid", "hatch", "unit", "set", "itself", "again", "please", "now", "too"}
 _NOUNS = (lx.CARGO_NOUNS | lx.SERVICE_NOUNS | lx.PLACE_NOUNS | {"case", "cover", "charger", "cable", "table", "shelf",
                                                               "screen", "button", "plug", "stand", "holder"}) \

@@ -7,21 +7,7 @@ import pytest
 from exrap_drive.core.understand import InstructionInterpreter
 from exrap_drive.core.understand.refusals import Refuse
 from tests.core.instruction_set import read, world
-
-
-@pytest.fixture(scope="module")
-def home():
-    return InstructionInterpreter(world("home"))
-
-
-@pytest.fixture(scope="module")
-def drive():
-    return InstructionInterpreter(world("drive"))
-
-
-def cut(interp, text):
-    (part,) = interp.clauses.split(interp.world.mentions(text))
-    return interp.clauses.cut(part)
+from tests.core.understand.conftest import cut
 
 
 def words(units):
@@ -163,3 +149,28 @@ def test_an_ellipsis_with_a_place_this_world_lacks_is_refused(home):
     assert read(home, "Put the towel in the closet, and the book on the bookshelf.") == [
         {"condition": "towel not inside closet", "goal": "towel inside closet"},
         {"condition": "book not on bookshelf", "goal": "book on bookshelf"}]
+
+
+@pytest.mark.parametrize("world_name,text,want", [
+    ("home", "Radio on? Switch it off.", [("radio is on", "radio is off")]),
+    ("home", "Is the fridge open? Close it, please.", [("fridge is open", "fridge is closed")]),
+    ("home", "Plate on the desk? Into the dishwasher with it.", [("plate on desk", "plate inside dishwasher")]),
+    ("drive", "White calling? Take its goods to black.", [("white is calling", "goods_white at black")]),
+    ("home", "Is the fridge open?", None),  # a question alone asks for nothing
+    ("home", "Could you check the fridge? Close it when it's open.", [("fridge is open", "fridge is closed")]),
+])
+def test_a_question_whether_something_holds_is_the_next_orders_condition(world_name, text, want):
+    got = read(InstructionInterpreter(world(world_name)), text)
+    assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
+
+
+def test_an_order_right_after_a_state_without_a_comma(home):
+    assert read(home, "when the microwave is open shut it and then turn the radio on") == \
+        [{"condition": "microwave is open", "goal": "microwave is closed and radio is on"}]
+
+
+def test_the_other_one_in_an_elliptical_clause(home):
+    assert read(home, "The fridge and the microwave get left open. Close the microwave when it's open, and "
+                      "the other one too.") == [{"condition": "microwave is open", "goal": "microwave is closed"},
+                                                {"condition": "fridge is open", "goal": "fridge is closed"}]
+    assert read(home, "Close the microwave when it's open, and the other one too.") is None  # no other one

@@ -5,21 +5,11 @@ from __future__ import annotations
 import pytest
 
 from exrap_drive.core.types import Fact
-from exrap_drive.core.understand import InstructionInterpreter, Refusal
+from exrap_drive.core.understand import Refusal
 from exrap_drive.core.understand.constraints import contradictions, exclusive, fight
-from tests.core.instruction_set import read, world
+from tests.core.instruction_set import read
 
 F = Fact
-
-
-@pytest.fixture(scope="module")
-def home():
-    return InstructionInterpreter(world("home"))
-
-
-@pytest.fixture(scope="module")
-def drive():
-    return InstructionInterpreter(world("drive"))
 
 
 @pytest.mark.parametrize("sentence,needle", [

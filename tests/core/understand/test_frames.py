@@ -4,23 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from exrap_drive.core.understand import NONE, REF, InstructionInterpreter
-from tests.core.instruction_set import world
-
-
-@pytest.fixture(scope="module")
-def home():
-    return InstructionInterpreter(world("home"))
-
-
-@pytest.fixture(scope="module")
-def drive():
-    return InstructionInterpreter(world("drive"))
+from exrap_drive.core.understand import NONE, REF
+from exrap_drive.core.understand.refusals import Refuse
+from tests.core.instruction_set import read
+from tests.core.understand.conftest import cut
 
 
 def frames(interp, text):
-    (part,) = interp.clauses.split(interp.world.mentions(text))
-    c = interp.clauses.cut(part)
+    c = cut(interp, text)
     conds = interp.frames.condition(c.condition, c.negating) if c.condition is not None else None
     goals = interp.frames.action(c.action, standing=c.condition is None)
     return conds, goals
@@ -45,8 +36,19 @@ def test_two_goals_on_one_subject(home):
 def test_negation_and_an_unknown_condition_word(home):
     (cond,), _ = frames(home, "If the TV isn't on, turn it on.")
     assert cond.negated and cond.values == frozenset({"on"})
-    (cond,), _ = frames(home, "Once the mug is full, put it in the sink.")
-    assert cond.kind == "none" and cond.unknown == ["full"]
+    with pytest.raises(Refuse, match="'full' is nothing this world observes"):
+        frames(home, "Once the mug is full, put it in the sink.")  # never dropped
+    with pytest.raises(Refuse, match="'raining' is nothing this world observes"):
+        frames(home, "If it's raining when the TV is on, turn it off.")  # beside a state it can see
+
+
+def test_a_possessive_before_a_word_no_list_knows_is_another_thing(home, drive):
+    for text in ("Put the remote's batteries in the cupboard.", "If the stove's extractor fan is on, switch it off."):
+        assert read(home, text) is None
+    assert read(home, "When the washer's door is open, close it.") == \
+        [{"condition": "washingmachine is open", "goal": "washingmachine is closed"}]
+    assert read(drive, "When purple calls, bring its goods to the red building's car park.") is None
+    assert read(drive, "If the orange building's manager phones, take the goods to blue.") is None
 
 
 def test_a_delivery_frame(drive):
@@ -79,3 +81,16 @@ def test_a_place_the_world_lacks_after_a_preposition_is_no_subject(home):
         [{"condition": "paper not inside cabinet", "goal": "paper inside cabinet"}]
     assert read(home, "Books left on the sofa should be shelved.") == \
         [{"condition": "book on sofa", "goal": "book on bookshelf"}]
+
+
+def test_an_order_without_its_verb(home, drive):
+    assert read(drive, "Yellow's parcels to black whenever yellow calls.") == \
+        [{"condition": "yellow is calling", "goal": "goods_yellow at black"}]
+    assert read(home, "If the towel is on the bed, back in the closet with it.") == \
+        [{"condition": "towel on bed", "goal": "towel inside closet"}]
+    assert read(home, "The book on the bed, back on the ledge.") is None  # no ledge: not a guess
+
+
+def test_the_object_after_a_switching_particle_must_be_a_thing_here(home):
+    assert read(home, "Switch off the heater when the radio is on.") is None
+    assert read(home, "Switch off the radio when the TV is on.") == [{"condition": "tv is on", "goal": "radio is off"}]

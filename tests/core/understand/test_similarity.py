@@ -56,10 +56,14 @@ def test_the_fallback_takes_a_clear_reading_and_refuses_an_unclear_one():
 
 
 def test_shipped_prototypes_are_the_prototypes_of_the_code():
-    """Editing a prototype list without `python -m tests.core.instruction_set prototypes` fails here."""
+    """Editing a prototype list or a household description without `python -m
+    tests.core.instruction_set prototypes` fails here."""
+    from tests.core.instruction_set import shipped_descriptions
+
+    texts = (*similarity.PROTOTYPE_TEXTS, *shipped_descriptions())
     with np.load(similarity.PROTOTYPE_FILE, allow_pickle=False) as z:
-        assert tuple(str(t) for t in z["texts"]) == similarity.PROTOTYPE_TEXTS
-        assert z["vectors"].shape == (len(similarity.PROTOTYPE_TEXTS), 384)
+        assert tuple(str(t) for t in z["texts"]) == texts
+        assert z["vectors"].shape == (len(texts), 384)
         model = str(z["model"])
     assert model == similarity.shared_minilm().model_id()
     norms = np.linalg.norm(np.stack(list(similarity.shipped_vectors(model).values())), axis=1)

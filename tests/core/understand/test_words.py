@@ -146,3 +146,21 @@ def test_located_passive_subjects_read_as_conditions():
         [{"condition": "mug inside sink", "goal": "mug inside dishwasher"}]
     assert read(home, "The mug is to be put in the sink.") == \
         [{"condition": "mug not inside sink", "goal": "mug inside sink"}]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("hey um switch the radio off pls", [{"condition": "radio is on", "goal": "radio is off"}]),
+    ("ok so if the oven is on turn it off thx", [{"condition": "stove is on", "goal": "stove is off"}]),
+    ("If the radio is on, please could you turn it off whenever you get the chance.",
+     [{"condition": "radio is on", "goal": "radio is off"}]),
+    ("Close the fridge when it's open, if you can.", [{"condition": "fridge is open", "goal": "fridge is closed"}]),
+])
+def test_interjections_and_polite_tails_carry_no_instruction(text, want):
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    assert read(InstructionInterpreter(world("home")), text) == want
+
+
+def test_a_tail_is_dropped_only_where_a_clause_ends():
+    assert unwrap("turn it off when you can .".split()) == "turn it off .".split()
+    assert unwrap("if you can see the mug , wash it".split()) == "if you can see the mug , wash it".split()
