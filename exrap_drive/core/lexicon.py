@@ -32,7 +32,7 @@ _SUBS = (
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
     (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
-    (r"&", " and "), (r"->|=>|\u2192", ", "), (r"\bbut only\b", "only"),
+    (r"&", " and "), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
 )
 _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
@@ -220,7 +220,7 @@ COPULAS = {"is", "are", "was", "were", "be", "been", "being", "stay", "stays", "
 # things ("machine", "appliance", "device") is left out, so that it stays unknown and is refused.
 ENTITY_SYNONYMS = {
     "tv": ("telly", "tele", "telie", "television set", "tv set", "telly set", "flatscreen"),
-    "stove": ("cooker", "hob", "cooktop", "stovetop", "oven"),
+    "stove": ("cooker", "hob", "cooktop", "stovetop", "oven", "range"),
     "cellphone": ("mobile", "mobile phone", "cell phone", "cell", "smartphone", "smart phone", "handset",
                   "phone", "iphone", "telephone"),
     "computer": ("laptop", "desktop", "pc", "notebook computer", "desktop computer", "laptop computer", "mac",

@@ -209,6 +209,9 @@ class InstructionInterpreter:
             if not tasks and n + 1 < len(parts) and prev is None and _sets_scene(part):
                 scene = part  # "Keep an eye on the fridge." asks for nothing by itself
                 continue
+            if n + 1 < len(parts) and prev is None and scene is None and _belongs(part):
+                scene = part  # "The towel belongs in the closet; when it's ..., put it back there."
+                continue
             out.extend(tasks)
             prev, scene = clause, None
         return out
@@ -289,6 +292,15 @@ def _asks_whether(part: list[Unit]) -> bool:
         return False
     first = words[0]
     return first.kind != "w" or first.w in _QUESTION_VERBS or first.w in lx.DETERMINERS
+
+
+def _belongs(part: list[Unit]) -> bool:
+    """A statement of where a thing belongs ('The towel belongs in the closet.'): before an order
+    about the same thing it sets the scene, it is no order of its own."""
+    words = [x for x in part if x.kind != "punct"]
+    return bool(words) and not (words[0].kind == "w" and words[0].w in lx.ACTION_VERBS) and \
+        any(x.kind == "w" and x.w in ("belongs", "belong", "lives", "live") for x in words) and \
+        sum(x.kind == "ent" for x in words) >= 2
 
 
 def _joint(part: list[Unit]) -> bool:

@@ -65,6 +65,9 @@ class Clauses:
             raise Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self.marker_at(u, i, i == 0))]
         if not marks:
+            c = self._juxtaposed(u)
+            if c is not None:  # "green calls, goods to orange", "radio on, switch it off"
+                return self._where(Clause(u[c + 1:], u[:c], False, units=units))
             return self._where(Clause(u, units=units))
         i, m = marks[0]
         negating = m in lx.NEGATING_MARKERS
@@ -78,6 +81,12 @@ class Clauses:
                 raise Refuse("action", "there is a condition but no action")
         else:
             act_u, cond_u = u[:i], u[i + len(m):]
+            # "pick up from orange when it calls and drop off at purple": the order goes on
+            k = next((j for j in range(1, len(cond_u) - 1) if cond_u[j].w == "and" and cond_u[j + 1].kind == "w"
+                      and cond_u[j + 1].w in lx.ACTION_VERBS and cond_u[j + 1].w not in lx.COPULAS
+                      and not (j + 2 < len(cond_u) and cond_u[j + 2].w in ("is", "are", "'s"))), None)
+            if k is not None and starts_action(cond_u[k + 1:]):
+                act_u, cond_u = act_u + cond_u[k:], cond_u[:k]
             later = [(j, mm) for j, mm in marks if j > i]
             if later:
                 raise Refuse("condition", "it states two conditions for one action")
@@ -87,6 +96,25 @@ class Clauses:
             if lead is not None:  # "It is good for maintenance if the microwave is always open."
                 return Clause(cond_u, flip=lead is False, units=units)
         return self._where(Clause(act_u, self._has_on_it(cond_u), negating, units=units))
+
+    def _juxtaposed(self, u: list[Unit]) -> int | None:
+        """Where a state said bare ('green calls', 'the radio on') ends before the order it sets
+        off, with no marker between ('green calls -> goods to orange'); None when it is no such
+        clause."""
+        c = next((i for i, x in enumerate(u) if x.w in (",", ":")), None)
+        if c is None or c < 2 or c + 1 >= len(u) or (u[0].kind == "w" and u[0].w in lx.ACTION_VERBS):
+            return None
+        head, rest = u[:c], strip_lead(u[c + 1:])
+        ents = [k for k, x in enumerate(head) if x.kind == "ent"]
+        if len(ents) != 1 or not rest:
+            return None
+        after = [x for x in head[ents[0] + 1:] if not (x.kind == "w" and x.w in lx.COPULAS)]
+        if len(after) != 1 or after[0].kind != "w" or after[0].n not in self.world.value_words:
+            return None
+        first = rest[0]
+        telegraph = any(x.kind == "cargo" for x in rest) and any(x.w in lx.TO_PREPS for x in rest)
+        return c if starts_action(rest) or (self.world.delivery and telegraph and first.kind in ("cargo", "w")) \
+            else None
 
     # -- ellipsis ------------------------------------------------------------------------
     def _marked_tail(self, units: list[Unit], j: int) -> bool:
@@ -136,6 +164,8 @@ class Clauses:
                 else:
                     subjects.append(e)
             elif x.kind == "poss" or x.kind == "pron" and (x.w in ("its", "their") or x.w == "one" and other):
+                continue
+            elif x.kind == "w" and x.w in _ELLIPSIS_WORDS and not prep:  # "same deal for blue"
                 continue
             elif x.kind == "w" and x.w.isalpha() and not unknown and (not self.world.is_known(x.w) or prep and (
                     x.w not in lx.DETERMINERS and x.w not in lx.PREP_SKIP and x.w not in _ELLIPSIS_WORDS)):
@@ -320,7 +350,8 @@ def evaluative(units: list[Unit]) -> bool | None:
 
 _ELLIPSIS_LEAD = {"likewise", "similarly", "same", "do", "the", "and", "also", "as"}
 _ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same", "do", "does", "goes", "go", "for",
-                   "with", "applies", "apply", "thing", "please", "and", "then", "ditto", "one", "'s"}
+                   "with", "applies", "apply", "thing", "please", "and", "then", "ditto", "one", "'s", "deal", "story",
+                   "rule", "here"}
 _WHERE_FILLERS = {"found", "left", "lying", "sitting", "sat", "standing", "that", "which", "is", "are", "you",
                   "find", "see", "spot", "notice", "still", "lie", "sit", "lies", "sits", "currently", "just",
                   "back", "up", "away"}

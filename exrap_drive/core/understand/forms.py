@@ -34,6 +34,8 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "if you get a chance ,", "if you get the chance ,", "if you have a moment ,", "if you can ,",
     "if you could ,", "if possible ,", "when you get a chance ,", "i need you to", "i would like you to",
     "i want you to", "i would ask you to", "you could", "please ,", "please", "kindly",
+    "can we make sure", "could we make sure", "can we", "could we", "let us make sure", "let us", "we need to",
+    "we should", "we must", "we want to", "i need", "we need",
 )), key=len, reverse=True))
 _BOUNDARY = {",", ";", ".", "!", "?", ":", "and", "then"}
 # Auxiliaries that open a passive, longest first: "is to be", "should be", "gets", "got".
@@ -50,6 +52,14 @@ _ARRIVE = tuple(sorted((tuple(p.split()) for p in (
     "is to end up", "are to end up", "should end up", "must end up", "ought to end up", "needs to end up",
     "is to go", "are to go", "should go", "must go", "ought to go", "needs to go", "need to go",
     "got", "get", "gets", "should get", "must get", "is to get", "are to get", "end up", "ends up",
+    "has to end up", "have to end up", "has to go", "have to go", "has to get", "have to get", "needs to get",
+    "need to get", "will go", "will end up", "would go", "would end up", "ought to get", "are bound", "is bound",
+    "bound", "head", "heads", "should head", "must head", "is headed", "are headed",
+)), key=len, reverse=True))
+# ... said only before "to": "made it to white", "should make it to white"
+_ARRIVE_TO = tuple(sorted((tuple(p.split()) for p in (
+    "made it", "make it", "makes it", "should make it", "must make it", "has to make it", "have to make it",
+    "needs to make it", "is to make it", "are to make it",
 )), key=len, reverse=True))
 _IRREGULAR = {"taken": "take", "took": "take", "brought": "bring", "driven": "drive", "drove": "drive",
               "put": "put", "shut": "shut", "set": "set", "left": "leave", "kept": "keep", "got": "get",
@@ -180,6 +190,11 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
             asking = False
             i += 1
             continue
+        if (not out or out[-1] in _BOUNDARY) and words[i] in ("could", "can", "would", "will") and \
+                i + 1 < len(words) and words[i + 1] in lx.DETERMINERS and "be" in words[i + 2:i + 8]:
+            i += 1  # "Could the microwave be switched off ...?": a polite passive
+            polite = asking = True
+            continue
         if not out or out[-1] in _BOUNDARY:
             n = _wrapper_at(words, i)
             if n and i + n < len(words):
@@ -228,13 +243,16 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                 verb = base_verb(seg[i + k])
                 if verb is not None and verb not in ("leave", "keep"):
                     return [verb] + _located(seg[:i]) + seg[i + k + 1:]
-        for arrive in _ARRIVE:
+        for arrive in _ARRIVE + _ARRIVE_TO:
             k = len(arrive)
             if tuple(seg[i:i + k]) == arrive and i + k < len(seg):
                 j = i + k
                 while j < len(seg) and seg[j] in ("up", "back", "over"):
                     j += 1
-                if j < len(seg) and seg[j] in lx.TO_PREPS | lx.AT_PREPS:
+                preps = lx.TO_PREPS if arrive in _ARRIVE_TO else lx.TO_PREPS | lx.AT_PREPS
+                if j < len(seg) and arrive[-1] == "bound" and seg[j] == "for":
+                    return ["take"] + _located(seg[:i]) + ["to"] + seg[j + 1:]  # "are bound for yellow"
+                if j < len(seg) and seg[j] in preps and (arrive[-1] != "bound" or seg[j] in lx.TO_PREPS):
                     return ["take"] + _located(seg[:i]) + seg[j:]
     return seg
 

@@ -206,6 +206,10 @@ class Frames:
             if w == "down" and verb in lx.DOWN_VERBS and "off" in self.world.values:
                 strong[i] = frozenset({"off"})
                 continue
+            if w in ("shut", "shuts", "shush", "hush") and any(u.w == "up" for u in units[i + 1:i + 4]) and \
+                    "off" in self.world.values:
+                strong[i] = frozenset({"off", "closed"}) & self.world.values  # "shut the alarm up"
+                continue
             if w in ("shut", "close", "closes", "shuts", "closing", "shutting") and any(
                     u.w in ("off", "down") for u in units[i + 1:i + 4]) and "off" in self.world.values:
                 continue  # "shut down", "shut it off": the particle says it
@@ -267,6 +271,8 @@ class Frames:
             g = self._subaction(part)
             if g is not None:
                 goals.append(g)
+        if any(g.kind in ("loc", "home") for g in goals):  # "take it out and put it in the fridge"
+            goals = [g for g in goals if not (g.kind == "unknown" and _taking_out(g.words))]
         if any(g.kind != "aside" for g in goals):
             goals = [g for g in goals if g.kind != "aside"]  # "..., nobody is watching"
         for g in goals:
@@ -413,6 +419,8 @@ class Frames:
         home = any(w in lx.HOME_WORDS for w in ws) or (ws and ws[0] in lx.HOME_VERBS) or \
             any(a == "where" and b in ("it", "they") for a, b in pairwise(ws))
         there = "there" in ws and not any(a == "there" and b in ("is", "are") for a, b in pairwise(ws))
+        if there and "back" in ws:  # "put it back there": where it belongs
+            there, home = False, True
         if u[-1].kind == "w" and u[-1].w in ("in", "into", "inside") and not locs:
             there = True  # "put it in": the place the condition names
         first_value = min(values) if values else len(u)
@@ -628,6 +636,13 @@ def cut_purpose(u: list[Unit]) -> list[Unit]:
                 changed = True
                 break
     return u
+
+
+def _taking_out(words: str) -> bool:
+    """'take it out', 'get the apple out', 'remove it': the first half of moving a thing."""
+    ws = words.split()
+    return bool(ws) and (ws[0] in ("take", "get", "pull", "lift", "grab", "fetch") and "out" in ws
+                         or ws[0] == "remove" and len(ws) <= 3)
 
 
 def directive(u: list[Unit]) -> bool:

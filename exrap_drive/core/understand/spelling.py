@@ -48,9 +48,10 @@ class Speller:
     """Corrections into `known` words; `meaning` groups words that mean the same thing."""
 
     def __init__(self, known: Iterable[str], meaning: dict[str, str] | None = None,
-                 short_targets: Iterable[str] = ()):
+                 short_targets: Iterable[str] = (), swap_targets: Iterable[str] = ()):
         self.known = {w for w in known if w.isalpha()}
         self.short_targets = set(short_targets)  # the only words a 3- or 4-letter slip becomes
+        self.swap_targets = set(swap_targets) - self.short_targets  # ... and these by a swap only ("mvoe")
         self.meaning = meaning or {}
         self._by_first: dict[str, list[str]] = {}
         for w in self.known:
@@ -72,8 +73,9 @@ class Speller:
         limit = 2.0 if len(word) >= 8 else 1.0
         scored = []
         for cand in self._by_first.get(word[0], ()):
-            if len(word) <= 4 and (cand not in self.short_targets or
-                                   not (len(cand) == len(word) + 1 or _swapped(word, cand))):
+            if len(word) <= 4 and not (cand in self.short_targets and (len(cand) == len(word) + 1 or
+                                                                        _swapped(word, cand))
+                                       or cand in self.swap_targets and _swapped(word, cand)):
                 continue  # short words: a missing letter or a swap, into a name or a function word
             d = slips(word, cand, limit)
             if d <= limit:

@@ -168,7 +168,8 @@ class World:
         self.known = {lx.norm(w) for w in known} | known
         short = {w for key in self._spoken for w in key} | set(self.value_words) | lx.COMMON_WORDS | \
             {w for m in lx.COND_MARKERS for w in m}
-        self.speller = Speller(self.known, meaning, short)
+        verbs = {w for w in lx.ACTION_VERBS if len(w) <= 4}  # "mvoe": a swap only ("cat" is no "cart")
+        self.speller = Speller(self.known, meaning, short, verbs)
 
     def observes(self) -> str:
         """What conditions can speak of, for a message."""
@@ -313,7 +314,7 @@ class World:
                     continue
                 if prev is not None and prev.kind in ("ent", "pron") and nxt is not None and \
                         (nxt.n in self.cargo_words or nxt.kind == "ent" or nxt.n in lx.PLACE_NOUNS
-                         or (self.delivery and nxt.w == "load")):
+                         or (self.delivery and nxt.w in _OWNED_CARGO)):
                     out.append(Unit("'s", "'s", "poss"))
                 else:
                     out.append(Unit("is", "is"))
@@ -329,11 +330,13 @@ class World:
             not self.is_known(x.w) and not x.w.endswith("ly")
 
     def _cargo(self, units: list[Unit]) -> list[Unit]:
-        """Goods mentions with their owner: 'its goods', 'purple's parcel', 'the red goods'."""
+        """Goods mentions with their owner: 'its goods', 'purple's parcel', 'the red goods',
+        'whatever it has', 'what the red building has'."""
+        units = self._whatever(units)
         out: list[Unit] = []
         for i, u in enumerate(units):
-            is_cargo = u.kind == "w" and (u.n in self.cargo_words or
-                                         (u.w == "load" and i and units[i - 1].kind in ("poss", "pron")))
+            is_cargo = u.kind == "w" and (u.n in self.cargo_words or (
+                u.w in _OWNED_CARGO and i and (units[i - 1].kind == "poss" or units[i - 1].w in ("its", "their"))))
             if not is_cargo:
                 out.append(u)
                 continue
@@ -366,6 +369,32 @@ class World:
                 u.owner = out[i + 1].ent
                 out[i + 1] = Unit("", "", "punct-none")
         return [u for u in out if u.kind != "punct-none"]
+
+    def _whatever(self, units: list[Unit]) -> list[Unit]:
+        """'whatever it has', 'what they have', 'everything the red building has got': its goods."""
+        out: list[Unit] = []
+        i = 0
+        while i < len(units):
+            u = units[i]
+            if u.kind == "w" and u.w in ("whatever", "what", "everything", "anything") and i + 2 < len(units):
+                j = i + 1
+                while j < len(units) and units[j].kind == "w" and units[j].w in lx.DETERMINERS:
+                    j += 1
+                who = units[j] if j < len(units) else None
+                k = j + 1
+                if who is not None and k < len(units) and units[k].w in ("has", "have", "had", "got", "holds"):
+                    k += 1 + (k + 1 < len(units) and units[k + 1].w in ("got", "waiting", "ready"))
+                    if who.kind == "pron" and who.w in ("it", "they"):
+                        out.append(Unit("goods", "goods", "cargo", None, REF, text=u.w))
+                        i = k
+                        continue
+                    if who.kind == "ent" and who.ent in self.vocab.cargo_of:
+                        out.append(Unit("goods", "goods", "cargo", None, who.ent, text=u.w))
+                        i = k
+                        continue
+            out.append(u)
+            i += 1
+        return out
 
     def same_group(self, a: frozenset[str], b: frozenset[str]) -> bool:
         ga = {self.vocab.group_of(v) for v in a}
@@ -440,6 +469,9 @@ def stems(word: str) -> set[str]:
 
 _GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a", "an", "and", "or", "if",
                   "when", "from", "of", "by", "up", "down", "back", "not", "no", "all"}
+# Words that are goods only when someone's: "black's load", "its deliveries", "Red's pickups".
+_OWNED_CARGO = {"load", "loads", "delivery", "deliveries", "pickup", "pickups", "order", "orders", "collection",
+                "collections", "drop", "drops"}
 # What a building has that is not the building ("the red building's car park").
 _SUBPLACES = {"car", "parking", "lot", "roof", "garage", "yard", "manager", "owner", "staff", "boss", "office",
               "lobby", "basement", "neighbour", "neighbor", "tenant", "tenants", "customer", "customers"}

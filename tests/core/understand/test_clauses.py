@@ -174,3 +174,32 @@ def test_the_other_one_in_an_elliptical_clause(home):
                       "the other one too.") == [{"condition": "microwave is open", "goal": "microwave is closed"},
                                                 {"condition": "fridge is open", "goal": "fridge is closed"}]
     assert read(home, "Close the microwave when it's open, and the other one too.") is None  # no other one
+
+
+@pytest.mark.parametrize("world_name,text,want", [
+    ("drive", "yellow calls -> its parcels to red", [("yellow is calling", "goods_yellow at red")]),
+    ("drive", "Purple calling = purple's goods to black.", [("purple is calling", "goods_purple at black")]),
+    ("home", "Microwave on, switch it off.", [("microwave is on", "microwave is off")]),
+    ("home", "The radio is on, the TV is off.", None),  # two states, no order
+])
+def test_a_bare_state_before_an_order_is_its_condition(world_name, text, want):
+    got = read(InstructionInterpreter(world(world_name)), text)
+    assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
+
+
+def test_an_order_goes_on_after_a_condition_in_its_middle(drive):
+    assert read(drive, "load up at white whenever it calls and unload at yellow") == \
+        [{"condition": "white is calling", "goal": "goods_white at yellow"}]
+
+
+def test_where_a_thing_belongs_sets_the_scene_for_the_order_after_it(home):
+    assert read(home, "The book belongs on the bookshelf. If it's on the sofa, put it back there.") == \
+        [{"condition": "book on sofa", "goal": "book on bookshelf"}]
+    assert read(home, "The book belongs on the bookshelf.") == \
+        [{"condition": "book not on bookshelf", "goal": "book on bookshelf"}]  # alone it is the order
+
+
+def test_same_deal_repeats_the_previous_order(drive):
+    assert read(drive, "Take white's goods to red when white calls; same deal for black.") == \
+        [{"condition": "white is calling", "goal": "goods_white at red"},
+         {"condition": "black is calling", "goal": "goods_black at red"}]

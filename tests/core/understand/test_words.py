@@ -164,3 +164,34 @@ def test_interjections_and_polite_tails_carry_no_instruction(text, want):
 def test_a_tail_is_dropped_only_where_a_clause_ends():
     assert unwrap("turn it off when you can .".split()) == "turn it off .".split()
     assert unwrap("if you can see the mug , wash it".split()) == "if you can see the mug , wash it".split()
+
+
+@pytest.mark.parametrize("text,want", [
+    ("When purple calls, its orders are bound for green.", [("purple is calling", "goods_purple at green")]),
+    ("Whenever red calls, its stuff has to end up at blue.", [("red is calling", "goods_red at blue")]),
+    ("It'd be nice if black's parcels made it to white whenever black calls.",
+     [("black is calling", "goods_black at white")]),
+    ("Can we make sure green's cargo goes to red when green calls?", [("green is calling", "goods_green at red")]),
+    ("When white rings, take whatever it has to yellow.", [("white is calling", "goods_white at yellow")]),
+    ("When blue calls, take everything the blue building has got to red.", [("blue is calling", "goods_blue at red")]),
+    ("When orange calls, take orange's pickups to black.", [("orange is calling", "goods_orange at black")]),
+])
+def test_arriving_owned_goods_and_what_a_building_has(text, want):
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    got = read(InstructionInterpreter(world("drive")), text)
+    assert [(t["condition"], t["goal"]) for t in got] == want
+
+
+@pytest.mark.parametrize("text,want", [
+    ("whenever the apple is on the desk mvoe it to the kitchen table", ("apple on desk", "apple on kitchentable")),
+    ("If the radio is blaring, shut it up.", ("radio is on", "radio is off")),
+    ("Could the dishwasher be closed whenever it's open?", ("dishwasher is open", "dishwasher is closed")),
+    ("When you find the mug in the sink, take it out and put it in the cabinet.",
+     ("mug inside sink", "mug inside cabinet")),
+])
+def test_slips_of_short_verbs_shutting_up_polite_passives_and_taking_out(text, want):
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    got = read(InstructionInterpreter(world("home")), text)
+    assert [(t["condition"], t["goal"]) for t in got] == [want]
