@@ -27,7 +27,10 @@ _SUBS = (
     (r"[\u2018\u2019\u02bc`\u00b4]", "'"), (r"[\u201c\u201d]", '"'),
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
     (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
-    (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"'re\b", " are"), (r"'ll\b", " will"),
+    (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"\btheres\b", "there is"),
+    (r"\b(is|are|was|were|does|do|did|has|have|had|should|would|could|must)nt\b", r"\1 not"),
+    (r"\b(dont)\b", "do not"), (r"\b(wont)\b", "will not"), (r"\b(cant)\b", "can not"),
+    (r"\bu\b", "you"), (r"\bur\b", "your"), (r"\bpls\b|\bplz\b", "please"), (r"'re\b", " are"), (r"'ll\b", " will"),
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),

@@ -110,6 +110,19 @@ def test_a_fourth_blind_set_reads_without_a_silent_misread(interps):
     assert s["accuracy"] >= 0.9, [(r["instruction"], got) for r, got in s["wrong"]]
 
 
+@pytest.mark.slow
+def test_a_fifth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences (phone, dictation, notes, emails; 53 to refuse) written blind in session 11
+    after the fourth set's changes, by someone who had read neither the interpreter nor the sets:
+    110/150 (73.3%) and 7 silent misreads on first sight; the fixes it prompted are general rules."""
+    rows = load("held28")
+    assert len(rows) == 150 and {r["split"] for r in rows} == {"held28"}
+    assert not {r["instruction"] for r in rows} & {r["instruction"] for r in load("every") if r["split"] != "held28"}
+    s = score(rows, interps)
+    assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
+    assert s["accuracy"] >= 0.85, [(r["instruction"], got) for r, got in s["wrong"]]
+
+
 def test_no_contradiction_is_accepted(interps):
     s = score_contradictions(load_contradictions(), interps)
     assert not s["misread"], [r["instructions"] for r, _ in s["misread"]]

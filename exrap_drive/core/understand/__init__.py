@@ -191,6 +191,7 @@ class InstructionInterpreter:
                     clause = Clause(clause.action, asked, False, clause.flip, clause.units)
                     asked = None
                 if scene is not None:
+                    clause = _stated(clause, scene, self.world)
                     clause = _in_scene(clause, scene, self.world)
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
@@ -291,7 +292,27 @@ def _asks_whether(part: list[Unit]) -> bool:
     if not words or part[-1].w != "?" or not any(x.is_ent or x.kind == "pron" for x in words):
         return False
     first = words[0]
-    return first.kind != "w" or first.w in _QUESTION_VERBS or first.w in lx.DETERMINERS
+    return first.kind != "w" or first.w in _QUESTION_VERBS or first.w in lx.DETERMINERS or \
+        [x.w for x in words[:2]] in (["there", "is"], ["there", "are"])  # "there's a mug in the microwave?"
+
+
+def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
+    """'The mug is on the desk again... it goes in the dishwasher': an order with no condition of
+    its own, after a statement of where its thing is, has that statement as its condition."""
+    if clause.condition is not None or world.delivery:
+        return clause
+    words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
+    ents = [k for k, x in enumerate(words) if x.kind == "ent"]
+    if len(ents) != 2 or ents[0] != next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in lx.DETERMINERS),
+                                         None):
+        return clause
+    thing, place = words[ents[0]].ent, words[ents[1]].ent
+    between = [x.w for x in words[ents[0] + 1:ents[1]] if x.w not in lx.DETERMINERS]
+    if thing not in world.movables or place not in world.places or between not in (
+            ["is", "on"], ["is", "in"], ["is", "inside"], ["are", "on"], ["are", "in"], ["is", "still", "on"],
+            ["is", "still", "in"]) or ents[1] != len(words) - 1:
+        return clause
+    return Clause(clause.action, [x for x in scene if x.kind != "punct"], False, clause.flip, clause.units)
 
 
 def _belongs(part: list[Unit]) -> bool:
@@ -316,6 +337,8 @@ def _sets_scene(part: list[Unit]) -> bool:
     if not any(x.kind in ("ent", "cargo") for x in words):
         return False
     first = words[0]
+    if part[-1].w == "?" and first.w not in ("see", "notice"):
+        return False  # a question sets no scene: read as a question, or refused
     watch = [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
         [x.w for x in words[:2]] in (["you", "know"], ["look", "out"], ["remember", "the"]) or \
         first.w in ("watch", "monitor", "notice", "check") or \

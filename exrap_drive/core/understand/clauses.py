@@ -108,7 +108,8 @@ class Clauses:
         ents = [k for k, x in enumerate(head) if x.kind == "ent"]
         if len(ents) != 1 or not rest:
             return None
-        after = [x for x in head[ents[0] + 1:] if not (x.kind == "w" and x.w in lx.COPULAS)]
+        after = [x for x in head[ents[0] + 1:] if not (x.kind == "w" and (
+            x.w in lx.COPULAS or x.w in ("again", "still", "now", "already", "door", "left", "wide")))]
         if len(after) != 1 or after[0].kind != "w" or after[0].n not in self.world.value_words:
             return None
         first = rest[0]

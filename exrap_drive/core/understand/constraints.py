@@ -177,11 +177,14 @@ class Constraints:
         return fact
 
     def combine(self, conds: list[Cond], goals: list[Goal]) -> list[tuple[Fact, tuple[Fact, ...]]]:
+        v = self.world.vocab
         topics = [s for c in conds for s in c.subjects if s != REF]
         # "put it there": the place the condition names
         for g in goals:
             if g.kind == "there":
                 where = [c.place for c in conds if c.kind == "loc"]
+                if not where:  # "if the dishwasher is open, put the plates in": the place it speaks of
+                    where = [s for c in conds for s in c.subjects if s in self.world.places]
                 if len(set(where)) == 1:
                     g.kind, g.place = "loc", where[0]
         # the action's pronouns point at the condition's subjects
@@ -245,11 +248,19 @@ class Constraints:
                 tasks = [(c, tuple(f for _o, f in gfacts)) for _s, c in cfacts]
             else:
                 raise Refuse("condition", "a task has one condition; this one needs several at once")
+        tasks = [(c, tuple(dict.fromkeys(goal))) for c, goal in tasks]  # "put it there ... on the desk"
         for c, goal in tasks:
             if c in goal:
                 raise Refuse("goal", f"nothing to do: when {c.text()}, the goal already holds")
             if not goal:
                 raise Refuse("action", "it asks for no action")
+            for a in goal:  # "switch the radio on, and make sure the radio is off"
+                for b in goal:
+                    if a != b and a.subject == b.subject and (a.relation == b.relation == v.state_relation and
+                                                              v.group_of(a.value) == v.group_of(b.value)
+                                                              or a.relation != v.state_relation
+                                                              and b.relation != v.state_relation):
+                        raise Refuse("goal", f"it asks for both {a.text()} and {b.text()}")
         return tasks
 
     def _cond_fact(self, c: Cond, s: str) -> Fact:

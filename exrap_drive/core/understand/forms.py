@@ -34,6 +34,9 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "if you get a chance ,", "if you get the chance ,", "if you have a moment ,", "if you can ,",
     "if you could ,", "if possible ,", "when you get a chance ,", "i need you to", "i would like you to",
     "i want you to", "i would ask you to", "you could", "please ,", "please", "kindly",
+    "can someone", "could someone", "can somebody", "could somebody", "can anyone", "could anyone",
+    "is it possible to", "is it possible for you to", "is it possible for someone to", "would it be ok to",
+    "please to", "mum says", "mom says", "dad says", "the boss says", "i was told to",
     "can we make sure", "could we make sure", "can we", "could we", "let us make sure", "let us", "we need to",
     "we should", "we must", "we want to", "i need", "we need",
 )), key=len, reverse=True))
@@ -89,7 +92,8 @@ def base_verb(word: str) -> str | None:
 
 def unwrap(words: list[str]) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring)."""
-    words = _trailing(_phrases([w for w in words if w not in _INTERJECTIONS]))
+    words = _trailing(_phrases([w for w in _leading(words) if w not in _INTERJECTIONS]))
+    words = _instead(words)
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
@@ -110,6 +114,53 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
     "at some point", "for me", "thank you", "if you would", "if you do not mind", "if you would not mind",
     "please",
 )), key=len, reverse=True))
+
+
+# Openers that only take the floor ("Hang on, the radio's still on."), before a comma.
+_OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), ("right",), ("well",), ("alright",),
+            ("oh", "and"), ("by", "the", "way"), ("one", "more", "thing"), ("quick", "one"), ("heads", "up"),
+            ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",)}
+
+
+def _leading(words: list[str]) -> list[str]:
+    """Openers dropped where a clause starts, before their comma."""
+    out: list[str] = []
+    i = 0
+    if words[:1] in (["dear"], ["hi"], ["hello"], ["hey"]):  # "Dear assistant, ...", "Hi team, ..."
+        c = next((k for k in range(1, min(4, len(words))) if words[k] == ","), None)
+        if c is not None and c + 1 < len(words):
+            i = c + 1
+    for k in range(i, len(words)):  # "... Regards, M.", "... Thanks, Sam": a sign-off
+        if words[k] in ("regards", "best", "cheers", "thanks", "ta", "sincerely", "love") and k and \
+                words[k - 1] in (".", "!", ",") and len(words) - k <= 6:
+            words = words[:k]
+            break
+    while i < len(words):
+        if not out or out[-1] in _BOUNDARY:
+            hit = next((p for p in _OPENERS if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words)
+                        and words[i + len(p)] in (",", ":", "!")), None)
+            if hit:
+                i += len(hit) + 1
+                continue
+        out.append(words[i])
+        i += 1
+    return out
+
+
+def _instead(words: list[str]) -> list[str]:
+    """The alternative a sentence turns down, dropped: 'to red instead of the green one', 'to
+    green, not to blue', 'to green rather than blue' (to the clause's end)."""
+    out = list(words)
+    for k in range(1, len(out)):
+        w = out[k]
+        two = tuple(out[k:k + 2])
+        if two in (("instead", "of"), ("rather", "than")) or (w == "not" and out[k - 1] == "," and k + 1 < len(out)
+                                                               and out[k + 1] in lx.TO_PREPS | lx.AT_PREPS):
+            end = next((j for j in range(k, len(out)) if out[j] in (";", ".", "!", "?") or
+                        out[j] == "," and j > k + 1), len(out))
+            start = k - 1 if out[k - 1] == "," else k
+            return out[:start] + out[end:]
+    return out
 
 
 def _trailing(words: list[str]) -> list[str]:

@@ -250,6 +250,9 @@ class Frames:
                 continue  # "a call from the red building", "a pickup at green": the caller
             if x.w == "on" and particle_verb(units, i):
                 continue
+            if x.w in ("on", "onto") and i + 1 < len(units) and units[i + 1].w == "top" and \
+                    self.world.vocab.place_relation.get(units[j].ent) == "inside":
+                raise Refuse("action", f"things go inside {units[j].ent}, not on top of it")
             out[i] = (x.w, j)
         return out
 
@@ -284,8 +287,10 @@ class Frames:
         for k in range(1, len(goals)):
             if goals[k].kind == "there" and goals[k - 1].place is not None:
                 goals[k].kind, goals[k].place = "loc", goals[k - 1].place
-            if goals[k].subjects in ([REF], [NONE]) and goals[k - 1].subjects not in ([REF], [NONE]):
-                goals[k].subjects = list(goals[k - 1].subjects)
+            if goals[k].subjects in ([REF], [NONE]) and goals[k - 1].subjects not in ([REF], [NONE]) and not (
+                    goals[k].kind == "state" and not all(goals[k].values & self.world.states.get(s, frozenset())
+                                                         for s in goals[k - 1].subjects)):
+                goals[k].subjects = list(goals[k - 1].subjects)  # (not 'put the apple in it and close it')
         return goals
 
     def _telegraphic(self, u: list[Unit]) -> list[Unit]:
@@ -423,6 +428,10 @@ class Frames:
             there, home = False, True
         if u[-1].kind == "w" and u[-1].w in ("in", "into", "inside") and not locs:
             there = True  # "put it in": the place the condition names
+        if not locs and subjects and subjects != [REF] and any(
+                u[k].kind == "w" and u[k].w in ("in", "into", "inside", "on", "onto") and u[k + 1].kind == "pron"
+                and u[k + 1].w in ("it", "them") for k in range(1, len(u) - 1)):
+            there = True  # "put the apple in it": the place the condition names
         first_value = min(values) if values else len(u)
         neg = parity(u, 0, first_value)
         words = " ".join(x.w if x.kind == "w" else "it" for x in u if x.kind != "punct")

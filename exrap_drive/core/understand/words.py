@@ -199,6 +199,8 @@ class World:
                 ws[i] = raw[i]  # "the phone charger": no slip into another thing beside a thing
             elif w == "of" and i and raw[i - 1] in ("it", "them") and (i + 1 == len(raw) or raw[i + 1] in lx.PUNCT):
                 ws[i] = "off"  # "turn it of."
+            elif w == "of" and i and raw[i - 1] in ("turn", "switch", "shut", "turned", "switched", "power"):
+                ws[i] = "off"  # "turn of the computer"
         ws = unwrap(ws)
         ns = [lx.norm(w) for w in ws]
         out: list[Unit] = []
@@ -474,6 +476,7 @@ _OWNED_CARGO = {"load", "loads", "delivery", "deliveries", "pickup", "pickups", 
                 "collections", "drop", "drops"}
 # What a building has that is not the building ("the red building's car park").
 _SUBPLACES = {"car", "parking", "lot", "roof", "garage", "yard", "manager", "owner", "staff", "boss", "office",
+              "loading", "dock", "entrance", "gate", "reception", "back", "side", "mailbox", "letterbox",
               "lobby", "basement", "neighbour", "neighbor", "tenant", "tenants", "customer", "customers"}
 _PART_NOUNS = {"door", "doors", "lid", "hatch", "unit", "set", "itself", "again", "please", "now", "too"}
 _NOUNS = (lx.CARGO_NOUNS | lx.SERVICE_NOUNS | lx.PLACE_NOUNS | {"case", "cover", "charger", "cable", "table", "shelf",

@@ -203,3 +203,10 @@ def test_same_deal_repeats_the_previous_order(drive):
     assert read(drive, "Take white's goods to red when white calls; same deal for black.") == \
         [{"condition": "white is calling", "goal": "goods_white at red"},
          {"condition": "black is calling", "goal": "goods_black at red"}]
+
+
+def test_a_statement_of_where_a_thing_is_conditions_the_order_after_it(home):
+    assert read(home, "The plate is on the sofa again. Take it to the sink.") == \
+        [{"condition": "plate on sofa", "goal": "plate inside sink"}]
+    assert read(home, "There's an apple on the bed? Then put it on the kitchen table.") == \
+        [{"condition": "apple on bed", "goal": "apple on kitchentable"}]

@@ -68,3 +68,21 @@ def test_the_other_of_two_buildings(drive):
         {"condition": "white is calling", "goal": "goods_white at black"},
         {"condition": "black is calling", "goal": "goods_black at white"}]
     assert read(drive, "When white calls, take its goods to the other one.") is None  # which other?
+
+
+def test_two_goals_that_cannot_both_hold_in_one_task_are_refused(home):
+    assert read(home, "When the computer is on, switch the TV on, and make sure the TV is off.") is None
+    assert read(home, "If the stove is on, turn it off and put the towel in the closet.") == \
+        [{"condition": "stove is on", "goal": "stove is off and towel inside closet"}]
+
+
+def test_on_top_of_a_place_that_holds_things_inside_is_refused(home):
+    assert read(home, "Put the mug on top of the dishwasher.") is None
+    assert read(home, "Put the mug on top of the desk.") == [{"condition": "mug not on desk", "goal": "mug on desk"}]
+
+
+def test_in_it_is_the_place_the_condition_speaks_of(home):
+    assert read(home, "When the closet is open, hang the towel in it.") == \
+        [{"condition": "closet is open", "goal": "towel inside closet"}]
+    assert read(home, "if the cabinet is open put the mug in") == \
+        [{"condition": "cabinet is open", "goal": "mug inside cabinet"}]

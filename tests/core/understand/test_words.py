@@ -195,3 +195,23 @@ def test_slips_of_short_verbs_shutting_up_polite_passives_and_taking_out(text, w
 
     got = read(InstructionInterpreter(world("home")), text)
     assert [(t["condition"], t["goal"]) for t in got] == [want]
+
+
+@pytest.mark.parametrize("world_name,text,want", [
+    ("home", "Hold on, the TV is still on. Turn it off.", [("tv is on", "tv is off")]),
+    ("home", "Hi there, please close the fridge when it's open. Cheers, Al.", [("fridge is open", "fridge is closed")]),
+    ("home", "can somebody switch the radio off when it's on", [("radio is on", "radio is off")]),
+    ("home", "if the tv isnt on turn it on", [("tv is off", "tv is on")]),
+    ("home", "turn of the stove when the radio is on", [("radio is on", "stove is off")]),
+    ("drive", "When white calls, take its goods to black instead of red.",
+     [("white is calling", "goods_white at black")]),
+    ("drive", "When white calls, take its goods to black, not to red.", [("white is calling", "goods_white at black")]),
+    ("drive", "Is it possible to take red's goods to blue whenever red calls?",
+     [("red is calling", "goods_red at blue")]),
+    ("drive", "When red calls, take its goods to the blue building's loading dock.", None),
+])
+def test_openers_sign_offs_chat_spellings_and_turned_down_alternatives(world_name, text, want):
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    got = read(InstructionInterpreter(world(world_name)), text)
+    assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
