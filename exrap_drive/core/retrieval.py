@@ -116,9 +116,16 @@ class MiniLMEncoder:
         does, so one batch of 13 costs about 4 texts embedded alone."""
         if not texts:
             return np.zeros((0, 384), dtype=np.float32)
+        import torch
+
         EMBEDDED["batched"] += len(texts)
-        return np.asarray(self._model.encode(list(texts), normalize_embeddings=True, show_progress_bar=False,
-                                             batch_size=len(texts)), dtype=np.float32)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(RANK_THREADS)  # a fixed count: the same bits on every machine's run
+        try:
+            return np.asarray(self._model.encode(list(texts), normalize_embeddings=True, show_progress_bar=False,
+                                                 batch_size=len(texts)), dtype=np.float32)
+        finally:
+            torch.set_num_threads(threads)
 
     def encode(self, texts: Sequence[str]) -> np.ndarray:
         if not texts:
@@ -134,6 +141,9 @@ class MiniLMEncoder:
 
 
 WARM_BATCH = 32
+# Threads for a batch ranked only to be shown (suggestions): 2 halves its time on a 2-core machine;
+# `encode` keeps one thread, whose vectors decisions use.
+RANK_THREADS = 2
 
 
 @cache

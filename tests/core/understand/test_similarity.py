@@ -100,3 +100,18 @@ def test_with_minilm_a_fallback_embeds_only_its_phrase_and_reads_as_before(monke
         assert sim.fallback("radio", "get it started", ACTION_PROTOTYPES, frozenset({"on", "off"}),
                             "action") == "on"
         assert len(retrieval._VECTORS) > 40
+
+
+@pytest.mark.slow
+def test_a_shown_ranking_is_one_batch_on_fixed_threads_and_leaves_decisions_on_one():
+    import torch
+
+    from exrap_drive.core import retrieval
+
+    enc = retrieval.MiniLMEncoder()
+    texts = ["If the radio is on, turn the radio off.", "If the fridge is open, close the fridge.", "turn it off"]
+    before = torch.get_num_threads()
+    a, b = enc.encode_batch(texts), enc.encode_batch(texts)
+    assert torch.get_num_threads() == before  # the encoder's own passes keep their thread count
+    assert np.array_equal(a, b) and a.shape == (3, 384)
+    assert np.allclose(a[2], enc.encode(["turn it off"])[0], atol=1e-5)  # the same text, near the same vector
