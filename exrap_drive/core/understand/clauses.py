@@ -106,6 +106,11 @@ class Clauses:
             return None
         head, rest = u[:c], strip_lead(u[c + 1:])
         ents = [k for k, x in enumerate(head) if x.kind == "ent"]
+        if len(ents) == 2 and rest and starts_action(rest) and any(x.kind == "pron" and x.w in ("it", "them")
+                                                                   for x in rest) and \
+                head[ents[0]].ent in self.world.movables and head[ents[1]].ent in self.world.places and \
+                any(x.w in ("that", "which", "left", "lying", "sitting", "found") for x in head[ents[0]:ents[1]]):
+            return c  # "the towels that end up on the bed, chuck them in the washing machine"
         if len(ents) != 1 or not rest:
             return None
         after = [x for x in head[ents[0] + 1:] if not (x.kind == "w" and (

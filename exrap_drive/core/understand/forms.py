@@ -93,7 +93,7 @@ def base_verb(word: str) -> str | None:
 def unwrap(words: list[str]) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring)."""
     words = _trailing(_phrases([w for w in _leading(words) if w not in _INTERJECTIONS]))
-    words = _instead(words)
+    words = _instead(_corrected(words))
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
@@ -147,10 +147,41 @@ def _leading(words: list[str]) -> list[str]:
     return out
 
 
+_CORRECTIONS = (("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("actually",), ("i", "mean"), ("sorry",),
+                ("or", "rather"))
+
+
+def _corrected(words: list[str]) -> list[str]:
+    """A destination taken back: 'to the green building, no wait, to black' -> 'to black';
+    '... to black... actually no, make that red' -> '... to red'."""
+    for k in range(2, len(words)):
+        if words[k - 1] not in (",", ".", "!", ";"):
+            continue
+        hit = next((p for p in _CORRECTIONS if tuple(words[k:k + len(p)]) == p), None)
+        if hit is None:
+            continue
+        after = k + len(hit)
+        while after < len(words) and words[after] == ",":
+            after += 1
+        to = max((j for j in range(k) if words[j] in lx.TO_PREPS | lx.AT_PREPS), default=None)
+        if to is None or after >= len(words):
+            continue
+        rest = words[after:]
+        if rest[:2] == ["make", "that"]:
+            rest = [words[to]] + rest[2:]
+        if rest[0] in lx.TO_PREPS | lx.AT_PREPS:
+            return words[:to] + rest
+    return words
+
+
 def _instead(words: list[str]) -> list[str]:
     """The alternative a sentence turns down, dropped: 'to red instead of the green one', 'to
-    green, not to blue', 'to green rather than blue' (to the clause's end)."""
+    green, not to blue', 'to green rather than blue' (to the clause's end); 'the same for green
+    but to yellow': a new destination."""
     out = list(words)
+    for k in range(1, len(out) - 1):
+        if out[k] == "but" and out[k + 1] in lx.TO_PREPS and "same" in out[max(0, k - 5):k]:
+            return out[:k - 1 if out[k - 1] == "," else k] + out[k + 1:]
     for k in range(1, len(out)):
         w = out[k]
         two = tuple(out[k:k + 2])
@@ -246,6 +277,12 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
             i += 1  # "Could the microwave be switched off ...?": a polite passive
             polite = asking = True
             continue
+        if (not out or out[-1] in _BOUNDARY) and words[i] in ("could", "can") and i + 1 < len(words) and \
+                words[i + 1] in lx.DETERMINERS and "go" in words[i + 2:i + 6]:
+            g = words.index("go", i + 2)  # "Could the newspaper go on the coffee table?": it should go
+            words = words[:i] + words[i + 1:g] + ["should"] + words[g:]
+            polite = asking = True
+            continue
         if not out or out[-1] in _BOUNDARY:
             n = _wrapper_at(words, i)
             if n and i + n < len(words):
@@ -296,7 +333,8 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                     return [verb] + _located(seg[:i]) + seg[i + k + 1:]
         for arrive in _ARRIVE + _ARRIVE_TO:
             k = len(arrive)
-            if tuple(seg[i:i + k]) == arrive and i + k < len(seg):
+            if tuple(seg[i:i + k]) == arrive and i + k < len(seg) and seg[i - 1] not in ("that", "which", "who"):
+                # (not "the towels that end up on the bed": where they are)
                 j = i + k
                 while j < len(seg) and seg[j] in ("up", "back", "over"):
                     j += 1

@@ -215,3 +215,20 @@ def test_openers_sign_offs_chat_spellings_and_turned_down_alternatives(world_nam
 
     got = read(InstructionInterpreter(world(world_name)), text)
     assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
+
+
+@pytest.mark.parametrize("world_name,text,want", [
+    ("drive", "When black calls, take its goods to red, no wait, to green.",
+     [("black is calling", "goods_black at green")]),
+    ("drive", "When black calls, take its goods to red... actually no, make that white.",
+     [("black is calling", "goods_black at white")]),
+    ("drive", "When purple calls take its goods to red, and the same for yellow but to black.",
+     [("purple is calling", "goods_purple at red"), ("yellow is calling", "goods_yellow at black")]),
+    ("home", "Could the plate go in the sink?", [("plate not inside sink", "plate inside sink")]),
+    ("home", "the mugs that end up on the sofa, put them in the sink", [("mug on sofa", "mug inside sink")]),
+])
+def test_corrections_could_it_go_and_a_fronted_thing_with_its_place(world_name, text, want):
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    got = read(InstructionInterpreter(world(world_name)), text)
+    assert [(t["condition"], t["goal"]) for t in got] == want
