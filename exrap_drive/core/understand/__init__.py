@@ -156,7 +156,7 @@ class InstructionInterpreter:
         prev: Clause | None = None
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
-        parts = self.clauses.split(units)
+        parts = self.clauses.split(_pair(units, self.world))
         for n, part in enumerate(parts):
             if asked is None and n + 1 < len(parts) and _asks_whether(part):
                 asked = [x for x in part if x.kind != "punct"]  # "Fruit on the sofa? Put it ..."
@@ -294,6 +294,36 @@ def _asks_whether(part: list[Unit]) -> bool:
     first = words[0]
     return first.kind != "w" or first.w in _QUESTION_VERBS or first.w in lx.DETERMINERS or \
         [x.w for x in words[:2]] in (["there", "is"], ["there", "are"])  # "there's a mug in the microwave?"
+
+
+def _pair(units: list[Unit], world: World) -> list[Unit]:
+    """'Red and purple trade goods: whenever one of them calls, carry its goods to the other.':
+    a first sentence (or label) that names two buildings, then 'one of them' / 'whichever of the
+    two' in a condition, is 'either red or purple' (whose 'the other' the frames know)."""
+    if not world.delivery:
+        return units
+    cut = next((k for k, x in enumerate(units) if x.w in (":", ".", ";")), None)
+    if cut is None:
+        return units
+    head = [x for x in units[:cut] if x.kind == "ent" and x.ent in world.places]
+    if len(head) != 2 or head[0].ent == head[1].ent or any(
+            x.kind == "w" and x.w in lx.ACTION_VERBS and x.w not in ("trade", "swap", "exchange") for x in units[:cut]):
+        return units
+    rest = units[cut + 1:]
+    for k, x in enumerate(rest):
+        lead = x.w == "whichever"  # "whichever of the two calls": a marker of its own
+        if x.w not in ("one", "whichever", "either") or not lead and (k == 0 or rest[k - 1].w not in
+                                                                       lx.COND_MARKERS_FLAT):
+            continue
+        end = k + 1
+        if end < len(rest) and rest[end].w == "of":
+            end += 1
+            while end < len(rest) and rest[end].w in ("the", "them", "two", "both", "those"):
+                end += 1
+        a, b = head
+        return rest[:k] + [Unit("whenever", "whenever")] * lead + [Unit("either", "either"), a, Unit("or", "or"), b] \
+            + rest[end:]
+    return units
 
 
 def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:

@@ -210,3 +210,15 @@ def test_a_statement_of_where_a_thing_is_conditions_the_order_after_it(home):
         [{"condition": "plate on sofa", "goal": "plate inside sink"}]
     assert read(home, "There's an apple on the bed? Then put it on the kitchen table.") == \
         [{"condition": "apple on bed", "goal": "apple on kitchentable"}]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Yellow and white swap goods: whenever one of them calls, take its goods to the other one.",
+     [("yellow is calling", "goods_yellow at white"), ("white is calling", "goods_white at yellow")]),
+    ("Green and orange. Whichever of the two calls, its goods go to the other.",
+     [("green is calling", "goods_green at orange"), ("orange is calling", "goods_orange at green")]),
+    ("Take red's goods to blue when red calls. When one of them calls, ...", None),  # no pair named first
+])
+def test_one_of_a_pair_named_first_is_either_of_them(drive, text, want):
+    got = read(drive, text)
+    assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
