@@ -28,6 +28,7 @@ _SUBS = (
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
     (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
     (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"\btheres\b", "there is"),
+    (r"\bon (?:a |any )?call from\b", "upon a call from"),
     (r"\b(is|are|was|were|does|do|did|has|have|had|should|would|could|must)nt\b", r"\1 not"),
     (r"\b(dont)\b", "do not"), (r"\b(wont)\b", "will not"), (r"\b(cant)\b", "can not"),
     (r"\bu\b", "you"), (r"\bur\b", "your"), (r"\bpls\b|\bplz\b", "please"), (r"'re\b", " are"), (r"'ll\b", " will"),
@@ -149,7 +150,8 @@ VALUE_SYNONYMS = {
                 "requested", "pickup", "pickups", "summon", "summons", "summoning", "summoned",
                 "signal", "signals", "signalling", "signaling", "signaled", "signalled", "ping",
                 "pings", "pinging", "pinged", "buzz", "buzzes", "buzzing", "buzzed", "order", "orders",
-                "ordering", "ordered", "collection"},
+                "ordering", "ordered", "collection", "shout", "shouts", "holler", "hollers", "flag", "flags",
+                "flagged", "flagging", "bell"},
     "idle": {"idle", "quiet", "inactive"},
 }
 # A state value's opposite for the canonical sentences of suggestions.

@@ -212,7 +212,8 @@ class Clauses:
             strong = j > i + 1 or u[k].w in ("from", "off", "of")  # "left on", "you find on", "from"
             subject = all(y.kind == "w" and y.w in lx.DETERMINERS | {"whatever", "whichever"} for y in u[:i])
             head = [y.w for y in rest[:2]]
-            if not (strong or subject) or (head[:1] in (["or"], ["and"], [","]) and (
+            source = u[k].w in ("from", "off", "of") and head[:1] == ["and"]  # "off the bed and onto the desk"
+            if not (strong or subject) or (head[:1] in (["or"], ["and"], [","]) and not source and (
                     not strong or (len(head) > 1 and head[1] in lx.TO_PREPS | lx.AT_PREPS))):
                 continue  # "put the mug in the sink or in the dishwasher": two destinations
             dest = any(y.kind == "w" and y.w in lx.TO_PREPS | lx.AT_PREPS | {"back"} for y in rest) and \

@@ -329,7 +329,7 @@ class World:
         if x.kind == "w" and self.delivery and x.w in _SUBPLACES:
             return True  # "the red building's car park"
         return x.kind == "w" and x.w.isalpha() and x.w not in _PART_NOUNS and x.w not in _NOT_NOUNS and \
-            not self.is_known(x.w) and not x.w.endswith("ly")
+            x.w not in _OWNED_CARGO and not self.is_known(x.w) and not x.w.endswith("ly")
 
     def _cargo(self, units: list[Unit]) -> list[Unit]:
         """Goods mentions with their owner: 'its goods', 'purple's parcel', 'the red goods',

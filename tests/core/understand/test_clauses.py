@@ -222,3 +222,9 @@ def test_a_statement_of_where_a_thing_is_conditions_the_order_after_it(home):
 def test_one_of_a_pair_named_first_is_either_of_them(drive, text, want):
     got = read(drive, text)
     assert (got and [(t["condition"], t["goal"]) for t in got]) == want or (want is None and got is None)
+
+
+def test_a_source_then_and_onto_a_destination(home):
+    assert read(home, "Take the mug off the desk and into the sink.") == \
+        [{"condition": "mug on desk", "goal": "mug inside sink"}]
+    assert read(home, "Put the mug in the sink or in the dishwasher.") is None  # two destinations

@@ -232,3 +232,14 @@ def test_corrections_could_it_go_and_a_fronted_thing_with_its_place(world_name, 
 
     got = read(InstructionInterpreter(world(world_name)), text)
     assert [(t["condition"], t["goal"]) for t in got] == want
+
+
+@pytest.mark.parametrize("text,want", [
+    ("on call from yellow deliver to red", ("yellow is calling", "goods_yellow at red")),
+    ("When purple gives us a shout, take its goods to green.", ("purple is calling", "goods_purple at green")),
+    ("Could you run black's deliveries over to white when black calls?", ("black is calling", "goods_black at white")),
+])
+def test_calls_said_as_shouts_and_on_call_from(text, want):
+    from exrap_drive.core.understand import InstructionInterpreter
+
+    assert [(t["condition"], t["goal"]) for t in read(InstructionInterpreter(world("drive")), text)] == [want]
