@@ -120,7 +120,7 @@ def test_a_fifth_blind_set_reads_without_a_silent_misread(interps):
     assert not {r["instruction"] for r in rows} & {r["instruction"] for r in load("every") if r["split"] != "held28"}
     s = score(rows, interps)
     assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
-    assert s["accuracy"] >= 0.85, [(r["instruction"], got) for r, got in s["wrong"]]
+    assert s["accuracy"] >= 0.88, [(r["instruction"], got) for r, got in s["wrong"]]
 
 
 def test_no_contradiction_is_accepted(interps):
