@@ -132,7 +132,7 @@ def _leading(words: list[str]) -> list[str]:
             i = c + 1
     for k in range(i, len(words)):  # "... Regards, M.", "... Thanks, Sam": a sign-off
         if words[k] in ("regards", "best", "cheers", "thanks", "ta", "sincerely", "love") and k and \
-                words[k - 1] in (".", "!", ",") and len(words) - k <= 6:
+                words[k - 1] in (".", "!") and len(words) - k <= 6:  # (not "..., best to close it")
             words = words[:k]
             break
     while i < len(words):

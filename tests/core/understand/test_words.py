@@ -243,3 +243,8 @@ def test_calls_said_as_shouts_and_on_call_from(text, want):
     from exrap_drive.core.understand import InstructionInterpreter
 
     assert [(t["condition"], t["goal"]) for t in read(InstructionInterpreter(world("drive")), text)] == [want]
+
+
+def test_a_sign_off_ends_only_after_a_sentence():
+    assert unwrap("close the fridge . thanks , sam .".split()) == "close the fridge .".split()
+    assert unwrap("if the fridge is open , best to close it".split())[-3:] == ["to", "close", "it"]
