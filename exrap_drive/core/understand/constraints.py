@@ -256,10 +256,7 @@ class Constraints:
                 raise Refuse("action", "it asks for no action")
             for a in goal:  # "switch the radio on, and make sure the radio is off"
                 for b in goal:
-                    if a != b and a.subject == b.subject and (a.relation == b.relation == v.state_relation and
-                                                              v.group_of(a.value) == v.group_of(b.value)
-                                                              or a.relation != v.state_relation
-                                                              and b.relation != v.state_relation):
+                    if fight(a, b, v):
                         raise Refuse("goal", f"it asks for both {a.text()} and {b.text()}")
         return tasks
 
