@@ -279,7 +279,8 @@ COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "
                 "closed", "whenver", "drive", "once", "should", "would", "could", "you", "your", "my",
                 "our", "again", "also", "too", "same", "other", "one", "does", "do", "did", "has",
                 "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
-                "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which"}
+                "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which", "thank",
+                "thanks", "much", "mate"}
 COMMON_WORDS.discard("whenver")
 # The agent's own perception: a condition in these words says no more than "wherever it is" ("if
 # you find a towel, put it in the washer"), so it is read as the goal's default condition.

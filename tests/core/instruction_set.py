@@ -24,17 +24,17 @@ OTHER_NETWORKS = {"drive-custom": ("cyan", "magenta", "brown", "pink", "teal"),
                   "drive-colours": ("amber", "violet", "indigo", "crimson", "gold", "silver")}
 
 
-SPLITS = ("tune", "test", "new", "held26", "held27", "held28")
+SPLITS = ("tune", "test", "new", "held26", "held27", "held28", "held29", "held30")
 # the second: issue 22's set (split "new"); the third: 150 sentences written blind after those
 # changes and scored once before any further change (split "held26")
 FILES = ("instructions.jsonl", "instructions_new.jsonl", "instructions_held26.jsonl", "instructions_held27.jsonl",
-         "instructions_held28.jsonl")
+         "instructions_held28.jsonl", "instructions_held29.jsonl", "instructions_held30.jsonl")
 
 
 def load(split: str = "all") -> list[dict]:
     """Rows of a split ("tune", "test", "new"), or of the first set ("all": tune and test), or
     of every file ("every")."""
-    files = FILES if split in ("new", "held26", "held27", "held28", "every") else FILES[:1]
+    files = FILES[:1] if split in ("tune", "test", "all") else FILES
     rows = [json.loads(line) for f in files for line in (DATA / f).read_text().splitlines() if line.strip()]
     return [r for r in rows if split in ("all", "every") or r["split"] == split]
 

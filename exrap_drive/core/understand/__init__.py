@@ -200,7 +200,7 @@ class InstructionInterpreter:
                 if n + 1 < len(parts) and prev is None and scene is None and _sets_scene(part):
                     scene = part
                     continue
-                if prev is None or clause is None:
+                if prev is None or clause is None or not any(x.kind in ("ent", "cargo") for x in prev.units or ()):
                     raise
                 # "The book belongs on the shelf. Put it back whenever ...": 'it' is the last subject
                 again = _in_scene(clause, prev.units, self.world)

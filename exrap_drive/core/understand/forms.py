@@ -92,8 +92,8 @@ def base_verb(word: str) -> str | None:
 
 def unwrap(words: list[str]) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring)."""
-    words = _trailing(_phrases([w for w in _leading(words) if w not in _INTERJECTIONS]))
-    words = _instead(_corrected(words))
+    words = _trailing(_phrases([w for w in _leading(_corrected(words)) if w not in _INTERJECTIONS]))
+    words = _instead(words)
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
@@ -104,7 +104,7 @@ def unwrap(words: list[str]) -> list[str]:
 # thanks", "kill the telly pls").
 _INTERJECTIONS = {"um", "umm", "uh", "uhh", "erm", "er", "hmm", "hm", "yo", "hey", "hi", "hiya", "pls", "plz",
                   "plse", "thx", "thanks", "thankyou", "ty", "cheers", "ta", "lol", "btw", "okay", "ok", "oh",
-                  "ah", "xx", "x"}
+                  "ah", "xx", "x", "mate", "buddy", "pal", "guys", "folks", "bro", "dude"}
 # Polite tails before the end of a clause ("turn off the telly whenever you get a chance"): no
 # condition, a courtesy.
 _TAILS = tuple(sorted((tuple(p.split()) for p in (
@@ -122,6 +122,13 @@ _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), (
             ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",)}
 
 
+_SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love"}
+# A last sentence that only closes the message ("That's all, thanks!", "Got it?")
+_LAST_WORDS = tuple(tuple(p.split()) for p in (
+    "that is all", "that is it", "that will be all", "that is everything", "got it", "that is all for now",
+    "thank you", "thank you so much", "thanks a lot", "much appreciated", "you are a star", "you are the best"))
+
+
 def _leading(words: list[str]) -> list[str]:
     """Openers dropped where a clause starts, before their comma."""
     out: list[str] = []
@@ -130,10 +137,11 @@ def _leading(words: list[str]) -> list[str]:
         c = next((k for k in range(1, min(4, len(words))) if words[k] == ","), None)
         if c is not None and c + 1 < len(words):
             i = c + 1
-    for k in range(i, len(words)):  # "... Regards, M.", "... Thanks, Sam": a sign-off
-        if words[k] in ("regards", "best", "cheers", "thanks", "ta", "sincerely", "love") and k and \
-                words[k - 1] in (".", "!") and len(words) - k <= 6:  # (not "..., best to close it")
-            words = words[:k]
+    for k in range(i, len(words)):  # "... Regards, M.", "... Thanks, Sam", "... That's all!": a sign-off
+        if k and words[k - 1] in (".", "!") and (words[k] in _SIGN_OFFS and len(words) - k <= 6 or any(
+                tuple(words[k:k + len(p)]) == p and all(w in lx.PUNCT or w in _INTERJECTIONS
+                                                        for w in words[k + len(p):]) for p in _LAST_WORDS)):
+            words = words[:k]  # (not "..., best to close it")
             break
     while i < len(words):
         if not out or out[-1] in _BOUNDARY:
@@ -147,31 +155,67 @@ def _leading(words: list[str]) -> list[str]:
     return out
 
 
-_CORRECTIONS = (("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("actually",), ("i", "mean"), ("sorry",),
-                ("or", "rather"))
+# Words that take back what was just said, and whether they may stand without a comma before
+# them ("turn on the radio no wait the tv"; a bare "actually" or "sorry" needs one).
+_CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
+    ("no wait", True), ("no , wait", True), ("actually no", True), ("actually", False), ("i mean", False),
+    ("i meant", True), ("sorry", False), ("or rather", True), ("no sorry", True), ("no , sorry", True),
+    ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
+    ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
+)), key=lambda h: len(h[0]), reverse=True))
+_RESTART = {"i", "mean", "meant", ",", "no"}  # "sorry, I meant ...", "actually no, ...": more of the marker
+_ARTICLES = {"the", "a", "an", "my", "your", "our"}
+_PARTICLES = {"on", "off", "up", "down", "back", "away", "out", "over"}
+_NOT_A_PHRASE = {"could", "can", "would", "will", "please", "you", "if", "when", "whenever", "is", "are", "it"}
 
 
 def _corrected(words: list[str]) -> list[str]:
-    """A destination taken back: 'to the green building, no wait, to black' -> 'to black';
-    '... to black... actually no, make that red' -> '... to red'."""
-    for k in range(2, len(words)):
-        if words[k - 1] not in (",", ".", "!", ";"):
-            continue
-        hit = next((p for p in _CORRECTIONS if tuple(words[k:k + len(p)]) == p), None)
+    """What is taken back, replaced by what follows: 'to the green building, no wait, to black'
+    -> 'to black'; '... to black... actually no, make that red' -> '... to red'; 'turn on the
+    radio no wait the tv' -> 'turn on the tv' (the last phrase before the marker, from its
+    determiner); 'take the goods to blue no wait green' -> '... to green'."""
+    for _ in range(3):
+        fixed = _correct_once(words)
+        if fixed is None:
+            return words
+        words = fixed
+    return words
+
+
+def _correct_once(words: list[str]) -> list[str] | None:
+    for m in range(2, len(words)):
+        hit = next((p for p, free in _CORRECTIONS if tuple(words[m:m + len(p)]) == p and (
+            free or words[m - 1] in (",", ".", "!", ";"))), None)
         if hit is None:
             continue
-        after = k + len(hit)
-        while after < len(words) and words[after] == ",":
+        after = m + len(hit)
+        while after < len(words) and words[after] in _RESTART:
             after += 1
-        to = max((j for j in range(k) if words[j] in lx.TO_PREPS | lx.AT_PREPS), default=None)
-        if to is None or after >= len(words):
-            continue
+        end = m  # where the taken-back words end ("to black... actually no, ...")
+        while end > 0 and words[end - 1] in (",", ".", "!", ";"):
+            end -= 1
+        start = max((j + 1 for j in range(end) if words[j] in (",", ";", ".", "!", "?", "and", "then")), default=0)
         rest = words[after:]
-        if rest[:2] == ["make", "that"]:
-            rest = [words[to]] + rest[2:]
-        if rest[0] in lx.TO_PREPS | lx.AT_PREPS:
+        if not rest or end <= start:
+            continue
+        if rest[:2] in (["make", "that"], ["make", "it"]):
+            rest = rest[2:]
+        if not rest:
+            continue
+        to = max((j for j in range(start, end) if words[j] in lx.TO_PREPS | lx.AT_PREPS), default=None)
+        det = max((j for j in range(start, end) if words[j] in _ARTICLES), default=None)
+        if rest[0] in lx.TO_PREPS | lx.AT_PREPS and to is not None:
             return words[:to] + rest
-    return words
+        phrase = next((rest[:j] for j in range(len(rest)) if rest[j] in lx.PUNCT or rest[j] == "and"), rest)
+        if not 0 < len(phrase) <= 4 or any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE for w in phrase):
+            continue  # "Close it. Sorry, could you also ...": a new sentence, not a correction
+        if to is not None and to < end - 1 and rest[0] not in _ARTICLES:
+            return words[:to + 1] + rest  # "to blue no wait green", "in the sink, no, the sofa"
+        if det is not None:  # the phrase from its determiner to the first particle, preposition or comma
+            np_end = next((j for j in range(det + 1, end) if words[j] in _PARTICLES or words[j] in
+                           lx.TO_PREPS | lx.AT_PREPS or words[j] in _BOUNDARY), end)
+            return words[:det] + phrase + words[np_end:end] + rest[len(phrase):]
+    return None
 
 
 def _instead(words: list[str]) -> list[str]:
