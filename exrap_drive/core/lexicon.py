@@ -36,7 +36,8 @@ _SUBS = (
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
     (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
-    (r"&", " and "), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
+    (r"&", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
+    (r"\bits (been|got|gone)\b", r"it has \1"), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
 )
 _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
@@ -90,7 +91,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "mornings", "evening", "evenings", "afternoon", "tonight", "today", "weekend", "weekends",
           "weekday", "weekdays", "hour", "hours", "minutes", "seconds", "daily", "weekly", "noon",
           "midnight", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",
-          "o'clock", "pm"}
+          "o'clock", "pm", "otherwise"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
 # action no skill does.
 DANGER_IN_CONDITION = DANGER - {"unless", "ask"}
@@ -280,7 +281,7 @@ COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "
                 "our", "again", "also", "too", "same", "other", "one", "does", "do", "did", "has",
                 "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
                 "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which", "thank",
-                "thanks", "much", "mate"}
+                "thanks", "much", "mate", "because", "since", "cause", "as"}
 COMMON_WORDS.discard("whenver")
 # The agent's own perception: a condition in these words says no more than "wherever it is" ("if
 # you find a towel, put it in the washer"), so it is read as the goal's default condition.

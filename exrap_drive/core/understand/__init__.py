@@ -25,7 +25,7 @@ from collections.abc import Sequence
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
 from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, points_back
-from exrap_drive.core.understand.constraints import Constraints, Task, contradictions
+from exrap_drive.core.understand.constraints import Constraints, Task, contradictions, fight
 from exrap_drive.core.understand.frames import Cond, Frames, Goal, negated
 from exrap_drive.core.understand.refusals import Refusal, Refuse, Suggestions
 from exrap_drive.core.understand.similarity import (
@@ -153,6 +153,7 @@ class InstructionInterpreter:
         radio sometimes gets switched off.") lends its subject and its predicate to the next
         clause ("When it does, turn it back on.")."""
         out: list[Task] = []
+        standing: list[Task] = []  # the tasks of orders with no condition of their own
         prev: Clause | None = None
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
@@ -172,7 +173,10 @@ class InstructionInterpreter:
                     if len(left) != 1 or frag.subjects:
                         raise Refuse("action", "'the other one' points at no one thing: name it")
                     frag.subjects = left
-                out.extend(self._ellipsis(frag, prev, out))
+                more = self._ellipsis(frag, prev, out)
+                if prev.condition is None:
+                    standing.extend(more)
+                out.extend(more)
                 continue
             clause = None
             if _joint(part):  # "The computer and the TV shouldn't both be on."
@@ -197,7 +201,9 @@ class InstructionInterpreter:
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
             except Refuse:
-                if n + 1 < len(parts) and prev is None and scene is None and _sets_scene(part):
+                ordered = clause is not None and clause.condition is not None and any(
+                    x.kind == "w" and x.w in lx.ACTION_VERBS for x in clause.action)
+                if n + 1 < len(parts) and prev is None and scene is None and not ordered and _sets_scene(part):
                     scene = part
                     continue
                 if prev is None or clause is None or not any(x.kind in ("ent", "cargo") for x in prev.units or ()):
@@ -214,7 +220,14 @@ class InstructionInterpreter:
                 scene = part  # "The towel belongs in the closet; when it's ..., put it back there."
                 continue
             out.extend(tasks)
+            if clause.condition is None:
+                standing.extend(tasks)
             prev, scene = clause, None
+        for k, (_c, a) in enumerate(standing):  # "open the wardrobe and keep it shut"
+            for _d, b in standing[k + 1:]:
+                clash = next(((f, g) for f in a for g in b if fight(f, g, self.vocab)), None)
+                if clash:
+                    raise Refuse("instruction", f"it asks for both {clash[0].text()} and {clash[1].text()}")
         return out
 
     def _ellipsis(self, frag: Fragment, prev: Clause, done: list[Task]) -> list[Task]:

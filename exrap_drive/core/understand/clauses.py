@@ -270,7 +270,10 @@ class Clauses:
                 cur = []
                 i += 1
                 continue
-            tail = u.w == "and" and cur and self._marked_tail(units, i + 1)  # "... and the microwave too"
+            # "... and the microwave too" (but "if the oven is open shut it and the microwave as well":
+            # one action on both things, under the one condition)
+            tail = u.w == "and" and cur and self._marked_tail(units, i + 1) and not (
+                self.marker_at(cur, 0, True) and cur[-1].w != ",")
             if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
                 j = i + 1
                 while j < len(units) and units[j].w in ("and", "also", "then"):
@@ -292,7 +295,11 @@ class Clauses:
                 j = i + 1
                 while j < len(units) and units[j].w in ("and", "also", ",", "then", "plus"):
                     j += 1
-                if cur and j < len(units) and self.marker_at(units, j, True) and self.has_marker(cur):
+                if cur and j < len(units) and self.marker_at(units, j, True) and (self.has_marker(cur) or (
+                        starts_action(strip_lead(cur) or cur) and any(starts_action(units[k:]) for k in range(
+                            j + 2, next((k for k in range(j, len(units)) if units[k].w in lx.CLAUSE_END),
+                                        len(units)))))):
+                    # "..., and when red calls, ...", "turn off the TV and if the fridge is open shut it"
                     out.append(cur)
                     cur = []
                     i = j

@@ -243,6 +243,9 @@ class Constraints:
                 covered |= set(mine)
             if all(m for _c, m in per) and covered == {f for _o, f in gfacts}:
                 tasks = per
+            elif len(real) == 1 and real[0].joint:  # "if the TV and the radio are both on, switch off ..."
+                raise Refuse("condition", "a task has one condition; this one needs "
+                                          f"{' and '.join(cf.text() for _s, cf in cfacts)} at once")
             elif len(real) == 1 and len({s for s, _c in cfacts}) == len(cfacts):
                 # "if the TV or the radio is on, close the fridge": each may trigger it
                 tasks = [(c, tuple(f for _o, f in gfacts)) for _s, c in cfacts]
@@ -250,6 +253,11 @@ class Constraints:
                 raise Refuse("condition", "a task has one condition; this one needs several at once")
         tasks = [(c, tuple(dict.fromkeys(goal))) for c, goal in tasks]  # "put it there ... on the desk"
         for c, goal in tasks:
+            for g in goal:  # "when red calls, take blue's goods to white"
+                owner = self.world.owner_of.get(g.subject)
+                if owner is not None and c.value in self.world.call_values and not c.negated and owner != c.subject:
+                    raise Refuse("goal", f"{owner}'s goods wait only while {owner} calls, and the condition is "
+                                         f"{c.text()}")
             if c in goal:
                 raise Refuse("goal", f"nothing to do: when {c.text()}, the goal already holds")
             if not goal:

@@ -44,6 +44,7 @@ class Cond:
     negated: bool = False
     words: str = ""
     unknown: list[str] = field(default_factory=list)  # words no list knows ("dirty"): unobservable
+    joint: bool = False  # several subjects joined by "and": all at once ("if the TV and the radio are both on")
 
 
 @dataclass
@@ -146,10 +147,12 @@ class Frames:
                 continue
             if not subs:
                 subs = [REF]
+            joint = len(subs) > 1 and any(y.w in ("and", "both") for y in units[seg:i]) and \
+                not any(y.w in ("or", "either", "any", "whichever", "nor") for y in units[seg:i])
             if pred[0] == "state":
-                items.append(Cond(subs, "state", values=pred[1], negated=neg != negating))
+                items.append(Cond(subs, "state", values=pred[1], negated=neg != negating, joint=joint))
             else:
-                items.append(Cond(subs, "loc", place=pred[1], negated=neg != negating))
+                items.append(Cond(subs, "loc", place=pred[1], negated=neg != negating, joint=joint))
             pending = []
             seg = i + 1
             i += 1
@@ -616,8 +619,29 @@ def verb_before(units: list[Unit], i: int) -> str | None:
     return None
 
 
+_REASONS = {"because", "since", "cause", "cos", "coz", "cuz", "bc"}
+_REMARK_VERBS = {"is", "are", "was", "were", "has", "have", "keeps", "always", "never", "still"}
+
+
+def cut_reason(u: list[Unit]) -> list[Unit]:
+    """Drop a reason or remark after the order: '... because it is open', '... as it has been
+    left on', ', it has been open all day', ', they are dirty'."""
+    for i in range(1, len(u)):
+        x, nxt = u[i], u[i + 1] if i + 1 < len(u) else None
+        if x.kind == "w" and x.w in _REASONS:
+            return u[:i]
+        if nxt is None or not (nxt.kind == "pron" or nxt.w in ("that", "this")):
+            continue
+        after = [y.w for y in u[i + 2:i + 4]]
+        if x.w in ("as", ",") and after[:1] and after[0] in _REMARK_VERBS and after[1:2] != ["to"] and any(
+                y.kind == "w" and y.w in lx.ACTION_VERBS for y in u[:i]):
+            return u[:i]  # (not ", it has to be ...", nor "For maintenance, it's good to ...")
+    return u
+
+
 def cut_purpose(u: list[Unit]) -> list[Unit]:
     """Drop '... to sterilize them', '... for preheat', 'as shown', trailing fillers."""
+    u = cut_reason(u)
     for i in range(1, len(u)):
         x = u[i]
         if x.kind == "w" and x.w in lx.PURPOSE and i + 1 < len(u):
@@ -658,8 +682,13 @@ def directive(u: list[Unit]) -> bool:
     first = next((x for x in u if not (x.kind == "w" and x.w in lx.NEGATORS | {"do", "ever", "you"})), None)
     if first is not None and first.kind == "w" and first.w in lx.ACTION_VERBS:
         return True
-    return any(x.kind == "w" and (x.w in lx.MODALS or x.w in lx.NEGATORS) for x in u) or \
-        any(x.w == "i" for x in u)
+    return any(x.kind == "w" and (x.w in lx.MODALS and not _perfect(u, k) or x.w in lx.NEGATORS)
+               for k, x in enumerate(u)) or any(x.w == "i" for x in u)
+
+
+def _perfect(u: list[Unit], k: int) -> bool:
+    """'it has been open all day': 'has' of a tense, no 'has to'."""
+    return u[k].w in ("has", "have") and k + 1 < len(u) and u[k + 1].w not in ("to", "got")
 
 
 def delivery_role(prep: str, verb: str | None, cargo, dsts, u, i) -> str | None:
