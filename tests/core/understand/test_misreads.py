@@ -1,0 +1,135 @@
+"""Shapes that were once misread (a silent wrong task) or dropped: each is now read as a person
+reads it, or refused. Every sentence here is made up for the test, none is from a sentence set."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.core.instruction_set import read
+
+
+def pairs(interp, text):
+    got = read(interp, text)
+    return None if got is None else [(t["condition"], t["goal"]) for t in got]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("switch off the computer no wait the radio", [("radio is on", "radio is off")]),
+    ("put the mug on the desk, sorry I meant the kitchen table", [("mug not on kitchentable", "mug on kitchentable")]),
+    ("open the fridge, oops, the closet", [("closet is closed", "closet is open")]),
+    ("turn the tv on. no, the radio", [("radio is off", "radio is on")]),  # the particle after the thing stays
+    ("switch the radio on no wait tv", [("tv is off", "tv is on")]),
+    ("put the mug in the sink, no, sofa", [("mug not on sofa", "mug on sofa")]),
+    ("Put the book on the desk. Sorry, on the bookshelf.", [("book not on bookshelf", "book on bookshelf")]),
+    ("put the mug in the sink no wait the dishwasher and close the fridge",
+     [("mug not inside dishwasher", "mug inside dishwasher"), ("fridge is open", "fridge is closed")]),
+    # a new sentence after "sorry" is no correction
+    ("Close the fridge. Sorry, could you also turn off the radio?",
+     [("fridge is open", "fridge is closed"), ("radio is on", "radio is off")]),
+])
+def test_a_correction_replaces_the_thing_or_place_it_takes_back(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text,want", [
+    ("when white calls take its goods to red no wait black", [("white is calling", "goods_white at black")]),
+    ("if green calls bring the goods to blue, sorry, to yellow", [("green is calling", "goods_green at yellow")]),
+    ("when orange calls take its goods to purple, actually make it white",
+     [("orange is calling", "goods_orange at white")]),
+    ("When blue calls, deliver to green. No sorry, to black.", [("blue is calling", "goods_blue at black")]),
+])
+def test_a_correction_replaces_the_destination(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "The TV. Switch it off. That's all, thanks!",
+    "Switch the TV off. Thank you so much!",
+    "Switch the TV off. That is it.",
+])
+def test_a_closing_sentence_is_no_order(home, text):
+    assert pairs(home, text) == [("tv is on", "tv is off")]
+
+
+@pytest.mark.parametrize("text", [
+    "when the fridge and the closet are open, turn on the alarm clock",
+    "if the tv and the computer are both on, switch the radio off",
+])
+def test_a_condition_on_two_things_at_once_is_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("If the TV or the radio is on, close the fridge.", [("tv is on", "fridge is closed"),
+                                                         ("radio is on", "fridge is closed")]),
+    ("if the mug and the plate are on the sofa, put them in the sink",
+     [("mug on sofa", "mug inside sink"), ("plate on sofa", "plate inside sink")]),
+    ("If the TV and the radio are on, turn them off.", [("tv is on", "tv is off"), ("radio is on", "radio is off")]),
+])
+def test_either_thing_or_each_thing_of_a_condition_still_reads(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "close the dishwasher and keep it open",
+    "switch the tv off and leave it on",
+    "Turn on the radio, then turn it off again.",
+])
+def test_two_orders_of_one_instruction_that_fight_are_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text", [
+    "when yellow calls take green's goods to red",
+    "If black calls, take its goods and white's goods to blue.",
+])
+def test_goods_of_a_building_that_is_not_calling_are_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+def test_otherwise_is_refused_never_dropped(home):
+    assert pairs(home, "if the radio is on, leave it, otherwise turn it on") is None
+    assert pairs(home, "if someone is using the computer leave it, otherwise switch it off") is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Close the fridge because it is open.", [("fridge is open", "fridge is closed")]),
+    ("close the fridge since it has been left open", [("fridge is open", "fridge is closed")]),
+    ("Close the fridge, it is open.", [("fridge is open", "fridge is closed")]),
+    ("shut the closet, its been open for ages", [("closet is open", "closet is closed")]),
+    ("close the dishwasher as it is open", [("dishwasher is open", "dishwasher is closed")]),
+    ("open the closet b/c the towels need airing", [("closet is closed", "closet is open")]),
+    ("put the mugs in the sink, they are dirty", [("mug not inside sink", "mug inside sink")]),
+    ("If the TV is on, switch it off, it is too loud.", [("tv is on", "tv is off")]),
+])
+def test_a_reason_or_remark_after_an_order_is_no_goal(home, text, want):
+    assert pairs(home, text) == want
+
+
+def test_a_statement_of_what_has_been_is_no_order(home):
+    assert pairs(home, "close the fridge. it has been open for ages.") is None  # "has" is no "has to"
+    assert pairs(home, "The radio has to be off.") == [("radio is on", "radio is off")]
+
+
+def test_a_refused_order_with_a_condition_is_never_taken_for_a_scene(drive):
+    # "bldg" is a building; before it was, the first clause vanished and the second was read alone
+    assert pairs(drive, "When the green bldg calls, deliver to red & when red calls, deliver to green.") == [
+        ("green is calling", "goods_green at red"), ("red is calling", "goods_red at green")]
+    assert pairs(drive, "When green blorps, deliver to red. When red calls, deliver to green.") is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("ok so first close the fridge then put the book on the desk and uh if the tv is on turn it off",
+     [("fridge is open", "fridge is closed"), ("book not on desk", "book on desk"), ("tv is on", "tv is off")]),
+    ("Turn off the radio and if the fridge is open close it.",
+     [("radio is on", "radio is off"), ("fridge is open", "fridge is closed")]),
+])
+def test_and_if_after_an_order_starts_a_new_clause(home, text, want):
+    assert pairs(home, text) == want
+
+
+def test_an_object_joined_without_a_comma_shares_the_condition(home):
+    assert pairs(home, "if the stove is on turn it off and the radio as well") == [
+        ("stove is on", "stove is off and radio is off")]
+    assert pairs(home, "If the stove is on, turn it off, and the radio as well.") == [
+        ("stove is on", "stove is off"), ("radio is on", "radio is off")]
