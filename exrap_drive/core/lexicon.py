@@ -36,6 +36,10 @@ _SUBS = (
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
     (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
+    (r"\bas and when\b", "whenever"), (r"\b(the|its|their|that|this|each|a) load\b", r"\1 goods"),
+    (r"\btheirs\b", "their goods"), (r"\b(?:sings?|sang|shouts?|yells?|calls?) out\b", "calls"),
+    (r"\b(?:hits?|hitting) (?:us|me|you) up\b", "calls"),
+    (r"\bgives? (?:us|me|you) a (?:bell|buzz|ring|shout)\b", "calls"),
     (r"&", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
     (r"\bits (been|got|gone)\b", r"it has \1"), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
@@ -163,7 +167,7 @@ SERVICE_NOUNS = {"pickup", "driver", "truck", "van", "courier", "vehicle", "coll
                  "collecting", "pick"}
 SERVICE_VERBS = {"need", "needs", "needed", "want", "wants", "wanted", "ask", "asks", "asking", "asked",
                  "wait", "waits", "waiting", "await", "awaits", "awaiting", "expect", "expects",
-                 "expecting", "has", "have", "had"}
+                 "expecting", "has", "have", "had", "send", "sends", "sent", "sending"}
 WAITING = {"waiting", "ready", "pending", "available", "awaiting"}
 
 # Prepositions before a place.
@@ -187,7 +191,7 @@ NO_ACTION = {"ignore", "ignored", "disregard", "nothing", "alone", "wait", "skip
              "nevermind"}
 # Words for the thing carried in a delivery world (the world's own word for its goods is added).
 CARGO_NOUNS = {"good", "goods", "cargo", "package", "parcel", "shipment", "freight", "item", "stuff",
-               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article"}
+               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article", "gear"}
 # Nouns after a place name that name the place itself ("the green building", "the red shop").
 PLACE_NOUNS = {"building", "house", "shop", "store", "warehouse", "depot", "site", "office", "place",
                "location", "customer", "client", "spot", "station", "one", "block", "tower", "hall",

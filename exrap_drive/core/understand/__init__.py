@@ -228,6 +228,9 @@ class InstructionInterpreter:
                 clash = next(((f, g) for f in a for g in b if fight(f, g, self.vocab)), None)
                 if clash:
                     raise Refuse("instruction", f"it asks for both {clash[0].text()} and {clash[1].text()}")
+        clashes = contradictions([[t] for t in dict.fromkeys(out)], self.vocab)  # "when red calls ... to blue,
+        if clashes:  # and when it calls ... to green"
+            raise Refuse("instruction", f"it contradicts itself: {next(iter(clashes.values()))[0][1]}")
         return out
 
     def _ellipsis(self, frag: Fragment, prev: Clause, done: list[Task]) -> list[Task]:

@@ -38,7 +38,9 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "is it possible to", "is it possible for you to", "is it possible for someone to", "would it be ok to",
     "please to", "mum says", "mom says", "dad says", "the boss says", "i was told to",
     "can we make sure", "could we make sure", "can we", "could we", "let us make sure", "let us", "we need to",
-    "we should", "we must", "we want to", "i need", "we need",
+    "we should", "we must", "we want to", "i need", "we need", "do not forget to", "do not forget ,",
+    "remember ,", "i guess you could", "i guess", "i reckon you could", "i reckon", "reckon you could",
+    "maybe you could", "perhaps you could", "you could maybe", "you might", "just",
 )), key=len, reverse=True))
 _BOUNDARY = {",", ";", ".", "!", "?", ":", "and", "then"}
 # Auxiliaries that open a passive, longest first: "is to be", "should be", "gets", "got".
@@ -306,6 +308,14 @@ def _wrapper_at(words: list[str], i: int) -> int:
     return 0
 
 
+def _asks_later(words: list[str], i: int) -> bool:
+    """Whether the sentence from i goes on to ask ("you could", "could you", "can you")."""
+    end = next((k for k in range(i, len(words)) if words[k] in (".", "!", "?", ";")), len(words))
+    seg = words[i:end]
+    return any(tuple(seg[k:k + 2]) in (("you", "could"), ("could", "you"), ("can", "you"), ("would", "you"))
+               for k in range(len(seg) - 1))
+
+
 def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
     out: list[str] = []
     polite = asking = False
@@ -325,6 +335,11 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
                 words[i + 1] in lx.DETERMINERS and "go" in words[i + 2:i + 6]:
             g = words.index("go", i + 2)  # "Could the newspaper go on the coffee table?": it should go
             words = words[:i] + words[i + 1:g] + ["should"] + words[g:]
+            polite = asking = True
+            continue
+        if words[i] in ("maybe", "perhaps") and ((not out or out[-1] in _BOUNDARY) and _asks_later(words, i + 1)
+                                                 or words[i + 1:i + 3] == ["you", "could"]):
+            i += 1  # "maybe when white calls you could take ...": the hedge of a request, not a doubt
             polite = asking = True
             continue
         if not out or out[-1] in _BOUNDARY:

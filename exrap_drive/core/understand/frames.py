@@ -484,7 +484,7 @@ class Frames:
         cargo = [x for x in u if x.kind == "cargo"]
         srcs: list[str] = []
         dsts: list[str] = []
-        moved = False
+        moved = carried = False
         verbs = [x.w for x in u if x.kind == "w" and x.w in lx.ACTION_VERBS]
         i = 0
         last_verb = None
@@ -527,7 +527,11 @@ class Frames:
             elif x.kind == "pron" and x.w in ("it", "them") and not cargo and not cond_cargo:
                 prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
                 if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS - lx.DELIVER_VERBS:
-                    moved = True
+                    # "when green calls, bring them to blue": no one building is 'them', its goods are
+                    # (but "bring it to blue" is the building, which cannot be moved)
+                    carried = carried or x.w == "them" and not any(  # (not "pick up a passenger and take them")
+                        y.kind == "w" and y.w.isalpha() and not self.world.is_known(y.w) for y in u[:i])
+                    moved = moved or x.w == "it"
             i += 1
         extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
                  and self.unknown_verb(u, k + 1)]
@@ -546,7 +550,7 @@ class Frames:
             raise Refuse("action", "it says what not to deliver; say what to deliver, from where to where")
         if moved and not cargo and not srcs:
             raise Refuse("goal", "a building cannot be moved; only the goods it sends can")
-        implicit = bool(cargo) or any(w in lx.DELIVER_VERBS for w in verbs) or bool(srcs) or \
+        implicit = bool(cargo) or any(w in lx.DELIVER_VERBS for w in verbs) or bool(srcs) or carried or \
             (cond_cargo and any(x.kind == "pron" for x in u))
         if not implicit:
             if dsts and (set(verbs) & lx.GO_VERBS or not verbs):

@@ -133,3 +133,41 @@ def test_an_object_joined_without_a_comma_shares_the_condition(home):
         ("stove is on", "stove is off and radio is off")]
     assert pairs(home, "If the stove is on, turn it off, and the radio as well.") == [
         ("stove is on", "stove is off"), ("radio is on", "radio is off")]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("whenever orange gives me a ring, haul them over to purple", [("orange is calling", "goods_orange at purple")]),
+    ("if yellow shouts out, bring them to red", [("yellow is calling", "goods_yellow at red")]),
+    ("when black calls, send theirs to white", [("black is calling", "goods_black at white")]),
+    ("every time blue hits us up, their load goes to orange", [("blue is calling", "goods_blue at orange")]),
+])
+def test_them_after_a_move_verb_is_the_calling_buildings_goods(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+def test_it_after_a_move_verb_is_still_the_building_which_cannot_move(drive):
+    assert pairs(drive, "if red calls, bring it to blue") is None
+
+
+@pytest.mark.parametrize("text", [
+    "when red calls take their goods to blue, and when it calls take them to green",
+    "when red calls, take its goods to blue and when red calls take its goods to white",
+])
+def test_an_instruction_that_contradicts_itself_is_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text", [
+    "maybe when white calls you could take their goods to red?",
+    "when white calls maybe you could take their goods to red",
+    "i reckon you could carry white's goods to red whenever white calls",
+    "remember, when white calls take their stuff to red",
+    "do not forget to take white's goods to red when white calls",
+])
+def test_a_hedged_request_is_a_request(drive, text):
+    assert pairs(drive, text) == [("white is calling", "goods_white at red")]
+
+
+@pytest.mark.parametrize("text", ["If the tv is on, maybe turn it off.", "maybe the tv is on"])
+def test_a_bare_maybe_is_still_a_doubt(home, text):
+    assert pairs(home, text) is None
