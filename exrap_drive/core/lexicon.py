@@ -95,7 +95,8 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "mornings", "evening", "evenings", "afternoon", "tonight", "today", "weekend", "weekends",
           "weekday", "weekdays", "hour", "hours", "minutes", "seconds", "daily", "weekly", "noon",
           "midnight", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",
-          "o'clock", "pm", "otherwise"}
+          "o'clock", "pm", "otherwise", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+          "couple", "few", "several"}  # a count a task cannot say (a count of orders, "two things: ...", is dropped)
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
 # action no skill does.
 DANGER_IN_CONDITION = DANGER - {"unless", "ask"}
@@ -285,7 +286,8 @@ COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "
                 "our", "again", "also", "too", "same", "other", "one", "does", "do", "did", "has",
                 "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
                 "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which", "thank",
-                "thanks", "much", "mate", "because", "since", "cause", "as"}
+                "thanks", "much", "mate", "because", "since", "cause", "as", "two", "three", "seven", "ten",
+                "couple", "few", "things"}
 COMMON_WORDS.discard("whenver")
 # The agent's own perception: a condition in these words says no more than "wherever it is" ("if
 # you find a towel, put it in the washer"), so it is read as the goal's default condition.

@@ -171,7 +171,7 @@ def test_the_issue_examples():
 @pytest.mark.slow
 @pytest.mark.parametrize("sentence,needle", [
     ("If the green building calls, ignore it.", "no action"),
-    ("Should the green building call, bring it to the blue building.", "cannot be moved"),
+    ("Should the green building call, move the green building to the blue building.", "cannot be moved"),
     ("Make the red building call.", "calls on its own"),
     ("Whenever the purple building calls, drive to the purple building.", "not a task"),
 ])

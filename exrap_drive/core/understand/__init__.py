@@ -157,6 +157,7 @@ class InstructionInterpreter:
         prev: Clause | None = None
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
+        unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
         parts = self.clauses.split(_pair(units, self.world))
         for n, part in enumerate(parts):
             if asked is None and n + 1 < len(parts) and _asks_whether(part):
@@ -195,16 +196,19 @@ class InstructionInterpreter:
                     clause = Clause(clause.action, asked, False, clause.flip, clause.units)
                     asked = None
                 if scene is not None:
-                    clause = _stated(clause, scene, self.world)
-                    clause = _in_scene(clause, scene, self.world)
+                    lent = _in_scene(_stated(clause, scene, self.world), scene, self.world)
+                    if lent is clause and unread is not None:
+                        raise unread  # the refused clause taken for a scene lends nothing: it was an order
+                    clause = lent
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
-            except Refuse:
+            except Refuse as refusal:
                 ordered = clause is not None and clause.condition is not None and any(
                     x.kind == "w" and x.w in lx.ACTION_VERBS for x in clause.action)
                 if n + 1 < len(parts) and prev is None and scene is None and not ordered and _sets_scene(part):
-                    scene = part
+                    scene = part  # (a refused part with a condition must lend the next clause something)
+                    unread = refusal if self.clauses.has_marker(part) else None
                     continue
                 if prev is None or clause is None or not any(x.kind in ("ent", "cargo") for x in prev.units or ()):
                     raise
@@ -222,7 +226,7 @@ class InstructionInterpreter:
             out.extend(tasks)
             if clause.condition is None:
                 standing.extend(tasks)
-            prev, scene = clause, None
+            prev, scene, unread = clause, None, None
         for k, (_c, a) in enumerate(standing):  # "open the wardrobe and keep it shut"
             for _d, b in standing[k + 1:]:
                 clash = next(((f, g) for f in a for g in b if fight(f, g, self.vocab)), None)

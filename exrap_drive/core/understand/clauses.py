@@ -290,6 +290,14 @@ class Clauses:
                         cur = []
                         i = j
                         continue
+            if u.w == "," and cur and i + 1 < len(units) and self.marker_at(units, i + 1, True) and self._complete(
+                    cur[max((k for k in range(len(cur)) if (k == 0 or cur[k - 1].w == ",")
+                             and self.marker_at(cur, k, True)), default=0):]):
+                # "if green calls X goes to red, if red calls ...": the second condition opens a clause
+                out.append(cur)
+                cur = []
+                i += 1
+                continue
             comma_and = u.w == "," and i + 1 < len(units) and units[i + 1].w in ("and", "also")
             if u.w in ("and", "also", "plus") or comma_and:
                 j = i + 1
@@ -320,6 +328,15 @@ class Clauses:
         out.append(cur)
         return [c for c in out if any(u.kind != "punct" for u in c)]
 
+    def _complete(self, units: list[Unit]) -> bool:
+        """Whether units make a conditional clause that has its action already."""
+        try:
+            c = self.cut(units)
+        except Refuse:
+            return False
+        return c is not None and c.condition is not None and has_content(c.action) and \
+            any(x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in ("go", "goes")) for x in c.action)
+
     def has_marker(self, units: list[Unit]) -> bool:
         return any(self.marker_at(units, i, i == 0) for i in range(len(units)))
 
@@ -337,6 +354,9 @@ class Clauses:
                 return i, 1
         for i in range(start + 1, len(u)):
             x = u[i]
+            if (x.kind == "cargo" or x.kind == "pron" and i + 1 < len(u) and u[i + 1].w in ("goes", "go", "should")) \
+                    and u[i - 1].kind == "w" and u[i - 1].w in lx.CALL_VALUE_WORDS and has_content(u[start:i - 1]):
+                return i, 0  # "when yellow calls their stuff goes to orange": the goods open the action
             if x.kind == "w" and x.w in lx.ACTION_VERBS and has_content(u[start:i]):
                 prev = u[i - 1]
                 if prev.w in lx.COPULAS or prev.w in ("to", "not", "and", "or", "it") or prev.kind == "pron" \

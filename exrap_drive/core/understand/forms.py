@@ -122,6 +122,11 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
 _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), ("right",), ("well",), ("alright",),
             ("oh", "and"), ("by", "the", "way"), ("one", "more", "thing"), ("quick", "one"), ("heads", "up"),
             ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",)}
+# "(so) a couple of things, ...", "two jobs: ...": a count of what follows
+_OPENERS |= {(*so, *a, n, *of, t) for so in ((), ("so",)) for a in ((), ("a",)) for n in (
+    "couple", "few", "two", "three", "four", "some") for of in ((), ("of",)) for t in (
+    "things", "jobs", "tasks", "requests", "rules", "instructions", "orders")
+    if not (a and n in ("two", "three", "four", "some"))}
 
 
 _SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love"}
@@ -147,10 +152,13 @@ def _leading(words: list[str]) -> list[str]:
             break
     while i < len(words):
         if not out or out[-1] in _BOUNDARY:
-            hit = next((p for p in _OPENERS if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words)
-                        and words[i + len(p)] in (",", ":", "!")), None)
+            j = i
+            while j < len(words) and words[j] in _INTERJECTIONS:  # "hey so, ..."
+                j += 1
+            hit = next((p for p in _OPENERS if tuple(words[j:j + len(p)]) == p and j + len(p) < len(words)
+                        and words[j + len(p)] in (",", ":", "!")), None)
             if hit:
-                i += len(hit) + 1
+                i = j + len(hit) + 1
                 continue
         out.append(words[i])
         i += 1

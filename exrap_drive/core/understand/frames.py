@@ -302,6 +302,10 @@ class Frames:
         if any(x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in lx.COPULAS or x.w in lx.MODALS or
                                   base_verb(x.w) is not None or x.w in lx.NEGATORS) for x in u):
             return u
+        core = [x for x in u if not (x.kind == "w" and x.w in lx.DETERMINERS | _TRAILING) and x.kind != "punct"]
+        if not self.world.delivery and len(core) == 2 and core[0].kind == "ent" and core[0].ent in \
+                self.world.states and core[1].kind == "w" and core[1].w in ("on", "off", "open", "closed", "shut"):
+            return [Unit("make", "make")] + u  # "telly off please", "pc on": a note of the state wanted
         to = [i for i, x in enumerate(u) if x.kind == "w" and x.w in lx.TO_PREPS | {"on", "in", "inside", "onto"}
               and place_after(u, i + 1) is not None]
         if not to:
@@ -524,14 +528,17 @@ class Frames:
                 elif prev is not None and prev.kind == "w" and prev.w in ("reach", "reaches", "reaching"):
                     if x.ent not in dsts:
                         dsts.append(x.ent)  # "make sure its goods reach black"
+            elif x.kind == "pron" and x.w in ("it", "they") and not cargo and not cond_cargo and \
+                    not any(y.kind == "w" and y.w.isalpha() for y in u[:i]) and \
+                    [y.w for y in u[i + 1:i + 3]] in (["goes", "to"], ["go", "to"], ["should", "go"]):
+                carried = True  # "when red calls, it goes to green": a building does not go, its goods do
             elif x.kind == "pron" and x.w in ("it", "them") and not cargo and not cond_cargo:
                 prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
                 if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS - lx.DELIVER_VERBS:
-                    # "when green calls, bring them to blue": no one building is 'them', its goods are
-                    # (but "bring it to blue" is the building, which cannot be moved)
-                    carried = carried or x.w == "them" and not any(  # (not "pick up a passenger and take them")
+                    # "when green calls, bring it/them to blue": a building cannot be moved, so a person
+                    # reads its goods (not "pick up a passenger and take them": a thing this world lacks)
+                    carried = carried or not any(
                         y.kind == "w" and y.w.isalpha() and not self.world.is_known(y.w) for y in u[:i])
-                    moved = moved or x.w == "it"
             i += 1
         extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
                  and self.unknown_verb(u, k + 1)]

@@ -145,8 +145,52 @@ def test_them_after_a_move_verb_is_the_calling_buildings_goods(drive, text, want
     assert pairs(drive, text) == want
 
 
-def test_it_after_a_move_verb_is_still_the_building_which_cannot_move(drive):
-    assert pairs(drive, "if red calls, bring it to blue") is None
+@pytest.mark.parametrize("text,want", [
+    ("if red calls, bring it to blue", [("red is calling", "goods_red at blue")]),
+    ("when red or white calls move it to blue", [("red is calling", "goods_red at blue"),
+                                                 ("white is calling", "goods_white at blue")]),
+    ("if red calls it goes to blue", [("red is calling", "goods_red at blue")]),
+])
+def test_it_after_a_call_is_the_callers_goods_a_building_cannot_move(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text", ["when red calls, move the red building to blue", "bring it to blue",
+                                  "when red calls pick up a passenger and take them to blue"])
+def test_a_building_itself_or_a_thing_the_world_lacks_is_never_carried(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("so a couple of things, if white calls their stuff goes to red, if red calls it goes to white",
+     [("white is calling", "goods_white at red"), ("red is calling", "goods_red at white")]),
+    ("when white calls its goods go to red, when red calls take them to white",
+     [("white is calling", "goods_white at red"), ("red is calling", "goods_red at white")]),
+])
+def test_a_second_condition_after_a_whole_clause_opens_a_clause_of_its_own(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+def test_a_refused_conditional_order_is_never_dropped_as_a_scene(drive):
+    # the first sentence cannot be read (two conditions); the second must not stand alone for the message
+    text = "so, if white calls, when red calls, their stuff goes to blue. when black calls take it to white"
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text", ["put three mugs in the sink", "close the fridge two times",
+                                  "put a few plates in the dishwasher"])
+def test_a_count_is_refused_never_dropped(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("radio off pls", [("radio is on", "radio is off")]),
+    ("the computer on please", [("computer is off", "computer is on")]),
+    ("three things: close the fridge, fridge shut, and the radio off",
+     [("fridge is open", "fridge is closed"), ("radio is on", "radio is off")]),
+])
+def test_a_note_of_the_state_wanted_is_an_order(home, text, want):
+    assert pairs(home, text) == want
 
 
 @pytest.mark.parametrize("text", [
