@@ -40,7 +40,7 @@ _SUBS = (
     (r"\btheirs\b", "their goods"), (r"\b(?:sings?|sang|shouts?|yells?|calls?) out\b", "calls"),
     (r"\b(?:hits?|hitting) (?:us|me|you) up\b", "calls"),
     (r"\bgives? (?:us|me|you) a (?:bell|buzz|ring|shout)\b", "calls"),
-    (r"&", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
+    (r"&", " and "), (r"\s\+\s", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
     (r"\bits (been|got|gone)\b", r"it has \1"), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
 )
@@ -239,7 +239,7 @@ ENTITY_SYNONYMS = {
     "fridge": ("refrigerator", "icebox", "fridge freezer", "fridgefreezer"),
     "remotecontrol": ("remote", "clicker", "zapper", "remote control", "tv remote", "controller"),
     "sofa": ("couch", "settee", "sofa bed", "loveseat", "divan"),
-    "bookshelf": ("bookcase", "book shelf", "book case"),
+    "bookshelf": ("bookcase", "book shelf", "book case", "shelf", "bookshelves"),
     "sink": ("washbasin", "basin", "wash basin", "kitchen sink"),
     "alarmclock": ("alarm", "alarm clock", "clock", "alarm thing"),
     "mug": ("cup", "coffee cup", "coffee mug", "teacup", "tea cup", "mugs", "cups", "beaker"),

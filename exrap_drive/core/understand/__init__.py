@@ -26,7 +26,8 @@ from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
 from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, points_back
 from exrap_drive.core.understand.constraints import Constraints, Task, contradictions, fight
-from exrap_drive.core.understand.frames import Cond, Frames, Goal, negated
+from exrap_drive.core.understand.frames import STATEMENT, Cond, Frames, Goal, negated
+from exrap_drive.core.understand.notes import unnote
 from exrap_drive.core.understand.refusals import Refusal, Refuse, Suggestions
 from exrap_drive.core.understand.similarity import (
     _VECTORS,
@@ -130,7 +131,7 @@ class InstructionInterpreter:
         """(condition, goal) pairs of one instruction; raises Refusal when it cannot read it."""
         if not instruction.strip():
             raise Refusal(instruction, "instruction", "it is empty")
-        units = self.world.mentions(instruction)
+        units = self.world.mentions(unnote(instruction, self.world))
         try:
             out = self._read(units)
             if not out:
@@ -165,6 +166,8 @@ class InstructionInterpreter:
                 asked = asked[1:] if asked[0].w in _QUESTION_VERBS else asked
                 continue
             frag = self.clauses.fragment(part) if prev is not None else None
+            if frag is not None and not set(frag.values) <= {x.w for x in prev.action}:
+                frag = None  # "turn the tv off and the radio on": a state of its own, no repeat of "off"
             if frag is not None:
                 if frag.other:  # "..., and the other one as well": the instruction's one thing left
                     named = {x.ent for x in prev.units if x.kind == "ent"}
@@ -174,11 +177,17 @@ class InstructionInterpreter:
                     if len(left) != 1 or frag.subjects:
                         raise Refuse("action", "'the other one' points at no one thing: name it")
                     frag.subjects = left
-                more = self._ellipsis(frag, prev, out)
-                if prev.condition is None:
-                    standing.extend(more)
-                out.extend(more)
-                continue
+                try:
+                    more = self._ellipsis(frag, prev, out)
+                except Refuse:
+                    if not frag.dest or not self._alone(part):
+                        raise
+                    more = None  # "closet shut. cup to sink.": no gap of "shut", a note of its own
+                if more is not None:
+                    if prev.condition is None:
+                        standing.extend(more)
+                    out.extend(more)
+                    continue
             clause = None
             if _joint(part):  # "The computer and the TV shouldn't both be on."
                 if n + 1 < len(parts) and prev is None and scene is None:
@@ -208,7 +217,8 @@ class InstructionInterpreter:
                     x.kind == "w" and x.w in lx.ACTION_VERBS for x in clause.action)
                 if n + 1 < len(parts) and prev is None and scene is None and not ordered and _sets_scene(part):
                     scene = part  # (a refused part with a condition must lend the next clause something)
-                    unread = refusal if self.clauses.has_marker(part) else None
+                    unread = refusal if self.clauses.has_marker(part) or (
+                        refusal.detail != STATEMENT and not _watches(part)) else None
                     continue
                 if prev is None or clause is None or not any(x.kind in ("ent", "cargo") for x in prev.units or ()):
                     raise
@@ -236,6 +246,16 @@ class InstructionInterpreter:
         if clashes:  # and when it calls ... to green"
             raise Refuse("instruction", f"it contradicts itself: {next(iter(clashes.values()))[0][1]}")
         return out
+
+    def _alone(self, part: list[Unit]) -> bool:
+        """Whether a part reads as a clause of its own (it says no 'too', 'the same', ...)."""
+        if any(x.w in ("too", "same", "likewise", "similarly", "ditto", "also") for x in part):
+            return False
+        try:
+            clause = self.clauses.cut(part)
+            return clause is not None and bool(self._tasks(clause))
+        except Refuse:
+            return False
 
     def _ellipsis(self, frag: Fragment, prev: Clause, done: list[Task]) -> list[Task]:
         """The previous clause again, for the fragment's things (and its destination)."""
@@ -389,11 +409,23 @@ def _sets_scene(part: list[Unit]) -> bool:
     first = words[0]
     if part[-1].w == "?" and first.w not in ("see", "notice"):
         return False  # a question sets no scene: read as a question, or refused
-    watch = [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
+    watch = _watches(part)
+    if any(x.w in (":", ",") and k + 1 < len(part) and part[k + 1].kind == "w" and part[k + 1].w in lx.ACTION_VERBS
+           and part[k + 1].w not in lx.COPULAS for k, x in enumerate(part)):
+        return False  # "Kitchen: close the fridge": an order after its label, no statement
+    return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
+
+
+def _watches(part: list[Unit]) -> bool:
+    """'Keep an eye on the stove', 'See the dishwasher?': a part that points at things to watch."""
+    words = [x for x in part if x.kind != "punct"]
+    if not words:
+        return False
+    first = words[0]
+    return [x.w for x in words[:3]] in (["keep", "an", "eye"], ["look", "at"], ["check", "on"]) or \
         [x.w for x in words[:2]] in (["you", "know"], ["look", "out"], ["remember", "the"]) or \
         first.w in ("watch", "monitor", "notice", "check") or \
         first.w == "see" and part[-1].w == "?"  # "See the dishwasher? If it's left open, ..."
-    return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
 
 
 def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:

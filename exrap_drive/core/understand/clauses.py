@@ -37,6 +37,7 @@ class Fragment:
     condition: list[Unit] | None = None
     unknown: list[str] = field(default_factory=list)  # words for things this world lacks
     other: bool = False  # "and the other one as well"
+    values: list[str] = field(default_factory=list)  # state words it says itself ("and the radio on")
 
 
 class Clauses:
@@ -155,8 +156,12 @@ class Clauses:
                 body, cond = u[:i], u[i + len(m):]
         else:
             body = u
+        values = [x.w for k, x in enumerate(body) if x.kind == "w" and x.w in self.world.value_words
+                  and not any(y.kind == "ent" for y in body[k + 1:])]  # "..., and the radio on"
         subjects, dest, prep, unknown, other = [], None, False, [], False
         for x in body:
+            if x.w in values:
+                continue
             if x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS:
                 prep = True
             elif x.kind == "w" and x.w == "other" and not self.world.delivery and not prep:
@@ -181,7 +186,7 @@ class Clauses:
                 return None
         if not subjects and dest is None and not unknown and not other:
             return None
-        return Fragment(subjects, dest, cond, unknown, other)
+        return Fragment(subjects, dest, cond, unknown, other, values)
 
     # -- where a thing is, said beside the action ----------------------------------------
     def _where(self, clause: Clause) -> Clause:
@@ -270,10 +275,11 @@ class Clauses:
                 cur = []
                 i += 1
                 continue
-            # "... and the microwave too" (but "if the oven is open shut it and the microwave as well":
-            # one action on both things, under the one condition)
+            # "If the cooker's on, switch it off and the microwave too": the clause again for the microwave
+            # (but "if the oven is open shut it and the microwave as well", with no comma at all: one
+            # action on both things, under the one condition)
             tail = u.w == "and" and cur and self._marked_tail(units, i + 1) and not (
-                self.marker_at(cur, 0, True) and cur[-1].w != ",")
+                self.marker_at(cur, 0, True) and not any(x.w == "," for x in cur))
             if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
                 j = i + 1
                 while j < len(units) and units[j].w in ("and", "also", "then"):

@@ -269,7 +269,7 @@ class Frames:
             raise Refuse("action", f"the word {bad[0]!r} asks for something a task cannot say")
         u = self._telegraphic(u)
         if not directive(u):
-            raise Refuse("instruction", "it reads as a statement, not as something to do")
+            raise Refuse("instruction", STATEMENT)
         if self.world.delivery:
             return [self._delivery(u, cond_cargo)]
         goals: list[Goal] = []
@@ -299,13 +299,12 @@ class Frames:
     def _telegraphic(self, u: list[Unit]) -> list[Unit]:
         """An order without its verb: "green's goods to purple", "into the sink with it", "back
         on the shelf" -> take / put ... (only where no word of it is a verb)."""
+        notes = self._state_notes(u)
+        if notes is not None:
+            return notes
         if any(x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in lx.COPULAS or x.w in lx.MODALS or
                                   base_verb(x.w) is not None or x.w in lx.NEGATORS) for x in u):
             return u
-        core = [x for x in u if not (x.kind == "w" and x.w in lx.DETERMINERS | _TRAILING) and x.kind != "punct"]
-        if not self.world.delivery and len(core) == 2 and core[0].kind == "ent" and core[0].ent in \
-                self.world.states and core[1].kind == "w" and core[1].w in ("on", "off", "open", "closed", "shut"):
-            return [Unit("make", "make")] + u  # "telly off please", "pc on": a note of the state wanted
         to = [i for i, x in enumerate(u) if x.kind == "w" and x.w in lx.TO_PREPS | {"on", "in", "inside", "onto"}
               and place_after(u, i + 1) is not None]
         if not to:
@@ -315,10 +314,33 @@ class Frames:
                 return [Unit("take", "take")] + u
             return u
         lead = [x for x in u[:to[0]] if not (x.kind == "w" and x.w in ("back", "straight"))]
-        rest = [x.w for x in u[place_after(u, to[0] + 1) + 1:] if x.kind != "punct"]
+        rest = [x.w for x in u[place_after(u, to[0] + 1) + 1:] if x.kind != "punct" and x.w not in _TRAILING]
         if not lead and rest in ([], ["with", "it"], ["with", "them"]):
             return [Unit("put", "put")] + u
+        things = [x for x in lead if not (x.kind == "w" and x.w in lx.DETERMINERS)]
+        if len(things) == 1 and things[0].kind == "ent" and things[0].ent in self.world.movables and not rest:
+            return [Unit("put", "put")] + u  # "mug into the sink", "plates to the dishwasher please"
         return u
+
+    def _state_notes(self, u: list[Unit]) -> list[Unit] | None:
+        """'telly off please', 'radio off and fridge shut': notes of the states wanted, each made an
+        order ('make the radio off'); None when u is not made of such notes alone."""
+        if self.world.delivery:
+            return None
+        out: list[Unit] = []
+        part: list[Unit] = []
+        for x in u + [Unit(",", ",", "punct")]:
+            if x.w in (",", "and", ";") or x.kind == "punct":
+                core = [y for y in part if not (y.kind == "w" and y.w in lx.DETERMINERS | _TRAILING)]
+                if core:
+                    if not (len(core) == 2 and core[0].kind == "ent" and core[0].ent in self.world.states and
+                            core[1].kind == "w" and core[1].w in ("on", "off", "open", "closed", "shut")):
+                        return None
+                    out += ([Unit("and", "and")] if out else []) + [Unit("make", "make")] + part
+                part = []
+            else:
+                part.append(x)
+        return out or None
 
     def _subactions(self, u: list[Unit]) -> list[list[Unit]]:
         parts, cur = [], []
@@ -687,6 +709,9 @@ def _taking_out(words: str) -> bool:
     ws = words.split()
     return bool(ws) and (ws[0] in ("take", "get", "pull", "lift", "grab", "fetch") and "out" in ws
                          or ws[0] == "remove" and len(ws) <= 3)
+
+
+STATEMENT = "it reads as a statement, not as something to do"
 
 
 def directive(u: list[Unit]) -> bool:

@@ -419,7 +419,8 @@ def strip_lead(units: list[Unit]) -> list[Unit]:
                 break
         # A leading label: "Preheat: if the stove is off, ..."
         colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
-        if colon is not None and not any(x.is_ent or x.kind == "pron" for x in units[:colon]):
+        if colon is not None and not any(x.is_ent or x.kind == "pron" or x.w in lx.NEGATORS or x.w in lx.DANGER
+                                         for x in units[:colon]):  # (not "never: ...")
             units = units[colon + 1:]
             changed = True
             continue

@@ -1,0 +1,136 @@
+"""Jotted messages turned into sentences before they are read: lists, headings, labels, arrows.
+
+- A bullet or a number that opens a line ("- apple -> fridge", "2) red calls -> blue") starts a
+  sentence of its own; so does every line of a list of short notes.
+- A short heading on a line of its own ("Deliveries:", "To do:") is dropped; a heading that is
+  a condition ("When red calls:") is kept, the lines under it its actions.
+- Form labels: "condition: black calls" / "action: ship its goods to green" read as "when black
+  calls, ship its goods to green".
+- "TV: off" is a note of the state wanted ("TV off").
+- An arrow is "to" between a thing and a place ("mug -> sink", "black -> yellow": black's
+  goods), and the comma between a condition and what to do ("red calls -> blue": red calls,
+  goods to blue; "if the radio is on -> tv off").
+
+Everything here works on the text and asks the world only which words name its things and
+places, so no reading is guessed: what does not fit a shape is left as it was.
+"""
+
+from __future__ import annotations
+
+import re
+
+from exrap_drive.core import lexicon as lx
+
+_BULLET = re.compile(r"^(?:\d{1,2}\s*[.):]|[-*+\u2022\u25cf\u00b7\u2023\u25e6\u2013\u2014]|\[[ xX]?\])\s*")
+_ARROW = re.compile(r"\s*(?:-+>|=+>|\u2192|\u21d2|\u27f6|\u27f9|\u279c|\u27a1|\u21a6)\s*")
+_ON_CALL = re.compile(r"\(\s*(?:on|upon|at|by|when|whenever|if|each|every|any)\s*(?:a\s+|each\s+|every\s+)?"
+                      r"(?:it\s+|they\s+)?(?:calls?|called|requests?|requested|time it calls)\s*\)", re.I)
+_CONDITION_LABELS = {"condition", "conditions", "cond", "trigger", "if", "when", "whenever", "event", "on"}
+_ACTION_LABELS = {"action", "actions", "do", "then", "task", "goal", "response", "what"}
+_VALUE_NOTES = {"on", "off", "open", "opened", "closed", "shut"}
+_END = ".!?;:,"
+
+
+def unnote(text: str, world) -> str:
+    """The text with the shapes of a note written out as sentences (see the module's docstring)."""
+    text = _ON_CALL.sub(", whenever it calls", text)
+    if "\n" in text.strip():
+        text = _lines(text, world)
+    elif _BULLET.match(text.strip()) and _ARROW.search(text):
+        text = _BULLET.sub("", text.strip())
+    if _ARROW.search(text):
+        text = _arrows(text, world)
+    return re.sub(r"(?<![\w'])([A-Za-z][\w ]{0,30}?)\s*:\s*(on|off|open|closed|shut)\b(?=\s*(?:[.!;,]|$))",
+                  lambda m: _value_note(m, world), text)
+
+
+def _value_note(m: re.Match, world) -> str:
+    units = world.mentions(m.group(1))
+    if any(x.kind == "ent" and x.ent in world.states for x in units) and \
+            not any(x.kind == "w" and x.w in lx.COND_MARKERS_FLAT for x in units):
+        return f"make {m.group(1)} {m.group(2)}"  # "TV: off"
+    return m.group(0)
+
+
+def _lines(text: str, world) -> str:
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    items = [bool(_BULLET.match(ln)) and not re.match(r"^\d+\.\d", ln) for ln in lines]
+    kept = [(_BULLET.sub("", ln) if item else ln, item) for ln, item in zip(lines, items)]
+    kept = [(ln, item) for ln, item in kept if ln]  # "2." with nothing after it
+    lines, items = [ln for ln, _ in kept], [item for _, item in kept]
+    out: list[str] = []
+    for k, ln in enumerate(lines):
+        label, _, rest = ln.partition(":")
+        key = label.strip().lower()
+        if rest.strip() and key in _CONDITION_LABELS:
+            out.append(("when " if key not in ("if", "when", "whenever") else key + " ") + rest.strip())
+            out.append(",")
+            continue
+        if rest.strip() and key in _ACTION_LABELS and out and out[-1] == ",":
+            out.append(rest.strip())
+            out.append(".")
+            continue
+        if ln.endswith(":") and k + 1 < len(lines) and _heading(ln[:-1], world):
+            continue  # "Deliveries:"
+        out.append(ln)
+        if ln[-1] in _END:
+            continue
+        opens = lx.words(ln)[:1]
+        if opens and opens[0] in ("if", "when", "whenever", "once") and k + 1 < len(lines) and not items[k + 1] \
+                and not any(p in ln for p in ",:") and not _ARROW.search(ln):
+            out.append(",")  # "If the TV is on / turn it off": one sentence broken over two lines
+        else:
+            out.append(".")
+    return " ".join(out).replace(" ,", ",").replace(" .", ".")
+
+
+def _heading(line: str, world) -> bool:
+    ws = lx.words(line)
+    units = world.mentions(line)
+    return 0 < len(ws) <= 3 and not any(x.kind in ("cargo", "pron") or x.kind == "ent" and (
+        x.ent in world.states or x.ent in world.movables or x.ent in world.places) for x in units) and \
+        not any(w in lx.COND_MARKERS_FLAT or w in lx.ACTION_VERBS - {"do"} or w in lx.DANGER for w in ws) and \
+        not any(c.isdigit() for c in line)  # "To do:", "Kitchen:" (not "Evening:", "Mondays:")
+
+
+def _arrows(text: str, world) -> str:
+    pieces = _ARROW.split(text)
+    out = pieces[0]
+    for right in pieces[1:]:
+        left = re.split(r"[,;.!?:()\n]", out)[-1]
+        ahead = re.split(r"[,;.!?:()\n]", right)[0]
+        lead, joint = _joint(world.mentions(left), world.mentions(ahead), world)
+        head = out[:len(out) - len(left)]
+        space = left[:len(left) - len(left.lstrip())] or (" " if head and lead else "")
+        out = head + space + lead + left.strip() + joint + right.lstrip()
+    return out
+
+
+def _joint(left: list, right: list, world) -> tuple[str, str]:
+    """What an arrow stands for between these two stretches: words to put before the left one,
+    and the words for the arrow."""
+    lw = [x for x in left if x.kind != "punct"]
+    rw = [x for x in right if x.kind != "punct" and not (x.kind == "w" and x.w in lx.DETERMINERS)]
+    tail = all(x.kind == "w" and x.w in ("please", "now", "too", "asap", "again") for x in rw[1:])
+    place = bool(rw) and rw[0].kind == "ent" and rw[0].ent in world.places and tail
+    words = {x.w for x in lw if x.kind == "w"}
+    verbs = words & (lx.ACTION_VERBS | lx.COPULAS | lx.MODALS)
+    marked = bool(words & lx.COND_MARKERS_FLAT)
+    stated = bool(words & lx.CALL_VALUE_WORDS) or any(
+        x.kind == "w" and x.w in world.value_words and (k + 1 == len(lw) or lw[k + 1].w in ("and", "or"))
+        for k, x in enumerate(lw))  # "radio on -> ...", "red calls -> ...", not "plates on the table -> ..."
+    if marked or stated or verbs & lx.COPULAS:
+        lead = "" if marked else "when "  # "radio on -> tv off": when the radio is on (not two orders)
+        if place and world.delivery and not any(x.kind == "cargo" for x in lw):
+            return lead, ", goods to "  # "red calls -> blue"
+        return lead, ", "
+    things = [x for x in lw if x.kind in ("ent", "cargo")]
+    if things and place and verbs and not any(x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS for x in lw):
+        return "", " to "  # "take orange's goods -> blue", "put the cup -> sink"
+    if things and not verbs and place:
+        if world.delivery and len(things) == 1 and things[0].kind == "ent" and things[0].ent in world.places:
+            return "", "'s goods to "  # "black -> yellow"
+        return "", " to "  # "mug -> sink", "black's goods -> green"
+    if things and not verbs and len(rw) >= 1 and rw[0].kind == "w" and rw[0].w in _VALUE_NOTES and tail:
+        return "", " "  # "tv -> off"
+    return "", ", "
