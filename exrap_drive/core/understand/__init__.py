@@ -159,7 +159,7 @@ class InstructionInterpreter:
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
-        parts = self.clauses.split(_pair(units, self.world))
+        parts = self.clauses.split(_they_call(_pair(units, self.world), self.world))
         for n, part in enumerate(parts):
             if asked is None and n + 1 < len(parts) and _asks_whether(part):
                 asked = [x for x in part if x.kind != "punct"]  # "Fruit on the sofa? Put it ..."
@@ -366,6 +366,92 @@ def _pair(units: list[Unit], world: World) -> list[Unit]:
     return units
 
 
+_THEY = {"they", "them"}
+_GROUP_JOIN = {",", "and", "or", "&", "the", "building", "buildings"}
+
+
+def _they_call(units: list[Unit], world: World) -> list[Unit]:
+    """'red and purple both go to white when they call', 'Green, black and white: whenever any of
+    them calls, ...', 'whatever red and black have, each time they call': a call by 'they' is a
+    call by either of the buildings named as the ones whose goods move, and their goods are the
+    caller's ('their goods ... whenever either red or purple calls')."""
+    if not world.delivery:
+        return units
+    at = _plural_call(units)
+    if at is None:
+        return units
+    start, end = at
+    group_at = [k for k, x in enumerate(units) if x.kind == "ent" and x.ent in world.places and not (start <= k < end)
+                and not _after_prep(units, k)]
+    spans = _spans(units, group_at)
+    if len(spans) != 1:
+        return units  # no list of buildings, or two: 'they' points at no one group
+    a, b = spans[0]
+    group = [units[k] for k in group_at if a <= k < b]
+    names = list(dict.fromkeys(x.ent for x in group))
+    if len(names) < 2:
+        return units  # "Green is our main customer. Whenever they call, ...": the scene's one building
+    either: list[Unit] = [Unit("either", "either")]
+    for k, name in enumerate(names):
+        either += [Unit("or", "or")] * bool(k) + [next(x for x in group if x.ent == name)]
+    goods = [Unit("", "goods", "cargo", owner=REF, text="their goods")]
+    after = units[b:]
+    if after[:1] and after[0].w in ("both", "all", "each"):
+        after = after[1:]
+    if a and units[a - 1].w == "whatever" and after[:1] and after[0].w in ("have", "has", "send", "sends"):
+        a, after = a - 1, after[1:]  # "whatever red and black have"
+        lead = goods
+    elif after[:1] and after[0].w in (",", ":"):
+        lead = []  # "Blue and orange, when they call: both to white": a label
+        after = after[1:]
+    else:
+        lead = goods  # "red and purple both go to white"
+    out = units[:a] + lead + after
+    shift = len(out) - len(units)
+    s, e = (start + shift, end + shift) if start >= b else (start, end)
+    out = out[:s] + either + [Unit("calls", "call")] + out[e:]
+    return [goods[0] if x.kind == "w" and x.w == "both" and k + 1 < len(out) and out[k + 1].w in (
+        "to", "go", "goes", "should") else x for k, x in enumerate(out)]  # "..., both to white"
+
+
+def _plural_call(units: list[Unit]) -> tuple[int, int] | None:
+    """Where 'they call' / 'any of them calls' / 'they do' stands after a condition marker: the
+    span from the pronoun to the end of the call word."""
+    for k, x in enumerate(units):
+        if not k or units[k - 1].w not in lx.COND_MARKERS_FLAT:
+            continue
+        j = k
+        if x.w in ("any", "either", "each", "one") and k + 2 < len(units) and units[k + 1].w == "of" and \
+                units[k + 2].w in _THEY | {"those", "these"}:
+            j = k + 3
+        elif x.w in _THEY:
+            j = k + 1
+        else:
+            continue
+        if j < len(units) and units[j].w in lx.CALL_VALUE_WORDS | {"do", "does"}:
+            return k, j + 1
+    return None
+
+
+def _after_prep(units: list[Unit], k: int) -> bool:
+    """Whether the building at k is a destination ('to white', 'at red')."""
+    j = k - 1
+    while j >= 0 and units[j].w in ("the", ",", "and", "or", "&") or j >= 0 and units[j].kind == "ent":
+        j -= 1
+    return j >= 0 and units[j].w in lx.TO_PREPS | lx.AT_PREPS | {"for"}
+
+
+def _spans(units: list[Unit], at: list[int]) -> list[tuple[int, int]]:
+    """Runs of the given entity positions joined by commas, 'and', 'or' (start, end)."""
+    spans: list[tuple[int, int]] = []
+    for k in at:
+        if spans and all(units[j].w in _GROUP_JOIN for j in range(spans[-1][1], k)):
+            spans[-1] = (spans[-1][0], k + 1)
+        else:
+            spans.append((k, k + 1))
+    return spans
+
+
 def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     """'The mug is on the desk again... it goes in the dishwasher': an order with no condition of
     its own, after a statement of where its thing is, has that statement as its condition."""
@@ -439,6 +525,10 @@ def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
         return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)
     half = clause.condition if clause.condition is not None else clause.action
     k = next((i for i, x in enumerate(half) if x.kind == "pron" and x.w in ("it", "they", "them")), None)
+    named = {x.ent if x.kind == "ent" else x.owner for x in scene
+             if x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF)}
+    if k is not None and half[k].w in _THEY and len(named) > 1:
+        return clause  # "red calls a lot and so does blue; when they call ...": not the first of them
     if k is None or clause.condition is not None and _names_subject(clause.action) and _first(clause.action, clause):
         return clause  # "Close the microwave when it's open": the clause's own thing, named before
     if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half[:k]):

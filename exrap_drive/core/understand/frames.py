@@ -715,6 +715,9 @@ STATEMENT = "it reads as a statement, not as something to do"
 
 
 def directive(u: list[Unit]) -> bool:
+    if any(x.w in ("keep", "keeps") and k and u[k - 1].is_ent and k + 1 < len(u) and u[k + 1].w.endswith("ing")
+           for k, x in enumerate(u)):
+        return False  # "the mug and the plate keep ending up on the sofa": what happens, no order
     first = next((x for x in u if not (x.kind == "w" and x.w in lx.NEGATORS | {"do", "ever", "you"})), None)
     if first is not None and first.kind == "w" and first.w in lx.ACTION_VERBS:
         return True

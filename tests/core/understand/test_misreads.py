@@ -215,3 +215,37 @@ def test_a_hedged_request_is_a_request(drive, text):
 @pytest.mark.parametrize("text", ["If the tv is on, maybe turn it off.", "maybe the tv is on"])
 def test_a_bare_maybe_is_still_a_doubt(home, text):
     assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("white and black both go to green when they call",
+     [("white is calling", "goods_white at green"), ("black is calling", "goods_black at green")]),
+    ("Yellow, white or orange: whenever one of them rings, haul the cargo to red",
+     [("yellow is calling", "goods_yellow at red"), ("white is calling", "goods_white at red"),
+      ("orange is calling", "goods_orange at red")]),
+    ("white and black, when they call: both to green.",
+     [("white is calling", "goods_white at green"), ("black is calling", "goods_black at green")]),
+    ("Bring to purple whatever the blue and white buildings have, each time they call.",
+     [("blue is calling", "goods_blue at purple"), ("white is calling", "goods_white at purple")]),
+])
+def test_they_call_is_a_call_by_either_of_the_buildings_named(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "white and black: when they call take white's goods to green",  # black's call, white's goods
+    "white calls a lot and so does black; when they call take their goods to green",  # not only white
+    "when they call, take their goods to green",  # nobody named
+])
+def test_they_call_that_points_at_no_one_group_is_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+def test_they_call_after_one_building_is_that_building(drive):
+    assert pairs(drive, "Black is a regular. Whenever they call, take their goods to red.") == \
+        [("black is calling", "goods_black at red")]
+
+
+def test_things_that_keep_ending_up_somewhere_is_a_statement_not_an_order(home):
+    assert pairs(home, "The book and the paper keep ending up on the bed. When they do, put them on the desk.") == \
+        [("book on bed", "book on desk"), ("paper on bed", "paper on desk")]
