@@ -40,6 +40,8 @@ _SUBS = (
     (r"\btheirs\b", "their goods"), (r"\b(?:sings?|sang|shouts?|yells?|calls?) out\b", "calls"),
     (r"\b(?:hits?|hitting) (?:us|me|you) up\b", "calls"),
     (r"\bgives? (?:us|me|you) a (?:bell|buzz|ring|shout)\b", "calls"),
+    (r"\bfor (?:a (?:while|bit|long time|moment|minute|second|few minutes)|a long while|long|ages|too long|"
+     r"some time|hours|days)\b", " awhile "), (r"\ba while\b", " awhile "),
     (r"&", " and "), (r"\s\+\s", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
     (r"\bits (been|got|gone)\b", r"it has \1"), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
@@ -96,7 +98,9 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "weekday", "weekdays", "hour", "hours", "minutes", "seconds", "daily", "weekly", "noon",
           "midnight", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",
           "o'clock", "pm", "otherwise", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-          "couple", "few", "several"}  # a count a task cannot say (a count of orders, "two things: ...", is dropped)
+          "couple", "few", "several", "breakfast", "lunch", "dinner", "supper", "brunch", "bedtime", "dawn", "dusk",
+          "sunset", "sunrise", "awhile", "meanwhile", "anymore"}
+# (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
 # action no skill does.
 DANGER_IN_CONDITION = DANGER - {"unless", "ask"}
@@ -287,7 +291,7 @@ COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "
                 "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
                 "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which", "thank",
                 "thanks", "much", "mate", "because", "since", "cause", "as", "two", "three", "seven", "ten",
-                "couple", "few", "things"}
+                "couple", "few", "things", "read", "reads", "reading"}
 COMMON_WORDS.discard("whenver")
 # The agent's own perception: a condition in these words says no more than "wherever it is" ("if
 # you find a towel, put it in the washer"), so it is read as the goal's default condition.

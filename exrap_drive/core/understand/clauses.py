@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.understand.refusals import Refuse
-from exrap_drive.core.understand.words import Unit, World, has_content, starts_action, strip_lead
+from exrap_drive.core.understand.words import Unit, World, cut_reason, has_content, starts_action, strip_lead
 
 
 @dataclass
@@ -59,9 +59,14 @@ class Clauses:
         u = strip_lead(units)
         if not u:
             return None
-        bad = [x.w for x in u if x.kind == "w" and (x.w in lx.DANGER_IN_CONDITION or any(ch.isdigit() for ch in x.w))]
+        bad = [x.w for x in cut_reason(u) if x.kind == "w" and (x.w in lx.DANGER_IN_CONDITION or
+                                                                 any(ch.isdigit() for ch in x.w))]
         if bad:
             raise Refuse("instruction", f"the word {bad[0]!r} asks for something a task cannot say")
+        lone = next((k for k, x in enumerate(u) if x.w == "both" and k + 1 < len(u) and u[k + 1].is_ent
+                     and not any(y.w in ("and", "or", ",", "&") for y in u[k + 2:k + 5])), None)
+        if lone is not None and self.world.movables and u[lone + 1].ent in self.world.movables:
+            raise Refuse("instruction", f"'both' counts {u[lone + 1].ent}s; this world knows one of each")
         if not polite and (units[-1].w == "?" or u[0].w in _QUESTION_STARTS):
             raise Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self.marker_at(u, i, i == 0))]

@@ -18,6 +18,18 @@ from exrap_drive.core.understand.words import NONE, REF, World, listing
 Task = tuple[Fact, tuple[Fact, ...]]  # (condition, goal facts)
 
 
+
+# States of a thing that this world does not observe: a condition in them ("put the mug in the
+# cupboard if it's clean") is refused, never read as the goal's own condition. (What the paper's
+# instructions say of people, "if someone reads a book and doesn't tidy it up", is that condition.)
+_UNSEEN_STATES = {
+    "clean", "dirty", "dry", "wet", "damp", "empty", "full", "broken", "torn", "cold", "hot", "warm", "fresh",
+    "rotten", "ripe", "old", "new", "ready", "done", "finished", "charged", "dead", "flat", "loud", "quiet",
+    "noisy", "sticky", "smelly", "mouldy", "moldy", "stale", "washed", "unwashed", "messy", "cooked", "raw",
+    "frozen", "melted", "burnt", "burned", "spilled", "spilt", "expired", "bright", "dusty", "greasy", "soggy",
+    "cracked", "chipped", "stained", "filthy", "soiled", "mucky", "grubby", "wrinkled", "folded", "unfolded",
+    "read", "unread", "lost", "missing", "stolen", "needed", "hungry", "tired", "asleep", "awake", "busy"}
+
 class Constraints:
     """Resolution and the checks against the skills for one world."""
 
@@ -227,6 +239,10 @@ class Constraints:
                 raise Refuse("condition", "a delivery needs a call condition: say 'when the ... building calls'")
             if any(c.negated for c in conds):
                 raise Refuse("condition", "'unless' with no state to test")
+            said = [w for c in conds for w in c.words.split() if w in _UNSEEN_STATES]
+            if said:  # "put the mug in the cupboard if it's clean": a state this world does not observe
+                raise Refuse("condition", f"'{said[0]}' is nothing this world observes (it observes "
+                                          f"{self.world.observes()})")
             return [(self.default_condition(f), (f,)) for _o, f in gfacts]
         cfacts: list[tuple[str, Fact]] = []
         for c in real:

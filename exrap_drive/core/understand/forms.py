@@ -61,6 +61,7 @@ _ARRIVE = tuple(sorted((tuple(p.split()) for p in (
     "need to get", "will go", "will end up", "would go", "would end up", "ought to get", "are bound", "is bound",
     "bound", "head", "heads", "should head", "must head", "is headed", "are headed",
 )), key=len, reverse=True))
+_BARE_ARRIVE = {("end", "up"), ("ends", "up"), ("got",), ("get",), ("gets",), ("head",), ("heads",)}
 # ... said only before "to": "made it to white", "should make it to white"
 _ARRIVE_TO = tuple(sorted((tuple(p.split()) for p in (
     "made it", "make it", "makes it", "should make it", "must make it", "has to make it", "have to make it",
@@ -169,6 +170,7 @@ def _leading(words: list[str]) -> list[str]:
 # them ("turn on the radio no wait the tv"; a bare "actually" or "sorry" needs one).
 _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
     ("no wait", True), ("no , wait", True), ("actually no", True), ("actually", False), ("i mean", False),
+    ("or actually", False), ("or , actually", False), ("or , actually ,", False), ("or wait", False),
     ("i meant", True), ("sorry", False), ("or rather", True), ("no sorry", True), ("no , sorry", True),
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
@@ -400,8 +402,10 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                     return [verb] + _located(seg[:i]) + seg[i + k + 1:]
         for arrive in _ARRIVE + _ARRIVE_TO:
             k = len(arrive)
-            if tuple(seg[i:i + k]) == arrive and i + k < len(seg) and seg[i - 1] not in ("that", "which", "who"):
-                # (not "the towels that end up on the bed": where they are)
+            if tuple(seg[i:i + k]) == arrive and i + k < len(seg) and seg[i - 1] not in ("that", "which", "who") \
+                    and (order or arrive not in _BARE_ARRIVE):
+                # (not "the towels that end up on the bed": where they are; nor "the remote always ends
+                # up on the sofa", a bare present outside an order: what keeps happening)
                 j = i + k
                 while j < len(seg) and seg[j] in ("up", "back", "over"):
                     j += 1

@@ -25,6 +25,7 @@ from exrap_drive.core.understand.words import (
     REF,
     Unit,
     World,
+    cut_reason,
     listing,
     place_after,
     starts_action,
@@ -253,9 +254,9 @@ class Frames:
                 continue  # "a call from the red building", "a pickup at green": the caller
             if x.w == "on" and particle_verb(units, i):
                 continue
-            if x.w in ("on", "onto") and i + 1 < len(units) and units[i + 1].w == "top" and \
-                    self.world.vocab.place_relation.get(units[j].ent) == "inside":
-                raise Refuse("action", f"things go inside {units[j].ent}, not on top of it")
+            if x.w in ("on", "onto") and self.world.vocab.place_relation.get(units[j].ent) == "inside" and \
+                    not self.world.delivery:  # "put the apple on the stove": on the hob, not in the oven
+                raise Refuse("action", f"things go inside {units[j].ent}, not on it")
             out[i] = (x.w, j)
         return out
 
@@ -652,26 +653,6 @@ def verb_before(units: list[Unit], i: int) -> str | None:
     return None
 
 
-_REASONS = {"because", "since", "cause", "cos", "coz", "cuz", "bc"}
-_REMARK_VERBS = {"is", "are", "was", "were", "has", "have", "keeps", "always", "never", "still"}
-
-
-def cut_reason(u: list[Unit]) -> list[Unit]:
-    """Drop a reason or remark after the order: '... because it is open', '... as it has been
-    left on', ', it has been open all day', ', they are dirty'."""
-    for i in range(1, len(u)):
-        x, nxt = u[i], u[i + 1] if i + 1 < len(u) else None
-        if x.kind == "w" and x.w in _REASONS:
-            return u[:i]
-        if nxt is None or not (nxt.kind == "pron" or nxt.w in ("that", "this")):
-            continue
-        after = [y.w for y in u[i + 2:i + 4]]
-        if x.w in ("as", ",") and after[:1] and after[0] in _REMARK_VERBS and after[1:2] != ["to"] and any(
-                y.kind == "w" and y.w in lx.ACTION_VERBS for y in u[:i]):
-            return u[:i]  # (not ", it has to be ...", nor "For maintenance, it's good to ...")
-    return u
-
-
 def cut_purpose(u: list[Unit]) -> list[Unit]:
     """Drop '... to sterilize them', '... for preheat', 'as shown', trailing fillers."""
     u = cut_reason(u)
@@ -712,11 +693,24 @@ def _taking_out(words: str) -> bool:
 
 
 STATEMENT = "it reads as a statement, not as something to do"
+_OFTEN = {"always", "usually", "often", "constantly", "forever", "still", "again", "normally", "generally", "just"}
+
+
+def _habitual(u: list[Unit], k: int) -> bool:
+    """Whether a thing's own verb at k says what keeps happening to it ('the remote always ends up on
+    the sofa', 'the mug and the plate keep ending up ...', 'the towel winds up on the bed')."""
+    j = k - 1
+    while j > 0 and u[j].kind == "w" and u[j].w in _OFTEN:
+        j -= 1
+    if not u[j].is_ent:
+        return False
+    w, nxt = u[k].w, u[k + 1].w if k + 1 < len(u) else ""
+    return w in ("keep", "keeps") and nxt.endswith("ing") or \
+        w in ("ends", "end", "winds", "wind", "ended", "wound") and nxt == "up"
 
 
 def directive(u: list[Unit]) -> bool:
-    if any(x.w in ("keep", "keeps") and k and u[k - 1].is_ent and k + 1 < len(u) and u[k + 1].w.endswith("ing")
-           for k, x in enumerate(u)):
+    if any(_habitual(u, k) for k in range(1, len(u))):
         return False  # "the mug and the plate keep ending up on the sofa": what happens, no order
     first = next((x for x in u if not (x.kind == "w" and x.w in lx.NEGATORS | {"do", "ever", "you"})), None)
     if first is not None and first.kind == "w" and first.w in lx.ACTION_VERBS:

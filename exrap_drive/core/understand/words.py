@@ -491,3 +491,23 @@ _PHRASE_END = (lx.COPULAS | lx.TO_PREPS | lx.AT_PREPS | {"and", "or", "off", "fr
                                                          "once", "out", "of", "should", "must", "needs", "need",
                                                          "has", "have", "goes", "go"})
 _VAGUE_STOP = {",", ";", ".", "and", "if", "when", "whenever", "once", "then"}
+
+
+_REASONS = {"because", "since", "cause", "cos", "coz", "cuz", "bc"}
+_REMARK_VERBS = {"is", "are", "was", "were", "has", "have", "keeps", "always", "never", "still"}
+
+
+def cut_reason(u: list[Unit]) -> list[Unit]:
+    """Drop a reason or remark after the order: '... because it is open', '... as it has been
+    left on', ', it has been open all day', ', they are dirty'."""
+    for i in range(1, len(u)):
+        x, nxt = u[i], u[i + 1] if i + 1 < len(u) else None
+        if x.kind == "w" and x.w in _REASONS:
+            return u[:i]
+        if nxt is None or not (nxt.kind == "pron" or nxt.w in ("that", "this")):
+            continue
+        after = [y.w for y in u[i + 2:i + 4]]
+        if x.w in ("as", ",") and after[:1] and after[0] in _REMARK_VERBS and after[1:2] != ["to"] and any(
+                y.kind == "w" and y.w in lx.ACTION_VERBS for y in u[:i]):
+            return u[:i]  # (not ", it has to be ...", nor "For maintenance, it's good to ...")
+    return u

@@ -249,3 +249,33 @@ def test_they_call_after_one_building_is_that_building(drive):
 def test_things_that_keep_ending_up_somewhere_is_a_statement_not_an_order(home):
     assert pairs(home, "The book and the paper keep ending up on the bed. When they do, put them on the desk.") == \
         [("book on bed", "book on desk"), ("paper on bed", "paper on desk")]
+
+
+@pytest.mark.parametrize("text", [
+    "put the plate in the cabinet if it's dry",  # a state of the plate this world does not observe
+    "if the book is torn, put it on the desk",
+    "put the towel on the stove",  # on the hob: the stove holds things inside it
+    "put the plate on top of the microwave",
+    "put both towels in the closet",  # a count
+    "close the closet after breakfast",  # a time
+    "if the closet has been open for ages, shut it",  # a duration
+    "turn the radio off in a while",
+])
+def test_what_the_world_cannot_say_is_refused_never_dropped(home, text):
+    assert pairs(home, text) is None
+
+
+def test_a_thing_that_always_ends_up_somewhere_is_a_statement(home):
+    assert pairs(home, "The paper always ends up on the bed.") is None
+    assert pairs(home, "The paper always ends up on the bed. When it does, put it back where it belongs.") == \
+        [("paper on bed", "paper on desk")]
+
+
+def test_or_actually_takes_back_the_destination(drive):
+    assert pairs(drive, "If white calls, take its goods to red, or actually, make that green.") == \
+        [("white is calling", "goods_white at green")]
+
+
+def test_nobody_watching_the_tv_is_the_tvs_own_condition_as_in_the_paper(home):
+    # the paper's "If no one is watching the TV, turn it on." (pinned): no one's watching = the goal's default
+    assert pairs(home, "If nobody is watching the TV, switch it off.") == [("tv is on", "tv is off")]
