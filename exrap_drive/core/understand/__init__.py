@@ -206,8 +206,9 @@ class InstructionInterpreter:
                     asked = None
                 if scene is not None:
                     lent = _in_scene(_stated(clause, scene, self.world), scene, self.world)
-                    if lent is clause and unread is not None:
-                        raise unread  # the refused clause taken for a scene lends nothing: it was an order
+                    if unread is not None and (lent is clause or self.clauses.has_marker(scene) and (
+                            lent.condition is None or lent.condition is clause.condition)):
+                        raise unread  # the refused part lends nothing, or not its condition: it was an order
                     clause = lent
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)

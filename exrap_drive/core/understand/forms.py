@@ -318,6 +318,9 @@ def _wrapper_at(words: list[str], i: int) -> int:
     return 0
 
 
+_RUN_ON_OPENERS = {"right", "ok", "okay", "so", "alright", "well", "now", "and", "also", "oh", "hey", "um", "uh"}
+
+
 def _asks_later(words: list[str], i: int) -> bool:
     """Whether the sentence from i goes on to ask ("you could", "could you", "can you")."""
     end = next((k for k in range(i, len(words)) if words[k] in (".", "!", "?", ";")), len(words))
@@ -347,6 +350,15 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
             words = words[:i] + words[i + 1:g] + ["should"] + words[g:]
             polite = asking = True
             continue
+        if out and out[-1] not in _BOUNDARY and words[i] in ("can", "could", "would", "will") and \
+                words[i + 1:i + 2] == ["you"]:
+            start = max((k + 1 for k, w in enumerate(out) if w in _BOUNDARY), default=0)
+            if all(w in _RUN_ON_OPENERS for w in out[start:]):
+                del out[start:]  # "right can you ...": an opener with no comma
+            elif out[start:start + 1] and out[start] in lx.COND_MARKERS_FLAT:
+                out.append(",")  # "if there's an apple on the bed can you chuck it ...": the condition ends
+            elif any(w in lx.COPULAS for w in out[start:]):
+                out.append(".")  # "the fridge is open again can you close it": a statement, then the ask
         if words[i] in ("maybe", "perhaps") and ((not out or out[-1] in _BOUNDARY) and _asks_later(words, i + 1)
                                                  or words[i + 1:i + 3] == ["you", "could"]):
             i += 1  # "maybe when white calls you could take ...": the hedge of a request, not a doubt

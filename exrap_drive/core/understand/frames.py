@@ -289,12 +289,20 @@ class Frames:
             raise Refuse("action", "it asks for no action")
         # "put the mug on the desk and turn it on": a pronoun may point at the previous goal
         for k in range(1, len(goals)):
-            if goals[k].kind == "there" and goals[k - 1].place is not None:
-                goals[k].kind, goals[k].place = "loc", goals[k - 1].place
-            if goals[k].subjects in ([REF], [NONE]) and goals[k - 1].subjects not in ([REF], [NONE]) and not (
+            last = goals[k - 1]
+            if goals[k].kind == "there" and last.place is not None:
+                goals[k].kind, goals[k].place = "loc", last.place
+            elif goals[k].kind == "there" and last.kind == "state" and len(last.subjects) == 1 and \
+                    last.subjects[0] in self.world.places:
+                goals[k].kind, goals[k].place = "loc", last.subjects[0]  # "open the cabinet and put the mug in it"
+            if goals[k].subjects in ([REF], [NONE]) and last.subjects not in ([REF], [NONE]) and not (
                     goals[k].kind == "state" and not all(goals[k].values & self.world.states.get(s, frozenset())
-                                                         for s in goals[k - 1].subjects)):
-                goals[k].subjects = list(goals[k - 1].subjects)  # (not 'put the apple in it and close it')
+                                                         for s in last.subjects)):
+                goals[k].subjects = list(last.subjects)  # (not 'put the apple in it and close it')
+            elif goals[k].subjects in ([REF], [NONE]) and goals[k].kind == "state" and last.place is not None and \
+                    goals[k].values & self.world.states.get(last.place, frozenset()) and not any(
+                        goals[k].values & self.world.states.get(s, frozenset()) for s in last.subjects):
+                goals[k].subjects = [last.place]  # "put the mug in the microwave and turn it on": the microwave
         return goals
 
     def _telegraphic(self, u: list[Unit]) -> list[Unit]:

@@ -279,3 +279,27 @@ def test_or_actually_takes_back_the_destination(drive):
 def test_nobody_watching_the_tv_is_the_tvs_own_condition_as_in_the_paper(home):
     # the paper's "If no one is watching the TV, turn it on." (pinned): no one's watching = the goal's default
     assert pairs(home, "If nobody is watching the TV, switch it off.") == [("tv is on", "tv is off")]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("open the closet and put the towel in it", [("closet is closed", "closet is open"),
+                                                 ("towel not inside closet", "towel inside closet")]),
+    ("put the plate in the microwave and switch it on", [("plate not inside microwave", "plate inside microwave"),
+                                                         ("microwave is off", "microwave is on")]),
+])
+def test_it_after_a_place_is_the_place_when_the_thing_cannot_be_it(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text,want", [
+    ("the closet is open again can you shut it", [("closet is open", "closet is closed")]),
+    ("ok can you switch the radio off", [("radio is on", "radio is off")]),
+    ("if the radio is on can you turn it off", [("radio is on", "radio is off")]),
+])
+def test_a_request_run_on_after_a_statement_or_an_opener(home, text, want):
+    assert pairs(home, text) == want
+
+
+def test_a_refused_condition_is_never_lost_when_its_thing_is_lent(home):
+    # the first sentence is a condition with no action: the second must not keep 'it' and drop the condition
+    assert pairs(home, "if there's a towel on the bed. put it in the closet.") is None
