@@ -42,6 +42,8 @@ _SUBS = (
     (r"\bgives? (?:us|me|you) a (?:bell|buzz|ring|shout)\b", "calls"),
     (r"\bfor (?:a (?:while|bit|long time|moment|minute|second|few minutes)|a long while|long|ages|too long|"
      r"some time|hours|days)\b", " awhile "), (r"\ba while\b", " awhile "),
+    (r"\b(?:the )?(?:very )?first time\b", " firsttime "),
+    (r"\b(?:only once|just once|one time only)(?=\s*(?:[.!?,;]|$))", " onceonly "),
     (r"&", " and "), (r"\s\+\s", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
     (r"\bits (been|got|gone)\b", r"it has \1"), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
@@ -99,7 +101,8 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "midnight", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday",
           "o'clock", "pm", "otherwise", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
           "couple", "few", "several", "breakfast", "lunch", "dinner", "supper", "brunch", "bedtime", "dawn", "dusk",
-          "sunset", "sunrise", "awhile", "meanwhile", "anymore"}
+          "sunset", "sunrise", "awhile", "meanwhile", "anymore", "second", "third", "fourth", "fifth", "firsttime",
+          "onceonly"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
 # action no skill does.

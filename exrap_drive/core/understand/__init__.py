@@ -24,7 +24,7 @@ from collections.abc import Sequence
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
-from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, points_back
+from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, past_verb, points_back
 from exrap_drive.core.understand.constraints import Constraints, Task, contradictions, fight
 from exrap_drive.core.understand.frames import STATEMENT, Cond, Frames, Goal, negated
 from exrap_drive.core.understand.notes import unnote
@@ -156,6 +156,7 @@ class InstructionInterpreter:
         out: list[Task] = []
         standing: list[Task] = []  # the tasks of orders with no condition of their own
         prev: Clause | None = None
+        prev_tasks: list[Task] = []  # the previous clause's own tasks (not its fragments')
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
@@ -178,7 +179,7 @@ class InstructionInterpreter:
                         raise Refuse("action", "'the other one' points at no one thing: name it")
                     frag.subjects = left
                 try:
-                    more = self._ellipsis(frag, prev, out)
+                    more = self._ellipsis(frag, prev, prev_tasks)
                 except Refuse:
                     if not frag.dest or not self._alone(part):
                         raise
@@ -214,6 +215,8 @@ class InstructionInterpreter:
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
             except Refuse as refusal:
+                if prev is not None and refusal.detail == STATEMENT and _told(part):
+                    continue  # "... Someone left it on the bed again.": a remark after the order, no order
                 ordered = clause is not None and clause.condition is not None and any(
                     x.kind == "w" and x.w in lx.ACTION_VERBS for x in clause.action)
                 if n + 1 < len(parts) and prev is None and scene is None and not ordered and _sets_scene(part):
@@ -237,7 +240,7 @@ class InstructionInterpreter:
             out.extend(tasks)
             if clause.condition is None:
                 standing.extend(tasks)
-            prev, scene, unread = clause, None, None
+            prev, prev_tasks, scene, unread = clause, tasks, None, None
         for k, (_c, a) in enumerate(standing):  # "open the wardrobe and keep it shut"
             for _d, b in standing[k + 1:]:
                 clash = next(((f, g) for f in a for g in b if fight(f, g, self.vocab)), None)
@@ -501,6 +504,13 @@ def _sets_scene(part: list[Unit]) -> bool:
            and part[k + 1].w not in lx.COPULAS for k, x in enumerate(part)):
         return False  # "Kitchen: close the fridge": an order after its label, no statement
     return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
+
+
+def _told(part: list[Unit]) -> bool:
+    """'Someone left it on the bed again', 'I forgot it there': what a person did, in the past."""
+    words = [x for x in part if x.kind != "punct"]
+    return len(words) > 1 and words[0].kind == "w" and words[0].w in lx.PEOPLE and words[1].kind == "w" and \
+        past_verb(words[1].w)
 
 
 def _watches(part: list[Unit]) -> bool:

@@ -176,6 +176,8 @@ class Clauses:
                 if e is None:
                     continue
                 if prep:
+                    if dest is not None and dest != e:
+                        return None  # "the mug in the sink and the apple in the fridge": two places, two orders
                     dest = e
                 else:
                     subjects.append(e)
@@ -285,6 +287,16 @@ class Clauses:
             # action on both things, under the one condition)
             tail = u.w == "and" and cur and self._marked_tail(units, i + 1) and not (
                 self.marker_at(cur, 0, True) and not any(x.w == "," for x in cur))
+            if u.w in _TELLERS and cur and cur[-1].kind == "ent" and starts_action(strip_lead(cur) or cur) and \
+                    i + 1 < len(units) and units[i + 1].kind == "w" and past_verb(units[i + 1].w):
+                out.append(cur)  # "put the remote back on the table someone left it on the bed": a remark runs on
+                cur = []
+            if u.w in (",", "and") and cur and self._gap(units, i + 1) and (u.w == "," or any(
+                    x.w in _GAP_PREPS and self._placed(cur, k + 1) for k, x in enumerate(cur))):
+                out.append(cur)  # "put the book on the shelf and the paper on the desk": one more thing, its place
+                cur = []
+                i += 1
+                continue
             if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
                 j = i + 1
                 while j < len(units) and units[j].w in ("and", "also", "then"):
@@ -338,6 +350,39 @@ class Clauses:
             i += 1
         out.append(cur)
         return [c for c in out if any(u.kind != "punct" for u in c)]
+
+    def _placed(self, units: list[Unit], k: int) -> bool:
+        """Whether a place of this world stands at k, after determiners."""
+        while k < len(units) and units[k].w in lx.DETERMINERS:
+            k += 1
+        return k < len(units) and units[k].kind == "ent" and units[k].ent in self.world.places
+
+    def _gap(self, units: list[Unit], j: int) -> bool:
+        """Whether units from j are a thing and its place with the verb left out ('the mug in the
+        sink'), up to the end, a comma or 'and'."""
+        if self.world.delivery or not self.world.movables:
+            return False
+        while j < len(units) and units[j].w in ("and", "also", "then"):
+            j += 1
+        k = j
+        while k < len(units) and units[k].w in lx.DETERMINERS:
+            k += 1
+        if k >= len(units) or units[k].kind != "ent" or units[k].ent not in self.world.movables:
+            return False
+        k += 1
+        if k < len(units) and units[k].w == "back":
+            k += 1
+        if k >= len(units) or units[k].w not in _GAP_PREPS:
+            return False
+        k += 1
+        while k < len(units) and units[k].w in lx.DETERMINERS:
+            k += 1
+        if k >= len(units) or units[k].kind != "ent" or units[k].ent not in self.world.places:
+            return False
+        k += 1
+        while k < len(units) and units[k].w in ("please", "too", "now", "again"):
+            k += 1
+        return k == len(units) or units[k].w in lx.CLAUSE_END | {",", "and"}
 
     def _complete(self, units: list[Unit]) -> bool:
         """Whether units make a conditional clause that has its action already."""
@@ -393,6 +438,13 @@ def evaluative(units: list[Unit]) -> bool | None:
     return None
 
 
+def past_verb(w: str) -> bool:
+    """'left', 'moved', 'forgot': a verb of what someone did."""
+    return w.endswith("ed") and len(w) > 3 or w in ("left", "forgot", "put", "kept", "got", "took", "threw", "dropped")
+
+
+_GAP_PREPS = {"on", "in", "into", "inside", "onto", "to"}
+_TELLERS = {"someone", "somebody", "i", "we", "he", "she", "they", "you", "everyone", "everybody"}
 _ELLIPSIS_LEAD = {"likewise", "similarly", "same", "do", "the", "and", "also", "as"}
 _ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same", "do", "does", "goes", "go", "for",
                    "with", "applies", "apply", "thing", "please", "and", "then", "ditto", "one", "'s", "deal", "story",

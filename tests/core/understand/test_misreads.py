@@ -303,3 +303,39 @@ def test_a_request_run_on_after_a_statement_or_an_opener(home, text, want):
 def test_a_refused_condition_is_never_lost_when_its_thing_is_lent(home):
     # the first sentence is a condition with no action: the second must not keep 'it' and drop the condition
     assert pairs(home, "if there's a towel on the bed. put it in the closet.") is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Put the towel in the closet and the paper on the desk.",
+     [("towel not inside closet", "towel inside closet"), ("paper not on desk", "paper on desk")]),
+    # once read as towel -> closet and mug -> fridge, the apple dropped
+    ("put the towel in the closet, the mug in the sink and the apple in the fridge",
+     [("towel not inside closet", "towel inside closet"), ("mug not inside sink", "mug inside sink"),
+      ("apple not inside fridge", "apple inside fridge")]),
+    ("if the computer is on, put the phone and the paper on the desk",
+     [("computer is on", "cellphone on desk and paper on desk")]),
+])
+def test_a_second_thing_and_its_place_is_a_second_order(home, text, want):
+    assert pairs(home, text) == want
+
+
+def test_each_ellipsis_repeats_the_clause_it_follows_not_the_last_fragment(home):
+    assert pairs(home, "switch the tv off, the radio too and the computer as well") == \
+        [("tv is on", "tv is off"), ("radio is on", "radio is off"), ("computer is on", "computer is off")]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("put the book back on the bookshelf lol someone left it on the sofa again",
+     [("book not on bookshelf", "book on bookshelf")]),
+    ("Put the mug back in the cupboard. Somebody forgot it on the desk.",
+     [("mug not inside cabinet", "mug inside cabinet")]),
+])
+def test_what_someone_did_after_the_order_is_a_remark(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", ["The third time white calls, take its goods to red.",
+                                  "the first time white calls take its goods to red",
+                                  "when white calls take its goods to red just once"])
+def test_an_order_for_one_occurrence_is_refused(drive, text):
+    assert pairs(drive, text) is None
