@@ -287,6 +287,13 @@ class Clauses:
             # action on both things, under the one condition)
             tail = u.w == "and" and cur and self._marked_tail(units, i + 1) and not (
                 self.marker_at(cur, 0, True) and not any(x.w == "," for x in cur))
+            if cur and u.w in lx.COND_MARKERS_FLAT and u.w not in ("time", "case", "moment") and \
+                    self.marker_at(units, i, True) and self.marker_at(cur, 0, True) and self._complete(cur) and \
+                    any(self.marker_at(units, k, True) is None and starts_action(units[k:]) for k in range(i + 2, min(
+                        len(units), next((k for k in range(i, len(units)) if units[k].w in lx.CLAUSE_END),
+                                         len(units))))):
+                out.append(cur)  # "when red calls take it to blue when blue calls take it to red": a run-on
+                cur = []
             if u.w in _TELLERS and cur and cur[-1].kind == "ent" and starts_action(strip_lead(cur) or cur) and \
                     i + 1 < len(units) and units[i + 1].kind == "w" and past_verb(units[i + 1].w):
                 out.append(cur)  # "put the remote back on the table someone left it on the bed": a remark runs on

@@ -39,7 +39,9 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "please to", "mum says", "mom says", "dad says", "the boss says", "i was told to",
     "can we make sure", "could we make sure", "can we", "could we", "let us make sure", "let us", "we need to",
     "we should", "we must", "we want to", "i need", "we need", "do not forget to", "do not forget ,",
-    "remember ,", "i guess you could", "i guess", "i reckon you could", "i reckon", "reckon you could",
+    "remember ,", "would you be so kind as to", "could you be so kind as to", "be so kind as to",
+    "would you be kind enough to", "could you be kind enough to", "be kind enough to", "i guess you could",
+    "i guess", "i reckon you could", "i reckon", "reckon you could",
     "maybe you could", "perhaps you could", "you could maybe", "you might", "just",
 )), key=len, reverse=True))
 _BOUNDARY = {",", ";", ".", "!", "?", ":", "and", "then"}
@@ -122,7 +124,13 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
 # Openers that only take the floor ("Hang on, the radio's still on."), before a comma.
 _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), ("right",), ("well",), ("alright",),
             ("oh", "and"), ("by", "the", "way"), ("one", "more", "thing"), ("quick", "one"), ("heads", "up"),
-            ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",)}
+            ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",), ("going", "forward"),
+            ("from", "now", "on"), ("kindly", "note")}
+# Whole sentences of courtesy ("I hope this message finds you well."), dropped where they stand.
+_PLEASANTRIES = tuple(tuple(p.split()) for p in (
+    "i hope this message finds you well", "i hope this email finds you well", "i hope this finds you well",
+    "hope this finds you well", "hope you are well", "i hope you are well", "hope you are doing well",
+    "i hope you are doing well", "hope all is well", "i hope all is well"))
 # "(so) a couple of things, ...", "two jobs: ...": a count of what follows
 _OPENERS |= {(*so, *a, n, *of, t) for so in ((), ("so",)) for a in ((), ("a",)) for n in (
     "couple", "few", "two", "three", "four", "some") for of in ((), ("of",)) for t in (
@@ -130,7 +138,8 @@ _OPENERS |= {(*so, *a, n, *of, t) for so in ((), ("so",)) for a in ((), ("a",)) 
     if not (a and n in ("two", "three", "four", "some"))}
 
 
-_SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love"}
+_SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love", "kind", "many", "warm", "warmest",
+              "yours", "respectfully", "with"}  # "Kind regards, M.", "Many thanks, Priya", "With thanks"
 # A last sentence that only closes the message ("That's all, thanks!", "Got it?")
 _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "that is all", "that is it", "that will be all", "that is everything", "got it", "that is all for now",
@@ -146,13 +155,18 @@ def _leading(words: list[str]) -> list[str]:
         if c is not None and c + 1 < len(words):
             i = c + 1
     for k in range(i, len(words)):  # "... Regards, M.", "... Thanks, Sam", "... That's all!": a sign-off
-        if k and words[k - 1] in (".", "!") and (words[k] in _SIGN_OFFS and len(words) - k <= 6 or any(
+        if k and words[k - 1] in (".", "!", "?") and (words[k] in _SIGN_OFFS and len(words) - k <= 6 or any(
                 tuple(words[k:k + len(p)]) == p and all(w in lx.PUNCT or w in _INTERJECTIONS
                                                         for w in words[k + len(p):]) for p in _LAST_WORDS)):
             words = words[:k]  # (not "..., best to close it")
             break
     while i < len(words):
         if not out or out[-1] in _BOUNDARY:
+            nice = next((p for p in _PLEASANTRIES if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words)
+                         and words[i + len(p)] in (".", "!", ",")), None)
+            if nice:
+                i += len(nice) + 1
+                continue
             j = i
             while j < len(words) and words[j] in _INTERJECTIONS:  # "hey so, ..."
                 j += 1

@@ -527,6 +527,9 @@ class Frames:
             x = u[i]
             if x.kind == "w" and (x.w in lx.ACTION_VERBS or x.n in lx.ACTION_VERBS):
                 last_verb = x.w if x.w in lx.ACTION_VERBS else x.n
+                if x.w in (lx.MOVE_VERBS | lx.DROP_VERBS) - lx.GO_VERBS and i + 1 < len(u) and \
+                        u[i + 1].w in lx.TO_PREPS and not cargo and not cond_cargo:
+                    carried = True  # "blue calls, take to green": the object left out is the caller's goods
             if x.kind == "w" and x.w in {"from", "of", "for"} | lx.TO_PREPS | lx.AT_PREPS:
                 j = place_after(u, i + 1)
                 if j is not None and u[j].kind == "ent" and u[j].ent in self.world.places:

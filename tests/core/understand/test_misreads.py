@@ -339,3 +339,19 @@ def test_what_someone_did_after_the_order_is_a_remark(home, text, want):
                                   "when white calls take its goods to red just once"])
 def test_an_order_for_one_occurrence_is_refused(drive, text):
     assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Orange calls, take to white. White calls, take to orange.",
+     [("orange is calling", "goods_orange at white"), ("white is calling", "goods_white at orange")]),
+    ("if orange calls take it to white if white calls take it to orange",
+     [("orange is calling", "goods_orange at white"), ("white is calling", "goods_white at orange")]),
+    ("Hi,\n\nI hope you are well. Going forward, whenever orange calls, could you take its goods to white?\n\n"
+     "Kind regards,\nSam", [("orange is calling", "goods_orange at white")]),
+])
+def test_terse_run_on_and_letter_forms_in_the_delivery_world(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+def test_a_verb_with_no_object_is_no_delivery_when_it_only_drives(drive):
+    assert pairs(drive, "when orange calls drive to white") is None
