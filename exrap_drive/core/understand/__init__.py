@@ -467,6 +467,8 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
                                          None):
         return clause
     thing, place = words[ents[0]].ent, words[ents[1]].ent
+    if not any(x.kind == "ent" and x.ent == thing or x.kind == "pron" for x in clause.action):
+        return clause  # "the mug is on the sofa. put the book in the sink": no condition of the book's
     between = [x.w for x in words[ents[0] + 1:ents[1]] if x.w not in lx.DETERMINERS]
     if thing not in world.movables or place not in world.places or between not in (
             ["is", "on"], ["is", "in"], ["is", "inside"], ["are", "on"], ["are", "in"], ["is", "still", "on"],

@@ -272,10 +272,12 @@ class Clauses:
 
     def split(self, units: list[Unit]) -> list[list[Unit]]:
         out, cur = [], []
+        gapping = False
         i = 0
         while i < len(units):
             u = units[i]
             if u.w in lx.CLAUSE_END:
+                gapping = False
                 if u.w == "?":
                     cur.append(u)
                 out.append(cur)
@@ -298,10 +300,11 @@ class Clauses:
                     i + 1 < len(units) and units[i + 1].kind == "w" and past_verb(units[i + 1].w):
                 out.append(cur)  # "put the remote back on the table someone left it on the bed": a remark runs on
                 cur = []
-            if u.w in (",", "and") and cur and self._gap(units, i + 1) and (u.w == "," or any(
-                    x.w in _GAP_PREPS and self._placed(cur, k + 1) for k, x in enumerate(cur))):
+            if u.w in (",", "and") and cur and self._gap(units, i + 1) and (gapping or self._puts(cur)) and (
+                    u.w == "," or any(x.w in _GAP_PREPS and self._placed(cur, k + 1) for k, x in enumerate(cur))):
                 out.append(cur)  # "put the book on the shelf and the paper on the desk": one more thing, its place
                 cur = []
+                gapping = True  # (", the mug in the sink and the apple in the fridge": the list goes on)
                 i += 1
                 continue
             if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
@@ -357,6 +360,17 @@ class Clauses:
             i += 1
         out.append(cur)
         return [c for c in out if any(u.kind != "punct" for u in c)]
+
+    def _puts(self, cur: list[Unit]) -> bool:
+        """Whether the clause so far is an order to put or take something, with no condition: a gap
+        after it repeats its verb ('put the mug in the sink and the apple in the fridge'; not 'the
+        mug is in the sink and ...', 'I left ...', 'if ..., put it ... and ...')."""
+        start = max((k + 1 for k, x in enumerate(cur) if x.w in lx.CLAUSE_END), default=0)
+        u = strip_lead(cur[start:])
+        k = next((k for k, x in enumerate(u) if x.kind != "w" or x.w not in lx.DETERMINERS), len(u))
+        goes = k + 1 < len(u) and u[k].kind == "ent" and u[k + 1].w in ("goes", "go")  # "the book goes on ..."
+        return bool(u) and (goes or u[0].kind == "w" and u[0].w in lx.PUT_VERBS | lx.MOVE_VERBS | _PUT_WORDS) and \
+            not self.has_marker(cur[start:])
 
     def _placed(self, units: list[Unit], k: int) -> bool:
         """Whether a place of this world stands at k, after determiners."""
@@ -447,10 +461,16 @@ def evaluative(units: list[Unit]) -> bool | None:
 
 def past_verb(w: str) -> bool:
     """'left', 'moved', 'forgot': a verb of what someone did."""
-    return w.endswith("ed") and len(w) > 3 or w in ("left", "forgot", "put", "kept", "got", "took", "threw", "dropped")
+    return (w.endswith("ed") and len(w) > 3 and w not in _WISHED) or \
+        w in ("left", "forgot", "put", "kept", "got", "took", "threw", "dropped")
+
+
+_WISHED = {"wanted", "asked", "needed", "liked", "wished", "requested", "hoped", "preferred", "ordered", "demanded",
+           "expected", "required", "suggested", "insisted", "begged", "pleaded", "warned", "reminded"}
 
 
 _GAP_PREPS = {"on", "in", "into", "inside", "onto", "to"}
+_PUT_WORDS = {"put", "place", "set", "return", "leave", "keep", "hang", "store"}
 _TELLERS = {"someone", "somebody", "i", "we", "he", "she", "they", "you", "everyone", "everybody"}
 _ELLIPSIS_LEAD = {"likewise", "similarly", "same", "do", "the", "and", "also", "as"}
 _ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same", "do", "does", "goes", "go", "for",

@@ -39,7 +39,7 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "please to", "mum says", "mom says", "dad says", "the boss says", "i was told to",
     "can we make sure", "could we make sure", "can we", "could we", "let us make sure", "let us", "we need to",
     "we should", "we must", "we want to", "i need", "we need", "do not forget to", "do not forget ,",
-    "remember ,", "would you be so kind as to", "could you be so kind as to", "be so kind as to",
+    "would you be so kind as to", "could you be so kind as to", "be so kind as to",
     "would you be kind enough to", "could you be kind enough to", "be kind enough to", "i guess you could",
     "i guess", "i reckon you could", "i reckon", "reckon you could",
     "maybe you could", "perhaps you could", "you could maybe", "you might", "just",
@@ -125,7 +125,7 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
 _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), ("right",), ("well",), ("alright",),
             ("oh", "and"), ("by", "the", "way"), ("one", "more", "thing"), ("quick", "one"), ("heads", "up"),
             ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",), ("going", "forward"),
-            ("from", "now", "on"), ("kindly", "note")}
+            ("from", "now", "on"), ("kindly", "note"), ("remember",)}
 # Whole sentences of courtesy ("I hope this message finds you well."), dropped where they stand.
 _PLEASANTRIES = tuple(tuple(p.split()) for p in (
     "i hope this message finds you well", "i hope this email finds you well", "i hope this finds you well",
@@ -371,7 +371,8 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
                 del out[start:]  # "right can you ...": an opener with no comma
             elif out[start:start + 1] and out[start] in lx.COND_MARKERS_FLAT:
                 out.append(",")  # "if there's an apple on the bed can you chuck it ...": the condition ends
-            elif any(w in lx.COPULAS for w in out[start:]):
+            elif any(w in ("is", "are", "'s") for w in out[start:]) and not any(w in ("was", "were") for w in
+                                                                                  out[start:]):
                 out.append(".")  # "the fridge is open again can you close it": a statement, then the ask
         if words[i] in ("maybe", "perhaps") and ((not out or out[-1] in _BOUNDARY) and _asks_later(words, i + 1)
                                                  or words[i + 1:i + 3] == ["you", "could"]):

@@ -273,8 +273,15 @@ class Frames:
             raise Refuse("instruction", STATEMENT)
         if self.world.delivery:
             return [self._delivery(u, cond_cargo)]
+        if any(x.w == "or" and starts_action(strip_lead(u[k + 1:])) for k, x in enumerate(u)):
+            raise Refuse("action", "it offers a choice of actions ('... or ...'); say which")
         goals: list[Goal] = []
-        for part in self._subactions(u):
+        parts = self._subactions(u)
+        lead = [x.w for x in u[:3] if x.kind == "w"]
+        if len(parts) > 1 and (lead[:1] in (["never"], ["not"]) or lead[:2] == ["do", "not"]) and \
+                any(x.w == ":" for x in u[:4]):
+            raise Refuse("action", "one 'never' over several orders: say each on its own")  # "Never: a, b"
+        for part in parts:
             g = self._subaction(part)
             if g is not None:
                 goals.append(g)
@@ -572,7 +579,8 @@ class Frames:
                     # "when green calls, bring it/them to blue": a building cannot be moved, so a person
                     # reads its goods (not "pick up a passenger and take them": a thing this world lacks)
                     carried = carried or not any(
-                        y.kind == "w" and y.w.isalpha() and not self.world.is_known(y.w) for y in u[:i])
+                        y.kind == "w" and y.w.isalpha() and (not self.world.is_known(y.w) or y.w in lx.SERVICE_NOUNS)
+                        for y in u[:i])  # (not "take the van and drive it to blue")
             i += 1
         extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
                  and self.unknown_verb(u, k + 1)]
@@ -638,7 +646,7 @@ def parity(units: Sequence[Unit], start: int = 0, end: int | None = None) -> boo
             nxt = units[k + 1] if k + 1 < len(units) else None
             gerund_after = nxt is not None and nxt.w in ("it", "them") and k + 2 < len(units) \
                 and units[k + 2].w.endswith("ing")
-            if nxt is not None and (nxt.w in ("to", "from") or gerund_after or
+            if nxt is not None and (nxt.w in ("to", "from", ":") or gerund_after or
                                     (nxt.kind == "w" and nxt.w.endswith("ing"))):
                 n += 1  # "stops calling", "forgets to close it", "keep it from being on"
     return n % 2 == 1

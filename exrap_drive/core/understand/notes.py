@@ -29,6 +29,9 @@ _CONDITION_LABELS = {"condition", "conditions", "cond", "trigger", "if", "when",
 _ACTION_LABELS = {"action", "actions", "do", "then", "task", "goal", "response", "what"}
 _VALUE_NOTES = {"on", "off", "open", "opened", "closed", "shut"}
 _END = ".!?;:,"
+# Headings that judge what is under them ("Not allowed:", "Avoid:", "Wrong:"): never dropped.
+_VERDICTS = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "never", "stop", "except",
+             "exceptions", "no", "not", "dont", "mistakes", "careful", "warning", "problems", "issues", "broken"}
 
 
 def unnote(text: str, world) -> str:
@@ -59,7 +62,15 @@ def _lines(text: str, world) -> str:
     kept = [(ln, item) for ln, item in kept if ln]  # "2." with nothing after it
     lines, items = [ln for ln, _ in kept], [item for _, item in kept]
     out: list[str] = []
+    under = False  # the lines after "When the tv is on:" are its actions, one sentence
     for k, ln in enumerate(lines):
+        words = lx.words(ln)
+        if under and words and words[0] not in lx.COND_MARKERS_FLAT:
+            out += ["and" if out[-1] not in (",",) and not out[-1].endswith(":") else "", ln]
+            continue
+        if under:
+            out.append(".")
+        under = False
         label, _, rest = ln.partition(":")
         key = label.strip().lower()
         if rest.strip() and key in _CONDITION_LABELS:
@@ -72,16 +83,23 @@ def _lines(text: str, world) -> str:
             continue
         if ln.endswith(":") and k + 1 < len(lines) and _heading(ln[:-1], world):
             continue  # "Deliveries:"
+        judged = ln.endswith(":") and any(w in lx.NEGATORS or w in _VERDICTS or w in lx.NEGATING_VERBS for w in words)
+        if judged and k + 1 < len(lines):
+            out += [ln]  # "Never:" / "Avoid:" over its lines: it covers them all
+            under = True
+            continue
+        if k + 1 < len(lines) and words and words[0] in ("if", "when", "whenever", "once") and \
+                (ln.endswith(":") or ln[-1] not in _END and "," not in ln and not _ARROW.search(ln)):
+            out += [ln.rstrip(":"), ","]  # "When the tv is on:" / "If the tv is on" over its actions
+            under = True
+            continue
         out.append(ln)
         if ln[-1] in _END:
             continue
-        opens = lx.words(ln)[:1]
-        if opens and opens[0] in ("if", "when", "whenever", "once") and k + 1 < len(lines) and not items[k + 1] \
-                and not any(p in ln for p in ",:") and not _ARROW.search(ln):
-            out.append(",")  # "If the TV is on / turn it off": one sentence broken over two lines
-        else:
-            out.append(".")
-    return " ".join(out).replace(" ,", ",").replace(" .", ".")
+        out.append(".")
+    if under:
+        out.append(".")
+    return re.sub(r"\s+", " ", " ".join(out)).replace(" ,", ",").replace(" .", ".")
 
 
 def _heading(line: str, world) -> bool:
@@ -89,7 +107,8 @@ def _heading(line: str, world) -> bool:
     units = world.mentions(line)
     return 0 < len(ws) <= 3 and not any(x.kind in ("cargo", "pron") or x.kind == "ent" and (
         x.ent in world.states or x.ent in world.movables or x.ent in world.places) for x in units) and \
-        not any(w in lx.COND_MARKERS_FLAT or w in lx.ACTION_VERBS - {"do"} or w in lx.DANGER for w in ws) and \
+        not any(w in lx.COND_MARKERS_FLAT or w in lx.ACTION_VERBS - {"do"} or w in lx.DANGER or w in lx.NEGATORS
+                or w in _VERDICTS for w in ws) and \
         not any(c.isdigit() for c in line)  # "To do:", "Kitchen:" (not "Evening:", "Mondays:")
 
 
@@ -101,6 +120,10 @@ def _arrows(text: str, world) -> str:
         ahead = re.split(r"[,;.!?:()\n]", right)[0]
         lead, joint = _joint(world.mentions(left), world.mentions(ahead), world)
         head = out[:len(out) - len(left)]
+        before = re.split(r"[,;.!?:()\n]", head.rstrip()[:-1])[-1] if head.rstrip().endswith(",") else ""
+        if before.strip() and joint.strip() in ("to", "'s goods to") and all(
+                x.kind in ("ent", "cargo") or x.w in lx.DETERMINERS or x.w == "and" for x in world.mentions(before)):
+            lead, joint = "", ", "  # "mug, apple -> fridge": a list before the arrow, not read as its last
         space = left[:len(left) - len(left.lstrip())] or (" " if head and lead else "")
         out = head + space + lead + left.strip() + joint + right.lstrip()
     return out

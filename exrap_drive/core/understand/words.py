@@ -404,6 +404,9 @@ class World:
         return bool(ga & gb)
 
 
+_JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
+
+
 def strip_lead(units: list[Unit]) -> list[Unit]:
     changed = True
     while changed and units:
@@ -420,7 +423,8 @@ def strip_lead(units: list[Unit]) -> list[Unit]:
         # A leading label: "Preheat: if the stove is off, ..."
         colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
         if colon is not None and not any(x.is_ent or x.kind == "pron" or x.w in lx.NEGATORS or x.w in lx.DANGER
-                                         for x in units[:colon]):  # (not "never: ...")
+                                         or x.w in lx.NEGATING_VERBS or x.w in _JUDGING
+                                         for x in units[:colon]):  # (not "never: ...", "avoid: ...")
             units = units[colon + 1:]
             changed = True
             continue

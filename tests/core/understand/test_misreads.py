@@ -355,3 +355,34 @@ def test_terse_run_on_and_letter_forms_in_the_delivery_world(drive, text, want):
 
 def test_a_verb_with_no_object_is_no_delivery_when_it_only_drives(drive):
     assert pairs(drive, "when orange calls drive to white") is None
+
+
+@pytest.mark.parametrize("text", [
+    # found by a reviewer of this session's rules; each was once a silent wrong reading
+    "the towel is in the closet and the book on the desk",  # a statement, not two orders
+    "I left the towel in the closet and the book on the desk",
+    "if the book is on the bed, put it on the desk and the paper on the bookshelf",  # no condition for the paper
+    "Not allowed:\n- book on the bed",
+    "Never:\n- leave the radio on\n- put the book on the bed",
+    "towel, book -> closet",
+    "the closet was open could you close the fridge",
+    "perhaps you could shut the closet or leave it",
+    "remember, the closet was open",
+])
+def test_shapes_a_reviewer_found_are_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("When the radio is on:\n- switch off the tv\n- close the closet",
+     [("radio is on", "tv is off and closet is closed")]),
+    ("Avoid:\n- radio on", [("radio is on", "radio is off")]),
+    ("When the radio is on\nswitch off the tv\nclose the closet", [("radio is on", "tv is off and closet is closed")]),
+    ("the towel is on the bed can you put the book on the desk", [("book not on desk", "book on desk")]),
+])
+def test_a_condition_over_its_lines_and_a_statement_about_another_thing(home, text, want):
+    assert pairs(home, text) == want
+
+
+def test_it_after_a_vehicle_is_the_vehicle_not_the_goods(drive):
+    assert pairs(drive, "when white calls, take the truck and drive it to red") is None
