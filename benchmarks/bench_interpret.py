@@ -18,7 +18,7 @@ from tests.core.instruction_set import bench, encoder_load_s, interpreters, load
 if __name__ == "__main__":
     print(f"encoder loaded in {encoder_load_s():.2f} s (once per process; never when no sentence needs it)")
     interps = interpreters()
-    for split in ("tune", "test", "new", "held26", "held27", "held28"):
+    for split in ("tune", "test", "new", "held26", "held27", "held28", "held29", "held30", "held31", "held32"):
         rows = load(split)
         t0 = time.perf_counter()
         s = score(rows, interps)

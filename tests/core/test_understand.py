@@ -123,6 +123,43 @@ def test_a_fifth_blind_set_reads_without_a_silent_misread(interps):
     assert s["accuracy"] >= 0.88, [(r["instruction"], got) for r, got in s["wrong"]]
 
 
+def _blind(split: str, n: int, interps, floor: float) -> None:
+    rows = load(split)
+    assert len(rows) == n and {r["split"] for r in rows} == {split}
+    assert not {r["instruction"] for r in rows} & {r["instruction"] for r in load("every") if r["split"] != split}
+    s = score(rows, interps)
+    assert not s["misread"], [(r["instruction"], got) for r, got in s["misread"]]
+    assert s["accuracy"] >= floor, [(r["instruction"], got) for r, got in s["wrong"]]
+
+
+@pytest.mark.slow
+def test_a_sixth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences (speech-to-text, non-native English, idioms, hedges, run-ons) written blind in
+    session 12: 100/150 (66.7%), 5 silent misreads on first sight (at f6838c5)."""
+    _blind("held29", 150, interps, 0.82)
+
+
+@pytest.mark.slow
+def test_a_seventh_blind_set_reads_without_a_silent_misread(interps):
+    """Notes, lists, arrows, abbreviations, emoji, written blind in session 12: 111/150 (74.0%), 7
+    silent misreads and a crash on first sight (at f6838c5); three rows that repeat held29 removed."""
+    _blind("held30", 147, interps, 0.93)
+
+
+@pytest.mark.slow
+def test_an_eighth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of every style, 45 to refuse, written blind in session 13: 114/150 (76.0%), 8
+    silent misreads on first sight (at 7fe5296)."""
+    _blind("held31", 150, interps, 0.84)
+
+
+@pytest.mark.slow
+def test_a_ninth_blind_set_reads_without_a_silent_misread(interps):
+    """120 sentences, many of them traps, written blind in session 13: 81/120 (67.5%), 3 silent
+    misreads on first sight (at 0e3dbb5); four rows that repeat earlier sets removed."""
+    _blind("held32", 116, interps, 0.74)
+
+
 def test_no_contradiction_is_accepted(interps):
     s = score_contradictions(load_contradictions(), interps)
     assert not s["misread"], [r["instructions"] for r, _ in s["misread"]]
