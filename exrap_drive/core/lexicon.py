@@ -104,6 +104,10 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "sunset", "sunrise", "awhile", "meanwhile", "anymore", "second", "third", "fourth", "fifth", "firsttime",
           "onceonly"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
+# The words the substitutions above make of phrases, said back as the user wrote them.
+SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once"}
+# Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
+JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
 # action no skill does.
 DANGER_IN_CONDITION = DANGER - {"unless", "ask"}

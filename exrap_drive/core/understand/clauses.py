@@ -62,7 +62,8 @@ class Clauses:
         bad = [x.w for x in cut_reason(u) if x.kind == "w" and (x.w in lx.DANGER_IN_CONDITION or
                                                                  any(ch.isdigit() for ch in x.w))]
         if bad:
-            raise Refuse("instruction", f"the word {bad[0]!r} asks for something a task cannot say")
+            said = lx.SAID.get(bad[0], bad[0])
+            raise Refuse("instruction", f"the word {said!r} asks for something a task cannot say")
         lone = next((k for k, x in enumerate(u) if x.w == "both" and k + 1 < len(u) and u[k + 1].is_ent
                      and not any(y.w in ("and", "or", ",", "&") for y in u[k + 2:k + 5])), None)
         if lone is not None and self.world.movables and u[lone + 1].ent in self.world.movables:

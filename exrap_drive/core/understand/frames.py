@@ -79,7 +79,7 @@ class Frames:
     def condition(self, units: list[Unit], negating: bool) -> list[Cond]:
         bad = [x.w for x in units if x.kind == "w" and x.w in lx.DANGER_IN_CONDITION]
         if bad:
-            raise Refuse("condition", f"the word {bad[0]!r} asks for something a task cannot say")
+            raise Refuse("condition", f"the word {lx.SAID.get(bad[0], bad[0])!r} asks for something a task cannot say")
         odd = self.unknown_thing(units) or self.unknown_noun(units)
         if odd:
             raise Refuse("condition", f"it names '{odd}', which is not in this world")
@@ -267,7 +267,7 @@ class Frames:
             raise Refuse("action", "there is no action")
         bad = [x.w for x in u if x.kind == "w" and x.w in lx.DANGER]
         if bad:
-            raise Refuse("action", f"the word {bad[0]!r} asks for something a task cannot say")
+            raise Refuse("action", f"the word {lx.SAID.get(bad[0], bad[0])!r} asks for something a task cannot say")
         u = self._telegraphic(u)
         if not directive(u):
             raise Refuse("instruction", STATEMENT)

@@ -30,8 +30,8 @@ _ACTION_LABELS = {"action", "actions", "do", "then", "task", "goal", "response",
 _VALUE_NOTES = {"on", "off", "open", "opened", "closed", "shut"}
 _END = ".!?;:,"
 # Headings that judge what is under them ("Not allowed:", "Avoid:", "Wrong:"): never dropped.
-_VERDICTS = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "never", "stop", "except",
-             "exceptions", "no", "not", "dont", "mistakes", "careful", "warning", "problems", "issues", "broken"}
+_VERDICTS = lx.JUDGING | {"never", "exceptions", "no", "not", "mistakes", "careful", "warning", "problems", "issues",
+                          "broken"}
 
 
 def unnote(text: str, world) -> str:
@@ -59,8 +59,7 @@ def _lines(text: str, world) -> str:
     lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
     items = [bool(_BULLET.match(ln)) and not re.match(r"^\d+\.\d", ln) for ln in lines]
     kept = [(_BULLET.sub("", ln) if item else ln, item) for ln, item in zip(lines, items)]
-    kept = [(ln, item) for ln, item in kept if ln]  # "2." with nothing after it
-    lines, items = [ln for ln, _ in kept], [item for _, item in kept]
+    lines = [ln for ln, _ in kept if ln]  # (not "2." with nothing after it)
     out: list[str] = []
     under = False  # the lines after "When the tv is on:" are its actions, one sentence
     for k, ln in enumerate(lines):

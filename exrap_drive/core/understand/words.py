@@ -404,9 +404,6 @@ class World:
         return bool(ga & gb)
 
 
-_JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
-
-
 def strip_lead(units: list[Unit]) -> list[Unit]:
     changed = True
     while changed and units:
@@ -423,7 +420,7 @@ def strip_lead(units: list[Unit]) -> list[Unit]:
         # A leading label: "Preheat: if the stove is off, ..."
         colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
         if colon is not None and not any(x.is_ent or x.kind == "pron" or x.w in lx.NEGATORS or x.w in lx.DANGER
-                                         or x.w in lx.NEGATING_VERBS or x.w in _JUDGING
+                                         or x.w in lx.NEGATING_VERBS or x.w in lx.JUDGING
                                          for x in units[:colon]):  # (not "never: ...", "avoid: ...")
             units = units[colon + 1:]
             changed = True
