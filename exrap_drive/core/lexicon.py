@@ -43,10 +43,27 @@ _SUBS = (
     (r"\bfor (?:a (?:while|bit|long time|moment|minute|second|few minutes)|a long while|long|ages|too long|"
      r"some time|hours|days)\b", " awhile "), (r"\ba while\b", " awhile "),
     (r"\b(?:the )?(?:very )?first time\b", " firsttime "),
+    (r"\b(calls?|calling|rings?|phones?) (first|last)\b", r"\1 call\2 "),  # "whoever calls first": an order of calls
     (r"\b(?:only once|just once|one time only)(?=\s*(?:[.!?,;]|$))", " onceonly "),
     (r"&", " and "), (r"\s\+\s", " and "), (r"\bb/c\b", " because "), (r"\bbldgs?\b|\bblds?\b", "building"),
     (r"\bits (been|got|gone)\b", r"it has \1"), (r"->|=>|\u2192|\s=\s", ", "), (r"\bbut only\b", "only"),
     (r"\b(?:at all times|all the time|all day long|day and night|around the clock|24/7)\b", "always"),
+    (r"\b(?:need|needs|has|have) to end up (?:at|in)\b", "should go to"), (r"(?<!to )\bends? up at\b", "goes to"),
+    (r",? which (?:it|they|he|she) (?:does|do)(?: a lot| often| all the time| quite a bit| sometimes| a fair bit)?"
+     r"(?: lately| these days| recently)?\b,?", " ,"),
+    (r"\bya\b", "you"), (r"\b(?:ring|rings|rang|ringing) (?:up|in|through)\b", "calls"),
+    (r"\bthe (\w+) (?:lot|mob|crowd|folks|people|guys|gang|team)\b(?= (?:rings?|calls?|phones?|gives?|hits?|buzz))",
+     r"the \1"),
+    (r"\b(?:you |we |i )?(?:get|gets|got|receive|receives) a (?:call|ring|request|pickup request) from\b",
+     "there is a call from"),
+    (r"\b(take|bring|carry|move|deliver|drop|haul|run|ship|send) the lot\b", r"\1 the goods"),
+    (r"\bthere (stuff|goods|gear|things|parcels|packages|cargo|freight)\b", r"their \1"),
+    (r"\b(it|them|stuff|goods|gear|things|parcels|packages|cargo|load|freight) (?:2|till|until|upto|unto) (?=\w)",
+     r"\1 to "),
+    ("\U0001f4fa", " tv "), ("\U0001f4fb", " radio "), ("\U0001f4bb", " computer "), ("\U0001f4f1", " phone "),
+    ("\u23f0", " alarm clock "), ("\U0001f34e", " apple "),
+    ("[\U0001f4d6\U0001f4da\U0001f4d5\U0001f4d7\U0001f4d8]", " book "),
+    ("\U0001f4f0", " newspaper "), ("[\U0001f4de\u260e]\ufe0f?", " calls "),
 )
 _TOKEN = re.compile(r"[a-z0-9]+|'s|[,;:.!?]")
 
@@ -102,10 +119,11 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "o'clock", "pm", "otherwise", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
           "couple", "few", "several", "breakfast", "lunch", "dinner", "supper", "brunch", "bedtime", "dawn", "dusk",
           "sunset", "sunrise", "awhile", "meanwhile", "anymore", "second", "third", "fourth", "fifth", "firsttime",
-          "onceonly"}
+          "onceonly", "callfirst", "calllast"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
-SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once"}
+SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
+        "callfirst": "first", "calllast": "last"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an

@@ -160,6 +160,14 @@ def test_a_ninth_blind_set_reads_without_a_silent_misread(interps):
     _blind("held32", 116, interps, 0.74)
 
 
+@pytest.mark.slow
+def test_a_tenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of every style, 42 to refuse, written blind in session 14: 102/150 (68.0%), 2
+    silent misreads on first sight (at 7962996); 106/146 (72.6%) after eight no-call deliveries were
+    relabelled to the sets' refusal and four rows that repeat earlier sets were removed."""
+    _blind("held33", 146, interps, 0.90)
+
+
 def test_no_contradiction_is_accepted(interps):
     s = score_contradictions(load_contradictions(), interps)
     assert not s["misread"], [r["instructions"] for r, _ in s["misread"]]

@@ -160,13 +160,13 @@ class InstructionInterpreter:
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
-        parts = self.clauses.split(_they_call(_pair(units, self.world), self.world))
+        parts = self.clauses.split(_they_call(_anyone(_pair(units, self.world), self.world), self.world))
         for n, part in enumerate(parts):
             if asked is None and n + 1 < len(parts) and _asks_whether(part):
                 asked = [x for x in part if x.kind != "punct"]  # "Fruit on the sofa? Put it ..."
                 asked = asked[1:] if asked[0].w in _QUESTION_VERBS else asked
                 continue
-            frag = self.clauses.fragment(part) if prev is not None else None
+            frag = self.clauses.fragment(part) if prev is not None and asked is None else None
             if frag is not None and not set(frag.values) <= {x.w for x in prev.action}:
                 frag = None  # "turn the tv off and the radio on": a state of its own, no repeat of "off"
             if frag is not None:
@@ -203,7 +203,7 @@ class InstructionInterpreter:
                 if asked is not None:
                     if clause.condition is not None:
                         raise Refuse("condition", "it states two conditions for one action")
-                    clause = Clause(clause.action, asked, False, clause.flip, clause.units)
+                    clause = Clause(clause.action, asked, False, clause.flip, asked + clause.units)
                     asked = None
                 if scene is not None:
                     lent = _in_scene(_stated(clause, scene, self.world), scene, self.world)
@@ -296,7 +296,7 @@ class InstructionInterpreter:
             return self.constraints.standing(goals)
         conds = self.frames.condition(clause.condition, clause.negating)
         goals = self.frames.action(clause.action, standing=False,
-                                   cond_cargo=self.frames.speaks_of_goods(clause.condition))
+                                   cond_cargo=self.frames.speaks_of_goods(clause.condition), after=_follows(clause))
         return self.constraints.combine(conds, goals)
 
 
@@ -324,6 +324,15 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
         raise Refuse("condition", "'there' points at no place: name it")
     at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _follows(clause: Clause) -> bool:
+    """Whether the clause's action comes after its condition ('when white calls: orange'), not
+    before it ('orange, when white calls')."""
+    where = {id(x): k for k, x in enumerate(clause.units)}
+    acts = [where[id(x)] for x in clause.action if id(x) in where]
+    conds = [where[id(x)] for x in clause.condition or () if id(x) in where]
+    return bool(acts) and bool(conds) and min(acts) > max(conds)
 
 
 _QUESTION_VERBS = {"is", "are", "has", "have", "did", "does"}
@@ -416,6 +425,88 @@ def _they_call(units: list[Unit], world: World) -> list[Unit]:
     out = out[:s] + either + [Unit("calls", "call")] + out[e:]
     return [goods[0] if x.kind == "w" and x.w == "both" and k + 1 < len(out) and out[k + 1].w in (
         "to", "go", "goes", "should") else x for k, x in enumerate(out)]  # "..., both to white"
+
+
+# A caller named as any building at all ("whoever calls", "when any building other than red calls")
+_ANYONE = tuple(sorted(((w,) if isinstance(w, str) else w for w in (
+    "whoever", "anyone", "anybody", ("whichever", "building"), ("any", "building"), ("any", "of", "the", "buildings"),
+    ("every", "building"), ("each", "building"), ("any", "caller"), ("any", "customer"))), key=len, reverse=True))
+# "everyone's goods ... when they call": the goods of any building
+_EVERYONES = {"everyone", "everybody", "anyone", "anybody"}
+_EXCEPT = (("except", "for"), ("except",), ("excluding",), ("apart", "from"), ("other", "than"), ("besides",),
+           ("but", "not"), ("not", "counting"))
+
+
+def _anyone(units: list[Unit], world: World) -> list[Unit]:
+    """'Whoever calls, take their goods to green, except green itself', 'Take everyone's goods to
+    red when they call, except purple', 'When any building other than red calls, ...': a call by
+    any building of the world but the ones excepted and the one the goods go to, read as 'either
+    A or B or ... calls' (refused elsewhere unless one destination is named)."""
+    if not world.delivery:
+        return units
+    units, excepted = _excepted(units, world)
+    calls = [k for k, x in enumerate(units) if x.kind == "w" and x.w in lx.CALL_VALUE_WORDS]
+    span = next(((k, k + len(p)) for k in range(len(units)) for p in _ANYONE
+                 if tuple(x.w for x in units[k:k + len(p)]) == p and k + len(p) in calls), None)
+    owned = None
+    if span is None:
+        owned = next((k for k in range(len(units) - 2) if units[k].w in _EVERYONES and units[k + 1].w in ("is", "'s")
+                      and units[k + 2].kind == "cargo"), None)
+        they = next((k for k in range(len(units) - 1) if units[k].w in _THEY and k + 1 in calls and k and
+                     units[k - 1].w in lx.COND_MARKERS_FLAT), None)
+        if owned is None or they is None:
+            return units if excepted is None else units + excepted[1]
+        span = (they, they + 1)
+    dests = {units[j].ent for j in range(len(units)) if units[j].kind == "ent" and units[j].ent in world.places
+             and _after_prep(units, j)}
+    named = {x.ent for k, x in enumerate(units) if x.kind == "ent" and not _after_prep(units, k)}
+    if len(dests) != 1 or named:
+        return units if excepted is None else units + excepted[1]  # (left to be refused as written)
+    dest = next(iter(dests))
+    if excepted is None or dest not in excepted[0]:
+        raise Refuse("condition", f"a call by any building includes {dest} itself, whose goods cannot go to "
+                                  f"{dest}; say 'any building other than {dest}'")
+    names = [e for e in sorted(world.places) if e not in excepted[0]]
+    if len(names) < 2:
+        return units if excepted is None else units + excepted[1]
+    either: list[Unit] = [Unit("either", "either")]
+    for k, name in enumerate(names):
+        either += [Unit("or", "or")] * bool(k) + [Unit("", name, "ent", name, text=name)]
+    a, b = span
+    if owned is None and (a == 0 or units[a - 1].w in lx.PUNCT):
+        either = [Unit("whenever", "whenever")] + either  # "Whoever calls, ...": a condition of its own
+    out = units[:a] + either + units[b:]
+    if owned is not None:
+        shift = len(either) - (b - a) if owned > a else 0
+        o = owned + shift
+        out = out[:o] + [Unit("", "goods", "cargo", owner=REF, text="their goods")] + out[o + 3:]
+    return out
+
+
+def _excepted(units: list[Unit], world: World) -> tuple[list[Unit], tuple[set[str], list[Unit]] | None]:
+    """The buildings an 'except X and Y' / 'other than X' leaves out, and the units without it
+    (with the removed span, to put back where nothing universal is said)."""
+    for k in range(len(units)):
+        hit = next((p for p in _EXCEPT if tuple(x.w for x in units[k:k + len(p)]) == p), None)
+        if hit is None:
+            continue
+        j = k + len(hit)
+        names: set[str] = set()
+        while j < len(units) and (units[j].kind == "ent" and units[j].ent in world.places or
+                                  units[j].w in ("and", "or", ",", "the", "building", "buildings") and names):
+            if units[j].kind == "ent":
+                names.add(units[j].ent)
+            j += 1
+        while names and j < len(units) and (units[j].w in ("itself", "obviously", "though", "of", "course")
+                                            or units[j].kind == "pron" and units[j].w in ("itself", "themselves")):
+            j += 1
+        if not names or j < len(units) and units[j].w not in lx.PUNCT | {"calls", "call"}:
+            continue
+        a = k - 1 if k and units[k - 1].w == "," else k
+        if j < len(units) and units[j].w == "," and a == k:
+            j += 1
+        return units[:a] + units[j:], (names, [])
+    return units, None
 
 
 def _plural_call(units: list[Unit]) -> tuple[int, int] | None:

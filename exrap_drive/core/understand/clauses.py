@@ -85,7 +85,7 @@ class Clauses:
             if later:
                 raise Refuse("condition", "it states two conditions for one action")
             if not act_u:
-                raise Refuse("action", "there is a condition but no action")
+                raise Refuse("action", NO_ACTION)
         else:
             act_u, cond_u = u[:i], u[i + len(m):]
             # "pick up from orange when it calls and drop off at purple": the order goes on
@@ -317,7 +317,7 @@ class Clauses:
                     if y.w in lx.CLAUSE_END:
                         break
                     rest.append(y)
-                if j > i + 1 or (rest and rest[0].w in _ELLIPSIS_LEAD):
+                if (j > i + 1 or (rest and rest[0].w in _ELLIPSIS_LEAD)) and not self._bare_condition(cur):
                     shared = self.has_marker(rest) and not self.has_marker(cur)  # "..., whenever they call"
                     if rest and not shared and self.fragment(rest) is not None:
                         out.append(cur)
@@ -406,6 +406,18 @@ class Clauses:
             k += 1
         return k == len(units) or units[k].w in lx.CLAUSE_END | {",", "and"}
 
+    def _bare_condition(self, units: list[Unit]) -> bool:
+        """Whether units are a condition with no action yet ('whenever orange calls'): what follows
+        its comma is the action, not an ellipsis ('..., the goods go to purple')."""
+        units = strip_lead(units)
+        if not units or not self.marker_at(units, 0, True):
+            return False
+        try:
+            c = self.cut(units)
+        except Refuse as e:
+            return e.detail == NO_ACTION
+        return c is not None and c.condition is not None and not has_content(c.action)
+
     def _complete(self, units: list[Unit]) -> bool:
         """Whether units make a conditional clause that has its action already."""
         try:
@@ -470,6 +482,7 @@ _WISHED = {"wanted", "asked", "needed", "liked", "wished", "requested", "hoped",
            "expected", "required", "suggested", "insisted", "begged", "pleaded", "warned", "reminded"}
 
 
+NO_ACTION = "there is a condition but no action"
 _GAP_PREPS = {"on", "in", "into", "inside", "onto", "to"}
 _PUT_WORDS = {"put", "place", "set", "return", "leave", "keep", "hang", "store"}
 _TELLERS = {"someone", "somebody", "i", "we", "he", "she", "they", "you", "everyone", "everybody"}

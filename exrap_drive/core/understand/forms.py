@@ -43,6 +43,9 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "would you be kind enough to", "could you be kind enough to", "be kind enough to", "i guess you could",
     "i guess", "i reckon you could", "i reckon", "reckon you could",
     "maybe you could", "perhaps you could", "you could maybe", "you might", "just",
+    "i would be most grateful if you could", "i would be very grateful if you could",
+    "i would be really grateful if you could", "i would be so grateful if you could",
+    "i would be most grateful if", "i would be very grateful if", "you can to", "you can please", "you please",
 )), key=len, reverse=True))
 _BOUNDARY = {",", ";", ".", "!", "?", ":", "and", "then"}
 # Auxiliaries that open a passive, longest first: "is to be", "should be", "gets", "got".
@@ -95,13 +98,18 @@ def base_verb(word: str) -> str | None:
     return next((c for c in cands if c in verbs), None)
 
 
-def unwrap(words: list[str]) -> list[str]:
-    """Polite wrappers dropped and passives turned round (see the module's docstring)."""
-    words = _trailing(_phrases([w for w in _leading(_corrected(words)) if w not in _INTERJECTIONS]))
-    words = _instead(words)
+def unwrap(words: list[str], is_name=lambda w: False) -> list[str]:
+    """Polite wrappers dropped and passives turned round (see the module's docstring); `is_name`
+    tells a word that names a thing of the world (for corrections that name one)."""
+    words = _confirmed(_filler_commas(words), is_name)
+    words = [w for w in _leading(_corrected(words, is_name)) if w not in _INTERJECTIONS]
+    words = _trailing(_phrases(_stutter(words)))
+    words = _if_so(_instead(words))
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
+    if len(out) > 2 and out[-2:] == [",", "?"]:
+        out[-2:] = ["."]  # "put it in the sink, okay?": a tag, not a question
     return _active(out, polite)
 
 
@@ -117,7 +125,10 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
     "when you get the chance", "if you get the chance", "when you have a moment", "when you have a minute",
     "if you have a moment", "when you can", "whenever you can", "if you can", "if you could", "if possible",
     "at some point", "for me", "thank you", "if you would", "if you do not mind", "if you would not mind",
-    "please",
+    "please", "at your earliest convenience", "when you are free", "when you have time", "whenever you have time",
+    "when you get a sec", "when you have a sec", "when you get a second", "when you get a moment",
+    "there is a good lad", "there is a good girl", "there is a good boy", "no worries", "no rush",
+    "if you would be so kind",
 )), key=len, reverse=True))
 
 
@@ -125,7 +136,13 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
 _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), ("right",), ("well",), ("alright",),
             ("oh", "and"), ("by", "the", "way"), ("one", "more", "thing"), ("quick", "one"), ("heads", "up"),
             ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",), ("going", "forward"),
-            ("from", "now", "on"), ("kindly", "note"), ("remember",)}
+            ("from", "now", "on"), ("kindly", "note"), ("remember",), ("listen", "up"), ("listen", "up", "everyone"),
+            ("before", "you", "do", "anything", "else"), ("first", "things", "first"), ("quick", "favour"),
+            ("quick", "favor"), ("one", "thing"), ("just", "so", "you", "know")}
+# Whom a message speaks to, before its first comma ("Sweetie, ...", "Bhaiya, ...", "Team, ...")
+_OPENERS |= {(w,) for w in ("sweetie", "sweetheart", "honey", "darling", "love", "hun", "babe", "kiddo", "son",
+                            "team", "everyone", "all", "sir", "madam", "maam", "boss", "bhai", "bhaiya", "didi", "dude",
+                            "bro", "mate", "robot", "assistant", "driver", "guys", "folks", "oi", "oy", "kid", "kids")}
 # Whole sentences of courtesy ("I hope this message finds you well."), dropped where they stand.
 _PLEASANTRIES = tuple(tuple(p.split()) for p in (
     "i hope this message finds you well", "i hope this email finds you well", "i hope this finds you well",
@@ -195,20 +212,65 @@ _PARTICLES = {"on", "off", "up", "down", "back", "away", "out", "over"}
 _NOT_A_PHRASE = {"could", "can", "would", "will", "please", "you", "if", "when", "whenever", "is", "are", "it"}
 
 
-def _corrected(words: list[str]) -> list[str]:
+# Words a speaker says twice when starting over ("when, when yellow calls", "could you, could you")
+_STUTTERED = {"when", "whenever", "if", "could", "can", "would", "will", "you", "i", "we", "the", "to", "a", "and",
+              "so", "please", "take", "bring", "put", "its", "their", "my"}
+_YES = {"yeah", "yes", "yep", "yup", "right", "exactly", "correct", "that", "is", "it", "the", "one", "building", ","}
+
+
+def _confirmed(words: list[str], is_name) -> list[str]:
+    """'... to, uh, purple. Purple, yeah.': a last sentence that only says again a name said
+    before is dropped; 'Both red and green: ...': a leading 'both' of a list goes."""
+    if words[:1] == ["both"] and len(words) > 3 and is_name(words[1]) and "and" in words[2:4]:
+        words = words[1:]
+    ends = [k for k, w in enumerate(words[:-1]) if w in (".", "!", "?")]
+    if ends:
+        last = [w for w in words[ends[-1] + 1:] if w not in lx.PUNCT]
+        names = [w for w in last if w not in _YES]
+        if names and len(last) <= 4 and all(is_name(w) and w in words[:ends[-1]] for w in names):
+            return words[:ends[-1] + 1]
+    return words
+
+
+def _filler_commas(words: list[str]) -> list[str]:
+    """'to, um, green': the commas around a filler after a preposition or determiner go."""
+    out: list[str] = []
+    for k, w in enumerate(words):
+        real = next((x for x in reversed(out) if x not in _INTERJECTIONS), None)
+        if w == "," and real in lx.TO_PREPS | lx.AT_PREPS | lx.DETERMINERS and (
+                k + 1 < len(words) and words[k + 1] in _INTERJECTIONS or k and words[k - 1] in _INTERJECTIONS):
+            continue
+        out.append(w)
+    return out
+
+
+def _stutter(words: list[str]) -> list[str]:
+    """'when, when yellow calls', 'could you, could you ...': a phrase said twice is said once."""
+    out: list[str] = []
+    for w in words:
+        out.append(w)
+        for n in (3, 2, 1):
+            if len(out) >= 2 * n + 1 and out[-n - 1] == "," and out[-2 * n - 1:-n - 1] == out[-n:] and \
+                    out[-n] in _STUTTERED and all(x.isalpha() for x in out[-n:]):
+                del out[-n - 1:]
+                break
+    return out
+
+
+def _corrected(words: list[str], is_name=lambda w: False) -> list[str]:
     """What is taken back, replaced by what follows: 'to the green building, no wait, to black'
     -> 'to black'; '... to black... actually no, make that red' -> '... to red'; 'turn on the
     radio no wait the tv' -> 'turn on the tv' (the last phrase before the marker, from its
     determiner); 'take the goods to blue no wait green' -> '... to green'."""
     for _ in range(3):
-        fixed = _correct_once(words)
+        fixed = _correct_once(words, is_name)
         if fixed is None:
             return words
         words = fixed
     return words
 
 
-def _correct_once(words: list[str]) -> list[str] | None:
+def _correct_once(words: list[str], is_name) -> list[str] | None:
     for m in range(2, len(words)):
         hit = next((p for p, free in _CORRECTIONS if tuple(words[m:m + len(p)]) == p and (
             free or words[m - 1] in (",", ".", "!", ";"))), None)
@@ -237,6 +299,10 @@ def _correct_once(words: list[str]) -> list[str] | None:
             continue  # "Close it. Sorry, could you also ...": a new sentence, not a correction
         if to is not None and to < end - 1 and rest[0] not in _ARTICLES:
             return words[:to + 1] + rest  # "to blue no wait green", "in the sink, no, the sofa"
+        named = [j for j in range(start, end) if is_name(words[j])]
+        if len(phrase) == 1 and is_name(phrase[0]) and len(named) == 1:
+            j = named[0]  # "when red calls, sorry, I mean black, take ...": the one name taken back
+            return words[:j] + phrase + words[j + 1:end] + rest[1:]
         if det is not None:  # the phrase from its determiner to the first particle, preposition or comma
             np_end = next((j for j in range(det + 1, end) if words[j] in _PARTICLES or words[j] in
                            lx.TO_PREPS | lx.AT_PREPS or words[j] in _BOUNDARY), end)
@@ -248,7 +314,14 @@ def _instead(words: list[str]) -> list[str]:
     """The alternative a sentence turns down, dropped: 'to red instead of the green one', 'to
     green, not to blue', 'to green rather than blue' (to the clause's end); 'the same for green
     but to yellow': a new destination."""
-    out = list(words)
+    out = _turned_down(list(words))
+    for k in range(2, len(out) - 2):
+        if out[k - 1] == "," and out[k] == "but" and out[k + 1] == "not":
+            end = next((j for j in range(k + 2, len(out)) if out[j] in (";", ".", "!", "?", ",")), len(out))
+            named = [w for w in out[k + 2:end] if w not in lx.DETERMINERS]
+            if 0 < len(named) <= 3 and all(w.isalpha() for w in named) and not any(w in out[:k] for w in named):
+                out = out[:k - 1] + out[end:]  # "switch off the tv and the radio, but not the alarm clock"
+                break
     for k in range(1, len(out) - 1):
         if out[k] == "but" and out[k + 1] in lx.TO_PREPS and "same" in out[max(0, k - 5):k]:
             return out[:k - 1 if out[k - 1] == "," else k] + out[k + 1:]
@@ -256,12 +329,85 @@ def _instead(words: list[str]) -> list[str]:
         w = out[k]
         two = tuple(out[k:k + 2])
         if two in (("instead", "of"), ("rather", "than")) or (w == "not" and out[k - 1] == "," and k + 1 < len(out)
-                                                               and out[k + 1] in lx.TO_PREPS | lx.AT_PREPS):
+                                                               and (out[k + 1] in lx.TO_PREPS | lx.AT_PREPS
+                                                                    or _named_after(out, k))):
             end = next((j for j in range(k, len(out)) if out[j] in (";", ".", "!", "?") or
                         out[j] == "," and j > k + 1), len(out))
             start = k - 1 if out[k - 1] == "," else k
             return out[:start] + out[end:]
     return out
+
+
+_IF_SO = (("if", "so"), ("if", "yes"), ("if", "it", "is"), ("if", "they", "are"), ("if", "it", "does"),
+          ("when", "it", "is"), ("if", "that", "is", "the", "case"))
+
+
+def _if_so(words: list[str]) -> list[str]:
+    """'Is the radio on? If so, switch it off.' -> 'if the radio on, switch it off': a question
+    that the next sentence takes as its condition."""
+    for q in range(1, len(words) - 2):
+        if words[q] != "?":
+            continue
+        nxt = q + 1
+        while nxt < len(words) and words[nxt] == "?":
+            nxt += 1
+        hit = next((h for h in sorted(_IF_SO, key=len, reverse=True) if tuple(words[nxt:nxt + len(h)]) == h), None)
+        if hit is None or nxt + len(hit) >= len(words) or words[nxt + len(hit)] in lx.PUNCT - {","} or \
+                words[nxt + len(hit)] != "," and hit not in (("if", "so"), ("if", "yes")):
+            continue  # ("Is the fridge open? If it is closed, ...": a condition of its own)
+        start = max((k + 1 for k in range(q) if words[k] in (".", "!", "?", ";")), default=0)
+        asked = words[start:q]
+        if asked[:1] and asked[0] in ("is", "are", "does", "do"):
+            asked = asked[1:]
+        if not asked or any(w in lx.COND_MARKERS_FLAT for w in asked):
+            continue
+        rest = words[nxt + len(hit):]
+        return words[:start] + ["if"] + asked + ([] if rest[0] == "," else [","]) + rest
+    return words
+
+
+def _named_after(out: list[str], k: int) -> bool:
+    """'to purple, not black': a bare name after the ', not' of a destination (a word or two up to
+    the clause's end, with 'to' or 'at' among the few words before the comma)."""
+    end = next((j for j in range(k + 1, len(out)) if out[j] in (";", ".", "!", "?", ",")), len(out))
+    name = [w for w in out[k + 1:end] if w not in lx.DETERMINERS]
+    return 1 <= len(name) <= 2 and all(w.isalpha() for w in name) and \
+        any(w in lx.TO_PREPS | lx.AT_PREPS for w in out[max(0, k - 5):k - 1])
+
+
+_DONT = (("do", "not"), ("never",))
+
+
+def _turned_down(out: list[str]) -> list[str]:
+    """'don't take its goods to red, take them to green': an order turned down and the one given in
+    its place; the first is dropped (both clauses must open with a verb of doing)."""
+    for k in range(len(out)):
+        if k and out[k - 1] not in _BOUNDARY:
+            continue
+        neg = next((n for n in _DONT if tuple(out[k:k + len(n)]) == n), None)
+        if neg is None or k + len(neg) >= len(out) or out[k + len(neg)] not in lx.ACTION_VERBS:
+            continue
+        j = next((j for j in range(k + len(neg), len(out)) if out[j] in (",", ";", ".", "!", "?")), len(out))
+        m = j + 1
+        while m < len(out) and out[m] in ("but", "just", "instead", "rather", "please"):
+            m += 1
+        if j < len(out) and out[j] in (",", ";") and m < len(out) and out[m] in lx.ACTION_VERBS:
+            v = k + len(neg) + 1
+            stop = next((i for i in range(v, j) if out[i] in lx.TO_PREPS | lx.AT_PREPS | _OBJECT_END), j)
+            thing = [w for w in out[v:stop] if w not in ("up", "down")]
+            rest = out[m:]
+            end = next((i for i, w in enumerate(rest) if w in (",", ";", ".", "!", "?")), len(rest))
+            pron = next((i for i in range(1, end) if rest[i] in ("it", "them")), None)
+            if pron is not None and thing:  # "don't put the mug in the sink, put it in ...": the mug
+                rest = rest[:pron] + thing + rest[pron + 1:]
+                end += len(thing) - 1
+            if end and rest[end - 1] == "instead":  # "..., take them to orange instead"
+                rest = rest[:end - 1] + rest[end:]
+            return out[:k] + rest
+    return out
+
+
+_OBJECT_END = {"on", "off", "open", "closed", "shut", "in", "into", "inside", "out", "back", "away", "there", "here"}
 
 
 def _trailing(words: list[str]) -> list[str]:
@@ -374,6 +520,19 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
             elif any(w in ("is", "are", "'s") for w in out[start:]) and not any(w in ("was", "were") for w in
                                                                                   out[start:]):
                 out.append(".")  # "the fridge is open again can you close it": a statement, then the ask
+        if words[i] == "so" and out and out[-1] not in _BOUNDARY and i + 1 < len(words):
+            start = max((k + 1 for k, w in enumerate(out) if w in _BOUNDARY - {"and", "then"}), default=0)
+            while start < len(out) and out[start] in _RUN_ON_OPENERS:
+                start += 1
+            j = i + 1
+            while j < len(words) and words[j] in ("just", "please", "pls", "plz", "kindly", "then", "now"):
+                j += 1
+            if j < len(words) and words[j] in lx.ACTION_VERBS and out[start:start + 1] and \
+                    out[start] not in lx.COND_MARKERS_FLAT and any(w in ("is", "are", "'s") for w in out[start:]) \
+                    and not any(w in ("was", "were") or w in lx.COND_MARKERS_FLAT for w in out[start:]):
+                out.append(".")  # "the microwave is open again so just close it": a statement, then the order
+                i = j
+                continue
         if words[i] in ("maybe", "perhaps") and ((not out or out[-1] in _BOUNDARY) and _asks_later(words, i + 1)
                                                  or words[i + 1:i + 3] == ["you", "could"]):
             i += 1  # "maybe when white calls you could take ...": the hedge of a request, not a doubt

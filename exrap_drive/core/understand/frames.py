@@ -260,7 +260,9 @@ class Frames:
             out[i] = (x.w, j)
         return out
 
-    def action(self, units: list[Unit], standing: bool, cond_cargo: bool = False) -> list[Goal]:
+    def action(self, units: list[Unit], standing: bool, cond_cargo: bool = False, after: bool = False) -> list[Goal]:
+        """The goals of an action; `after`: the action follows its condition (where a building
+        named alone is a destination: 'when white calls: orange')."""
         u = strip_lead(units)
         u = cut_purpose(u)
         if not u:
@@ -268,6 +270,8 @@ class Frames:
         bad = [x.w for x in u if x.kind == "w" and x.w in lx.DANGER]
         if bad:
             raise Refuse("action", f"the word {lx.SAID.get(bad[0], bad[0])!r} asks for something a task cannot say")
+        if self.world.delivery and not standing and after:
+            u = self._bare_destination(u)
         u = self._telegraphic(u)
         if not directive(u):
             raise Refuse("instruction", STATEMENT)
@@ -311,6 +315,16 @@ class Frames:
                         goals[k].values & self.world.states.get(s, frozenset()) for s in last.subjects):
                 goals[k].subjects = [last.place]  # "put the mug in the microwave and turn it on": the microwave
         return goals
+
+    def _bare_destination(self, u: list[Unit]) -> list[Unit]:
+        """'when white calls: orange', 'red calls? to orange too': under a call, a building named
+        alone is where the caller's goods go ('take to orange')."""
+        names = [k for k, x in enumerate(u) if x.kind == "ent"]
+        rest = [x for k, x in enumerate(u) if k not in names and x.kind != "punct"
+                and x.w not in lx.DETERMINERS | {"to", "straight", "then", "building", "one", "place"} | _TRAILING]
+        if len(names) != 1 or rest or u[names[0]].ent not in self.world.places:
+            return u
+        return [Unit("take", "take"), Unit("to", "to"), u[names[0]]]
 
     def _telegraphic(self, u: list[Unit]) -> list[Unit]:
         """An order without its verb: "green's goods to purple", "into the sink with it", "back
@@ -734,8 +748,21 @@ def directive(u: list[Unit]) -> bool:
     first = next((x for x in u if not (x.kind == "w" and x.w in lx.NEGATORS | {"do", "ever", "you"})), None)
     if first is not None and first.kind == "w" and first.w in lx.ACTION_VERBS:
         return True
-    return any(x.kind == "w" and (x.w in lx.MODALS and not _perfect(u, k) or x.w in lx.NEGATORS)
-               for k, x in enumerate(u)) or any(x.w == "i" for x in u)
+    return any(x.kind == "w" and (x.w in lx.MODALS and not _perfect(u, k) and not _keeps_doing(u, k)
+                                  or x.w in lx.NEGATORS)
+               for k, x in enumerate(u)) or any(x.w == "i" and any(y.w in _I_WISH for y in u[k + 1:k + 3])
+                                                for k, x in enumerate(u))
+
+
+# "I want ...", "I need ...": a wish of the speaker's is an order ("I keep telling everyone" is not)
+_I_WISH = {"want", "wanna", "need", "like", "prefer", "expect", "wish", "require", "asked", "ask", "'d", "would",
+           "really", "just", "do", "'m", "am", "hope", "insist", "demand"}
+
+
+def _keeps_doing(u: list[Unit], k: int) -> bool:
+    """'I keep telling everyone', 'they keep leaving it': what someone does again and again."""
+    return u[k].w in ("keep", "keeps") and k + 1 < len(u) and u[k + 1].kind == "w" and u[k + 1].w.endswith("ing") \
+        and len(u[k + 1].w) > 4
 
 
 def _perfect(u: list[Unit], k: int) -> bool:

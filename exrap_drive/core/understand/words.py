@@ -199,9 +199,9 @@ class World:
                 ws[i] = raw[i]  # "the phone charger": no slip into another thing beside a thing
             elif w == "of" and i and raw[i - 1] in ("it", "them") and (i + 1 == len(raw) or raw[i + 1] in lx.PUNCT):
                 ws[i] = "off"  # "turn it of."
-            elif w == "of" and i and raw[i - 1] in ("turn", "switch", "shut", "turned", "switched", "power"):
+            elif w == "of" and i and ws[i - 1] in ("turn", "switch", "shut", "turned", "switched", "power"):
                 ws[i] = "off"  # "turn of the computer"
-        ws = unwrap(ws)
+        ws = unwrap(ws, lambda w: (lx.norm(w),) in self._aliases)
         ns = [lx.norm(w) for w in ws]
         out: list[Unit] = []
         i = 0
@@ -262,7 +262,8 @@ class World:
             return u.ent in self.places and nxt.w in lx.SERVICE_NOUNS - {"pickup", "picked", "pick", "collected",
                                                                          "fetched", "collecting", "collection"}
         if after is not None and after.kind == "w" and not (after.w in lx.PUNCT or after.w in _PHRASE_END):
-            return False
+            # "the book club flyer": two nouns after the thing name a third thing
+            return self._noun(after) and (nxt.w in _NOUNS or self._noun(nxt))
         if nxt.w.endswith("s") and not nxt.w.endswith("ss") and after is not None and \
                 not (after.w in lx.PUNCT or after.w in lx.COPULAS):
             return False  # "the microwave tends to ...": a verb
@@ -271,6 +272,12 @@ class World:
         if (nxt.w in self.known or nxt.n in self.known or nxt.w.endswith(("ing", "ed", "ly"))):
             return False
         return not any(s in self.known for s in stems(nxt.w))
+
+    def _noun(self, x: Unit) -> bool:
+        """Whether a word is a noun this world does not know (not a word of its sentences)."""
+        return x.kind == "w" and x.w.isalpha() and x.w not in _NOT_NOUNS and x.w not in _PART_NOUNS and \
+            x.w not in self.known and x.n not in self.known and not x.w.endswith(("ing", "ed", "ly")) and \
+            not any(s in self.known for s in stems(x.w))
 
     def _vague(self, units: list[Unit]) -> list[Unit]:
         """'something to read lying around' -> one mention, grounded later by the encoder."""

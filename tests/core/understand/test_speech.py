@@ -1,0 +1,152 @@
+"""Shapes of speech, texting and notes read since the held33 set was scored (session 14): each
+rule with cases it must read and cases it must still refuse. Every sentence here is made up for
+the test, none is from a sentence set."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.core.instruction_set import read
+
+
+def pairs(interp, text):
+    got = read(interp, text)
+    return None if got is None else [(t["condition"], t["goal"]) for t in got]
+
+
+@pytest.mark.parametrize("text,want", [
+    # "the goods go to X" after a call: the action, not an ellipsis of a clause before it
+    ("If yellow calls, the goods go to black.", [("yellow is calling", "goods_yellow at black")]),
+    ("When black calls, the parcels go to white. And when white calls, the parcels go to black.",
+     [("black is calling", "goods_black at white"), ("white is calling", "goods_white at black")]),
+    # a call someone receives
+    ("If we get a call from purple take the lot to orange", [("purple is calling", "goods_purple at orange")]),
+    ("if you receive a call from green, bring its goods to red", [("green is calling", "goods_green at red")]),
+    # texting and regional words for "to", "their", "calls"
+    ("when orange calls take there gear 2 black", [("orange is calling", "goods_orange at black")]),
+    ("whenever white is calling bring its goods till yellow", [("white is calling", "goods_white at yellow")]),
+    ("If the purple crowd ring up, run their freight over to red", [("purple is calling", "goods_purple at red")]),
+    ("when the green folks ring in, take their stuff to blue", [("green is calling", "goods_green at blue")]),
+    ("red \U0001f4de? its goods to white", [("red is calling", "goods_red at white")]),
+    # "need to end up at", a relative clause about how often
+    ("Whenever blue calls, its parcels need to end up at orange.", [("blue is calling", "goods_blue at orange")]),
+    ("when white calls, which it does quite a bit, take its goods to black",
+     [("white is calling", "goods_white at black")]),
+    # a building alone after a call: where the goods go
+    ("when black calls: yellow", [("black is calling", "goods_black at yellow")]),
+    ("Purple calls? to green. Orange calls? to green too.",
+     [("purple is calling", "goods_purple at green"), ("orange is calling", "goods_orange at green")]),
+])
+def test_delivery_speech(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text,want", [
+    # an order turned down and the one given in its place
+    ("If orange calls, don't take its goods to blue, take them to white.",
+     [("orange is calling", "goods_orange at white")]),
+    ("When red calls, do not deliver to green; deliver to black instead.",
+     [("red is calling", "goods_red at black")]),
+    ("When white calls, its goods go to red, not blue.", [("white is calling", "goods_white at red")]),
+    # a stutter, a filler after "to", and a last sentence that only says the name again
+    ("so um if, uh, if green calls take their stuff to, er, purple. Purple, yes.",
+     [("green is calling", "goods_green at purple")]),
+    ("when blue calls, could you, could you take its goods to red", [("blue is calling", "goods_blue at red")]),
+    # a correction that names one building in place of another
+    ("When yellow calls, sorry, I mean white, take the goods to black.",
+     [("white is calling", "goods_white at black")]),
+    ("Both orange and black: when they call, take their goods to red.",
+     [("orange is calling", "goods_orange at red"), ("black is calling", "goods_black at red")]),
+])
+def test_delivery_corrections(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "When green calls, don't take its goods to blue.",  # says only what not to do
+    "when red calls, red",  # its own building
+    "when blue calls, green calls",  # a second call is no destination
+    "yellow: when calling, take to red",  # a building before the condition is no destination
+    "green \U0001f4de",  # a call and nothing to do
+    "take there stuff 2 red",  # no call
+    "Keep taking white's goods to red until red is full.",  # "until" a state, not "to"
+])
+def test_delivery_shapes_still_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Don't put the apple on the sofa, put it in the fridge.", [("apple not inside fridge", "apple inside fridge")]),
+    ("Never leave the closet open, shut it.", [("closet is open", "closet is closed")]),
+    ("Don't switch on the radio, switch on the tv instead.", [("tv is off", "tv is on")]),
+    # a statement, then "so" and the order
+    ("the dishwasher is open again so just close it", [("dishwasher is open", "dishwasher is closed")]),
+    ("ok so the radio is on and I keep asking everyone so turn it off",
+     [("radio is on", "radio is off")]),
+    # a question the next sentence takes as its condition
+    ("Is the computer on? If so, switch it off.", [("computer is on", "computer is off")]),
+    ("towel on the bed?? if so hang it in the wardrobe", [("towel on bed", "towel inside closet")]),
+    ("Is the fridge open? If it is, shut it.", [("fridge is open", "fridge is closed")]),
+    # a thing turned down that the list does not name
+    ("Turn off the radio and the computer, but not the tv.",
+     [("radio is on", "radio is off"), ("computer is on", "computer is off")]),
+    # vocatives, tags, tails and letters
+    ("Honey, if the mug is on the bed, put it in the sink, okay?", [("mug on bed", "mug inside sink")]),
+    ("Oi, switch the telly off, there's a good lad", [("tv is on", "tv is off")]),
+    ("Pop the towel in the closet when ya get a sec", [("towel not inside closet", "towel inside closet")]),
+    ("Before you do anything else, close the fridge.", [("fridge is open", "fridge is closed")]),
+    ("Dear Robot,\n\nI would be very grateful if you could put the paper on the desk at your earliest "
+     "convenience.\n\nBest,\nTom", [("paper not on desk", "paper on desk")]),
+    ("Please, you can to switch off the radio?", [("radio is on", "radio is off")]),
+    # emoji for things; a typo'd verb before "of"
+    ("\U0001f4fb off please", [("radio is on", "radio is off")]),
+    ("trun of the radio", [("radio is on", "radio is off")]),
+    # a word said twice only when starting over: "shut, shut it" is the condition and the order
+    ("Unless the closet is shut, shut it.", [("closet is open", "closet is closed")]),
+])
+def test_household_speech(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "Put the book club poster on the desk.",  # two nouns after the thing name another thing
+    "Put the phone charger cable on the sofa.",
+    "Is the fridge open? If it is closed, open it.",  # a condition of its own after the question
+    "Turn off the radio and the tv, but not the radio.",  # contradicts itself
+    "the tv is on and I keep telling everyone",  # a statement, no order
+    "Is the radio on? If so, why?",
+])
+def test_household_shapes_still_refused(home, text):
+    assert pairs(home, text) is None
+
+
+def test_a_call_by_any_building_other_than_the_destination(drive):
+    others = [b for b in ("black", "blue", "green", "orange", "purple", "red", "white", "yellow") if b != "orange"]
+    want = [(f"{b} is calling", f"goods_{b} at orange") for b in others]
+    assert pairs(drive, "If any building besides orange calls, bring its goods to orange.") == want
+    assert pairs(drive, "Whoever rings, take their stuff to orange, except orange itself.") == want
+    left = [b for b in others if b not in ("red", "white")]
+    assert pairs(drive, "Take everybody's goods to orange when they call, except red, white and orange.") == \
+        [(f"{b} is calling", f"goods_{b} at orange") for b in left]
+
+
+@pytest.mark.parametrize("text", [
+    "If any building calls, bring its goods to orange.",  # orange's own goods cannot go to orange
+    "Take everyone's goods to white when they call, except blue.",  # the same: white is not excepted
+    "Whoever calls, take their goods to green or blue.",  # two destinations
+    "Whoever calls first, take their goods to red, except red.",  # an order of calls
+    "When blue calls last, take its goods to red.",
+    "When green calls, take its goods to blue, except on Mondays.",
+    "Take everyone's goods to red, except red.",  # no call
+])
+def test_a_call_by_any_building_refused_where_it_is_not_one_set(drive, text):
+    assert pairs(drive, text) is None
+
+
+def test_a_call_by_any_building_on_another_network():
+    from exrap_drive.core.understand import InstructionInterpreter
+    from tests.core.instruction_set import world
+
+    custom = InstructionInterpreter(world("drive-custom"))
+    assert pairs(custom, "When any building other than teal calls, take its goods to teal.") == [
+        (f"{b} is calling", f"goods_{b} at teal") for b in ("brown", "cyan", "magenta", "pink")]
