@@ -51,6 +51,9 @@ _SUBS = (
     (r"\b(?:need|needs|has|have) to end up (?:at|in)\b", "should go to"), (r"(?<!to )\bends? up at\b", "goes to"),
     (r",? which (?:it|they|he|she) (?:does|do)(?: a lot| often| all the time| quite a bit| sometimes| a fair bit)?"
      r"(?: lately| these days| recently)?\b,?", " ,"),
+    (r"\b(?:please |kindly )?do the needful\b(?: and| to)?", " "),  # "kindly do the needful and close ..."
+    (r"\b(please|pls|plz|kindly|and) (on|off) (?=the |my |your )", r"\1 turn \2 "),  # "kindly off the tv"
+    (r"\bwhere (it|they) (?:lives?|goes|go|should be|ought to be)\b", r"where \1 belongs"),
     (r"\bya\b", "you"), (r"\b(?:ring|rings|rang|ringing) (?:up|in|through)\b", "calls"),
     (r"\bthe (\w+) (?:lot|mob|crowd|folks|people|guys|gang|team)\b(?= (?:rings?|calls?|phones?|gives?|hits?|buzz))",
      r"the \1"),

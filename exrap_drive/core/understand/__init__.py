@@ -295,6 +295,9 @@ class InstructionInterpreter:
                 goals = [negated(g) for g in goals]
             return self.constraints.standing(goals)
         conds = self.frames.condition(clause.condition, clause.negating)
+        if not self.world.delivery and _follows(clause):
+            clause = Clause(_bare_value(clause.action, clause.condition, self.world), clause.condition,
+                            clause.negating, clause.flip, clause.units)
         goals = self.frames.action(clause.action, standing=False,
                                    cond_cargo=self.frames.speaks_of_goods(clause.condition), after=_follows(clause))
         return self.constraints.combine(conds, goals)
@@ -324,6 +327,18 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
         raise Refuse("condition", "'there' points at no place: name it")
     at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _bare_value(action: list[Unit], cond: list[Unit], world: World) -> list[Unit]:
+    """'tv on? off.', 'if the radio is on: off please': a state named alone after a condition on one
+    device is that device's new state ('make the tv off')."""
+    said = [x for x in action if x.kind != "punct" and x.w not in ("please", "too", "then", "now", "again")]
+    if len(said) != 1 or said[0].kind != "w" or not world.value_words.get(said[0].w):
+        return action
+    ents = list(dict.fromkeys(x.ent for x in cond if x.kind == "ent"))
+    if len(ents) != 1 or ents[0] not in world.states:
+        return action
+    return [Unit("make", "make"), next(x for x in cond if x.kind == "ent"), said[0]]
 
 
 def _follows(clause: Clause) -> bool:

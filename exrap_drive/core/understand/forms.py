@@ -53,8 +53,12 @@ _PASSIVE = tuple(sorted((tuple(p.split()) for p in (
     "is to be", "are to be", "should be", "ought to be", "must be", "needs to be", "need to be", "has to be",
     "have to be", "will be", "is going to be", "are going to be", "want to be", "wants to be", "get", "gets",
     "got", "are to be properly", "should always be", "must always be", "should get", "should always get",
-    "were", "was", "be",
+    "were", "was", "be", "to be",
 )), key=len, reverse=True))
+# "goods to be taken to black": a passive with no verb of its own, only in an order, after its noun
+_NOUN_PASSIVE = ("to", "be")
+_WANTING = {"want", "wants", "like", "likes", "need", "needs", "ought", "going", "used", "have", "has", "love", "hate",
+            "prefer", "expect", "wish"}
 # "it would be lovely if the radio were switched off": a passive only after a polite wrapper
 _SUBJUNCTIVE = {("were",), ("was",), ("be",)}
 # "X is to end up at Y", "X should go to Y", "X got to Y": a thing arriving, said of the thing.
@@ -582,7 +586,9 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
         for aux in _PASSIVE:
             k = len(aux)
             if tuple(seg[i:i + k]) == aux and i + k < len(seg) and (order or aux[0] not in ("get", "gets", "got")) \
-                    and (polite or aux not in _SUBJUNCTIVE):
+                    and (polite or aux not in _SUBJUNCTIVE) and (aux != _NOUN_PASSIVE or order and i == 1 or order and (
+                        seg[i - 1] not in lx.ACTION_VERBS | lx.MODALS | lx.COPULAS | _WANTING
+                        and seg[i - 2] in lx.DETERMINERS | {",", ":", "its", "their", "his", "her", "my", "our"})):
                 verb = base_verb(seg[i + k])
                 if verb is not None and verb not in ("leave", "keep"):
                     return [verb] + _located(seg[:i]) + seg[i + k + 1:]

@@ -37,6 +37,8 @@ _VERDICTS = lx.JUDGING | {"never", "exceptions", "no", "not", "mistakes", "caref
 def unnote(text: str, world) -> str:
     """The text with the shapes of a note written out as sentences (see the module's docstring)."""
     text = _ON_CALL.sub(", whenever it calls", text)
+    if world.delivery:
+        text = _form(_call_heading(text, world), world)
     if "\n" in text.strip():
         text = _lines(text, world)
     elif _BULLET.match(text.strip()) and _ARROW.search(text):
@@ -45,6 +47,68 @@ def unnote(text: str, world) -> str:
         text = _arrows(text, world)
     return re.sub(r"(?<![\w'])([A-Za-z][\w ]{0,30}?)\s*:\s*(on|off|open|closed|shut)\b(?=\s*(?:[.!;,]|$))",
                   lambda m: _value_note(m, world), text)
+
+
+# "Pickups when they call:", "Routes, only when the pickup building calls:", "when they call:"
+_CALL_HEAD = re.compile(r"^\s*(?:[A-Za-z]+\s*,?\s+){0,2}?(?:only\s+)?"
+                        r"(?:when|whenever|if|each time|every time|as soon as)"
+                        r"\s+(?:they|it|each one|one of them|either|the pickup building|the building|the caller)\s+"
+                        r"(?:calls?|rings?|phones?)\s*(?::|\n)\s*", re.IGNORECASE)
+_PAIR = re.compile(r"^\s*(?:[-*+\u2022]\s*)?(.+?)\s*(?:-+>|=+>|\u2192|\u21d2|\bto\b)\s*(.+?)\s*$", re.IGNORECASE)
+
+
+def _building(phrase: str, world) -> str | None:
+    """The one building a short phrase names ('red', 'the red building', "red's goods"), or None."""
+    units = [x for x in world.mentions(phrase) if x.kind != "punct"]
+    ents = {x.ent for x in units if x.kind in ("ent", "cargo") and (x.ent or x.owner) in world.places}
+    ents |= {x.owner for x in units if x.kind == "cargo" and x.owner in world.places}
+    rest = [x for x in units if not x.is_ent and x.w not in lx.DETERMINERS | {"building", "'s", "goods", "stuff"}]
+    return next(iter(ents)) if len(ents) == 1 and not rest else None
+
+
+def _call_heading(text: str, world) -> str:
+    """'Pickups when they call: red -> green, blue -> yellow': a call heading over a list of
+    routes, each route a call of its own source."""
+    m = _CALL_HEAD.match(text)
+    if m is None:
+        return text
+    items = [it for it in re.split(r"\n|;|,(?!\s*and\b)|,?\s+and\s+", text[m.end():]) if it.strip(" .!")]
+    out = []
+    for item in items:
+        pair = _PAIR.match(_BULLET.sub("", item.strip()).strip(" .!"))
+        src = pair and _building(pair.group(1), world)
+        dst = pair and _building(pair.group(2), world)
+        if not (src and dst):
+            return text
+        out.append(f"When {src} calls, take its goods to {dst}.")
+    return " ".join(out) if out else text
+
+
+_FORM_KEYS = {"pickup": "src", "pick up": "src", "pick-up": "src", "from": "src", "source": "src", "origin": "src",
+              "collect from": "src", "dropoff": "dst", "drop off": "dst", "drop-off": "dst", "to": "dst",
+              "destination": "dst", "deliver to": "dst", "dest": "dst", "when": "when", "trigger": "when",
+              "condition": "when"}
+
+
+def _form(text: str, world) -> str:
+    """'pickup: orange / dropoff: black / when: orange calls': a form of a delivery, one sentence."""
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    if len(lines) < 2:
+        return text
+    got: dict[str, str] = {}
+    for ln in lines:
+        key, colon, value = ln.partition(":")
+        role = _FORM_KEYS.get(key.strip().lower())
+        if not colon or role is None or role in got or not value.strip():
+            return text
+        got[role] = value.strip()
+    if set(got) < {"src", "dst"}:
+        return text
+    src, dst = _building(got["src"], world), _building(got["dst"], world)
+    if not (src and dst):
+        return text
+    order = f"take {src}'s goods to {dst}"
+    return f"When {got['when'].rstrip('.')}, {order}." if "when" in got else order + "."
 
 
 def _value_note(m: re.Match, world) -> str:

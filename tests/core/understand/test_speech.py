@@ -150,3 +150,46 @@ def test_a_call_by_any_building_on_another_network():
     custom = InstructionInterpreter(world("drive-custom"))
     assert pairs(custom, "When any building other than teal calls, take its goods to teal.") == [
         (f"{b} is calling", f"goods_{b} at teal") for b in ("brown", "cyan", "magenta", "pink")]
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Collections, whenever they call:\n- purple -> red\n- black -> white",
+     [("purple is calling", "goods_purple at red"), ("black is calling", "goods_black at white")]),
+    ("each time they ring: orange to blue; yellow to green",
+     [("orange is calling", "goods_orange at blue"), ("yellow is calling", "goods_yellow at green")]),
+    ("from: green\nto: purple\nwhen: green rings", [("green is calling", "goods_green at purple")]),
+    ("Kindly bring the goods of white to black when white is calling, do the needful.",
+     [("white is calling", "goods_white at black")]),
+    ("If blue is calling, its goods to be taken to yellow.", [("blue is calling", "goods_blue at yellow")]),
+])
+def test_delivery_notes_and_forms(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "whenever they call:\n- purple -> red\n- black -> the moon",  # one route names no building
+    "from: green\nto: purple",  # a form with no call
+    "from: green\nto: purple\nwhen: blue calls",  # another building's goods
+    "from: green\nto: purple\nwhen: it is late",
+])
+def test_delivery_notes_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("radio on? off please", [("radio is on", "radio is off")]),
+    ("if the closet is open: shut", [("closet is open", "closet is closed")]),
+    ("please off the computer and kindly on the radio",
+     [("computer is on", "computer is off"), ("radio is off", "radio is on")]),
+    ("Do the needful and put the towel where it lives.", [("towel not inside closet", "towel inside closet")]),
+])
+def test_household_bare_states_and_indian_english(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "if the mug is on the bed: off",  # a state of no device the condition names
+    "tv on? on",  # already holds
+])
+def test_household_bare_states_refused(home, text):
+    assert pairs(home, text) is None
