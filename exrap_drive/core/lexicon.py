@@ -25,6 +25,18 @@ def norm(word: str) -> str:
 
 _SUBS = (
     (r"[\u2018\u2019\u02bc`\u00b4]", "'"), (r"[\u201c\u201d]", '"'),
+    (r"\bit's (goods|stuff|cargo|load|gear|parcels|packages|things|freight)\b", r"its \1"),  # "take it's goods"
+    (r"\b(?:blew)(?= (?:building|place|one|calls?|rings?|phones?|'s)\b)", "blue"),  # what speech-to-text hears
+    (r"\b(?:read|reed)(?= (?:building|place|one|calls?|rings?|phones?)\b)", "red"),
+    (r"^\s*(?:two|three|four|a few|a couple of|some) (?:things|rules|jobs|tasks|requests|instructions)\s*[.:]", " "),
+    (r"(^\s*|[.;!?]\s*)(?:one|two|three|four|five|first|second|third|firstly|secondly|thirdly|lastly|finally)\s*:",
+     r"\1 "),  # "Two rules. One: ... Two: ..."
+    (r"\b(?:a |any |each |every )?(?:pickup|pick-up|pick up|collection) (?:request|call)s? from\b",
+     "when there is a call from"),
+    (r"(?<=[,(])\s*not (?:now|yet|again|today|tonight|tomorrow|just yet)\b", " notnow "),  # ", not now": a delay
+    (r",\s*i mean\s*,", ","), (r"\b(?:apart from|besides)\b", " except "),
+    (r"\bi(?: am|'m) (?:pretty |quite |fairly |very |not |so |almost )?(?:sure|certain|positive)\b", " i think "),
+    (r"\bdrop(?:-| )?off (at|to)\b", r"drop \1"),
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
     (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
     (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"\btheres\b", "there is"),
@@ -54,6 +66,8 @@ _SUBS = (
     (r"\b(?:please |kindly )?do the needful\b(?: and| to)?", " "),  # "kindly do the needful and close ..."
     (r"\b(please|pls|plz|kindly|and) (on|off) (?=the |my |your )", r"\1 turn \2 "),  # "kindly off the tv"
     (r"\bwhere (it|they) (?:lives?|goes|go|should be|ought to be)\b", r"where \1 belongs"),
+    (r"\b(?:vice versa|the other way (?:a)?round|conversely)\b", " viceversa "),
+    (r"\bthe reverse (?:for|with) (?=\w)", " viceversa "),  # "The reverse for red."
     (r"\bya\b", "you"), (r"\b(?:ring|rings|rang|ringing) (?:up|in|through)\b", "calls"),
     (r"\bthe (\w+) (?:lot|mob|crowd|folks|people|guys|gang|team)\b(?= (?:rings?|calls?|phones?|gives?|hits?|buzz))",
      r"the \1"),
@@ -61,8 +75,12 @@ _SUBS = (
      "there is a call from"),
     (r"\b(take|bring|carry|move|deliver|drop|haul|run|ship|send) the lot\b", r"\1 the goods"),
     (r"\bthere (stuff|goods|gear|things|parcels|packages|cargo|freight)\b", r"their \1"),
-    (r"\b(it|them|stuff|goods|gear|things|parcels|packages|cargo|load|freight) (?:2|till|until|upto|unto) (?=\w)",
-     r"\1 to "),
+    (r"\b(it|them|stuff|goods|gear|things|parcels|packages|cargo|load|freight) (?:2|too|two) "
+     r"(?!when|whenever|if|once|please|as|and|but|then|now|too)(?=\w)", r"\1 to "),
+    (r"\b((?:take|bring|carry|run|haul|move|deliver|send|ship|drop)\b[^.,;!?]*?\b(?:it|them|stuff|goods|gear|things|"
+     r"parcels|packages|cargo|load|freight)) (?:till|until|upto|unto) "
+     r"(?=(?:the )?(?:building )?\w+(?: building| one| place)?"
+     r"\s*(?:[.!?,;]|$))", r"\1 to "),  # "take its goods till purple" (not "keep them until green calls")
     ("\U0001f4fa", " tv "), ("\U0001f4fb", " radio "), ("\U0001f4bb", " computer "), ("\U0001f4f1", " phone "),
     ("\u23f0", " alarm clock "), ("\U0001f34e", " apple "),
     ("[\U0001f4d6\U0001f4da\U0001f4d5\U0001f4d7\U0001f4d8]", " book "),
@@ -122,11 +140,13 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "o'clock", "pm", "otherwise", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
           "couple", "few", "several", "breakfast", "lunch", "dinner", "supper", "brunch", "bedtime", "dawn", "dusk",
           "sunset", "sunrise", "awhile", "meanwhile", "anymore", "second", "third", "fourth", "fifth", "firsttime",
-          "onceonly", "callfirst", "calllast"}
+          "onceonly", "callfirst", "calllast", "viceversa",
+          "notnow"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
-        "callfirst": "first", "calllast": "last"}
+        "callfirst": "first", "calllast": "last", "viceversa": "vice versa",
+        "notnow": "not now"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
@@ -309,7 +329,8 @@ DROP_VERBS.update(PUT_VERBS - MOVE_VERBS)
 ACTION_VERBS.update({"flick", "pop", "shuttle"})
 # Function words and everyday words that spelling correction should know (never corrected, and
 # candidates for a misspelt word).
-COMMON_WORDS = {"the", "a", "an", "and", "or", "if", "when", "whenever", "it", "its", "is", "are", "to",
+COMMON_WORDS = {"former", "latter",
+                "the", "a", "an", "and", "or", "if", "when", "whenever", "it", "its", "is", "are", "to",
                 "in", "on", "off", "of", "at", "from", "into", "onto", "with", "there", "then", "this",
                 "that", "these", "those", "them", "they", "their", "each", "time", "every", "any",
                 "been", "left", "lying", "sitting", "put", "back", "please", "goods", "building",

@@ -136,28 +136,28 @@ def _blind(split: str, n: int, interps, floor: float) -> None:
 def test_a_sixth_blind_set_reads_without_a_silent_misread(interps):
     """150 sentences (speech-to-text, non-native English, idioms, hedges, run-ons) written blind in
     session 12: 100/150 (66.7%), 5 silent misreads on first sight (at f6838c5)."""
-    _blind("held29", 150, interps, 0.82)
+    _blind("held29", 150, interps, 0.85)
 
 
 @pytest.mark.slow
 def test_a_seventh_blind_set_reads_without_a_silent_misread(interps):
     """Notes, lists, arrows, abbreviations, emoji, written blind in session 12: 111/150 (74.0%), 7
     silent misreads and a crash on first sight (at f6838c5); three rows that repeat held29 removed."""
-    _blind("held30", 147, interps, 0.93)
+    _blind("held30", 147, interps, 0.95)
 
 
 @pytest.mark.slow
 def test_an_eighth_blind_set_reads_without_a_silent_misread(interps):
     """150 sentences of every style, 45 to refuse, written blind in session 13: 114/150 (76.0%), 8
     silent misreads on first sight (at 7fe5296)."""
-    _blind("held31", 150, interps, 0.84)
+    _blind("held31", 150, interps, 0.91)
 
 
 @pytest.mark.slow
 def test_a_ninth_blind_set_reads_without_a_silent_misread(interps):
     """120 sentences, many of them traps, written blind in session 13: 81/120 (67.5%), 3 silent
     misreads on first sight (at 0e3dbb5); four rows that repeat earlier sets removed."""
-    _blind("held32", 116, interps, 0.74)
+    _blind("held32", 116, interps, 0.84)
 
 
 @pytest.mark.slow
@@ -165,7 +165,16 @@ def test_a_tenth_blind_set_reads_without_a_silent_misread(interps):
     """150 sentences of every style, 42 to refuse, written blind in session 14: 102/150 (68.0%), 2
     silent misreads on first sight (at 7962996); 106/146 (72.6%) after eight no-call deliveries were
     relabelled to the sets' refusal and four rows that repeat earlier sets were removed."""
-    _blind("held33", 146, interps, 0.90)
+    _blind("held33", 146, interps, 0.91)
+
+
+@pytest.mark.slow
+def test_an_eleventh_blind_set_reads_without_a_silent_misread(interps):
+    """120 harder sentences (rambling, carried subjects, restarts, vice versa, homophones, no
+    spaces, dialect), 35 to refuse, written blind in session 14 after held33's changes: 69/119
+    (58.0%), 3 silent misreads on first sight (at 8eb8430); one row that repeats the first set
+    removed."""
+    _blind("held34", 119, interps, 0.73)
 
 
 def test_no_contradiction_is_accepted(interps):

@@ -160,8 +160,17 @@ class InstructionInterpreter:
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
-        parts = self.clauses.split(_they_call(_anyone(_pair(units, self.world), self.world), self.world))
+        units = _former(units)
+        parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(units, self.world), self.world),
+                                                             self.world)))
         for n, part in enumerate(parts):
+            if any(x.w == "viceversa" for x in part):  # "..., and vice versa": the previous clause reversed
+                tasks = _reversed(part, prev_tasks, self.world)
+                out.extend(tasks)
+                if prev is not None and prev.condition is None:
+                    standing.extend(tasks)
+                prev_tasks = tasks
+                continue
             if asked is None and n + 1 < len(parts) and _asks_whether(part):
                 asked = [x for x in part if x.kind != "punct"]  # "Fruit on the sofa? Put it ..."
                 asked = asked[1:] if asked[0].w in _QUESTION_VERBS else asked
@@ -298,8 +307,10 @@ class InstructionInterpreter:
         if not self.world.delivery and _follows(clause):
             clause = Clause(_bare_value(clause.action, clause.condition, self.world), clause.condition,
                             clause.negating, clause.flip, clause.units)
+        calling = all(c.kind == "state" and c.values <= self.world.call_values and not c.negated for c in conds)
         goals = self.frames.action(clause.action, standing=False,
-                                   cond_cargo=self.frames.speaks_of_goods(clause.condition), after=_follows(clause))
+                                   cond_cargo=self.frames.speaks_of_goods(clause.condition),
+                                   after=_follows(clause) and calling)
         return self.constraints.combine(conds, goals)
 
 
@@ -327,6 +338,71 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
         raise Refuse("condition", "'there' points at no place: name it")
     at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _former(units: list[Unit]) -> list[Unit]:
+    """'There's a plate and a mug lying about. Put the former in the cupboard and the latter in the
+    sink.': 'the former' and 'the latter' are the first and second of the two things named before."""
+    at = [k for k in range(1, len(units)) if units[k].w in ("former", "latter") and units[k - 1].w == "the"]
+    if not at:
+        return units
+    named = list(dict.fromkeys(x.ent for k, x in enumerate(units[:at[0]]) if x.kind == "ent" and not any(
+        y.w in lx.TO_PREPS | lx.AT_PREPS for y in units[max(0, k - 2):k])))  # (not "on the bed": where they are)
+    if len(named) != 2:
+        raise Refuse("object", f"'the {units[at[0]].w}' points at no one of two things named before it")
+    first = {e: next(x for x in units if x.kind == "ent" and x.ent == e) for e in named}
+    out, k = [], 0
+    while k < len(units):
+        if k + 1 in at:
+            out.append(first[named[0] if units[k + 1].w == "former" else named[1]])
+            k += 2
+            continue
+        out.append(units[k])
+        k += 1
+    return out
+
+
+def _split_reverse(parts: list[list[Unit]]) -> list[list[Unit]]:
+    """'..., and vice versa' as a part of its own (from the comma or 'and' before it)."""
+    out = []
+    for part in parts:
+        k = next((k for k, x in enumerate(part) if x.w == "viceversa"), None)
+        if k is None:
+            out.append(part)
+            continue
+        j = k
+        while j > 0 and part[j - 1].w in (",", "and", "also", "then", "just", "do", "the", "same"):
+            j -= 1
+        out += [p for p in (part[:j], part[j:]) if any(x.kind != "punct" for x in p)]
+    return out
+
+
+def _reversed(part: list[Unit], done: list[Task], world: World) -> list[Task]:
+    """'If yellow calls, take its goods to black, and vice versa': black's goods to yellow when
+    black calls; 'if the book is on the desk, move it to the bed, and vice versa': from the bed
+    to the desk; 'if the tv is on, switch the radio off, and vice versa': the radio's state
+    for the tv's. 'The reverse for red' must name the one the reversal calls."""
+    said = [x for x in part if x.kind != "punct" and x.w not in ("and", "also", "then", "just", "do", "the", "same",
+                                                                    "viceversa", "please", "too")]
+    named = [x for x in said if x.kind == "ent"]
+    if len(said) != len(named) or len(named) > 1 or len(done) != 1 or len(done[0][1]) != 1:
+        raise Refuse("instruction", "'vice versa' must follow one task with one goal, and say nothing more")
+    (c, (g,)) = done[0]
+    if world.delivery:
+        src, dst = c.subject, g.value
+        new = (Fact(dst, "is", c.value), (Fact(world.vocab.cargo_of[dst], "at", src),))
+    elif c.relation in ("on", "inside") and not c.negated and g.relation in ("on", "inside") and \
+            g.subject == c.subject:
+        rel = world.vocab.place_relation
+        new = (Fact(c.subject, rel[g.value], g.value), (Fact(c.subject, rel[c.value], c.value),))
+    elif c.relation == g.relation == "is" and c.subject != g.subject and not c.negated and \
+            c.value in world.states.get(g.subject, ()) and g.value in world.states.get(c.subject, ()):
+        new = (Fact(g.subject, "is", c.value), (Fact(c.subject, "is", g.value),))
+    else:
+        raise Refuse("instruction", f"'vice versa' of '{c.text()} -> {g.text()}' says no one task")
+    if named and named[0].ent != new[0].subject:
+        raise Refuse("instruction", f"the reverse is for {new[0].subject}, not {named[0].ent}")
+    return [new]
 
 
 def _bare_value(action: list[Unit], cond: list[Unit], world: World) -> list[Unit]:
@@ -448,8 +524,7 @@ _ANYONE = tuple(sorted(((w,) if isinstance(w, str) else w for w in (
     ("every", "building"), ("each", "building"), ("any", "caller"), ("any", "customer"))), key=len, reverse=True))
 # "everyone's goods ... when they call": the goods of any building
 _EVERYONES = {"everyone", "everybody", "anyone", "anybody"}
-_EXCEPT = (("except", "for"), ("except",), ("excluding",), ("apart", "from"), ("other", "than"), ("besides",),
-           ("but", "not"), ("not", "counting"))
+_EXCEPT = (("except", "for"), ("except",), ("excluding",), ("other", "than"), ("but", "not"), ("not", "counting"))
 
 
 def _anyone(units: list[Unit], world: World) -> list[Unit]:
@@ -459,31 +534,40 @@ def _anyone(units: list[Unit], world: World) -> list[Unit]:
     A or B or ... calls' (refused elsewhere unless one destination is named)."""
     if not world.delivery:
         return units
+    given = units
     units, excepted = _excepted(units, world)
     calls = [k for k, x in enumerate(units) if x.kind == "w" and x.w in lx.CALL_VALUE_WORDS]
     span = next(((k, k + len(p)) for k in range(len(units)) for p in _ANYONE
                  if tuple(x.w for x in units[k:k + len(p)]) == p and k + len(p) in calls), None)
     owned = None
+    if span is None and len(units) > 2 and units[0].w in _EVERYONES | {"everything"} and units[1].w in (":", ","):
+        units = units[2:]  # "Everyone except black and white: when they call, ..."
+        calls = [k for k, x in enumerate(units) if x.kind == "w" and x.w in lx.CALL_VALUE_WORDS]
+        they = next((k for k in range(len(units) - 1) if units[k].w in _THEY and k + 1 in calls and k and
+                     units[k - 1].w in lx.COND_MARKERS_FLAT), None)
+        if they is None:
+            raise Refuse("instruction", "'everyone' names no call: say 'when they call'")
+        span = (they, they + 1)
     if span is None:
         owned = next((k for k in range(len(units) - 2) if units[k].w in _EVERYONES and units[k + 1].w in ("is", "'s")
                       and units[k + 2].kind == "cargo"), None)
         they = next((k for k in range(len(units) - 1) if units[k].w in _THEY and k + 1 in calls and k and
                      units[k - 1].w in lx.COND_MARKERS_FLAT), None)
         if owned is None or they is None:
-            return units if excepted is None else units + excepted[1]
+            return given
         span = (they, they + 1)
     dests = {units[j].ent for j in range(len(units)) if units[j].kind == "ent" and units[j].ent in world.places
              and _after_prep(units, j)}
     named = {x.ent for k, x in enumerate(units) if x.kind == "ent" and not _after_prep(units, k)}
     if len(dests) != 1 or named:
-        return units if excepted is None else units + excepted[1]  # (left to be refused as written)
+        return given  # (left to be refused as written)
     dest = next(iter(dests))
     if excepted is None or dest not in excepted[0]:
         raise Refuse("condition", f"a call by any building includes {dest} itself, whose goods cannot go to "
                                   f"{dest}; say 'any building other than {dest}'")
     names = [e for e in sorted(world.places) if e not in excepted[0]]
     if len(names) < 2:
-        return units if excepted is None else units + excepted[1]
+        return given
     either: list[Unit] = [Unit("either", "either")]
     for k, name in enumerate(names):
         either += [Unit("or", "or")] * bool(k) + [Unit("", name, "ent", name, text=name)]
@@ -499,8 +583,7 @@ def _anyone(units: list[Unit], world: World) -> list[Unit]:
 
 
 def _excepted(units: list[Unit], world: World) -> tuple[list[Unit], tuple[set[str], list[Unit]] | None]:
-    """The buildings an 'except X and Y' / 'other than X' leaves out, and the units without it
-    (with the removed span, to put back where nothing universal is said)."""
+    """The buildings an 'except X and Y' / 'other than X' leaves out, and the units without it."""
     for k in range(len(units)):
         hit = next((p for p in _EXCEPT if tuple(x.w for x in units[k:k + len(p)]) == p), None)
         if hit is None:
@@ -648,6 +731,10 @@ def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
              if x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF)}
     if k is not None and half[k].w in _THEY and len(named) > 1:
         return clause  # "red calls a lot and so does blue; when they call ...": not the first of them
+    things = {x.ent for j, x in enumerate(scene) if x.kind == "ent" and not world.delivery and not any(
+        y.w in lx.TO_PREPS | lx.AT_PREPS for y in scene[max(0, j - 2):j])}
+    if k is not None and half[k].w == "it" and len(things) > 1:
+        return clause  # "the book is on the bed and the mug is on the desk, so put it ...": which one?
     if k is None or clause.condition is not None and _names_subject(clause.action) and _first(clause.action, clause):
         return clause  # "Close the microwave when it's open": the clause's own thing, named before
     if any(x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF) for x in half[:k]):

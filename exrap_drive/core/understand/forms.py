@@ -108,7 +108,7 @@ def unwrap(words: list[str], is_name=lambda w: False) -> list[str]:
     words = _confirmed(_filler_commas(words), is_name)
     words = [w for w in _leading(_corrected(words, is_name)) if w not in _INTERJECTIONS]
     words = _trailing(_phrases(_stutter(words)))
-    words = _if_so(_instead(words))
+    words = _if_so(_instead(_left_alone(words), is_name))
     out, polite = _drop_polite(words)
     if polite and out and out[-1] == "?":
         out[-1] = "."
@@ -227,6 +227,23 @@ def _confirmed(words: list[str], is_name) -> list[str]:
     before is dropped; 'Both red and green: ...': a leading 'both' of a list goes."""
     if words[:1] == ["both"] and len(words) > 3 and is_name(words[1]) and "and" in words[2:4]:
         words = words[1:]
+    for k in range(len(words) - 3):  # "... to white. Wait, not white. Green.": the name it takes back
+        if words[k] != "not" or (k and words[k - 1] not in (".", "!", ",", "wait", "no", "sorry")):
+            continue
+        if not (is_name(words[k + 1]) and words[k + 2] in (".", "!", ",") and is_name(words[k + 3])):
+            continue
+        old, new = words[k + 1], words[k + 3]
+        s0 = k
+        while s0 > 0 and words[s0 - 1] in ("wait", "no", "sorry", ","):
+            s0 -= 1
+        before = words[:s0]
+        e = k + 4
+        if old in before:
+            at = len(before) - 1 - before[::-1].index(old)
+            before = before[:at] + [new] + before[at + 1:]
+        elif new not in before:
+            continue
+        return _confirmed(before + words[e:], is_name)
     ends = [k for k, w in enumerate(words[:-1]) if w in (".", "!", "?")]
     if ends:
         last = [w for w in words[ends[-1] + 1:] if w not in lx.PUNCT]
@@ -283,8 +300,16 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         after = m + len(hit)
         while after < len(words) and words[after] in _RESTART:
             after += 1
+        if words[after:after + 2] in (["hang", "on"], ["hold", "on"]):  # "no, hang on, to purple"
+            after += 2
+            while after < len(words) and words[after] in _RESTART:
+                after += 1
+        if after < len(words) and words[after] == "not":  # "wait, no, not the sink, the dishwasher"
+            comma = next((j for j in range(after + 1, min(len(words), after + 6)) if words[j] == ","), None)
+            if comma is not None:
+                after = comma + 1
         end = m  # where the taken-back words end ("to black... actually no, ...")
-        while end > 0 and words[end - 1] in (",", ".", "!", ";"):
+        while end > 0 and words[end - 1] in (",", ".", "!", ";", "wait", "hmm", "oh"):
             end -= 1
         start = max((j + 1 for j in range(end) if words[j] in (",", ";", ".", "!", "?", "and", "then")), default=0)
         rest = words[after:]
@@ -298,6 +323,8 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         det = max((j for j in range(start, end) if words[j] in _ARTICLES), default=None)
         if rest[0] in lx.TO_PREPS | lx.AT_PREPS and to is not None:
             return words[:to] + rest
+        if rest[0] == words[start] and rest[0] in lx.COND_MARKERS_FLAT:
+            return words[:start] + rest  # "When red, sorry, I mean when yellow calls, ...": said again
         phrase = next((rest[:j] for j in range(len(rest)) if rest[j] in lx.PUNCT or rest[j] == "and"), rest)
         if not 0 < len(phrase) <= 4 or any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE for w in phrase):
             continue  # "Close it. Sorry, could you also ...": a new sentence, not a correction
@@ -314,7 +341,7 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
     return None
 
 
-def _instead(words: list[str]) -> list[str]:
+def _instead(words: list[str], is_name=lambda w: False) -> list[str]:
     """The alternative a sentence turns down, dropped: 'to red instead of the green one', 'to
     green, not to blue', 'to green rather than blue' (to the clause's end); 'the same for green
     but to yellow': a new destination."""
@@ -323,7 +350,8 @@ def _instead(words: list[str]) -> list[str]:
         if out[k - 1] == "," and out[k] == "but" and out[k + 1] == "not":
             end = next((j for j in range(k + 2, len(out)) if out[j] in (";", ".", "!", "?", ",")), len(out))
             named = [w for w in out[k + 2:end] if w not in lx.DETERMINERS]
-            if 0 < len(named) <= 3 and all(w.isalpha() for w in named) and not any(w in out[:k] for w in named):
+            if 0 < len(named) <= 3 and is_name(named[0]) and all(w.isalpha() for w in named) and \
+                    not any(w in out[:k] for w in named) and all(is_name(w) or w in _NAME_TAILS for w in named):
                 out = out[:k - 1] + out[end:]  # "switch off the tv and the radio, but not the alarm clock"
                 break
     for k in range(1, len(out) - 1):
@@ -334,7 +362,7 @@ def _instead(words: list[str]) -> list[str]:
         two = tuple(out[k:k + 2])
         if two in (("instead", "of"), ("rather", "than")) or (w == "not" and out[k - 1] == "," and k + 1 < len(out)
                                                                and (out[k + 1] in lx.TO_PREPS | lx.AT_PREPS
-                                                                    or _named_after(out, k))):
+                                                                    or _named_after(out, k, is_name))):
             end = next((j for j in range(k, len(out)) if out[j] in (";", ".", "!", "?") or
                         out[j] == "," and j > k + 1), len(out))
             start = k - 1 if out[k - 1] == "," else k
@@ -342,6 +370,7 @@ def _instead(words: list[str]) -> list[str]:
     return out
 
 
+_WH = {"what", "where", "which", "who", "why", "how", "when", "whose"}
 _IF_SO = (("if", "so"), ("if", "yes"), ("if", "it", "is"), ("if", "they", "are"), ("if", "it", "does"),
           ("when", "it", "is"), ("if", "that", "is", "the", "case"))
 
@@ -361,21 +390,67 @@ def _if_so(words: list[str]) -> list[str]:
             continue  # ("Is the fridge open? If it is closed, ...": a condition of its own)
         start = max((k + 1 for k in range(q) if words[k] in (".", "!", "?", ";")), default=0)
         asked = words[start:q]
-        if asked[:1] and asked[0] in ("is", "are", "does", "do"):
+        if asked[:1] and asked[0] in ("is", "are"):
             asked = asked[1:]
-        if not asked or any(w in lx.COND_MARKERS_FLAT for w in asked):
-            continue
+        if not asked or any(w in lx.COND_MARKERS_FLAT or w in ("or", ",", "and") for w in asked) or \
+                asked[0] in _WH | {"does", "do", "did", "can", "could", "will", "would", "has", "have"}:
+            continue  # ("Is the tv on, or the radio?", "Does the tv work?", "Where is the mug?")
         rest = words[nxt + len(hit):]
         return words[:start] + ["if"] + asked + ([] if rest[0] == "," else [","]) + rest
     return words
 
 
-def _named_after(out: list[str], k: int) -> bool:
+_ALONE = (("alone",), ("be",), ("as", "it", "is"), ("as", "is"), ("where", "it", "is"), ("for", "now"),
+          ("untouched",), ("as", "they", "are"))
+
+
+def _left_alone(words: list[str]) -> list[str]:
+    """'turn off the tv, the radio and the computer, actually leave the radio': the thing left
+    alone comes out of the list before; 'turn off the computer but leave the tv alone': a thing
+    no order names, left as it is, asks for nothing."""
+    for k in range(1, len(words)):
+        if words[k] != "leave" or words[k - 1] not in ("but", "and", ",", "actually", "just", "."):
+            continue
+        j = k + 1
+        while j < len(words) and words[j] in _ARTICLES:
+            j += 1
+        end = next((e for e in range(j, len(words)) if words[e] in lx.PUNCT or words[e] in
+                    ("alone", "be", "as", "where", "for", "untouched", "on", "off", "open", "closed", "i", "because")),
+                   len(words))
+        thing = words[j:end]
+        if not 1 <= len(thing) <= 2 or not all(w.isalpha() for w in thing):
+            continue
+        tail = next((t for t in _ALONE if tuple(words[end:end + len(t)]) == t), ())
+        stop = next((e for e in range(end + len(tail), len(words)) if words[e] in lx.PUNCT), len(words))
+        start = k - 1 if words[k - 1] in ("but", "and", "actually", "just") else k
+        while start > 0 and words[start - 1] in (",", "but", "actually", "and"):
+            start -= 1
+        before = words[:start]
+        at = next((i for i in range(len(before) - len(thing), -1, -1) if before[i:i + len(thing)] == thing), None)
+        if at is not None:  # out of the list: with its article and the comma or "and" before it
+            a = at
+            while a > 0 and before[a - 1] in _ARTICLES:
+                a -= 1
+            if a > 0 and before[a - 1] in (",", "and"):
+                a -= 1
+            elif at + len(thing) < len(before) and before[at + len(thing)] in (",", "and"):
+                thing = thing + [before[at + len(thing)]]
+            rest = words[stop:]
+            return before[:a] + before[at + len(thing):] + rest
+        if tail and (stop == len(words) or words[stop] in lx.PUNCT):
+            return words[:start] + words[stop:]
+    return words
+
+
+_NAME_TAILS = {"building", "one", "place", "clock", "table", "machine", "'s"}
+
+
+def _named_after(out: list[str], k: int, is_name=lambda w: False) -> bool:
     """'to purple, not black': a bare name after the ', not' of a destination (a word or two up to
     the clause's end, with 'to' or 'at' among the few words before the comma)."""
     end = next((j for j in range(k + 1, len(out)) if out[j] in (";", ".", "!", "?", ",")), len(out))
     name = [w for w in out[k + 1:end] if w not in lx.DETERMINERS]
-    return 1 <= len(name) <= 2 and all(w.isalpha() for w in name) and \
+    return 1 <= len(name) <= 2 and is_name(name[0]) and all(is_name(w) or w in _NAME_TAILS for w in name) and \
         any(w in lx.TO_PREPS | lx.AT_PREPS for w in out[max(0, k - 5):k - 1])
 
 
@@ -397,11 +472,18 @@ def _turned_down(out: list[str]) -> list[str]:
             m += 1
         if j < len(out) and out[j] in (",", ";") and m < len(out) and out[m] in lx.ACTION_VERBS:
             v = k + len(neg) + 1
+            while v < j and out[v] in _OBJECT_END | {"up", "down"}:
+                v += 1  # "don't turn on the radio": the radio
             stop = next((i for i in range(v, j) if out[i] in lx.TO_PREPS | lx.AT_PREPS | _OBJECT_END), j)
             thing = [w for w in out[v:stop] if w not in ("up", "down")]
             rest = out[m:]
-            end = next((i for i, w in enumerate(rest) if w in (",", ";", ".", "!", "?")), len(rest))
+            end = next((i for i, w in enumerate(rest) if w in (",", ";", ".", "!", "?", "and", "then")), len(rest))
             pron = next((i for i in range(1, end) if rest[i] in ("it", "them")), None)
+            if pron is None and out[m] != out[k + len(neg)] and "instead" not in rest[:end]:
+                continue  # "don't turn off the tv, turn off the radio": two orders, not one in place of another
+            if pron is None and thing and thing != [w for w in rest[1:end] if w not in _OBJECT_END][:len(thing)] \
+                    and "instead" not in rest[:end] and not any(w in lx.TO_PREPS | lx.AT_PREPS for w in out[v:j]):
+                continue  # ("don't close the fridge, close the closet": another thing)
             if pron is not None and thing:  # "don't put the mug in the sink, put it in ...": the mug
                 rest = rest[:pron] + thing + rest[pron + 1:]
                 end += len(thing) - 1
@@ -531,9 +613,12 @@ def _drop_polite(words: list[str]) -> tuple[list[str], bool]:
             j = i + 1
             while j < len(words) and words[j] in ("just", "please", "pls", "plz", "kindly", "then", "now"):
                 j += 1
+            end = next((e for e in range(j, len(words)) if words[e] in (".", "!", "?", ";")), len(words))
             if j < len(words) and words[j] in lx.ACTION_VERBS and out[start:start + 1] and \
                     out[start] not in lx.COND_MARKERS_FLAT and any(w in ("is", "are", "'s") for w in out[start:]) \
-                    and not any(w in ("was", "were") or w in lx.COND_MARKERS_FLAT for w in out[start:]):
+                    and not any(w in ("was", "were") or w in lx.COND_MARKERS_FLAT for w in out[start:]) and \
+                    not any(w in lx.COND_MARKERS_FLAT for w in words[j:end]) and \
+                    any(w in ("on", "off", "open", "closed", "shut", "in", "inside") for w in out[start:]):
                 out.append(".")  # "the microwave is open again so just close it": a statement, then the order
                 i = j
                 continue

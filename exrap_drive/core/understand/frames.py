@@ -548,8 +548,9 @@ class Frames:
             x = u[i]
             if x.kind == "w" and (x.w in lx.ACTION_VERBS or x.n in lx.ACTION_VERBS):
                 last_verb = x.w if x.w in lx.ACTION_VERBS else x.n
-                if x.w in (lx.MOVE_VERBS | lx.DROP_VERBS) - lx.GO_VERBS and i + 1 < len(u) and \
-                        u[i + 1].w in lx.TO_PREPS and not cargo and not cond_cargo:
+                if x.w in (lx.MOVE_VERBS | lx.DROP_VERBS) - lx.GO_VERBS and i + 1 < len(u) and (
+                        u[i + 1].w in lx.TO_PREPS or u[i + 1].w == "at" and x.w in lx.DROP_VERBS) and \
+                        not cargo and not cond_cargo:
                     carried = True  # "blue calls, take to green": the object left out is the caller's goods
             if x.kind == "w" and x.w in {"from", "of", "for"} | lx.TO_PREPS | lx.AT_PREPS:
                 j = place_after(u, i + 1)
@@ -589,7 +590,8 @@ class Frames:
                 carried = True  # "when red calls, it goes to green": a building does not go, its goods do
             elif x.kind == "pron" and x.w in ("it", "them") and not cargo and not cond_cargo:
                 prev = next((y for y in reversed(u[:i]) if not (y.kind == "w" and y.w in lx.DETERMINERS)), None)
-                if prev is not None and prev.kind == "w" and prev.w in lx.MOVE_VERBS - lx.DELIVER_VERBS:
+                if prev is not None and prev.kind == "w" and prev.w in (lx.MOVE_VERBS | {"drop", "unload", "offload"}) \
+                        - lx.DELIVER_VERBS:
                     # "when green calls, bring it/them to blue": a building cannot be moved, so a person
                     # reads its goods (not "pick up a passenger and take them": a thing this world lacks)
                     carried = carried or not any(
@@ -755,8 +757,8 @@ def directive(u: list[Unit]) -> bool:
 
 
 # "I want ...", "I need ...": a wish of the speaker's is an order ("I keep telling everyone" is not)
-_I_WISH = {"want", "wanna", "need", "like", "prefer", "expect", "wish", "require", "asked", "ask", "'d", "would",
-           "really", "just", "do", "'m", "am", "hope", "insist", "demand"}
+_I_WISH = {"want", "wanna", "need", "like", "prefer", "expect", "wish", "require", "asked", "ask", "hope", "insist",
+           "demand", "love"}
 
 
 def _keeps_doing(u: list[Unit], k: int) -> bool:

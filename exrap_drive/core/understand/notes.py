@@ -37,6 +37,7 @@ _VERDICTS = lx.JUDGING | {"never", "exceptions", "no", "not", "mistakes", "caref
 def unnote(text: str, world) -> str:
     """The text with the shapes of a note written out as sentences (see the module's docstring)."""
     text = _ON_CALL.sub(", whenever it calls", text)
+    text = _ASIDE.sub(lambda m: _aside(m, world), text)
     if world.delivery:
         text = _form(_call_heading(text, world), world)
     if "\n" in text.strip():
@@ -109,6 +110,23 @@ def _form(text: str, world) -> str:
         return text
     order = f"take {src}'s goods to {dst}"
     return f"When {got['when'].rstrip('.')}, {order}." if "when" in got else order + "."
+
+
+_ASIDE = re.compile(r"\s*\(([^()]{1,120})\)")
+_TELLING = {"i", "we", "you", "he", "she", "it", "they", "i'm", "it's", "don't", "dont"}
+
+
+def _aside(m: re.Match, world) -> str:
+    """'(the dog moves it, don't ask)', '(I lost count)': a remark in brackets that names nothing
+    of this world and says who did or said what is dropped; '(only on weekends)', '(if it's on)',
+    '(yellow, not green!)' stay to be read."""
+    inner = m.group(1)
+    ws = lx.words(inner)
+    units = world.mentions(inner)
+    if any(x.is_ent or x.kind == "vague" for x in units) or any(
+            w in lx.COND_MARKERS_FLAT or w in _VALUE_NOTES - {"on"} for w in ws) or ws[-1:] == ["on"]:
+        return m.group(0)
+    return "" if any(w in _TELLING for w in ws) or any(w in _TELLING for w in inner.lower().split()) else m.group(0)
 
 
 def _value_note(m: re.Match, world) -> str:

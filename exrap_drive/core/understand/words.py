@@ -10,6 +10,7 @@ vocabulary alone (entity names, aliases, names written in two words, "the black 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Vocabulary
@@ -191,7 +192,7 @@ class World:
     # -- a sentence's units ----------------------------------------------------------------
     def mentions(self, text: str) -> list[Unit]:
         """The units of a sentence: words (misspellings corrected) and entity mentions."""
-        raw = lx.words(text)
+        raw = [p for w in lx.words(text) for p in self._segment(w)]
         ws = [self.spell(w) for w in raw]
         for i, w in enumerate(ws):
             if w != raw[i] and (w,) in self._aliases and any(
@@ -229,6 +230,31 @@ class World:
             out = self._cargo(out)
         return out
 
+    def _segment(self, word: str) -> list[str]:
+        """'putthebookbackontheshelf' -> put the book back on the shelf: a long word of no
+        language, written without its spaces, cut into the fewest words this world knows (each of
+        two letters or more, or 'a'/'i'), three or more of them and one a name or a state of this
+        world; the word itself where no such cut exists."""
+        if len(word) < 9 or not word.isalpha() or self.is_known(word) or self.speller.correct(word):
+            return [word]
+        vocab = self._segments
+        best: list[list[str] | None] = [[]] + [None] * len(word)
+        for end in range(1, len(word) + 1):
+            for start in range(max(0, end - 14), end):
+                piece = word[start:end]
+                if best[start] is None or piece not in vocab:
+                    continue
+                cand = best[start] + [piece]
+                if best[end] is None or len(cand) < len(best[end]):
+                    best[end] = cand
+        cut = best[len(word)]
+        named = cut and any((p,) in self._aliases or p in self.value_words for p in cut)
+        return cut if cut and len(cut) >= 3 and named else [word]  # (not "whichever": which ever)
+
+    @cached_property
+    def _segments(self) -> frozenset[str]:
+        return frozenset(w for w in self.known if w.isalpha() and w.islower() and (len(w) > 1 or w in ("a", "i")))
+
     def _compounds(self, units: list[Unit]) -> list[Unit]:
         """'the bedroom wardrobe': a room before a thing names the thing; 'the phone charger', 'the
         paper towels', 'the white van': a thing before another noun is not that thing (marked, and
@@ -263,7 +289,8 @@ class World:
                                                                          "fetched", "collecting", "collection"}
         if after is not None and after.kind == "w" and not (after.w in lx.PUNCT or after.w in _PHRASE_END):
             # "the book club flyer": two nouns after the thing name a third thing
-            return self._noun(after) and (nxt.w in _NOUNS or self._noun(nxt))
+            return (self._noun(after) or after.w in _NOUNS or after.n in _NOUNS) and \
+                (nxt.w in _NOUNS or nxt.n in _NOUNS or self._noun(nxt))
         if nxt.w.endswith("s") and not nxt.w.endswith("ss") and after is not None and \
                 not (after.w in lx.PUNCT or after.w in lx.COPULAS):
             return False  # "the microwave tends to ...": a verb

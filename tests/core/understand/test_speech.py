@@ -193,3 +193,152 @@ def test_household_bare_states_and_indian_english(home, text, want):
 ])
 def test_household_bare_states_refused(home, text):
     assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("If orange calls, take its goods to red, and vice versa.",
+     [("orange is calling", "goods_orange at red"), ("red is calling", "goods_red at orange")]),
+    ("When white calls, its goods go to blue. The reverse for blue.",
+     [("white is calling", "goods_white at blue"), ("blue is calling", "goods_blue at white")]),
+    ("when the reed building calls take it's stuff two the black one", [("red is calling", "goods_red at black")]),
+    ("if blew rings, take there stuff too white", [("blue is calling", "goods_blue at white")]),
+    ("whenorangecallstakeitsgoodstogreen", [("orange is calling", "goods_orange at green")]),
+    ("When blue, sorry, I mean when white calls, its goods go to red.", [("white is calling", "goods_white at red")]),
+    ("When black calls, take its goods to red. Wait, not red. Yellow.",
+     [("black is calling", "goods_black at yellow")]),
+    ("Three rules. One: when red calls, its goods go to blue. Two: when blue calls, to red. Three: when white "
+     "calls, to green.", [("red is calling", "goods_red at blue"), ("blue is calling", "goods_blue at red"),
+                          ("white is calling", "goods_white at green")]),
+    ("Collection request from green -> drop-off at purple.", [("green is calling", "goods_green at purple")]),
+    ("when white calls, unload at black", [("white is calling", "goods_white at black")]),
+])
+def test_delivery_reversals_homophones_and_restarts(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+def test_everyone_but_the_excepted_buildings(drive):
+    assert pairs(drive, "Everyone except red and yellow: when they call, take their goods to yellow.") == [
+        (f"{b} is calling", f"goods_{b} at yellow") for b in ("black", "blue", "green", "orange", "purple", "white")]
+
+
+@pytest.mark.parametrize("text", [
+    "If orange calls, take its goods to red or blue, and vice versa.",
+    "When white calls, its goods go to blue. The reverse for green.",  # the reverse is for blue
+    "vice versa",
+    "When black calls, take its goods to red. not blue. green.",  # takes back a name never said
+    "Everyone except blue: take their goods to white.",  # no call
+    "Everyone except red: when they call, take their goods to yellow.",  # yellow's own goods
+    "drop it at yellow",
+    "when blue calls, drop the van at yellow",
+])
+def test_delivery_reversals_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("If the towel is on the sofa, put it on the bed, and vice versa.",
+     [("towel on sofa", "towel on bed"), ("towel on bed", "towel on sofa")]),
+    ("If the radio is on, switch the computer off, and vice versa.",
+     [("radio is on", "computer is off"), ("computer is on", "radio is off")]),
+    ("Switch off the radio, the tv and the computer, actually leave the tv, I'm watching it.",
+     [("radio is on", "radio is off"), ("computer is on", "computer is off")]),
+    ("Close the fridge but leave the closet alone.", [("fridge is open", "fridge is closed")]),
+    ("switchoffthecomputerplease", [("computer is on", "computer is off")]),
+])
+def test_household_reversals_and_things_left_alone(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "If the radio is on, switch it off, and vice versa.",  # on and off at once
+    "put the book on the bed and vice versa",
+    "If the radio is on, turn off the tv and close the fridge, and vice versa.",  # two goals
+    "leave the radio alone",
+])
+def test_household_reversals_refused(home, text):
+    assert pairs(home, text) is None
+
+
+def test_whichever_is_one_word(drive):
+    assert pairs(drive, "Red and white: whichever of the two calls, its goods go to the other.") == [
+        ("red is calling", "goods_red at white"), ("white is calling", "goods_white at red")]
+
+
+# A reviewer's misreads of this session's rules, each now refused (made up by the reviewer)
+@pytest.mark.parametrize("text", [
+    "When red or blue calls, take its goods to green, except blue.",  # an exception with no 'any building'
+    "When red calls, take its goods to green, apart from red.",
+    "When red calls, take its goods to green besides blue.",
+    "When black calls, take its goods to red, not right away.",  # ', not X' of no name
+    "When red calls, take its goods to green, but not the heavy ones.",
+    "When red is idle, orange.",  # a building alone under no call
+    "Unless white calls, orange.",
+    "When red calls, keep its goods till green calls.",  # 'till' of time
+    "When red calls, hold the goods until green.",
+    "red is calling so take them to blue when green calls",
+])
+def test_reviewed_delivery_shapes_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text", [
+    "Put the mug in the sink, not when wet.",
+    "Put the mug in the sink, but not now.",
+    "Turn off the tv, but not before the radio.",
+    "the tv is on so turn it off when the radio is on",  # the order has its own condition
+    "the apple is rotten so throw it away",
+    "I really left the fridge open",  # statements of the speaker's, no wish
+    "I'd say the tv is on",
+    "I am pretty sure the tv is on",
+    "I just put the mug in the sink",
+    "Is the tv on, or the radio? If so, turn it off.",
+    "Does the tv work? If so, turn it on.",
+    "Where is the mug? If so, put it in the sink.",
+    "Put the paper clip box on the desk.",
+])
+def test_reviewed_household_shapes_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("Don't open the fridge, open the closet and put the towel in it.",
+     [("fridge is open", "fridge is closed"), ("closet is closed", "closet is open"),
+      ("towel not inside closet", "towel inside closet")]),  # 'it' of the new clause, not the one turned down
+    ("Don't turn on the radio, turn it off.", [("radio is on", "radio is off")]),
+    ("I would like the radio on.", [("radio is off", "radio is on")]),
+])
+def test_reviewed_household_shapes_read(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text,want", [
+    ("There's a towel and a book on the bed. Put the former in the closet and the latter on the shelf.",
+     [("towel not inside closet", "towel inside closet"), ("book not on bookshelf", "book on bookshelf")]),
+    ("The tv and the radio are both in here. If the latter is on, turn the former off.",
+     [("radio is on", "tv is off")]),
+    # a remark in brackets that names nothing of this world
+    ("Put the towel in the closet (the cat sleeps on it, I know) please.",
+     [("towel not inside closet", "towel inside closet")]),
+    # corrections that say 'not X' or 'hang on' first
+    ("Put the apple in the sink, wait, no, not the sink, the fridge.",
+     [("apple not inside fridge", "apple inside fridge")]),
+])
+def test_household_former_latter_asides_and_corrections(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "put the former in the sink",  # nothing named before
+    "The mug, the plate and the book: put the former in the sink",  # three named
+    "turn off the tv (only on weekends)",  # a bracket that says when stays, and is refused
+    "turn off the tv (every morning)",
+    "turn off the tv, not now",
+    "Put the mug in the sink (not yet).",
+])
+def test_household_former_latter_and_asides_refused(home, text):
+    assert pairs(home, text) is None
+
+
+def test_a_correction_after_hang_on(drive):
+    assert pairs(drive, "When white calls, take its goods to blue, no, hang on, to yellow.") == [
+        ("white is calling", "goods_white at yellow")]
