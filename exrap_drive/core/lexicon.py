@@ -68,6 +68,7 @@ _SUBS = (
     (r"\bwhere (it|they) (?:lives?|goes|go|should be|ought to be)\b", r"where \1 belongs"),
     (r"\b(?:vice versa|the other way (?:a)?round|conversely)\b", " viceversa "),
     (r"\bthe reverse (?:for|with) (?=\w)", " viceversa "),  # "The reverse for red."
+    (r"\b(?:and )?the (?:reverse|opposite)(?=\s*(?:[.!?;,]|$))", " viceversa "),
     (r"\bya\b", "you"), (r"\b(?:ring|rings|rang|ringing) (?:up|in|through)\b", "calls"),
     (r"\bthe (\w+) (?:lot|mob|crowd|folks|people|guys|gang|team)\b(?= (?:rings?|calls?|phones?|gives?|hits?|buzz))",
      r"the \1"),

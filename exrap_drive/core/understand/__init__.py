@@ -163,9 +163,11 @@ class InstructionInterpreter:
         units = _former(units)
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(units, self.world), self.world),
                                                              self.world)))
+        starts: list[int] = []  # where each part's tasks begin in out
         for n, part in enumerate(parts):
-            if any(x.w == "viceversa" for x in part):  # "..., and vice versa": the previous clause reversed
-                tasks = _reversed(part, prev_tasks, self.world)
+            starts.append(len(out))
+            if any(x.w == "viceversa" for x in part):  # "..., and vice versa": the previous part reversed
+                tasks = _reversed(part, out[starts[-2]:] if len(starts) > 1 else [], self.world)
                 out.extend(tasks)
                 if prev is not None and prev.condition is None:
                     standing.extend(tasks)
@@ -388,6 +390,8 @@ def _reversed(part: list[Unit], done: list[Task], world: World) -> list[Task]:
     if len(said) != len(named) or len(named) > 1 or len(done) != 1 or len(done[0][1]) != 1:
         raise Refuse("instruction", "'vice versa' must follow one task with one goal, and say nothing more")
     (c, (g,)) = done[0]
+    if world.delivery and (c.value not in world.call_values or c.negated):
+        raise Refuse("instruction", f"'vice versa' of '{c.text()} -> {g.text()}' names no call")
     if world.delivery:
         src, dst = c.subject, g.value
         new = (Fact(dst, "is", c.value), (Fact(world.vocab.cargo_of[dst], "at", src),))

@@ -230,8 +230,9 @@ def _confirmed(words: list[str], is_name) -> list[str]:
     for k in range(len(words) - 3):  # "... to white. Wait, not white. Green.": the name it takes back
         if words[k] != "not" or (k and words[k - 1] not in (".", "!", ",", "wait", "no", "sorry")):
             continue
-        if not (is_name(words[k + 1]) and words[k + 2] in (".", "!", ",") and is_name(words[k + 3])):
-            continue
+        if not (is_name(words[k + 1]) and words[k + 2] in (".", "!", ",") and is_name(words[k + 3])) or \
+                k + 4 < len(words) and words[k + 4] not in (".", "!", ","):
+            continue  # ("wait, not blue, purple is closed": no correction)
         old, new = words[k + 1], words[k + 3]
         s0 = k
         while s0 > 0 and words[s0 - 1] in ("wait", "no", "sorry", ","):
@@ -304,14 +305,16 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
             after += 2
             while after < len(words) and words[after] in _RESTART:
                 after += 1
-        if after < len(words) and words[after] == "not":  # "wait, no, not the sink, the dishwasher"
-            comma = next((j for j in range(after + 1, min(len(words), after + 6)) if words[j] == ","), None)
-            if comma is not None:
-                after = comma + 1
         end = m  # where the taken-back words end ("to black... actually no, ...")
         while end > 0 and words[end - 1] in (",", ".", "!", ";", "wait", "hmm", "oh"):
             end -= 1
         start = max((j + 1 for j in range(end) if words[j] in (",", ";", ".", "!", "?", "and", "then")), default=0)
+        if after < len(words) and words[after] == "not":  # "wait, no, not the sink, the dishwasher"
+            comma = next((j for j in range(after + 1, min(len(words), after + 6)) if words[j] == ","), None)
+            said = [w for w in words[after + 1:comma or after] if w not in _ARTICLES]
+            if comma is None or not said or not all(w in words[start:end] for w in said):
+                continue  # (the sink of another clause, or of none)
+            after = comma + 1
         rest = words[after:]
         if not rest or end <= start:
             continue
@@ -425,8 +428,17 @@ def _left_alone(words: list[str]) -> list[str]:
         start = k - 1 if words[k - 1] in ("but", "and", "actually", "just") else k
         while start > 0 and words[start - 1] in (",", "but", "actually", "and"):
             start -= 1
+        begin = max((b + 1 for b in range(start) if words[b] in (".", "!", "?", ";")), default=0)
+        finish = next((e for e in range(k, len(words)) if words[e] in (".", "!", "?", ";")), len(words))
+        if any(w in lx.COND_MARKERS_FLAT for w in words[begin:finish]):
+            continue  # ("when the radio is on, turn off the tv but leave the radio alone": its condition)
         before = words[:start]
-        at = next((i for i in range(len(before) - len(thing), -1, -1) if before[i:i + len(thing)] == thing), None)
+        at = next((i for i in range(len(before) - len(thing), begin - 1, -1) if before[i:i + len(thing)] == thing),
+                  None)
+        listed = at is not None and (before[at - 1:at] in ([","], ["and"]) or before[at - 2:at - 1] in ([","], ["and"])
+                                     or before[at + len(thing):at + len(thing) + 1] in ([","], ["and"]))
+        if at is not None and not listed:
+            continue
         if at is not None:  # out of the list: with its article and the comma or "and" before it
             a = at
             while a > 0 and before[a - 1] in _ARTICLES:
@@ -479,6 +491,11 @@ def _turned_down(out: list[str]) -> list[str]:
             rest = out[m:]
             end = next((i for i, w in enumerate(rest) if w in (",", ";", ".", "!", "?", "and", "then")), len(rest))
             pron = next((i for i in range(1, end) if rest[i] in ("it", "them")), None)
+            same = out[m] == out[k + len(neg)] or "instead" in rest[:end] or (
+                any(w in lx.TO_PREPS | lx.AT_PREPS for w in out[v:j]) and any(
+                    w in lx.TO_PREPS | lx.AT_PREPS for w in rest[:end]))
+            if not same:
+                continue  # ("don't turn off the tv, just mute it": no order in its place)
             if pron is None and out[m] != out[k + len(neg)] and "instead" not in rest[:end]:
                 continue  # "don't turn off the tv, turn off the radio": two orders, not one in place of another
             if pron is None and thing and thing != [w for w in rest[1:end] if w not in _OBJECT_END][:len(thing)] \

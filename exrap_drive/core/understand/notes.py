@@ -114,6 +114,10 @@ def _form(text: str, world) -> str:
 
 _ASIDE = re.compile(r"\s*\(([^()]{1,120})\)")
 _TELLING = {"i", "we", "you", "he", "she", "it", "they", "i'm", "it's", "don't", "dont"}
+# Words of a bracket that limit, delay or take back the order
+_HOLDS = {"only", "except", "but", "until", "till", "before", "after", "later", "never", "no", "mean", "meant",
+          "changed", "wait", "cancel", "cancelled", "canceled", "instead", "leave", "unless", "once", "twice",
+          "again", "every", "each", "then", "first", "ones", "one", "wrong", "actually", "stop", "as", "long"}
 
 
 def _aside(m: re.Match, world) -> str:
@@ -121,7 +125,13 @@ def _aside(m: re.Match, world) -> str:
     of this world and says who did or said what is dropped; '(only on weekends)', '(if it's on)',
     '(yellow, not green!)' stay to be read."""
     inner = m.group(1)
-    ws = lx.words(inner)
+    if re.fullmatch(r"\s*(?:it|they)(?:'s|'re| is| are| was| were)(?: still| already)? \w+(?:,? you know)?\s*[.!]?\s*",
+                    inner, re.IGNORECASE):
+        return ""  # "Close the fridge (it's open).": the state the order already assumes
+    inner_checked = re.sub(r"\bdon'?t ask\b", "", inner, flags=re.IGNORECASE)
+    ws = lx.words(inner_checked)
+    if any(w in lx.DANGER or w in lx.DANGER_IN_CONDITION or w in lx.NEGATORS or w in _HOLDS for w in ws):
+        return m.group(0)  # "(only at night, I sleep then)", "(no, don't, I'm watching it)": it says more
     units = world.mentions(inner)
     if any(x.is_ent or x.kind == "vague" for x in units) or any(
             w in lx.COND_MARKERS_FLAT or w in _VALUE_NOTES - {"on"} for w in ws) or ws[-1:] == ["on"]:

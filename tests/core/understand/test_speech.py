@@ -342,3 +342,39 @@ def test_household_former_latter_and_asides_refused(home, text):
 def test_a_correction_after_hang_on(drive):
     assert pairs(drive, "When white calls, take its goods to blue, no, hang on, to yellow.") == [
         ("white is calling", "goods_white at yellow")]
+
+
+# A second reviewer's misreads of the latest rules (made up by the reviewer), each now refused or read right
+@pytest.mark.parametrize("text", [
+    "When the radio is on, turn off the tv but leave the radio alone.",  # 'leave' never reaches a condition
+    "Turn off the tv, the radio, and the computer, but leave the computer on if the alarm clock is on.",
+    "Turn off the tv (only at night, I sleep then).",  # a bracket that limits the order stays, and is refused
+    "Turn off the tv (no, don't, I'm watching it).",
+    "Put the book on the shelf (later, I'm reading it).",
+    "Put the mug in the sink and the plate in the cabinet, wait, no, not the sink, the dishwasher.",
+    "If the mug is on the desk, put it in the sink, wait, no, not the desk, the bed.",
+    "Don't turn off the tv, just mute it.",
+])
+def test_second_review_household_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("If the mug is in the sink, put the book on the desk, and leave the mug.", [("mug inside sink", "book on desk")]),
+    ("Close the fridge (it's open).", [("fridge is open", "fridge is closed")]),
+    ("When the towel is on the bed, move it into the washing machine, and the reverse.",
+     [("towel on bed", "towel inside washingmachine"), ("towel inside washingmachine", "towel on bed")]),
+    ("If the book is on the desk, move it to the bed. Do the same for the mug, and vice versa.",
+     [("book on desk", "book on bed"), ("mug on desk", "mug on bed"), ("mug on bed", "mug on desk")]),
+])
+def test_second_review_household_read(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "When red calls, take its goods to blue, wait, not blue, purple is closed.",
+    "Unless red calls, take blue's goods to green, and vice versa.",
+    "When red is not calling, take its goods to green and vice versa.",
+])
+def test_second_review_delivery_refused(drive, text):
+    assert pairs(drive, text) is None
