@@ -13,12 +13,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from tests.core.instruction_set import bench, encoder_load_s, interpreters, load, score  # noqa: E402
+from tests.core.instruction_set import SPLITS, bench, encoder_load_s, interpreters, load, score  # noqa: E402
 
 if __name__ == "__main__":
     print(f"encoder loaded in {encoder_load_s():.2f} s (once per process; never when no sentence needs it)")
     interps = interpreters()
-    for split in ("tune", "test", "new", "held26", "held27", "held28", "held29", "held30", "held31", "held32"):
+    for split in SPLITS:
         rows = load(split)
         t0 = time.perf_counter()
         s = score(rows, interps)
