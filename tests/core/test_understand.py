@@ -174,7 +174,7 @@ def test_an_eleventh_blind_set_reads_without_a_silent_misread(interps):
     spaces, dialect), 35 to refuse, written blind in session 14 after held33's changes: 69/119
     (58.0%), 3 silent misreads on first sight (at 8eb8430); one row that repeats the first set
     removed."""
-    _blind("held34", 119, interps, 0.73)
+    _blind("held34", 119, interps, 0.75)
 
 
 def test_no_contradiction_is_accepted(interps):

@@ -235,6 +235,11 @@ class InstructionInterpreter:
                     unread = refusal if self.clauses.has_marker(part) or (
                         refusal.detail != STATEMENT and not _watches(part)) else None
                     continue
+                more = _scene_goes_on(part, scene) if n + 1 < len(parts) and prev is None and unread is None and \
+                    not ordered and refusal.detail == STATEMENT and not self.clauses.has_marker(part) else None
+                if more is not None:
+                    scene = more  # "The green building is new. It calls a lot. When it does, ...": 'it' the same
+                    continue
                 if prev is None or clause is None or not any(x.kind in ("ent", "cargo") for x in prev.units or ()):
                     raise
                 # "The book belongs on the shelf. Put it back whenever ...": 'it' is the last subject
@@ -340,6 +345,20 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
         raise Refuse("condition", "'there' points at no place: name it")
     at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _scene_goes_on(part: list[Unit], scene: list[Unit] | None) -> list[Unit] | None:
+    """A second statement of the scene, about its one thing by a pronoun ('It calls a lot.'), as
+    the scene, the pronoun its thing; None for anything else."""
+    if scene is None:
+        return None
+    named = list(dict.fromkeys(x.ent for x in scene if x.kind == "ent"))
+    prons = [k for k, x in enumerate(part) if x.kind == "pron" and x.w == "it"]
+    if len(named) != 1 or len(prons) != 1 or any(x.is_ent for x in part):
+        return None
+    ent = next(x for x in scene if x.kind == "ent")
+    k = prons[0]
+    return part[:k] + [ent] + part[k + 1:]
 
 
 def _former(units: list[Unit]) -> list[Unit]:

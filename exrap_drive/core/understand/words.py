@@ -187,7 +187,21 @@ class World:
         """The word, or the known word it is a slip of (inflections of known words stay)."""
         if not word.isalpha() or self.is_known(word):
             return word
-        return self.speller.correct(word) or word
+        return self.speller.correct(word) or self._sounds_like(word) or word
+
+    def _sounds_like(self, word: str) -> str | None:
+        """'plait' -> plate, 'fone' -> phone: a word that sounds like the one name of a thing of
+        this world (the same consonants by sound, the same first vowel, two edits at most)."""
+        if len(word) < 4:
+            return None
+        key = _sound(word)
+        hits = {n for n in self._names if _sound(n) == key and _first_vowel(n) == _first_vowel(word)
+                and _edits(word, n) <= 2}
+        return next(iter(hits)) if len(hits) == 1 else None
+
+    @cached_property
+    def _names(self) -> frozenset[str]:
+        return frozenset(k[0] for k in self._aliases if len(k) == 1 and k[0].isalpha() and len(k[0]) >= 4)
 
     # -- a sentence's units ----------------------------------------------------------------
     def mentions(self, text: str) -> list[Unit]:
@@ -436,6 +450,32 @@ class World:
         ga = {self.vocab.group_of(v) for v in a}
         gb = {self.vocab.group_of(v) for v in b}
         return bool(ga & gb)
+
+
+def _sound(word: str) -> str:
+    """The consonants of a word by their sound ('phone' and 'fone': fn; 'plate' and 'plait': plt)."""
+    w = word.lower()
+    for a, b in (("ph", "f"), ("ck", "k"), ("wh", "w"), ("kn", "n"), ("gh", ""), ("qu", "kw"), ("x", "ks")):
+        w = w.replace(a, b)
+    w = "".join("s" if c == "c" and nxt in "eiy" else "k" if c in "cq" else c for c, nxt in zip(w, w[1:] + " "))
+    out = ""
+    for c in w:
+        if c not in "aeiouy" and (not out or out[-1] != c):
+            out += c
+    return out
+
+
+def _first_vowel(word: str) -> str:
+    return next((c for c in word.lower().replace("ph", "f") if c in "aeiou"), "")
+
+
+def _edits(a: str, b: str) -> int:
+    row = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        prev, row[0] = row[0], i
+        for j, cb in enumerate(b, 1):
+            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (ca != cb))
+    return row[-1]
 
 
 def strip_lead(units: list[Unit]) -> list[Unit]:

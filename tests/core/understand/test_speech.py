@@ -378,3 +378,37 @@ def test_second_review_household_read(home, text, want):
 ])
 def test_second_review_delivery_refused(drive, text):
     assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("The blue building is new. It rings a lot. When it does, take its goods to white.",
+     [("blue is calling", "goods_blue at white")]),
+    ("The radio is on. It is loud. Turn it off.", [("radio is on", "radio is off")]),
+])
+def test_a_scene_of_two_sentences_about_one_thing(drive, home, text, want):
+    assert pairs(drive if "building" in text else home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "The fridge is open. It is annoying. The radio is on. Turn it off.",  # which one?
+    "The mug is on the sofa. It is dirty. Put it in the sink.",  # a state the world does not observe
+])
+def test_a_scene_that_does_not_go_on_is_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("put the plait in the sink", [("plate not inside sink", "plate inside sink")]),  # sounds like the plate
+    ("put my fone on the desk", [("cellphone not on desk", "cellphone on desk")]),
+])
+def test_a_word_that_sounds_like_a_thing(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "put the plot on the desk",  # another vowel: no plate
+    "turn on the fan",  # no phone
+    "put the mag in the sink",
+])
+def test_a_word_that_only_nearly_sounds_like_a_thing_is_refused(home, text):
+    assert pairs(home, text) is None
