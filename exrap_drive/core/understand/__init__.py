@@ -585,10 +585,10 @@ def _anyone(units: list[Unit], world: World) -> list[Unit]:
     if len(dests) != 1 or named:
         return given  # (left to be refused as written)
     dest = next(iter(dests))
-    if excepted is None or dest not in excepted[0]:
+    if excepted is None or dest not in excepted:
         raise Refuse("condition", f"a call by any building includes {dest} itself, whose goods cannot go to "
                                   f"{dest}; say 'any building other than {dest}'")
-    names = [e for e in sorted(world.places) if e not in excepted[0]]
+    names = [e for e in sorted(world.places) if e not in excepted]
     if len(names) < 2:
         return given
     either: list[Unit] = [Unit("either", "either")]
@@ -605,7 +605,7 @@ def _anyone(units: list[Unit], world: World) -> list[Unit]:
     return out
 
 
-def _excepted(units: list[Unit], world: World) -> tuple[list[Unit], tuple[set[str], list[Unit]] | None]:
+def _excepted(units: list[Unit], world: World) -> tuple[list[Unit], set[str] | None]:
     """The buildings an 'except X and Y' / 'other than X' leaves out, and the units without it."""
     for k in range(len(units)):
         hit = next((p for p in _EXCEPT if tuple(x.w for x in units[k:k + len(p)]) == p), None)
@@ -626,7 +626,7 @@ def _excepted(units: list[Unit], world: World) -> tuple[list[Unit], tuple[set[st
         a = k - 1 if k and units[k - 1].w == "," else k
         if j < len(units) and units[j].w == "," and a == k:
             j += 1
-        return units[:a] + units[j:], (names, [])
+        return units[:a] + units[j:], names
     return units, None
 
 
