@@ -10,6 +10,12 @@
 - An arrow is "to" between a thing and a place ("mug -> sink", "black -> yellow": black's
   goods), and the comma between a condition and what to do ("red calls -> blue": red calls,
   goods to blue; "if the radio is on -> tv off").
+- A call heading over routes ("Pickups when they call: red -> green, blue -> yellow") is a call
+  of each route's source; a form ("pickup: orange / dropoff: black / when: orange calls") is one
+  delivery.
+- A remark in brackets that names nothing of the world and says who did what ("(the dog moves
+  it, don't ask)") is dropped, and so is "(it's open)"; a bracket that limits, delays or takes
+  back the order ("(only at night)", "(no, don't)") stays, to be refused.
 
 Everything here works on the text and asks the world only which words name its things and
 places, so no reading is guessed: what does not fit a shape is left as it was.
