@@ -71,6 +71,12 @@ def shipped_descriptions() -> list[str]:
     return list(InstructionInterpreter(world("home")).similarity.described().values())
 
 
+def pairs(interp, text: str) -> list[tuple[str, str]] | None:
+    """The (condition, goal) texts of a reading, or None for a refusal."""
+    got = read(interp, text)
+    return None if got is None else [(t["condition"], t["goal"]) for t in got]
+
+
 def read(interp, text: str) -> list[dict] | None:
     """The tasks as `interpret --json` writes them, or None for a refusal."""
     from exrap_drive.errors import GroundingError

@@ -15,7 +15,7 @@ from functools import cached_property
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Vocabulary
 from exrap_drive.core.understand.forms import unwrap
-from exrap_drive.core.understand.spelling import Speller
+from exrap_drive.core.understand.spelling import Speller, slips
 
 REF = "<ref>"  # a pronoun, resolved against the other half of the clause
 NONE = "<none>"  # no subject named at all ("turn on"): the condition's, if it has one
@@ -191,12 +191,12 @@ class World:
 
     def _sounds_like(self, word: str) -> str | None:
         """'plait' -> plate, 'fone' -> phone: a word that sounds like the one name of a thing of
-        this world (the same consonants by sound, the same first vowel, two edits at most)."""
+        this world (the same consonants by sound, the same first vowel, two slips at most)."""
         if len(word) < 4:
             return None
         key = _sound(word)
         hits = {n for n in self._names if _sound(n) == key and _first_vowel(n) == _first_vowel(word)
-                and _edits(word, n) <= 2}
+                and slips(word, n, 2) <= 2}
         return next(iter(hits)) if len(hits) == 1 else None
 
     @cached_property
@@ -467,15 +467,6 @@ def _sound(word: str) -> str:
 
 def _first_vowel(word: str) -> str:
     return next((c for c in word.lower().replace("ph", "f") if c in "aeiou"), "")
-
-
-def _edits(a: str, b: str) -> int:
-    row = list(range(len(b) + 1))
-    for i, ca in enumerate(a, 1):
-        prev, row[0] = row[0], i
-        for j, cb in enumerate(b, 1):
-            prev, row[j] = row[j], min(row[j] + 1, row[j - 1] + 1, prev + (ca != cb))
-    return row[-1]
 
 
 def strip_lead(units: list[Unit]) -> list[Unit]:

@@ -6,12 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.core.instruction_set import read
-
-
-def pairs(interp, text):
-    got = read(interp, text)
-    return None if got is None else [(t["condition"], t["goal"]) for t in got]
+from tests.core.instruction_set import pairs
 
 
 @pytest.mark.parametrize("text,want", [
