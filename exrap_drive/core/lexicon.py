@@ -28,6 +28,15 @@ _SUBS = (
     (r"\bit's (goods|stuff|cargo|load|gear|parcels|packages|things|freight)\b", r"its \1"),  # "take it's goods"
     (r"\b(?:blew)(?= (?:building|place|one|calls?|rings?|phones?|'s)\b)", "blue"),  # what speech-to-text hears
     (r"\b(?:read|reed)(?= (?:building|place|one|calls?|rings?|phones?)\b)", "red"),
+    (r"\b(to|at|from|till|and|or) (the )?blew\b", r"\1 \2blue"),
+    (r"\b(?:were|was|used to be|used to go|have been|had been)(?: going| sent| taken)? to (?:the )?\w+"
+     r"(?: building| one)?,? but (?:now|from now on|these days|from today) (?:it is |it's |its |they go to |"
+     r"they are going to |they will go to |it goes to |they should go to |it should go to |they go |go to )?"
+     r"(?:the )?(?=\w)", "go to "),  # "their goods were going to blue but now it's green": the route changed
+    (r"(\w)'s own\b", r"\1's"), (r"\b(its|their|his|her) own\b", r"\1"),  # "pick up yellow's own goods"
+    (r"\b(when|whenever|if|once|until|till) (the )?(\w+)( building| place| one)? (?:cause|cawls|coles)\b",
+     r"\1 \2\3\4 calls"),  # "when yellow cause": what speech-to-text hears for "calls"
+    (r"\b(?:the|a) (?:kitten|chicken) table\b", "the kitchen table"), (r"\b(?:the|a) sync\b", "the sink"),
     (r"^\s*(?:two|three|four|a few|a couple of|some) (?:things|rules|jobs|tasks|requests|instructions)\s*[.:]", " "),
     (r"(^\s*|[.;!?]\s*)(?:one|two|three|four|five|first|second|third|firstly|secondly|thirdly|lastly|finally)\s*:",
      r"\1 "),  # "Two rules. One: ... Two: ..."
@@ -36,6 +45,8 @@ _SUBS = (
     (r"(?<=[,(])\s*not (?:now|yet|again|today|tonight|tomorrow|just yet)\b", " notnow "),  # ", not now": a delay
     (r",\s*i mean\s*,", ","), (r"\b(?:apart from|besides)\b", " except "),
     (r"\bi(?: am|'m) (?:pretty |quite |fairly |very |not |so |almost )?(?:sure|certain|positive)\b", " i think "),
+    (r"(^|[,.!?;]\s*|\band |\bso |\banyway |\bactually )(?:i (?:think|guess|reckon|believe|suspect)|i am pretty sure)"
+     r"(?: that)? (?=(?:i|we|someone|somebody|the|my|you) )", r"\1"),  # "I think I left the closet open"
     (r"\bdrop(?:-| )?off (at|to)\b", r"drop \1"),
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
     (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
@@ -163,7 +174,7 @@ ACTION_VERBS = {
     "deliver", "haul", "ship", "transport", "ferry", "send", "drive", "tidy", "clean", "clear",
     "turn", "switch", "flip", "power", "boot", "start", "stop", "shut", "close", "open", "reopen",
     "activate", "deactivate", "enable", "disable", "kill", "make", "ensure", "have", "let", "allow",
-    "go", "head", "come", "run", "hurry", "rush", "call", "ignore", "wait", "watch", "paint", "feed",
+    "go", "swing", "head", "come", "run", "hurry", "rush", "call", "ignore", "wait", "watch", "paint", "feed",
     "do", "give", "serve", "answer", "handle", "relocate", "transfer", "unplug", "plug", "crank",
     "fire", "restart", "toggle", "check", "see", "shelve", "file", "park", "stay", "remain", "try",
     "remember", "always", "never", "please", "shift", "convey", "lug", "cart", "tow",
@@ -260,7 +271,7 @@ PICK_VERBS = {"pick", "collect", "load", "fetch", "grab", "get", "retrieve", "ga
 DROP_VERBS = {"drop", "unload", "leave", "deliver", "put", "place", "offload", "deposit", "set",
               "unpack", "hand"}
 # Moving the agent itself: not a task in a world whose goals are about things.
-GO_VERBS = {"go", "drive", "head", "travel", "come", "hurry", "rush", "proceed", "navigate", "visit",
+GO_VERBS = {"go", "swing", "drive", "head", "travel", "come", "hurry", "rush", "proceed", "navigate", "visit",
             "return", "run", "stop", "park", "wait"}
 PRONOUNS = {"it", "they", "them", "its", "their", "itself", "themselves", "those", "these", "one"}
 POSSESSIVE_PRONOUNS = {"its", "their", "his", "her"}

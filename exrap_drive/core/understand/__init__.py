@@ -24,7 +24,15 @@ from collections.abc import Sequence
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
-from exrap_drive.core.understand.clauses import Clause, Clauses, Fragment, past_verb, points_back
+from exrap_drive.core.understand.clauses import (
+    FOUND_BEFORE,
+    FOUND_BETWEEN,
+    Clause,
+    Clauses,
+    Fragment,
+    past_verb,
+    points_back,
+)
 from exrap_drive.core.understand.constraints import Constraints, Task, contradictions, fight
 from exrap_drive.core.understand.frames import STATEMENT, Cond, Frames, Goal, negated
 from exrap_drive.core.understand.notes import unnote
@@ -36,7 +44,7 @@ from exrap_drive.core.understand.similarity import (
     Similarity,
     shared_minilm,
 )
-from exrap_drive.core.understand.words import NONE, REF, Unit, World
+from exrap_drive.core.understand.words import NONE, REF, Unit, World, starts_action, strip_lead
 from exrap_drive.errors import GroundingError
 
 __all__ = ["ACTION_PROTOTYPES", "COND_PROTOTYPES", "NONE", "REF", "Clause", "Cond", "Goal", "InstructionInterpreter",
@@ -137,8 +145,21 @@ class InstructionInterpreter:
             if not out:
                 raise Refuse("instruction", "it asks for no action")
         except Refuse as r:
-            raise Refusal(instruction, r.part, r.detail, self.suggestions.suggest(instruction, units)) from None
+            out = self._second_reading(units)
+            if out is None:
+                raise Refusal(instruction, r.part, r.detail, self.suggestions.suggest(instruction, units)) from None
         return list(dict.fromkeys(out))
+
+    def _second_reading(self, units: list[Unit]) -> list[Task] | None:
+        """A refused sentence read again with a reference resolved from the whole message ('when the
+        other one calls'); None when that changes nothing or is refused too."""
+        again = _other_caller(units, self.world)
+        if again == units:
+            return None
+        try:
+            return self._read(again) or None
+        except Refuse:
+            return None
 
     def suggest(self, instruction: str, k: int = 3) -> list[Task]:
         """The readings the vocabulary allows for what the sentence mentions, closest first."""
@@ -161,9 +182,12 @@ class InstructionInterpreter:
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
         units = _former(units)
-        parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(units, self.world), self.world),
-                                                             self.world)))
+        parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
+                                                                            self.world), self.world), self.world)))
         starts: list[int] = []  # where each part's tasks begin in out
+        parts = [_headed(p, self.world) for p in parts]
+        if len(parts) > 1 and not all(_remark(p, self.world) for p in parts):
+            parts = [p for p in parts if not _remark(p, self.world)]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
             starts.append(len(out))
             if any(x.w == "viceversa" for x in part):  # "..., and vice versa": the previous part reversed
@@ -208,7 +232,7 @@ class InstructionInterpreter:
                 raise Refuse("instruction", "it says two things must not both hold; say what to change"
                                             " when one does")
             try:
-                clause = self.clauses.cut(part)
+                clause = self.clauses.cut(_topic(part))
                 if clause is None:
                     continue
                 if asked is not None:
@@ -488,9 +512,82 @@ def _pair(units: list[Unit], world: World) -> list[Unit]:
             while end < len(rest) and rest[end].w in ("the", "them", "two", "both", "those"):
                 end += 1
         a, b = head
+        if x.w == "either" and end < len(rest) and rest[end].w == "one":
+            end += 1  # "either one"
+        if end < len(rest) and rest[end].w in ("do", "does"):
+            rest = rest[:end] + [Unit("calls", "call")] + rest[end + 1:]  # "when either one does": calls
         return rest[:k] + [Unit("whenever", "whenever")] * lead + [Unit("either", "either"), a, Unit("or", "or"), b] \
             + rest[end:]
     return units
+
+
+def _topic(part: list[Unit]) -> list[Unit]:
+    """'The fridge, please close it.', 'The television, make it on please': a thing named first,
+    then an order on 'it', is the order on that thing."""
+    k = 0
+    while k < len(part) and part[k].kind == "w" and part[k].w in lx.DETERMINERS:
+        k += 1
+    if k + 2 >= len(part) or part[k].kind != "ent" or part[k + 1].w not in (",", ":"):
+        return part
+    rest = part[k + 2:]
+    lead = strip_lead(rest)
+    p = next((j for j, x in enumerate(rest) if x.kind == "pron"), None)
+    if not lead or not starts_action(lead) or p is None or rest[p].w not in ("it", "them") or \
+            any(x.kind in ("ent", "cargo") for x in rest[:p]):
+        return part
+    return rest[:p] + [part[k]] + rest[p + 1:]
+
+
+def _gapped_call(units: list[Unit], world: World) -> list[Unit]:
+    """'When orange calls take its goods to blue, and when purple, to green.': a marker and a
+    building alone before a comma, in a message that says 'calls' before it, is that building's
+    call."""
+    if not world.delivery:
+        return units
+    out = list(units)
+    for k in range(len(out) - 2):
+        j = k + 1 + (out[k + 1].w == "the")
+        if not (out[k].w in lx.COND_MARKERS_FLAT and j + 1 < len(out) and out[j].kind == "ent" and
+                out[j].ent in world.places and out[j + 1].w == ","):
+            continue
+        said = [x for x in out[:k] if x.w in lx.CALL_VALUE_WORDS]
+        if said and not any(x.n in world.value_words for x in out[k + 1:j]):
+            out[j + 1:j + 1] = [Unit(said[-1].w, said[-1].n)]
+    return out
+
+
+def _other_caller(units: list[Unit], world: World) -> list[Unit]:
+    """'Blue and orange both have pickups. When blue calls ..., and when the other one calls, to
+    green.': a caller named 'the other (one)' is the one building left of the pair the message
+    opens with (or of the buildings named before it) once the clause's own buildings, and then
+    the one named last, are set aside; refused elsewhere unless exactly one is left."""
+    if not world.delivery:
+        return units
+    out = list(units)
+    for k in range(len(out) - 2):
+        if not (out[k].w in lx.COND_MARKERS_FLAT and out[k + 1].w == "the" and out[k + 2].w == "other"):
+            continue
+        end = k + 3
+        while end < len(out) and out[end].w in ("one", "building", "place"):
+            end += 1
+        if end >= len(out) or out[end].w not in lx.CALL_VALUE_WORDS | {"do", "does"}:
+            continue
+        stop = next((j for j in range(end, len(out)) if out[j].w in lx.CLAUSE_END), len(out))
+        own = {x.ent for x in out[end:stop] if x.kind == "ent" and x.ent in world.places}
+        first = next((j for j, x in enumerate(out) if x.w in lx.CLAUSE_END | {":"}), len(out))
+        pair = list(dict.fromkeys(x.ent for x in out[:first] if x.kind == "ent" and x.ent in world.places))
+        before = [x.ent for x in out[:k] if x.kind == "ent" and x.ent in world.places]
+        pool = pair if len(pair) == 2 and first < k else list(dict.fromkeys(before))
+        left = [e for e in pool if e not in own]
+        if len(left) == 2:
+            last = next((e for e in reversed(before) if e in left), None)
+            left = [e for e in left if e != last]
+        if len(left) != 1:
+            continue
+        name = next(x for x in out[:k] if x.kind == "ent" and x.ent == left[0])
+        out[k + 1:end] = [name]
+        return _other_caller(out, world)
+    return out
 
 
 _THEY = {"they", "them"}
@@ -642,6 +739,8 @@ def _plural_call(units: list[Unit]) -> tuple[int, int] | None:
             j = k + 3
         elif x.w in _THEY:
             j = k + 1
+        elif x.w in ("either", "each", "any"):  # "when either (one) does"
+            j = k + 1 + (k + 1 < len(units) and units[k + 1].w == "one")
         else:
             continue
         if j < len(units) and units[j].w in lx.CALL_VALUE_WORDS | {"do", "does"}:
@@ -674,6 +773,9 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if clause.condition is not None or world.delivery:
         return clause
     words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
+    lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
+    if lead and any(x.w in ("there", "see", "saw", "noticed") for x in scene[:lead + 1]):
+        words = words[lead:]  # "There's a mug on the couch.", "I saw the book on the bed."
     ents = [k for k, x in enumerate(words) if x.kind == "ent"]
     if len(ents) != 2 or ents[0] != next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in lx.DETERMINERS),
                                          None):
@@ -682,9 +784,8 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if not any(x.kind == "ent" and x.ent == thing or x.kind == "pron" for x in clause.action):
         return clause  # "the mug is on the sofa. put the book in the sink": no condition of the book's
     between = [x.w for x in words[ents[0] + 1:ents[1]] if x.w not in lx.DETERMINERS]
-    if thing not in world.movables or place not in world.places or between not in (
-            ["is", "on"], ["is", "in"], ["is", "inside"], ["are", "on"], ["are", "in"], ["is", "still", "on"],
-            ["is", "still", "in"]) or ents[1] != len(words) - 1:
+    if thing not in world.movables or place not in world.places or not set(between) <= FOUND_BETWEEN or \
+            not any(w in lx.AT_PREPS for w in between) or ents[1] != len(words) - 1:
         return clause
     return Clause(clause.action, [x for x in scene if x.kind != "punct"], False, clause.flip, clause.units)
 
@@ -718,6 +819,61 @@ def _sets_scene(part: list[Unit]) -> bool:
            and part[k + 1].w not in lx.COPULAS for k, x in enumerate(part)):
         return False  # "Kitchen: close the fridge": an order after its label, no statement
     return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
+
+
+def _remark(part: list[Unit], world: World) -> bool:
+    """'Work was insane today.', 'Also the coffee machine's broken again, fyi.': a sentence that
+    names nothing of the world (no thing, place, goods or pronoun), states something (a copula
+    or a past verb), and has no word that could ask, limit or take back an order (no condition,
+    state, verb of doing, negation, quantity or 'only', 'instead', 'too'): a remark, left out."""
+    words = [x for x in part if x.kind != "punct"]
+    if len(words) < 2 or any(x.kind != "w" for x in words):
+        return False
+    ws = [x.w for x in words]
+    for idiom in _REMARK_IDIOMS:
+        n = len(idiom)
+        ws = [w for k, w in enumerate(ws) if not any(tuple(ws[j:j + n]) == idiom for j in range(max(0, k - n + 1),
+                                                                                                 k + 1))]
+    if len(ws) < len(words) and all(w in ("and", "so", "honestly", "seriously", "just", "really") for w in ws):
+        return True  # "don't ask me why": nothing but what is said in passing
+    if not ws or any(w in _NOT_REMARK or w in lx.ACTION_VERBS or w in lx.COND_MARKERS_FLAT or not world.delivery and (
+            w in world.value_words or lx.norm(w) in world.value_words) or w in lx.MODALS - {"has", "have", "like"}
+                     for w in ws):  # (a call with no building named is no one's: "the ring road was jammed")
+        return False
+    return any(w in lx.COPULAS or w == "'s" or past_verb(w) for w in ws)
+
+
+def _headed(part: list[Unit], world: World) -> list[Unit]:
+    """'New standing order from the office: whenever purple calls, ...': a label before a colon
+    that names nothing of the world and could not limit what follows (no condition, time,
+    negation or 'only') goes."""
+    c = next((k for k, x in enumerate(part) if x.w == ":"), None)
+    if c is None or c == 0 or c > 8 or c + 2 >= len(part):
+        return part
+    head = part[:c]
+    sign = any(x.w in _CALL_SIGNS for x in head)  # "Van two from base:": a number names the van
+    if any(x.kind != "w" for x in head) or head[0].w in lx.ACTION_VERBS or any(
+            x.w in _NOT_REMARK - {"this", "that", "these", "those"} or x.w in lx.DANGER and not (sign and (
+                x.w in _NUMBER_WORDS)) or x.w in lx.COND_MARKERS_FLAT
+            or x.w in world.value_words and not world.delivery or x.w in lx.DANGER_IN_CONDITION and not (
+                sign and x.w in _NUMBER_WORDS) for x in head):
+        return part  # (a delivery world's "order" in a label names no caller: the rest must)
+    return part[c + 1:]
+
+
+_CALL_SIGNS = {"van", "truck", "lorry", "unit", "car", "vehicle", "driver", "courier", "base", "dispatch", "control"}
+_NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
+# Said in passing, asking nothing ("don't even ask", "don't judge me").
+_REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
+    "do not even ask", "do not ask me why", "do not ask", "do not judge me", "do not worry", "no idea why"))
+# Words that keep a sentence from being a remark: they could ask, limit or take back an order.
+_NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actually", "wait", "forget", "cancel",
+               "scratch", "ignore", "stop", "only", "just", "except", "unless", "until", "till", "before", "after",
+               "instead", "but", "though", "although", "however", "mind", "sorry", "too", "either", "same",
+               "likewise", "well", "everything", "anything", "all", "every", "each", "any", "else", "other", "another",
+               "both", "rest", "please", "need", "needs", "want", "wants", "wanted", "should", "must", "shall",
+               "ensure", "sure", "make", "let", "rather", "prefer", "or", "it", "them",
+               "this", "that", "these", "those", "one", "ones", "thing", "things", "stuff", "goods"}
 
 
 def _told(part: list[Unit]) -> bool:

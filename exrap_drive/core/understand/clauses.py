@@ -9,6 +9,7 @@ leave the oven on"); "it is good if X" states X as one.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 from exrap_drive.core import lexicon as lx
@@ -68,7 +69,9 @@ class Clauses:
                      and not any(y.w in ("and", "or", ",", "&") for y in u[k + 2:k + 5])), None)
         if lone is not None and self.world.movables and u[lone + 1].ent in self.world.movables:
             raise Refuse("instruction", f"'both' counts {u[lone + 1].ent}s; this world knows one of each")
-        if not polite and (units[-1].w == "?" or u[0].w in _QUESTION_STARTS):
+        bidding = u[0].kind == "w" and u[0].w in lx.ACTION_VERBS and u[0].w not in _QUESTION_STARTS | lx.PERCEPTION | {
+            "do", "can"}
+        if not polite and (units[-1].w == "?" and not bidding or u[0].w in _QUESTION_STARTS):
             raise Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self.marker_at(u, i, i == 0))]
         if not marks:
@@ -118,6 +121,13 @@ class Clauses:
                 head[ents[0]].ent in self.world.movables and head[ents[1]].ent in self.world.places and \
                 any(x.w in ("that", "which", "left", "lying", "sitting", "found") for x in head[ents[0]:ents[1]]):
             return c  # "the towels that end up on the bed, chuck them in the washing machine"
+        if len(ents) == 2 and rest and starts_action(rest) and any(x.kind == "pron" and x.w in ("it", "them")
+                                                                   for x in rest) and \
+                head[ents[0]].ent in self.world.movables and head[ents[1]].ent in self.world.places and \
+                all(x.kind == "w" and x.w in FOUND_BEFORE for x in head[:ents[0]]) and \
+                all(x.kind == "w" and x.w in FOUND_BETWEEN for x in head[ents[0] + 1:ents[1]]) and \
+                any(x.w in lx.AT_PREPS for x in head[ents[0] + 1:ents[1]]) and ents[1] == len(head) - 1:
+            return c  # "the book's still on the bed, can you put it back", "there's a mug on the couch, pop it ..."
         if len(ents) != 1 or not rest:
             return None
         after = [x for x in head[ents[0] + 1:] if not (x.kind == "w" and (
@@ -222,7 +232,12 @@ class Clauses:
             if p >= len(u) or u[p].kind != "ent" or u[p].ent not in w.places:
                 continue
             rest = u[p + 1:]
-            strong = j > i + 1 or u[k].w in ("from", "off", "of")  # "left on", "you find on", "from"
+            to = next((m for m, y in enumerate(rest) if y.kind == "w" and y.w in lx.TO_PREPS | {"back"}), None)
+            strong = j > i + 1 or u[k].w in ("from", "off", "of") or (  # "left on", "you find on", "from"
+                to is not None and all(y.kind == "w" and y.w in {"over", "across", "and", "then", "back"}
+                                       for y in rest[:to]) and u[k].w in ("on", "in", "inside") and
+                next((y for y in rest[to:] if y.kind == "ent"), u[p]).ent in w.places)  # "the book on the sofa to
+            # the shelf": "to" names the destination, so "on the sofa" says where the book is
             subject = all(y.kind == "w" and y.w in lx.DETERMINERS | {"whatever", "whichever"} for y in u[:i])
             head = [y.w for y in rest[:2]]
             source = u[k].w in ("from", "off", "of") and head[:1] == ["and"]  # "off the bed and onto the desk"
@@ -279,6 +294,15 @@ class Clauses:
             u = units[i]
             if u.w in lx.CLAUSE_END:
                 gapping = False
+                if u.w != "?" and self._bare_condition(cur):  # "When purple calls... take the goods to orange."
+                    j = i
+                    while j < len(units) and units[j].w in lx.CLAUSE_END:
+                        j += 1
+                    rest = list(itertools.takewhile(lambda y: y.w not in lx.CLAUSE_END, units[j:]))
+                    if rest and rest[-1].w != "?" and not self.has_marker(rest):
+                        cur.append(Unit(",", ",", "punct"))  # the action cut off by the stop
+                        i = j
+                        continue
                 if u.w == "?":
                     cur.append(u)
                 out.append(cur)
@@ -519,3 +543,8 @@ _BACK_WORDS = {"it", "is", "are", "there", "in", "one", "that", "happens", "you"
                "does", "do", "so", "here", "lying", "sitting", "left"}
 _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "why", "what", "where",
                     "who", "which", "how"}
+# Words around "the mug ... on the couch" in a statement of where a thing is, before an order on it
+FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "some", "oh", "so", "and", "i", "think",
+                 "see", "saw", "noticed", "also", "well"}
+FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
+                  "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up"}

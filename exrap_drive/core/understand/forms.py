@@ -68,9 +68,9 @@ _ARRIVE = tuple(sorted((tuple(p.split()) for p in (
     "got", "get", "gets", "should get", "must get", "is to get", "are to get", "end up", "ends up",
     "has to end up", "have to end up", "has to go", "have to go", "has to get", "have to get", "needs to get",
     "need to get", "will go", "will end up", "would go", "would end up", "ought to get", "are bound", "is bound",
-    "bound", "head", "heads", "should head", "must head", "is headed", "are headed",
+    "bound", "head", "heads", "should head", "must head", "is headed", "are headed", "went",
 )), key=len, reverse=True))
-_BARE_ARRIVE = {("end", "up"), ("ends", "up"), ("got",), ("get",), ("gets",), ("head",), ("heads",)}
+_BARE_ARRIVE = {("end", "up"), ("ends", "up"), ("got",), ("get",), ("gets",), ("head",), ("heads",), ("went",)}
 # ... said only before "to": "made it to white", "should make it to white"
 _ARRIVE_TO = tuple(sorted((tuple(p.split()) for p in (
     "made it", "make it", "makes it", "should make it", "must make it", "has to make it", "have to make it",
@@ -105,7 +105,7 @@ def base_verb(word: str) -> str | None:
 def unwrap(words: list[str], is_name=lambda w: False) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring); `is_name`
     tells a word that names a thing of the world (for corrections that name one)."""
-    words = _confirmed(_filler_commas(words), is_name)
+    words = _confirmed(_filler_commas(_narrative_time(_interrupting(words))), is_name)
     words = [w for w in _leading(_corrected(words, is_name)) if w not in _INTERJECTIONS]
     words = _trailing(_phrases(_stutter(words)))
     words = _if_so(_instead(_left_alone(words), is_name))
@@ -164,13 +164,18 @@ _SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love", 
 # A last sentence that only closes the message ("That's all, thanks!", "Got it?")
 _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "that is all", "that is it", "that will be all", "that is everything", "got it", "that is all for now",
-    "thank you", "thank you so much", "thanks a lot", "much appreciated", "you are a star", "you are the best"))
+    "thank you", "thank you so much", "thanks a lot", "much appreciated", "you are a star", "you are the best",
+    "over", "over and out", "out", "roger", "copy that", "ten four", "that is an order"))  # a radio's sign-off
 
 
 def _leading(words: list[str]) -> list[str]:
     """Openers dropped where a clause starts, before their comma."""
     out: list[str] = []
     i = 0
+    greeting = 1 + (words[:1] == ["good"])  # "Morning!", "Good evening, ..."
+    if words[greeting - 1:greeting] in (["morning"], ["afternoon"], ["evening"]) and len(words) > greeting + 1 and \
+            words[greeting] in ("!", ",", ".") and (greeting == 2 or words[greeting] == "!"):
+        words = words[greeting + 1:]
     if words[:1] in (["dear"], ["hi"], ["hello"], ["hey"]):  # "Dear assistant, ...", "Hi team, ..."
         c = next((k for k in range(1, min(4, len(words))) if words[k] == ","), None)
         if c is not None and c + 1 < len(words):
@@ -254,16 +259,81 @@ def _confirmed(words: list[str], is_name) -> list[str]:
     return words
 
 
+def _interrupting(words: list[str]) -> list[str]:
+    """'Deliveries from the blue building, once it calls, get dropped at white.': a condition set
+    off by commas between a subject and its verb goes after the sentence ('... get dropped at
+    white, once it calls')."""
+    out: list[str] = []
+    start = 0
+    for end in [k for k, w in enumerate(words) if w in (".", "!", "?", ";")] + [len(words)]:
+        s = words[start:end]
+        commas = [k for k, w in enumerate(s) if w == ","]
+        if len(commas) >= 2 and commas[0] >= 2 and s[commas[0] + 1] in _MARKER_WORDS and \
+                s[0] not in lx.ACTION_VERBS and s[0] not in _MARKER_WORDS and \
+                not any(w in _MARKER_WORDS or w in lx.ACTION_VERBS for w in s[:commas[0]]) and \
+                commas[1] + 1 < len(s) and s[commas[1] + 1] in _PREDICATE_STARTS:
+            a, b = commas[0], commas[1]
+            s = s[:a] + s[b + 1:] + [","] + s[a + 1:b]
+        out += s + words[end:end + 1]
+        start = end + 1
+    return out
+
+
+_MARKER_WORDS = {"when", "whenever", "once", "if", "as", "after", "every", "each", "any"}
+# Words a subject's verb phrase begins with ("... get dropped at white", "... should go to red")
+_PREDICATE_STARTS = {"get", "gets", "go", "goes", "should", "must", "need", "needs", "are", "is", "have", "has",
+                     "will", "ought", "want", "wants", "can"}
+
+
+def _narrative_time(words: list[str]) -> list[str]:
+    """'I left the closet open this morning, could you shut it?': a time at the end of what a
+    person did (a person, then a verb in the past) tells when it happened, not when to act, and
+    goes."""
+    out = list(words)
+    k = 0
+    while k < len(out):
+        n = next((len(t) for t in _PAST_TIMES if tuple(out[k:k + len(t)]) == t), 0)
+        end = k + n
+        if not n or end < len(out) and out[end] not in (",", ".", "!", ";", "and"):
+            k += 1
+            continue
+        start = max((j + 1 for j in range(k) if out[j] in (",", ".", "!", "?", ";")), default=0)
+        did = any(out[j] in lx.PEOPLE and any(w in _PAST_DID or w.endswith("ed") and len(w) > 3
+                                              for w in out[j + 1:min(j + 4, k)]) for j in range(start, k))
+        if did:
+            del out[k:end]
+        else:
+            k += 1
+    return out
+
+
+_PAST_TIMES = tuple(sorted((tuple(p.split()) for p in (
+    "this morning", "last night", "yesterday", "earlier", "earlier today", "this afternoon", "this evening",
+    "earlier on", "last week", "yesterday evening", "yesterday morning", "the other day", "again today",
+    "before i left", "on my way out", "when i left", "when i went out")), key=len, reverse=True))
+_PAST_DID = {"left", "forgot", "put", "kept", "got", "took", "threw", "was", "were", "fell", "went", "came", "had",
+             "did", "saw", "found", "dropped"}
+
+
 def _filler_commas(words: list[str]) -> list[str]:
-    """'to, um, green': the commas around a filler after a preposition or determiner go."""
+    """'to, um, green', 'if the fridge is... um... open': the commas around a filler, and the
+    trailing dots of a pause, after a word that cannot end a phrase (a preposition, a determiner,
+    a copula) go."""
     out: list[str] = []
     for k, w in enumerate(words):
-        real = next((x for x in reversed(out) if x not in _INTERJECTIONS), None)
-        if w == "," and real in lx.TO_PREPS | lx.AT_PREPS | lx.DETERMINERS and (
-                k + 1 < len(words) and words[k + 1] in _INTERJECTIONS or k and words[k - 1] in _INTERJECTIONS):
+        real = next((x for x in reversed(out) if x not in _INTERJECTIONS and x != "."), None)
+        pause = w == "." and (k + 1 < len(words) and words[k + 1] == "." or k and words[k - 1] == ".")
+        if pause and real in lx.DETERMINERS | _UNFINISHED or w == "," and real in lx.TO_PREPS | lx.AT_PREPS | \
+                lx.DETERMINERS | _UNFINISHED and (k + 1 < len(words) and words[k + 1] in _INTERJECTIONS or
+                                                  k and words[k - 1] in _INTERJECTIONS):
             continue
         out.append(w)
     return out
+
+
+# Words after which a pause ("is... um... open") leaves the phrase unfinished.
+_UNFINISHED = {"is", "are", "was", "were", "be", "and", "or", "the", "a", "an", "its", "their", "his", "her", "my",
+               "to", "in", "into", "onto", "at"}
 
 
 def _stutter(words: list[str]) -> list[str]:

@@ -434,6 +434,23 @@ class Frames:
                     return y.w
         return None
 
+    def unknown_setting(self, u: list[Unit]) -> str | None:
+        """A word no list knows right after a state ('put the tv on BBC One', 'turn the radio on
+        to the news'): a setting (a channel, a station) the world does not have, never dropped."""
+        if self.world.delivery:
+            return None
+        for i, x in enumerate(u):
+            if x.kind != "w" or x.n not in self.world.value_words or not any(y.is_ent or y.kind == "pron"
+                                                                              for y in u[:i]):
+                continue
+            k = i + 1
+            while k < len(u) and u[k].kind == "w" and u[k].w in {"to", "on", "at"} | lx.DETERMINERS:
+                k += 1
+            if k < len(u) and u[k].kind == "w" and u[k].w.isalpha() and not self.world.is_known(u[k].w) and \
+                    not u[k].w.endswith("ly") and not any(y.is_ent for y in u[k:]):
+                return u[k].w
+        return None
+
     def _verb_as_noun(self, y: Unit) -> bool:
         """'the lights', 'the fire': a word the lists know only as a verb, used as a noun."""
         w = self.world
@@ -458,7 +475,7 @@ class Frames:
         if not u:
             return None
         ws = [x.w for x in u if x.kind == "w"]
-        odd = self.unknown_thing(u) or self.unknown_noun(u)
+        odd = self.unknown_thing(u) or self.unknown_noun(u) or self.unknown_setting(u)
         if odd:
             raise Refuse("action", f"it names '{odd}', which is not in this world")
         locs = self.prep_places(u)

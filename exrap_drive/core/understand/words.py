@@ -15,7 +15,7 @@ from functools import cached_property
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Vocabulary
 from exrap_drive.core.understand.forms import unwrap
-from exrap_drive.core.understand.spelling import Speller, slips
+from exrap_drive.core.understand.spelling import Speller, english, slips
 
 REF = "<ref>"  # a pronoun, resolved against the other half of the clause
 NONE = "<none>"  # no subject named at all ("turn on"): the condition's, if it has one
@@ -167,7 +167,7 @@ class World:
                 known.update(lx.words(phrase))
         known |= _NOT_NOUNS
         self.known = {lx.norm(w) for w in known} | known
-        short = {w for key in self._spoken for w in key} | set(self.value_words) | lx.COMMON_WORDS | \
+        short = {w for key in self._spoken for w in key} | set(self.value_words) | lx.COMMON_WORDS | lx.CARGO_NOUNS | \
             {w for m in lx.COND_MARKERS for w in m}
         verbs = {w for w in lx.ACTION_VERBS if len(w) <= 4}  # "mvoe": a swap only ("cat" is no "cart")
         self.speller = Speller(self.known, meaning, short, verbs)
@@ -187,7 +187,22 @@ class World:
         """The word, or the known word it is a slip of (inflections of known words stay)."""
         if not word.isalpha() or self.is_known(word):
             return word
-        return self.speller.correct(word) or self._sounds_like(word) or word
+        if len(word) >= 4 and word in english():
+            return self._sounds_like(word) or word  # a word of its own ("cold"), no slip of another
+        return self._abbreviated(word) or self.speller.correct(word) or self._sounds_like(word) or word
+
+    def _abbreviated(self, word: str) -> str | None:
+        """'blk' -> black, 'yllw' -> yellow, 'orng' -> orange: a place name of a delivery world
+        written as its first letter and its consonants, three letters at least, the first two
+        of them among them, and of one name only."""
+        if not self.delivery or len(word) < 3 or any(ch in "aeiou" for ch in word[1:]):
+            return None
+        hits = []
+        for p in self.places:
+            skeleton = p[:1] + "".join(ch for ch in p[1:] if ch not in "aeiou")
+            if p.isalpha() and word[:2] == skeleton[:2] and _in_order(word, skeleton):
+                hits.append(p)
+        return hits[0] if len(hits) == 1 else None
 
     def _sounds_like(self, word: str) -> str | None:
         """'plait' -> plate, 'fone' -> phone: a word that sounds like the one name of a thing of
@@ -210,7 +225,8 @@ class World:
         ws = [self.spell(w) for w in raw]
         for i, w in enumerate(ws):
             if w != raw[i] and (w,) in self._aliases and any(
-                    0 <= j < len(raw) and (raw[j],) in self._aliases for j in (i - 1, i + 1)):
+                    0 <= j < len(raw) and (raw[j],) in self._aliases for j in (i - 1, i + 1)) and not (
+                    i and (ws[i - 1], w) in self._aliases or i + 1 < len(raw) and (w, raw[i + 1]) in self._aliases):
                 ws[i] = raw[i]  # "the phone charger": no slip into another thing beside a thing
             elif w == "of" and i and raw[i - 1] in ("it", "them") and (i + 1 == len(raw) or raw[i + 1] in lx.PUNCT):
                 ws[i] = "off"  # "turn it of."
@@ -577,3 +593,9 @@ def cut_reason(u: list[Unit]) -> list[Unit]:
                 y.kind == "w" and y.w in lx.ACTION_VERBS for y in u[:i]):
             return u[:i]  # (not ", it has to be ...", nor "For maintenance, it's good to ...")
     return u
+
+
+def _in_order(short: str, name: str) -> bool:
+    """Whether the letters of short stand in name in the same order."""
+    letters = iter(name)
+    return all(ch in letters for ch in short)

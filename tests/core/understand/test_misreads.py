@@ -296,8 +296,10 @@ def test_a_request_run_on_after_a_statement_or_an_opener(home, text, want):
 
 
 def test_a_refused_condition_is_never_lost_when_its_thing_is_lent(home):
-    # the first sentence is a condition with no action: the second must not keep 'it' and drop the condition
-    assert pairs(home, "if there's a towel on the bed. put it in the closet.") is None
+    # the first sentence is a condition with no action: the second must not keep 'it' and drop the
+    # condition (the stop only cuts the condition off from its action: read as one)
+    assert pairs(home, "if there's a towel on the bed. put it in the closet.") == [("towel on bed",
+                                                                                  "towel inside closet")]
 
 
 @pytest.mark.parametrize("text,want", [
