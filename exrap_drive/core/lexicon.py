@@ -32,7 +32,22 @@ _SUBS = (
     (r"\b(?:were|was|used to be|used to go|have been|had been)(?: going| sent| taken)? to (?:the )?\w+"
      r"(?: building| one)?,? but (?:now|from now on|these days|from today) (?:it is |it's |its |they go to |"
      r"they are going to |they will go to |it goes to |they should go to |it should go to |they go |go to )?"
-     r"(?:the )?(?=\w)", "go to "),  # "their goods were going to blue but now it's green": the route changed
+     r"(?:the )?(?=\w+(?: building| one)?\s*(?:[.!?,;]|$))", "go to "),  # "... were going to blue but now it's green"
+    (r"\bthanks a (?:mil|million|bunch|ton|heap|lot)\b", "thanks"),
+    (r"\b(to|at|in|into|onto|inside|on(?= (?:the|my|your|our) )) (the |my |your |our )?(\w+)( building| one)? not "
+     r"(?:to |at |in |into |on |onto )?(?:the |my |your |our )?"
+     r"(?!now\b|yet\b|today\b|tonight\b|tomorrow\b|again\b|ever\b|always\b|there\b|here\b|until\b|till\b|before\b|"
+     r"after\b|if\b|when\b|unless\b|that\b|this\b|it\b|them\b)\w+(?: building| one)?(?=\s*(?:[.!?,;]|$))",
+     r"\1 \2\3\4"),  # "their goods go to green not purple": the one named first
+    (r"\b(could|can|would|will) (?:the|my|our) (?:van|truck|driver|lorry|robot|courier)\b", r"\1 you"),
+    (r"^\s*(?:(?:are )?(?:you|u) (?:there|around|about|free)|anyone there|hello)\s*\?+", " "),
+    (r"\b(\w+)( building| one| place)? (?:gets|receives|should get|will get|takes delivery of) "
+     r"(?:the|their|its|all the) (goods|stuff|parcels|cargo|load|freight)\b", r"the \3 go to \1\2"),
+    (r"\b(\w+) (?:has|have) (?:some )?(goods|stuff|parcels|things|cargo|freight) (?:to send|to go|to be sent|to ship|"
+     r"for) to\b", r"\1's \2 go to"),  # "purple has goods to send to red whenever they call"
+    (r"\b(?:i|we) (?:want|need|would like|'d like)((?: the| all)? (?:\w+'s|its|their) (?:goods|stuff|parcels|cargo|"
+     r"freight|things)) (?:at|to|in)\b", r"\1 should go to"),  # "I want black's goods at blue"
+    (r"\b(calls?|calling|called) in\b", r"\1"),
     (r"(\w)'s own\b", r"\1's"), (r"\b(its|their|his|her) own\b", r"\1"),  # "pick up yellow's own goods"
     (r"\b(when|whenever|if|once|until|till) (the )?(\w+)( building| place| one)? (?:cause|cawls|coles)\b",
      r"\1 \2\3\4 calls"),  # "when yellow cause": what speech-to-text hears for "calls"
@@ -43,6 +58,7 @@ _SUBS = (
     (r"\b(?:a |any |each |every )?(?:pickup|pick-up|pick up|collection) (?:request|call)s? from\b",
      "when there is a call from"),
     (r"(?<=[,(])\s*not (?:now|yet|again|today|tonight|tomorrow|just yet)\b", " notnow "),  # ", not now": a delay
+    (r"\bnot (?:now|just yet|today|tonight|tomorrow)(?=\s*(?:[.!?,;)]|$))", " notnow "),  # "... off not now"
     (r",\s*i mean\s*,", ","), (r"\b(?:apart from|besides)\b", " except "),
     (r"\bi(?: am|'m) (?:pretty |quite |fairly |very |not |so |almost )?(?:sure|certain|positive)\b", " i think "),
     (r"(^|[,.!?;]\s*|\band |\bso |\banyway |\bactually )(?:i (?:think|guess|reckon|believe|suspect)|i am pretty sure)"
@@ -187,6 +203,13 @@ ACTION_VERBS = {
 MODALS = {"should", "must", "need", "needs", "ought", "shall", "has", "have", "want", "wants",
           "like", "prefer", "belong", "belongs", "go", "goes", "stay", "stays", "remain", "remains",
           "always", "never", "ensure", "sure", "keep", "kept"}
+# Words of a label that takes back, or only shows, what follows it ("Cancelled:", "Example:", "Note to self:")
+VOID_LABELS = {"cancelled", "canceled", "example", "examples", "draft", "expired", "hypothetically",
+               "hypothetical", "done", "sample", "old", "obsolete", "void", "ignore", "ignored", "self", "scrapped",
+               "rejected", "wrong",
+               "test", "testing", "idea", "ideas", "proposal", "proposed", "optional", "previous", "former", "archived",
+               "deprecated", "outdated", "discussion", "suggestion", "suggested", "maybe", "possibly", "fyi", "history",
+               "past", "last", "next", "future", "someday", "eventually", "later", "temporary", "until", "for"}
 # Leading words that carry no content ("please", "go and", "remember to", "could you").
 LEAD_FILLERS = (
     ("please",), ("kindly",), ("then",), ("also",), ("and",), ("so",), ("just",), ("now",),
@@ -196,7 +219,7 @@ LEAD_FILLERS = (
     ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"),
     ("i", "would", "like", "you", "to"), ("go", "ahead", "and"), ("immediately",), ("quickly",),
     ("right", "away"), ("always",), ("ok",), ("okay",), ("oh",), ("hey",), ("well",), ("first",),
-    ("simply",), ("promptly",), ("definitely",), ("also", "please"),
+    ("simply",), ("promptly",), ("definitely",), ("also", "please"), ("anyway",), ("anyways",), ("anyhow",),
 )
 # A purpose after the action ("... to sterilize them", "... for preheat") carries no task.
 PURPOSE = {"to", "for", "so"}

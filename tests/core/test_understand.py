@@ -177,6 +177,23 @@ def test_an_eleventh_blind_set_reads_without_a_silent_misread(interps):
     _blind("held34", 119, interps, 0.75)
 
 
+@pytest.mark.slow
+def test_a_twelfth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds, 45 to refuse, written blind in session 15: 124/150
+    (82.7%), 2 silent misreads on first sight (at 08e3401); two rows that repeat earlier sets
+    removed (122/148 on first sight)."""
+    _blind("held35", 148, interps, 0.97)
+
+
+@pytest.mark.slow
+def test_a_thirteenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 harder sentences (rushed, chatty, unsure, non-native; tempting refusals), 46 to refuse,
+    written blind in session 15 after held35's changes: 109/150 (72.7%), 3 silent misreads on first
+    sight (at fec51bb); 110/150 and 2 after one row was relabelled to the issue's set ("blaring" is
+    on)."""
+    _blind("held37", 150, interps, 0.90)
+
+
 def test_no_contradiction_is_accepted(interps):
     s = score_contradictions(load_contradictions(), interps)
     assert not s["misread"], [r["instructions"] for r, _ in s["misread"]]

@@ -27,9 +27,11 @@ from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocab
 from exrap_drive.core.understand.clauses import (
     FOUND_BEFORE,
     FOUND_BETWEEN,
+    WHERE,
     Clause,
     Clauses,
     Fragment,
+    only_on,
     past_verb,
     points_back,
 )
@@ -186,8 +188,10 @@ class InstructionInterpreter:
                                                                             self.world), self.world), self.world)))
         starts: list[int] = []  # where each part's tasks begin in out
         parts = [_headed(p, self.world) for p in parts]
-        if len(parts) > 1 and not all(_remark(p, self.world) for p in parts):
-            parts = [p for p in parts if not _remark(p, self.world)]  # "Work was insane today. Close the ..."
+        said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or n and _aftertalk(p)
+                for n, p in enumerate(parts)]
+        if len(parts) > 1 and not all(said):
+            parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
             starts.append(len(out))
             if any(x.w == "viceversa" for x in part):  # "..., and vice versa": the previous part reversed
@@ -201,6 +205,10 @@ class InstructionInterpreter:
                 asked = [x for x in part if x.kind != "punct"]  # "Fruit on the sofa? Put it ..."
                 asked = asked[1:] if asked[0].w in _QUESTION_VERBS else asked
                 continue
+            same = self.clauses.fragment(asked + [Unit(",", ",", "punct")] + part) if asked is not None and \
+                prev is not None and prev_tasks else None
+            if same is not None and not same.subjects and same.dest is None and not same.unknown:
+                part, asked = asked + [Unit(",", ",", "punct")] + part, None  # "Cabinet open? Same."
             frag = self.clauses.fragment(part) if prev is not None and asked is None else None
             if frag is not None and not set(frag.values) <= {x.w for x in prev.action}:
                 frag = None  # "turn the tv off and the radio on": a state of its own, no repeat of "off"
@@ -235,6 +243,9 @@ class InstructionInterpreter:
                 clause = self.clauses.cut(_topic(part))
                 if clause is None:
                     continue
+                if scene is not None and clause.condition is None and any(x.w in lx.COPULAS for x in scene) and \
+                        self.clauses.gap_at(clause.action, 0):
+                    raise Refuse("instruction", STATEMENT)  # "the plate is in the sink, the book on the shelf": said
                 if asked is not None:
                     if clause.condition is not None:
                         raise Refuse("condition", "it states two conditions for one action")
@@ -318,9 +329,10 @@ class InstructionInterpreter:
         out: list[Task] = []
         for new in news:
             action = _substitute(prev.action, topic, new, frag.dest, self.world)
+            said = prev.condition is not None and not any(x.text == WHERE for x in prev.condition)
             if own:
                 cond = frag.condition
-            elif prev.condition is not None:
+            elif prev.condition is not None and said:
                 cond = _substitute(prev.condition, topic, new, None, self.world)
             else:
                 cond = None
@@ -357,7 +369,9 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
     refused, never dropped. ('there is/are' is no place: 'if there is a mug on the sofa'; 'when
     it's not there' is the goal's place, read by the frames.)"""
     cond = clause.condition
-    if not cond or world.delivery:
+    if world.delivery:
+        return _there_too(clause, before, world)
+    if not cond:
         return clause
     k = next((i for i, x in enumerate(cond) if x.kind == "w" and x.w == "there" and not (
         i + 1 < len(cond) and cond[i + 1].w in ("is", "are", "was", "were", "'s")) and not (
@@ -369,6 +383,21 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
         raise Refuse("condition", "'there' points at no place: name it")
     at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _there_too(clause: Clause, before: list[Unit], world: World) -> Clause:
+    """'When red calls, take its goods to blue. When white calls, take them there too.': a 'there'
+    in an action that names no building is the last building goods went to before it."""
+    act = clause.action
+    k = next((i for i, x in enumerate(act) if x.kind == "w" and x.w == "there" and not (
+        i + 1 < len(act) and act[i + 1].w in ("is", "are", "was", "were", "'s"))), None)
+    if k is None or any(x.kind == "ent" and x.ent in world.places for x in act):
+        return clause
+    dests = [x for j, x in enumerate(before) if x.kind == "ent" and x.ent in world.places and _after_prep(before, j)]
+    if not dests:
+        return clause
+    to = [Unit("to", "to"), Unit("", dests[-1].ent, "ent", dests[-1].ent, text=dests[-1].text)]
+    return Clause(act[:k] + to + act[k + 1:], clause.condition, clause.negating, clause.flip, clause.units)
 
 
 def _scene_goes_on(part: list[Unit], scene: list[Unit] | None) -> list[Unit] | None:
@@ -545,14 +574,22 @@ def _gapped_call(units: list[Unit], world: World) -> list[Unit]:
     if not world.delivery:
         return units
     out = list(units)
-    for k in range(len(out) - 2):
-        j = k + 1 + (out[k + 1].w == "the")
+    k = 0
+    while k < len(out) - 2:
+        j = k + 1
+        it = [x.w for x in out[j:j + 2]] in (["it", "is"], ["that", "is"])  # "if it's orange, ..."
+        j += 2 * it
+        j += j < len(out) and out[j].w == "the"
         if not (out[k].w in lx.COND_MARKERS_FLAT and j + 1 < len(out) and out[j].kind == "ent" and
-                out[j].ent in world.places and out[j + 1].w == ","):
+                out[j].ent in world.places and out[j + 1].w == ",") or k and out[k - 1].w == "then":
+            k += 1
             continue
         said = [x for x in out[:k] if x.w in lx.CALL_VALUE_WORDS]
         if said and not any(x.n in world.value_words for x in out[k + 1:j]):
             out[j + 1:j + 1] = [Unit(said[-1].w, said[-1].n)]
+            if it:
+                del out[k + 1:k + 3]
+        k += 1
     return out
 
 
@@ -579,11 +616,14 @@ def _other_caller(units: list[Unit], world: World) -> list[Unit]:
         before = [x.ent for x in out[:k] if x.kind == "ent" and x.ent in world.places]
         pool = pair if len(pair) == 2 and first < k else list(dict.fromkeys(before))
         left = [e for e in pool if e not in own]
-        if len(left) == 2:
-            last = next((e for e in reversed(before) if e in left), None)
-            left = [e for e in left if e != last]
-        if len(left) != 1:
-            continue
+        if len(left) == 2:  # the one of the two named alone (not in "red and blue") before is not the other
+            alone = [e for e in dict.fromkeys(x.ent for j, x in enumerate(out[:k]) if x.kind == "ent" and not (
+                j + 1 < k and out[j + 1].w in ("and", "or", ",") or j and out[j - 1].w in ("and", "or"))) if e in left]
+            left = [e for e in left if e not in alone] if len(alone) == 1 else []
+        callers = {x.ent for j, x in enumerate(out[:k]) if x.kind == "ent" and j + 1 < k and
+                   out[j + 1].w in lx.CALL_VALUE_WORDS}
+        if len(left) != 1 or left[0] in callers:
+            continue  # ("... when the other one calls, to black too": red again, not another)
         name = next(x for x in out[:k] if x.kind == "ent" and x.ent == left[0])
         out[k + 1:end] = [name]
         return _other_caller(out, world)
@@ -783,6 +823,8 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     thing, place = words[ents[0]].ent, words[ents[1]].ent
     if not any(x.kind == "ent" and x.ent == thing or x.kind == "pron" for x in clause.action):
         return clause  # "the mug is on the sofa. put the book in the sink": no condition of the book's
+    if not only_on([x for x in clause.action if not (x.kind == "ent" and x.ent == thing)], world):
+        return clause  # "... Pop it in the sink and turn off the tv.": the place is no condition of the tv's
     between = [x.w for x in words[ents[0] + 1:ents[1]] if x.w not in lx.DETERMINERS]
     if thing not in world.movables or place not in world.places or not set(between) <= FOUND_BETWEEN or \
             not any(w in lx.AT_PREPS for w in between) or ents[1] != len(words) - 1:
@@ -821,7 +863,7 @@ def _sets_scene(part: list[Unit]) -> bool:
     return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
 
 
-def _remark(part: list[Unit], world: World) -> bool:
+def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
     """'Work was insane today.', 'Also the coffee machine's broken again, fyi.': a sentence that
     names nothing of the world (no thing, place, goods or pronoun), states something (a copula
     or a past verb), and has no word that could ask, limit or take back an order (no condition,
@@ -836,11 +878,43 @@ def _remark(part: list[Unit], world: World) -> bool:
                                                                                                  k + 1))]
     if len(ws) < len(words) and all(w in ("and", "so", "honestly", "seriously", "just", "really") for w in ws):
         return True  # "don't ask me why": nothing but what is said in passing
-    if not ws or any(w in _NOT_REMARK or w in lx.ACTION_VERBS or w in lx.COND_MARKERS_FLAT or not world.delivery and (
-            w in world.value_words or lx.norm(w) in world.value_words) or w in lx.MODALS - {"has", "have", "like"}
-                     for w in ws):  # (a call with no building named is no one's: "the ring road was jammed")
+    if not ws or any(_could_ask(ws, k, world, after) for k in range(len(ws))):
         return False
     return any(w in lx.COPULAS or w == "'s" or past_verb(w) for w in ws)
+
+
+def _could_ask(ws: list[str], k: int, world: World, after: bool) -> bool:
+    """Whether the k-th word of a would-be remark could ask, limit or take back an order: a
+    condition, a state (a delivery world's call aside: with no building named it is no one's), a
+    verb of doing (not as a noun: 'your shift'), a modal, a word of _NOT_REMARK, and after an
+    order a word that could take it back."""
+    w = ws[k]
+    verb = w in lx.ACTION_VERBS - {"have", "has", "had"} and not (k and ws[k - 1] in _NOUN_BEFORE)
+    state = not world.delivery and (w in world.value_words or lx.norm(w) in world.value_words)
+    return w in _NOT_REMARK or after and w in _RETRACTS or verb or state or w in lx.COND_MARKERS_FLAT or \
+        w in lx.MODALS - {"has", "have", "like"}
+
+
+def _aftertalk(part: list[Unit]) -> bool:
+    """'... It's been going all morning.', 'It has been on since lunch.': after an order, what the
+    thing has been doing, with nothing to do and no limit on the order: a remark."""
+    ws = [x.w for x in part if x.kind != "punct"]
+    if len(ws) < 3 or ws[0] not in ("it", "they", "that", "this") or tuple(ws[1:3]) not in (
+            ("has", "been"), ("have", "been"), ("is", "been"), ("are", "been"), ("is", "driving"), ("is", "doing")):
+        return False
+    return not any(w in _NOT_REMARK - {"it", "that", "this", "all", "them"} or w in lx.ACTION_VERBS or
+                   w in lx.COND_MARKERS_FLAT for w in ws[3:])
+
+
+def _exclaimed(part: list[Unit], world: World) -> bool:
+    """'Long day!', 'Crazy week.': a message's first sentence of three words at most, with no verb
+    and nothing of the world, nor a word that could limit an order ('Tomorrow.', 'Not now.')."""
+    words = [x for x in part if x.kind != "punct"]
+    return 0 < len(words) <= 3 and all(x.kind == "w" and x.w.isalpha() and x.w not in _NOT_REMARK and
+                                       x.w not in lx.DANGER and x.w not in lx.ACTION_VERBS and
+                                       x.w not in lx.COND_MARKERS_FLAT and x.w not in lx.MODALS and
+                                       x.n not in world.value_words and x.w not in lx.COPULAS and
+                                       not past_verb(x.w) for x in words)
 
 
 def _headed(part: list[Unit], world: World) -> list[Unit]:
@@ -852,17 +926,27 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
         return part
     head = part[:c]
     sign = any(x.w in _CALL_SIGNS for x in head)  # "Van two from base:": a number names the van
+    if not all(x.w in _LABEL_WORDS or x.w in _CALL_SIGNS or sign and x.w in _NUMBER_WORDS for x in head):
+        return part  # ("Rules we scrapped last month:", "Wrong thread:", "Note to self:": no label of an order)
+    limits = (_NOT_REMARK | _RETRACTS | lx.VOID_LABELS) - _LABEL_WORDS - {"this", "that", "these", "those"}
     if any(x.kind != "w" for x in head) or head[0].w in lx.ACTION_VERBS or any(
-            x.w in _NOT_REMARK - {"this", "that", "these", "those"} or x.w in lx.DANGER and not (sign and (
-                x.w in _NUMBER_WORDS)) or x.w in lx.COND_MARKERS_FLAT
+            x.w in limits or x.w in lx.DANGER and not (sign and x.w in _NUMBER_WORDS) or x.w in lx.COND_MARKERS_FLAT
             or x.w in world.value_words and not world.delivery or x.w in lx.DANGER_IN_CONDITION and not (
                 sign and x.w in _NUMBER_WORDS) for x in head):
         return part  # (a delivery world's "order" in a label names no caller: the rest must)
     return part[c + 1:]
 
 
+# The words of a label over an order ("New standing order from the office:", "Quick favour from me:")
+_LABEL_WORDS = {"new", "standing", "order", "orders", "rule", "rules", "instruction", "instructions", "from", "the",
+                "a", "an", "my", "our", "office", "boss", "manager", "management", "hq", "headquarters", "update",
+                "updated", "important", "urgent", "quick", "favour", "favor", "me", "us", "to", "message", "request",
+                "job", "jobs", "task", "tasks", "reminder", "notice", "dispatcher", "team", "customer", "service",
+                "routing", "route", "delivery", "deliveries", "pickup", "pickups"}
 _CALL_SIGNS = {"van", "truck", "lorry", "unit", "car", "vehicle", "driver", "courier", "base", "dispatch", "control"}
 _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
+# Words after which a verb of doing is a noun ("your shift", "the drive")
+_NOUN_BEFORE = {"the", "a", "an", "your", "my", "our", "his", "her", "their"}
 # Said in passing, asking nothing ("don't even ask", "don't judge me").
 _REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
     "do not even ask", "do not ask me why", "do not ask", "do not judge me", "do not worry", "no idea why"))
@@ -870,10 +954,15 @@ _REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
 _NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actually", "wait", "forget", "cancel",
                "scratch", "ignore", "stop", "only", "just", "except", "unless", "until", "till", "before", "after",
                "instead", "but", "though", "although", "however", "mind", "sorry", "too", "either", "same",
-               "likewise", "well", "everything", "anything", "all", "every", "each", "any", "else", "other", "another",
+               "likewise", "everything", "anything", "all", "every", "each", "any", "else", "other", "another",
                "both", "rest", "please", "need", "needs", "want", "wants", "wanted", "should", "must", "shall",
                "ensure", "sure", "make", "let", "rather", "prefer", "or", "it", "them",
                "this", "that", "these", "those", "one", "ones", "thing", "things", "stuff", "goods"}
+# ... and after an order, words that could take it back ("I was kidding.", "My request was cancelled.")
+_RETRACTS = {"kidding", "joking", "joke", "wrong", "mistake", "mistaken", "error", "accident", "accidentally",
+             "cancelled", "canceled", "withdrawn", "changed", "change", "meant", "test", "testing", "scrapped",
+             "message", "request", "instruction", "instructions", "order", "orders", "rule", "rules", "plan", "plans",
+             "for", "previous", "above", "sent", "typo", "misread", "misunderstood", "ignored", "obsolete", "void"}
 
 
 def _told(part: list[Unit]) -> bool:

@@ -69,8 +69,7 @@ class Clauses:
                      and not any(y.w in ("and", "or", ",", "&") for y in u[k + 2:k + 5])), None)
         if lone is not None and self.world.movables and u[lone + 1].ent in self.world.movables:
             raise Refuse("instruction", f"'both' counts {u[lone + 1].ent}s; this world knows one of each")
-        bidding = u[0].kind == "w" and u[0].w in lx.ACTION_VERBS and u[0].w not in _QUESTION_STARTS | lx.PERCEPTION | {
-            "do", "can"}
+        bidding = units[0] is u[0] and u[0].kind == "w" and u[0].w in _BIDDING
         if not polite and (units[-1].w == "?" and not bidding or u[0].w in _QUESTION_STARTS):
             raise Refuse("instruction", "it is a question, not an instruction")
         marks = [(i, m) for i in range(len(u)) if (m := self.marker_at(u, i, i == 0))]
@@ -126,7 +125,8 @@ class Clauses:
                 head[ents[0]].ent in self.world.movables and head[ents[1]].ent in self.world.places and \
                 all(x.kind == "w" and x.w in FOUND_BEFORE for x in head[:ents[0]]) and \
                 all(x.kind == "w" and x.w in FOUND_BETWEEN for x in head[ents[0] + 1:ents[1]]) and \
-                any(x.w in lx.AT_PREPS for x in head[ents[0] + 1:ents[1]]) and ents[1] == len(head) - 1:
+                any(x.w in lx.AT_PREPS for x in head[ents[0] + 1:ents[1]]) and ents[1] == len(head) - 1 and \
+                only_on(rest, self.world):
             return c  # "the book's still on the bed, can you put it back", "there's a mug on the couch, pop it ..."
         if len(ents) != 1 or not rest:
             return None
@@ -172,6 +172,17 @@ class Clauses:
                 body, cond = u[:i], u[i + len(m):]
         else:
             body = u
+            cut = next((k for k, x in enumerate(units) if x.w == ","), None)
+            head = [x for x in units[:cut] if x.kind != "punct"] if cut else []
+            if len(head) >= 2 and head[0].kind == "ent" and all(x.kind == "w" and (
+                    x.n in self.world.value_words or x.w in lx.COPULAS) for x in head[1:]):
+                cond = head  # "Yellow calls, same.": a condition said bare
+                body = [x for x in units[cut + 1:] if x.kind != "punct"]
+        same = cond is not None and body and all(x.kind == "w" and (x.w in _ELLIPSIS_WORDS or x.w in lx.DETERMINERS)
+                                                 or x.w in ("that", "this") for x in body) and any(
+            x.w in _SAME or x.w == "too" and body[0].w in ("that", "this") for x in body)
+        if same:  # "When yellow calls, do the same.": the clause before, for the condition's thing
+            return Fragment([], None, cond, [], False, [])
         values = [x.w for k, x in enumerate(body) if x.kind == "w" and x.w in self.world.value_words
                   and not any(y.kind == "ent" for y in body[k + 1:])]  # "..., and the radio on"
         subjects, dest, prep, unknown, other = [], None, False, [], False
@@ -234,8 +245,8 @@ class Clauses:
             rest = u[p + 1:]
             to = next((m for m, y in enumerate(rest) if y.kind == "w" and y.w in lx.TO_PREPS | {"back"}), None)
             strong = j > i + 1 or u[k].w in ("from", "off", "of") or (  # "left on", "you find on", "from"
-                to is not None and all(y.kind == "w" and y.w in {"over", "across", "and", "then", "back"}
-                                       for y in rest[:to]) and u[k].w in ("on", "in", "inside") and
+                to is not None and all(y.kind == "w" and y.w in {"over", "across", "back"} for y in rest[:to]) and
+                only_on(rest, w) and u[k].w in ("on", "in", "inside") and
                 next((y for y in rest[to:] if y.kind == "ent"), u[p]).ent in w.places)  # "the book on the sofa to
             # the shelf": "to" names the destination, so "on the sofa" says where the book is
             subject = all(y.kind == "w" and y.w in lx.DETERMINERS | {"whatever", "whichever"} for y in u[:i])
@@ -251,7 +262,7 @@ class Clauses:
             if not dest and not (seen and home):  # "books left on the sofa should be shelved": home
                 continue
             action = u[:i + 1] + [y for y in rest if not (y.kind == "w" and y.w == "and" and rest.index(y) == 0)]
-            where = [Unit("", x.ent, "ent", x.ent, text=x.text), Unit("is", "is"), Unit("at", "at"),
+            where = [Unit("", x.ent, "ent", x.ent, text=x.text), Unit("is", "is", text=WHERE), Unit("at", "at"),
                      Unit("", u[p].ent, "ent", u[p].ent, text=u[p].text)]
             if clause.condition is None or _points_back(clause.condition):
                 return Clause(action, where, False, units=clause.units)
@@ -294,13 +305,17 @@ class Clauses:
             u = units[i]
             if u.w in lx.CLAUSE_END:
                 gapping = False
-                if u.w != "?" and self._bare_condition(cur):  # "When purple calls... take the goods to orange."
+                if u.w != "?" and not any(x.kind == "punct" and x.w == "," and x.text == "stop" for x in cur) and \
+                        self._only_condition(cur):  # "When purple calls... take the goods to orange."
                     j = i
                     while j < len(units) and units[j].w in lx.CLAUSE_END:
                         j += 1
                     rest = list(itertools.takewhile(lambda y: y.w not in lx.CLAUSE_END, units[j:]))
-                    if rest and rest[-1].w != "?" and not self.has_marker(rest):
-                        cur.append(Unit(",", ",", "punct"))  # the action cut off by the stop
+                    lead = strip_lead(rest)
+                    acts = bool(lead) and (starts_action(lead) or lead[0].kind == "cargo")
+                    if rest and acts and not self.has_marker(rest) and not any(y.kind == "w" and y.w in _CANCELS
+                                                                               for y in rest):
+                        cur.append(Unit(",", ",", "punct", text="stop"))  # the action cut off by the stop
                         i = j
                         continue
                 if u.w == "?":
@@ -325,7 +340,7 @@ class Clauses:
                     i + 1 < len(units) and units[i + 1].kind == "w" and past_verb(units[i + 1].w):
                 out.append(cur)  # "put the remote back on the table someone left it on the bed": a remark runs on
                 cur = []
-            if u.w in (",", "and") and cur and self._gap(units, i + 1) and (gapping or self._puts(cur)) and (
+            if u.w in (",", "and") and cur and self.gap_at(units, i + 1) and (gapping or self._puts(cur)) and (
                     u.w == "," or any(x.w in _GAP_PREPS and self._placed(cur, k + 1) for k, x in enumerate(cur))):
                 out.append(cur)  # "put the book on the shelf and the paper on the desk": one more thing, its place
                 cur = []
@@ -394,8 +409,9 @@ class Clauses:
         u = strip_lead(cur[start:])
         k = next((k for k, x in enumerate(u) if x.kind != "w" or x.w not in lx.DETERMINERS), len(u))
         goes = k + 1 < len(u) and u[k].kind == "ent" and u[k + 1].w in ("goes", "go")  # "the book goes on ..."
-        return bool(u) and (goes or u[0].kind == "w" and u[0].w in lx.PUT_VERBS | lx.MOVE_VERBS | _PUT_WORDS) and \
-            not self.has_marker(cur[start:])
+        jotted = bool(u) and self.gap_at(u, 0)  # "plate to cabinet, book to shelf": a note with no verb at all
+        verb = bool(u) and u[0].kind == "w" and u[0].w in lx.PUT_VERBS | lx.MOVE_VERBS | _PUT_WORDS
+        return bool(u) and (goes or jotted or verb) and not self.has_marker(cur[start:])
 
     def _placed(self, units: list[Unit], k: int) -> bool:
         """Whether a place of this world stands at k, after determiners."""
@@ -403,7 +419,7 @@ class Clauses:
             k += 1
         return k < len(units) and units[k].kind == "ent" and units[k].ent in self.world.places
 
-    def _gap(self, units: list[Unit], j: int) -> bool:
+    def gap_at(self, units: list[Unit], j: int) -> bool:
         """Whether units from j are a thing and its place with the verb left out ('the mug in the
         sink'), up to the end, a comma or 'and'."""
         if self.world.delivery or not self.world.movables:
@@ -429,6 +445,17 @@ class Clauses:
         while k < len(units) and units[k].w in ("please", "too", "now", "again"):
             k += 1
         return k == len(units) or units[k].w in lx.CLAUSE_END | {",", "and"}
+
+    def _only_condition(self, units: list[Unit]) -> bool:
+        """Whether units open with a condition marker and hold that condition and nothing else."""
+        units = strip_lead(units)
+        if not units or not self.marker_at(units, 0, True):
+            return False
+        try:
+            self.cut(units)
+        except Refuse as e:
+            return e.detail == NO_ACTION
+        return False
 
     def _bare_condition(self, units: list[Unit]) -> bool:
         """Whether units are a condition with no action yet ('whenever orange calls'): what follows
@@ -469,12 +496,13 @@ class Clauses:
         for i in range(start + 1, len(u)):
             x = u[i]
             if (x.kind == "cargo" or x.kind == "pron" and i + 1 < len(u) and u[i + 1].w in ("goes", "go", "should")) \
-                    and u[i - 1].kind == "w" and u[i - 1].w in lx.CALL_VALUE_WORDS and has_content(u[start:i - 1]):
+                    and u[i - 1].kind == "w" and (u[i - 1].w in lx.CALL_VALUE_WORDS or u[i - 1].w in lx.SERVICE_NOUNS) \
+                    and has_content(u[start:i - 1]):
                 return i, 0  # "when yellow calls their stuff goes to orange": the goods open the action
             if x.kind == "w" and x.w in lx.ACTION_VERBS and has_content(u[start:i]):
                 prev = u[i - 1]
-                if prev.w in lx.COPULAS or prev.w in ("to", "not", "and", "or", "it") or prev.kind == "pron" \
-                        or prev.w in lx.NEGATORS:
+                if prev.w in lx.COPULAS or prev.w in ("to", "not", "and", "or", "it", "a", "an") or \
+                        prev.kind == "pron" or prev.w in lx.NEGATORS:
                     continue
                 if x.w in ("open", "close", "shut", "have", "let", "see", "keep", "leave", "call", "stop") and not (
                         prev.kind == "w" and prev.w in self.world.value_words and i + 1 < len(u)
@@ -511,6 +539,7 @@ _GAP_PREPS = {"on", "in", "into", "inside", "onto", "to"}
 _PUT_WORDS = {"put", "place", "set", "return", "leave", "keep", "hang", "store"}
 _TELLERS = {"someone", "somebody", "i", "we", "he", "she", "they", "you", "everyone", "everybody"}
 _ELLIPSIS_LEAD = {"likewise", "similarly", "same", "do", "the", "and", "also", "as"}
+_SAME = {"same", "ditto", "likewise", "similarly"}
 _ELLIPSIS_WORDS = {"too", "as", "well", "also", "likewise", "similarly", "same", "do", "does", "goes", "go", "for",
                    "with", "applies", "apply", "thing", "please", "and", "then", "ditto", "one", "'s", "deal", "story",
                    "rule", "here"}
@@ -548,3 +577,22 @@ FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "so
                  "see", "saw", "noticed", "also", "well"}
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up"}
+# The mark of a condition read from where a thing is said to be, beside the action ("the mug in the
+# sink to the dishwasher"): an ellipsis after it does not repeat it ("... and the plate to the cabinet")
+WHERE = "where"
+# Verbs whose order may end in "?" and still be a request ("close it?"); not "remember", "keep", "leave", ...
+_BIDDING = {"turn", "switch", "close", "shut", "open", "put", "take", "bring", "move", "carry", "deliver", "drop",
+            "kill", "pop", "stick", "chuck", "grab", "get", "haul", "run", "ship", "send", "return", "place", "set"}
+# Words that call off what a condition would set going ("If the tv is on... no.", "... never mind")
+_CANCELS = {"no", "not", "nothing", "never", "ignore", "forget", "whatever", "either", "fine", "ok", "okay", "nope",
+            "doesn", "mind", "skip", "cancel", "scratch"}
+
+
+def only_on(rest: list[Unit], world: World) -> bool:
+    """Whether an order names no thing of its own beside its one thing (places and 'it' aside) and
+    no second order ('... and turn off the tv'): where a statement's place can be its condition."""
+    if any(x.kind == "ent" and x.ent not in world.places for x in rest):
+        return False
+    return not any(x.w in ("and", "then", ",") and k + 1 < len(rest) and (
+        starts_action(strip_lead(rest[k + 1:]) or rest[k + 1:]) or rest[k + 1].kind == "ent" or
+        rest[k + 1].w in lx.DETERMINERS) for k, x in enumerate(rest))

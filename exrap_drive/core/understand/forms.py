@@ -68,9 +68,10 @@ _ARRIVE = tuple(sorted((tuple(p.split()) for p in (
     "got", "get", "gets", "should get", "must get", "is to get", "are to get", "end up", "ends up",
     "has to end up", "have to end up", "has to go", "have to go", "has to get", "have to get", "needs to get",
     "need to get", "will go", "will end up", "would go", "would end up", "ought to get", "are bound", "is bound",
-    "bound", "head", "heads", "should head", "must head", "is headed", "are headed", "went",
+    "bound", "head", "heads", "should head", "must head", "is headed", "are headed", "went", "ended up",
 )), key=len, reverse=True))
-_BARE_ARRIVE = {("end", "up"), ("ends", "up"), ("got",), ("get",), ("gets",), ("head",), ("heads",), ("went",)}
+_BARE_ARRIVE = {("end", "up"), ("ends", "up"), ("got",), ("get",), ("gets",), ("head",), ("heads",), ("went",),
+                ("ended", "up")}
 # ... said only before "to": "made it to white", "should make it to white"
 _ARRIVE_TO = tuple(sorted((tuple(p.split()) for p in (
     "made it", "make it", "makes it", "should make it", "must make it", "has to make it", "have to make it",
@@ -114,12 +115,16 @@ def unwrap(words: list[str], is_name=lambda w: False) -> list[str]:
         out[-1] = "."
     if len(out) > 2 and out[-2:] == [",", "?"]:
         out[-2:] = ["."]  # "put it in the sink, okay?": a tag, not a question
+    if len(out) > 3 and out[-3] == "," and out[-2] in _TAG_WORDS and out[-1] in ("?", ".", "!"):
+        out[-3:] = ["."]  # "bring the plate to the table, yes?", "..., right?"
     return _active(out, polite)
 
 
+# A word that asks only for a nod, after a comma at the end ("..., yes?", "..., right?")
+_TAG_WORDS = {"yes", "yeah", "right", "alright", "yep", "ya", "innit", "eh", "no"}
 # Words that carry no instruction wherever they stand ("okay um if the stove is open close it
 # thanks", "kill the telly pls").
-_INTERJECTIONS = {"um", "umm", "uh", "uhh", "erm", "er", "hmm", "hm", "yo", "hey", "hi", "hiya", "pls", "plz",
+_INTERJECTIONS = {"um", "umm", "uh", "uhh", "erm", "er", "hmm", "hm", "yo", "hey", "hi", "hiya", "pls", "plz", "smh",
                   "plse", "thx", "thanks", "thankyou", "ty", "cheers", "ta", "lol", "btw", "okay", "ok", "oh",
                   "ah", "xx", "x", "mate", "buddy", "pal", "guys", "folks", "bro", "dude"}
 # Polite tails before the end of a clause ("turn off the telly whenever you get a chance"): no
@@ -132,7 +137,7 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
     "please", "at your earliest convenience", "when you are free", "when you have time", "whenever you have time",
     "when you get a sec", "when you have a sec", "when you get a second", "when you get a moment",
     "there is a good lad", "there is a good girl", "there is a good boy", "no worries", "no rush",
-    "if you would be so kind",
+    "if you would be so kind", "sorry",
 )), key=len, reverse=True))
 
 
@@ -143,6 +148,11 @@ _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), (
             ("from", "now", "on"), ("kindly", "note"), ("remember",), ("listen", "up"), ("listen", "up", "everyone"),
             ("before", "you", "do", "anything", "else"), ("first", "things", "first"), ("quick", "favour"),
             ("quick", "favor"), ("one", "thing"), ("just", "so", "you", "know")}
+# Where the writer is off to, before the comma of a message ("going to bed, can you ...")
+_OPENERS |= {tuple(p.split()) for p in (
+    "going to bed", "off to bed", "heading to bed", "heading out", "off out", "off to work", "leaving now",
+    "popping out", "just leaving", "going out", "i am off", "i am heading out", "i am going to bed", "i am going out",
+    "i am off to bed", "i am off to work", "i am leaving now", "i am popping out", "on my way out")}
 # Whom a message speaks to, before its first comma ("Sweetie, ...", "Bhaiya, ...", "Team, ...")
 _OPENERS |= {(w,) for w in ("sweetie", "sweetheart", "honey", "darling", "love", "hun", "babe", "kiddo", "son",
                             "team", "everyone", "all", "sir", "madam", "maam", "boss", "bhai", "bhaiya", "didi", "dude",
@@ -165,7 +175,8 @@ _SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love", 
 _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "that is all", "that is it", "that will be all", "that is everything", "got it", "that is all for now",
     "thank you", "thank you so much", "thanks a lot", "much appreciated", "you are a star", "you are the best",
-    "over", "over and out", "out", "roger", "copy that", "ten four", "that is an order"))  # a radio's sign-off
+    "over", "over and out", "out", "roger", "copy that", "ten four", "that is an order",  # a radio's sign-off
+    "nite", "night night", "good night", "goodnight", "nighty night", "sorry", "sorry about that"))
 
 
 def _leading(words: list[str]) -> list[str]:
@@ -268,11 +279,17 @@ def _interrupting(words: list[str]) -> list[str]:
     for end in [k for k, w in enumerate(words) if w in (".", "!", "?", ";")] + [len(words)]:
         s = words[start:end]
         commas = [k for k, w in enumerate(s) if w == ","]
-        if len(commas) >= 2 and commas[0] >= 2 and s[commas[0] + 1] in _MARKER_WORDS and \
+        alone = len(commas) == 2 and "and" not in s[commas[1]:]  # (no more after it for the condition to reach)
+        if alone and commas[0] >= 2 and s[commas[0] + 1] in _MARKER_WORDS and \
                 s[0] not in lx.ACTION_VERBS and s[0] not in _MARKER_WORDS and \
                 not any(w in _MARKER_WORDS or w in lx.ACTION_VERBS for w in s[:commas[0]]) and \
                 commas[1] + 1 < len(s) and s[commas[1] + 1] in _PREDICATE_STARTS:
             a, b = commas[0], commas[1]
+            s = s[:a] + s[b + 1:] + [","] + s[a + 1:b]
+        elif alone and commas[0] >= 2 and s[commas[0] + 1] in ("if", "when", "whenever", "once") and \
+                s[0] in lx.ACTION_VERBS and not any(w in _MARKER_WORDS for w in s[:commas[0]]) and \
+                commas[1] + 1 < len(s) and s[commas[1] + 1] in lx.TO_PREPS | lx.AT_PREPS | {"back"}:
+            a, b = commas[0], commas[1]  # "put the book, if it's on the desk, on the bed"
             s = s[:a] + s[b + 1:] + [","] + s[a + 1:b]
         out += s + words[end:end + 1]
         start = end + 1
@@ -298,9 +315,13 @@ def _narrative_time(words: list[str]) -> list[str]:
             k += 1
             continue
         start = max((j + 1 for j in range(k) if out[j] in (",", ".", "!", "?", ";")), default=0)
-        did = any(out[j] in lx.PEOPLE and any(w in _PAST_DID or w.endswith("ed") and len(w) > 3
-                                              for w in out[j + 1:min(j + 4, k)]) for j in range(start, k))
-        if did:
+        did = next((j for j in range(start, k) if out[j] in lx.PEOPLE and any(
+            w in _PAST_DID or w.endswith("ed") and len(w) > 3 and w not in _PAST_SAID
+            for w in out[j + 1:min(j + 4, k)])), None)
+        if did is not None and any(w in ("to", "goes", "go", "should", "will", "must", "would") or w in _PAST_SAID
+                                   for w in out[did + 1:k]):
+            did = None  # "I asked you to turn on the tv this evening", "we agreed the tv goes off this evening"
+        if did is not None:
             del out[k:end]
         else:
             k += 1
@@ -311,6 +332,8 @@ _PAST_TIMES = tuple(sorted((tuple(p.split()) for p in (
     "this morning", "last night", "yesterday", "earlier", "earlier today", "this afternoon", "this evening",
     "earlier on", "last week", "yesterday evening", "yesterday morning", "the other day", "again today",
     "before i left", "on my way out", "when i left", "when i went out")), key=len, reverse=True))
+_PAST_SAID = {"agreed", "asked", "told", "said", "promised", "planned", "decided", "wanted", "needed", "arranged",
+              "scheduled", "booked", "requested", "ordered", "meant", "hoped", "expected"}
 _PAST_DID = {"left", "forgot", "put", "kept", "got", "took", "threw", "was", "were", "fell", "went", "came", "had",
              "did", "saw", "found", "dropped"}
 
@@ -332,8 +355,8 @@ def _filler_commas(words: list[str]) -> list[str]:
 
 
 # Words after which a pause ("is... um... open") leaves the phrase unfinished.
-_UNFINISHED = {"is", "are", "was", "were", "be", "and", "or", "the", "a", "an", "its", "their", "his", "her", "my",
-               "to", "in", "into", "onto", "at"}
+_UNFINISHED = {"is", "are", "was", "were", "be", "the", "a", "an", "its", "their", "his", "her", "my", "to", "in",
+               "into", "onto", "at"}
 
 
 def _stutter(words: list[str]) -> list[str]:
@@ -440,6 +463,13 @@ def _instead(words: list[str], is_name=lambda w: False) -> list[str]:
                         out[j] == "," and j > k + 1), len(out))
             start = k - 1 if out[k - 1] == "," else k
             return out[:start] + out[end:]
+        if w == "not" and k + 1 < len(out) and (is_name(out[k - 1]) or out[k - 1] in ("on", "off", "open", "closed")):
+            end = next((j for j in range(k + 1, len(out)) if out[j] in (";", ".", "!", "?", ",")), len(out))
+            name = [x for x in out[k + 1:end] if x not in lx.DETERMINERS]
+            begin = max((j + 1 for j in range(k) if out[j] in (";", ".", "!", "?", ",")), default=0)
+            if 1 <= len(name) <= 2 and is_name(name[0]) and all(is_name(x) or x in _NAME_TAILS for x in name) and \
+                    name[0] not in out[:k] and any(x in lx.ACTION_VERBS for x in out[begin:k]):
+                return out[:k] + out[end:]  # "close the fridge not the closet": the one turned down, dropped
     return out
 
 
@@ -622,7 +652,8 @@ def _phrases(words: list[str]) -> list[str]:
 
 
 # Adverbs a wrapper may carry ("I'd really appreciate it if", "could you just"): skipped in matching.
-_SOFTENERS = {"really", "truly", "just", "so", "very", "much", "possibly", "perhaps", "maybe", "ever", "also"}
+_SOFTENERS = {"really", "truly", "just", "so", "very", "much", "possibly", "perhaps", "maybe", "ever", "also",
+              "terribly", "awfully", "kindly"}
 # Wrappers that say "see that it happens", dropped only before a condition ("please make sure
 # that whenever blue calls, its goods end up at green"); before a state they are the order itself.
 _SEE_THAT = tuple(tuple(p.split()) for p in ("please make sure that", "please make sure", "make sure that",
@@ -764,6 +795,12 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                 verb = base_verb(seg[i + k])
                 if verb is not None and verb not in ("leave", "keep"):
                     return [verb] + _located(seg[:i]) + seg[i + k + 1:]
+                if polite and aux in _SUBJUNCTIVE and seg[i + k] in ("back", "away", "in", "inside", "on", "onto") \
+                        and i >= 1 and seg[i - 1] not in lx.PRONOUNS - {"it", "they"}:
+                    return ["put"] + _located(seg[:i]) + seg[i + k:]  # "it'd be nice if the towel was back in ..."
+                if polite and aux in _SUBJUNCTIVE and seg[i + k] in ("off", "on", "open", "closed", "shut") and \
+                        i + k + 1 == len(seg) and i >= 1 and seg[i - 1] not in lx.PRONOUNS - {"it", "they"}:
+                    return ["make"] + seg[:i] + seg[i + k:]  # "it would be nice if the tv was off"
         for arrive in _ARRIVE + _ARRIVE_TO:
             k = len(arrive)
             if tuple(seg[i:i + k]) == arrive and i + k < len(seg) and seg[i - 1] not in ("that", "which", "who") \

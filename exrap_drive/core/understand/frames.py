@@ -324,7 +324,8 @@ class Frames:
                 and x.w not in lx.DETERMINERS | {"to", "straight", "then", "building", "one", "place"} | _TRAILING]
         if len(names) != 1 or rest or u[names[0]].ent not in self.world.places:
             return u
-        return [Unit("take", "take"), Unit("to", "to"), u[names[0]]]
+        return [Unit("take", "take"), Unit("", "goods", "cargo", owner=REF, text="its goods"), Unit("to", "to"),
+                u[names[0]]]  # (the caller's goods, also where the condition speaks of a pickup)
 
     def _telegraphic(self, u: list[Unit]) -> list[Unit]:
         """An order without its verb: "green's goods to purple", "into the sink with it", "back
@@ -446,8 +447,10 @@ class Frames:
             k = i + 1
             while k < len(u) and u[k].kind == "w" and u[k].w in {"to", "on", "at"} | lx.DETERMINERS:
                 k += 1
+            if k < len(u) and u[k].kind == "w" and u[k].w in _SETTINGS and u[k - 1].w in ("on", "to"):
+                return u[k].w  # "put the tv on mute"
             if k < len(u) and u[k].kind == "w" and u[k].w.isalpha() and not self.world.is_known(u[k].w) and \
-                    not u[k].w.endswith("ly") and not any(y.is_ent for y in u[k:]):
+                    not u[k].w.endswith("ly") and u[k].w not in _HOW and not any(y.is_ent for y in u[k:]):
                 return u[k].w
         return None
 
@@ -553,6 +556,16 @@ class Frames:
         """A delivery: whose goods, to where. `cond_cargo`: the condition spoke of goods, so
         'take them to ...' means them."""
         ws = [x.w for x in u if x.kind == "w"]
+        near = next((x.w for k, x in enumerate(u) if x.kind == "w" and x.w in lx.NEAR_WORDS | {"opposite", "across"}
+                     and any(y.kind == "ent" for y in u[k + 1:k + 5]) and not (x.w == "across" and k and u[k - 1].w in (
+                         "it", "them", "goods", "stuff") or x.w == "across" and k + 1 < len(u) and u[k + 1].w in
+                                                                              lx.TO_PREPS)), None)
+        if near:  # "to the building next to green": a place this world cannot name
+            raise Refuse("action", f"'{near} ...' is a place beside a building, which this world cannot name; "
+                                   "name the building")
+        odd = self.unknown_noun(u)
+        if odd:  # "... and get a signature": something to do that this world has not
+            raise Refuse("action", f"it names '{odd}', which is not in this world")
         neg = parity(u)
         cargo = [x for x in u if x.kind == "cargo"]
         srcs: list[str] = []
@@ -830,3 +843,11 @@ _TO_STATE = {"be", "stay", "remain", "get", "become", "keep", "go", "sit", "lie"
 # Words of a condition that no list knows but that say nothing to observe ("when that happens").
 _BENIGN_IN_CONDITION = {"happens", "happen", "happened", "happening", "something", "anything", "whatever",
                         "receiving", "receive", "receives", "received", "gone", "wide", "ever", "anyway"}
+
+
+# Settings a device may be put on that this world does not have ("put the tv on mute")
+_SETTINGS = {"mute", "silent", "standby", "pause", "repeat", "shuffle", "loud", "low", "high", "max", "full", "timer",
+             "channel", "station", "volume"}
+# Words of how, not of what, after a state ("switch the tv on quick", "leave the fridge open wide")
+_HOW = {"quick", "wide", "fast", "straight", "properly", "fully", "completely", "right", "again", "too", "also",
+        "wall", "plug", "socket", "mains"}

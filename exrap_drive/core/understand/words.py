@@ -189,14 +189,29 @@ class World:
             return word
         if len(word) >= 4 and word in english():
             return self._sounds_like(word) or word  # a word of its own ("cold"), no slip of another
-        return self._abbreviated(word) or self.speller.correct(word) or self._sounds_like(word) or word
+        fixed = self._abbreviated(word) or self.speller.correct(word)
+        if fixed and fixed in lx.CARGO_NOUNS and word in english():
+            fixed = None  # "the god" is no slip of "goods"
+        return fixed or self._sounds_like(word) or word
+
+    def thing_slip(self, word: str, before: str | None) -> str | None:
+        """'the self' -> shelf, 'the fringe' -> fridge: an English word after a determiner (or
+        before which a name's first word stands: 'kitchen tale') that is one slip from the name of
+        a thing of the world and from no other word of the lists."""
+        if len(word) < 4 or word not in english() or self.is_known(word):
+            return None
+        fixed = self.speller.correct(word)
+        if not fixed or not ((fixed,) in self._aliases and before in lx.DETERMINERS | {"my", "your", "our"} or
+                             before is not None and (before, fixed) in self._aliases):
+            return None
+        return fixed
 
     def _abbreviated(self, word: str) -> str | None:
         """'blk' -> black, 'yllw' -> yellow, 'orng' -> orange: a place name of a delivery world
         written as its first letter and its consonants, three letters at least, the first two
         of them among them, and of one name only."""
-        if not self.delivery or len(word) < 3 or any(ch in "aeiou" for ch in word[1:]):
-            return None
+        if not self.delivery or len(word) < 3 or any(ch in "aeiou" for ch in word[1:]) or word in english():
+            return None  # ("org" is no orange)
         hits = []
         for p in self.places:
             skeleton = p[:1] + "".join(ch for ch in p[1:] if ch not in "aeiou")
@@ -223,6 +238,9 @@ class World:
         """The units of a sentence: words (misspellings corrected) and entity mentions."""
         raw = [p for w in lx.words(text) for p in self._segment(w)]
         ws = [self.spell(w) for w in raw]
+        for i, w in enumerate(raw):  # "put the book on the self": a real word in a thing's place
+            if ws[i] == w and i:
+                ws[i] = self.thing_slip(w, ws[i - 1]) or w
         for i, w in enumerate(ws):
             if w != raw[i] and (w,) in self._aliases and any(
                     0 <= j < len(raw) and (raw[j],) in self._aliases for j in (i - 1, i + 1)) and not (
@@ -401,6 +419,12 @@ class World:
         units = self._whatever(units)
         out: list[Unit] = []
         for i, u in enumerate(units):
+            if u.kind == "poss" and len(out) >= 2 and out[-1].kind == "ent" and out[-1].ent in self.vocab.cargo_of \
+                    and out[-2].kind == "w" and out[-2].w in lx.ACTION_VERBS and i + 1 < len(units) and \
+                    units[i + 1].w in lx.TO_PREPS | lx.AT_PREPS | {"over", "across"}:
+                owner = out.pop().ent  # "take red's to blue": red's goods
+                out.append(Unit("goods", "goods", "cargo", None, owner, text="goods"))
+                continue
             is_cargo = u.kind == "w" and (u.n in self.cargo_words or (
                 u.w in _OWNED_CARGO and i and (units[i - 1].kind == "poss" or units[i - 1].w in ("its", "their"))))
             if not is_cargo:
@@ -501,8 +525,8 @@ def strip_lead(units: list[Unit]) -> list[Unit]:
         # A leading label: "Preheat: if the stove is off, ..."
         colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
         if colon is not None and not any(x.is_ent or x.kind == "pron" or x.w in lx.NEGATORS or x.w in lx.DANGER
-                                         or x.w in lx.NEGATING_VERBS or x.w in lx.JUDGING
-                                         for x in units[:colon]):  # (not "never: ...", "avoid: ...")
+                                         or x.w in lx.NEGATING_VERBS or x.w in lx.JUDGING or x.w in lx.VOID_LABELS
+                                         for x in units[:colon]):  # (not "never: ...", "avoid: ...", "example: ...")
             units = units[colon + 1:]
             changed = True
             continue

@@ -106,6 +106,134 @@ def test_delivery_people_still_refused(drive, text):
     assert pairs(drive, text) is None
 
 
+@pytest.mark.parametrize("text,want", [
+    # "X not Y" with no comma: the one turned down
+    ("switch the radio on not the tv", [("radio is off", "radio is on")]),
+    ("shut the closet not the cabinet", [("closet is open", "closet is closed")]),
+    ("put the apple in the fridge not the cabinet", [("apple not inside fridge", "apple inside fridge")]),
+    # openers, tags and sign-offs
+    ("heading out, can you turn off the radio and the computer. nite",
+     [("radio is on", "radio is off"), ("computer is on", "computer is off")]),
+    ("Robot, you will put the towel in the closet, yes?", [("towel not inside closet", "towel inside closet")]),
+    ("Would you mind awfully closing the dishwasher? Ta", [("dishwasher is open", "dishwasher is closed")]),
+    ("Mad week. Could you put the book back on the shelf?", [("book not on bookshelf", "book on bookshelf")]),
+    # a wish in the past tense: where a thing would be, or its state
+    ("it'd be lovely if the plate was back in the cabinet", [("plate not inside cabinet", "plate inside cabinet")]),
+    ("I'd love it if the computer was off.", [("computer is on", "computer is off")]),
+    # what the thing has been doing, after the order
+    ("please turn the radio off, it's been on all afternoon", [("radio is on", "radio is off")]),
+    # a condition between the verb and where the thing goes
+    ("put the remote, if it's on the bed, on the coffee table",
+     [("remotecontrol on bed", "remotecontrol on coffeetable")]),
+    # "the same" under a condition of its own, or after a question
+    ("If the computer is on, switch it off. If the tv is on, do the same.",
+     [("computer is on", "computer is off"), ("tv is on", "tv is off")]),
+    ("Dishwasher open? Close it. Washing machine open? Same.",
+     [("dishwasher is open", "dishwasher is closed"), ("washingmachine is open", "washingmachine is closed")]),
+    # a jotted list of things and places
+    ("towel -> closet, paper -> desk", [("towel not inside closet", "towel inside closet"),
+                                        ("paper not on desk", "paper on desk")]),
+])
+def test_household_people_more(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "the towel is in the closet, the paper on the desk",  # two statements, the second with its verb left out
+    "it'd be nice if it was off",  # 'it' points at nothing
+    "Close the fridge. It has been open, so leave it.",  # the second sentence takes the order back
+    "turn the tv off not now",  # a delay, not a thing turned down
+])
+def test_household_people_more_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    ("when green calls, their goods go to red not white", [("green is calling", "goods_green at red")]),
+    ("if the black building asks for a pickup their goods should end up at blue",
+     [("black is calling", "goods_black at blue")]),
+    ("Could the driver take white's goods to purple once white calls?",
+     [("white is calling", "goods_white at purple")]),
+    ("you there? when purple calls, their stuff to red pls", [("purple is calling", "goods_purple at red")]),
+    ("yellow calls? green gets the goods.", [("yellow is calling", "goods_yellow at green")]),
+    ("orange has parcels to send to black whenever they call in", [("orange is calling", "goods_orange at black")]),
+    ("When red calls I want red's goods at yellow", [("red is calling", "goods_red at yellow")]),
+    ("it'd be great if blue's parcels ended up at white whenever blue calls",
+     [("blue is calling", "goods_blue at white")]),
+    ("When green calls, take its goods to red. When orange calls, take them there too.",
+     [("green is calling", "goods_green at red"), ("orange is calling", "goods_orange at red")]),
+    ("if purple's calling, get their goods to white. and if it's black, to green",
+     [("purple is calling", "goods_purple at white"), ("black is calling", "goods_black at green")]),
+    ("hope your day is going well, the roads have been awful. anyway if red calls their goods go to blue",
+     [("red is calling", "goods_red at blue")]),
+    ("Green calling = take to white. Blue calling = same.",
+     [("green is calling", "goods_green at white"), ("blue is calling", "goods_blue at white")]),
+    ("When yellow calls, take its goods to red. When black calls, do the same.",
+     [("yellow is calling", "goods_yellow at red"), ("black is calling", "goods_black at red")]),
+    ("purple needs a pickup? -> white", [("purple is calling", "goods_purple at white")]),
+    ("mirror: when green calls take green's to blue, when blue calls take blue's to green",
+     [("green is calling", "goods_green at blue"), ("blue is calling", "goods_blue at green")]),
+])
+def test_delivery_people_more(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "when orange calls take their goods to white and get a receipt",  # something this world cannot do
+    "when blue calls take its goods to the building behind red",  # a place beside a building
+    "when white calls, their goods go to red not yet",  # a delay
+    "When red calls, take its goods to blue. When blue calls, do the same.",  # blue's goods to blue itself
+])
+def test_delivery_people_more_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+@pytest.mark.parametrize("text,want", [
+    # a reviewer's misreads of this session's rules, each now read right
+    ("There's a towel on the bed. Put it in the closet and switch off the radio.",
+     [("towel not inside closet", "towel inside closet"), ("radio is on", "radio is off")]),
+    ("Take the apple on the bed to the fridge and the mug to the sink.",
+     [("apple on bed", "apple inside fridge"), ("mug not inside sink", "mug inside sink")]),
+    ("put the plate on the sofa", [("plate not on sofa", "plate on sofa")]),
+    # real words in a thing's place
+    ("Close the fringe, please", [("fridge is open", "fridge is closed")]),
+    ("Switch the computer on quick", [("computer is off", "computer is on")]),
+])
+def test_household_review_read(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "If the radio is on... no. Close the fridge.",  # the condition called off
+    "If the tv is on, that's fine. Shut the closet.",
+    "Close the closet. I was only kidding.",  # a remark that takes the order back
+    "Switch on the radio. My request was cancelled.",
+    "Rules we scrapped last month: close the fridge.",  # a label that takes back what follows
+    "Note to self: turn off the tv.",
+    "Example: switch the radio off.",
+    "We agreed the radio goes off this evening.",  # the time is the order's
+    "I asked you to close the fridge this afternoon.",
+    "Put the mug in the sink and... no, just the plate.",
+    "Remember the towel on the bed?",  # a question, not an order
+    "Keep the apple in the fridge?",
+    "Put the radio on mute",  # a setting this world has not
+])
+def test_household_review_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text", [
+    "When green calls... no need.",
+    "When orange calls take its goods to blue, and then when purple, to green.",  # "then": on from purple
+    "Red and blue both call. When the other one calls, take its goods to white.",  # no contrast named
+    "When red calls take its goods to black; when the other one calls take them to black too.",
+    "when yellow calls their goods were going to blue, but now they go to green as well",
+    "take its goods to the org office when red calls",  # "org" is a word, not orange
+])
+def test_delivery_review_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
 def test_english_words_come_from_the_encoder_vocabulary():
     words = english()
     assert {"cold", "sync", "kitten", "could"} <= words
