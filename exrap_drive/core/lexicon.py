@@ -34,6 +34,10 @@ _SUBS = (
      r"they are going to |they will go to |it goes to |they should go to |it should go to |they go |go to )?"
      r"(?:the )?(?=\w+(?: building| one)?\s*(?:[.!?,;]|$))", "go to "),  # "... were going to blue but now it's green"
     (r"\bthanks a (?:mil|million|bunch|ton|heap|lot)\b", "thanks"),
+    (r"(\w)[-\u2013\u2014]\s+(?=sorry|no\b|wait|i mean|actually|er\b|um\b|uh\b)", r"\1, "),  # "When yellow- sorry, ..."
+    (r"\b(?:tee|tea|t) ?vee\b", "tv"), (r"\b(can|could|would|will) you to\b", r"\1 you"),
+    (r"\b(inside|outside) of\b", r"\1"), (r"\bcomma\b", ","), (r"\b(?:full stop|period)(?=\s*$)", "."),
+    (r"\b(?:ngl|tbh|fr|imo|lowkey|deadass)\b", " "),
     (r"\b(to|at|in|into|onto|inside|on(?= (?:the|my|your|our) )) (the |my |your |our )?(\w+)( building| one)? not "
      r"(?:to |at |in |into |on |onto )?(?:the |my |your |our )?"
      r"(?!now\b|yet\b|today\b|tonight\b|tomorrow\b|again\b|ever\b|always\b|there\b|here\b|until\b|till\b|before\b|"
@@ -357,7 +361,7 @@ ACTION_VERBS.update(STATE_VERBS)
 SOUND_WORDS = {"ringing", "rings", "ring", "rang", "beeping", "beeps", "buzzing", "buzzes", "sounding",
                "blaring", "blares", "blasting", "going", "playing"}
 # Verbs people use for putting a thing somewhere ("pop the cup back in the cupboard").
-PUT_VERBS = {"pop", "stick", "tuck", "shove", "chuck", "bung", "plonk", "slide", "sling", "slip", "stuff",
+PUT_VERBS = {"pop", "stick", "tuck", "shove", "chuck", "bung", "plonk", "slide", "sling", "slip", "stuff", "yeet",
              "lay", "park", "stow", "shuttle", "whisk", "ferry", "cart", "lug", "hang", "set"}
 ACTION_VERBS.update(PUT_VERBS)
 DROP_VERBS.update(PUT_VERBS - MOVE_VERBS)

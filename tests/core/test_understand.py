@@ -186,6 +186,15 @@ def test_a_twelfth_blind_set_reads_without_a_silent_misread(interps):
 
 
 @pytest.mark.slow
+def test_a_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds by a varied crowd of writers, 45 to refuse, written blind
+    at the start of session 15 and kept sealed until its end: 113/150 (75.3%), 3 silent misreads
+    before the session (08e3401), 117/150 (78.0%), 4 silent misreads on first sight of the
+    session's rules (7717429); eight rows that repeat earlier sets removed (105/142 and 109/142)."""
+    _blind("held36", 142, interps, 0.83)
+
+
+@pytest.mark.slow
 def test_a_thirteenth_blind_set_reads_without_a_silent_misread(interps):
     """150 harder sentences (rushed, chatty, unsure, non-native; tempting refusals), 46 to refuse,
     written blind in session 15 after held35's changes: 109/150 (72.7%), 3 silent misreads on first

@@ -812,6 +812,10 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     its own, after a statement of where its thing is, has that statement as its condition."""
     if clause.condition is not None or world.delivery:
         return clause
+    cut = next((k for k, x in enumerate(scene) if x.w == "," and sum(y.kind == "ent" for y in scene[:k]) == 2 and
+                not any(y.kind == "ent" for y in scene[k + 1:])), None)
+    if cut is not None:  # "The book's lying on the bed again, it doesn't belong there.": a remark after the place
+        scene = scene[:cut]
     words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
     lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
     if lead and any(x.w in ("there", "see", "saw", "noticed") for x in scene[:lead + 1]):

@@ -576,7 +576,8 @@ _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "w
 FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "some", "oh", "so", "and", "i", "think",
                  "see", "saw", "noticed", "also", "well"}
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
-                  "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up"}
+                  "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
+                  "somewhere", "probably", "around", "out", "back", "it"}
 # The mark of a condition read from where a thing is said to be, beside the action ("the mug in the
 # sink to the dishwasher"): an ellipsis after it does not repeat it ("... and the plate to the cabinet")
 WHERE = "where"

@@ -287,8 +287,9 @@ def _interrupting(words: list[str]) -> list[str]:
             a, b = commas[0], commas[1]
             s = s[:a] + s[b + 1:] + [","] + s[a + 1:b]
         elif alone and commas[0] >= 2 and s[commas[0] + 1] in ("if", "when", "whenever", "once") and \
-                s[0] in lx.ACTION_VERBS and not any(w in _MARKER_WORDS for w in s[:commas[0]]) and \
-                commas[1] + 1 < len(s) and s[commas[1] + 1] in lx.TO_PREPS | lx.AT_PREPS | {"back"}:
+                (s[0] in lx.ACTION_VERBS or s[0] in ("please", "kindly") and s[1] in lx.ACTION_VERBS) and \
+                not any(w in _MARKER_WORDS for w in s[:commas[0]]) and commas[1] + 1 < len(s) and \
+                s[commas[1] + 1] in lx.TO_PREPS | lx.AT_PREPS | {"back", "its", "their"}:
             a, b = commas[0], commas[1]  # "put the book, if it's on the desk, on the bed"
             s = s[:a] + s[b + 1:] + [","] + s[a + 1:b]
         out += s + words[end:end + 1]

@@ -234,6 +234,28 @@ def test_delivery_review_refused(drive, text):
     assert pairs(drive, text) is None
 
 
+@pytest.mark.parametrize("text,want", [
+    ("My mug is probably somewhere on the desk. Put it in the dishwasher.",
+     [("mug on desk", "mug inside dishwasher")]),
+    ("The towel's lying on the sofa again, it drives me mad. Put it back.",
+     [("towel on sofa", "towel inside closet")]),
+    ("switch on the tee vee", [("tv is off", "tv is on")]),
+    ("could you to put the mug inside of the cabinet", [("mug not inside cabinet", "mug inside cabinet")]),
+])
+def test_household_late_shapes(home, text, want):
+    assert pairs(home, text) == want
+
+
+@pytest.mark.parametrize("text,want", [
+    ("When green- sorry, when white calls, take its goods to black.", [("white is calling", "goods_white at black")]),
+    ("when red calls comma take their goods to blue period", [("red is calling", "goods_red at blue")]),
+    ("ngl if yellow hits u up just yeet their stuff to green", [("yellow is calling", "goods_yellow at green")]),
+    ("Please bring, whenever orange calls, their goods to white.", [("orange is calling", "goods_orange at white")]),
+])
+def test_delivery_late_shapes(drive, text, want):
+    assert pairs(drive, text) == want
+
+
 def test_english_words_come_from_the_encoder_vocabulary():
     words = english()
     assert {"cold", "sync", "kitten", "could"} <= words
