@@ -877,9 +877,8 @@ def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
         return False
     ws = [x.w for x in words]
     for idiom in _REMARK_IDIOMS:
-        n = len(idiom)
-        ws = [w for k, w in enumerate(ws) if not any(tuple(ws[j:j + n]) == idiom for j in range(max(0, k - n + 1),
-                                                                                                 k + 1))]
+        while (at := next((j for j in range(len(ws)) if tuple(ws[j:j + len(idiom)]) == idiom), None)) is not None:
+            del ws[at:at + len(idiom)]
     if len(ws) < len(words) and all(w in ("and", "so", "honestly", "seriously", "just", "really") for w in ws):
         return True  # "don't ask me why": nothing but what is said in passing
     if not ws or any(_could_ask(ws, k, world, after) for k in range(len(ws))):
