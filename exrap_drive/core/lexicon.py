@@ -35,7 +35,7 @@ _SUBS = (
      r"(?:the )?(?=\w+(?: building| one)?\s*(?:[.!?,;]|$))", "go to "),  # "... were going to blue but now it's green"
     (r"\bthanks a (?:mil|million|bunch|ton|heap|lot)\b", "thanks"),
     (r"(\w)[-\u2013\u2014]\s+(?=sorry|no\b|wait|i mean|actually|er\b|um\b|uh\b)", r"\1, "),  # "When yellow- sorry, ..."
-    (r"\b(?:tee|tea|t) ?vee\b", "tv"), (r"\b(can|could|would|will) you to\b", r"\1 you"),
+    (r"\b(?:tee|tea|t) ?vee\b|\b(?:tee|tea) v\b", "tv"), (r"\b(can|could|would|will) you to\b", r"\1 you"),
     (r"\b(inside|outside) of\b", r"\1"), (r"\bcomma\b", ","), (r"\b(?:full stop|period)(?=\s*$)", "."),
     (r"\b(?:ngl|tbh|fr|imo|lowkey|deadass)\b", " "),
     (r"\b(to|at|in|into|onto|inside|on(?= (?:the|my|your|our) )) (the |my |your |our )?(\w+)( building| one)? not "
@@ -68,6 +68,33 @@ _SUBS = (
     (r"(^|[,.!?;]\s*|\band |\bso |\banyway |\bactually )(?:i (?:think|guess|reckon|believe|suspect)|i am pretty sure)"
      r"(?: that)? (?=(?:i|we|someone|somebody|the|my|you) )", r"\1"),  # "I think I left the closet open"
     (r"\bdrop(?:-| )?off (at|to)\b", r"drop \1"),
+    (r"(^|[\n:;]|\s)\s*\(?[1-9][.)]\s+(?=[a-z])", r"\1 ; "),  # a numbered list: "1) mug back 2) alarm off"
+    (r"\bthats\b", "that is"),
+    (r"\bsame (?:destination|place|drop(?:-off| off)?|spot|address|building|deal|again|as before|as above)\b",
+     "do the same"),  # "If green calls, same destination."
+    (r"(^|[.!?;]\s*)also,? (when|whenever|if|once) (\w+(?: \w+){1,3}?)\s*(?=[.!?;]?\s*$)", r"\1 \2 \3, do the same"),
+    (r"\b(?:is|are) (?:headed|heading|bound|destined) (?:for|to)\b", "go to"),
+    (r"\b(?:the )?load (goes|go|should go|must go|heads)\b", r"the goods \1"),
+    (r"\b(?:so |and )?(?:take it easy|drive safe(?:ly)?|stay safe|be careful out there|mind how you go)\b", " "),
+    (r"\bwhere(?: is|'s) ((?:the|my|your|our) \w+(?: \w+)?)\s*\?\s*(?:oh|ah|found it)?,?\s*(?:it is |it's |there,? )?"
+     r"((?:on|in|inside|under) (?:the |my )?\w+(?: \w+)?)\s*[.!]", r"\1 is \2."),  # "Where's the X? Oh, on the bed."
+    (r"\b(is|are) (on|off|open|closed|running)\b([^.!?]*?)\bmake sure (the \w+) (?:is not|isn't|aren't|are not)"
+     r"(?=\s*(?:[.!]|$))", r"\1 \2\3make sure \4 is not \2"),  # "..., make sure the TV isn't."
+    (r"\bmake (the \w+|it) out\b", r"turn \1 off"), (r"\bde\b", "the"),
+    (r"\bif (?:you|u) could (.+?),? that(?: would|'d| will|'ll) be (?:lovely|great|amazing|brilliant|perfect|nice|fab|"
+     r"ace|wonderful|fantastic|a big help|a help|helpful)\b", r"please \1"),
+    (r"\brn\b", "now"), (r"\s*\b(?:yaar|yar|ji|na)\s*(?=[.!?]*\s*$)", " "),
+    (r"(^|[.!?]\s*)(?:there is |there's )?no (?:rush|hurry|pressure|stress)(?: at all| whatsoever)?"
+     r"\s*(?:[,.!]|\s-)\s*(?:but )?",
+     r"\1 "),  # "No rush at all, but could you ..."
+    (r",?\s*\b(?:for (?:some|whatever) (?:strange |odd |unknown )?reason|(?:god|who|heaven) knows why|of all places)\b",
+     " "),  # "the plate's on the bed for some reason": said in passing
+    (r"\b(open (the \w+)(?:,| and| then|, then|, and) )take (the \w+|it|them) out (?=and |then |, ?)",
+     r"\1take \3 out of \2 "),
+    (r"\btake (it|them) out (?:and |, ?|then |and then )(put|place|set|stick|pop|move|leave) (?:it|them)\b", r"\2 \1"),
+    (r"\b(?:swing|stop|drop|pop|come|pass|nip) (?:by|round|over to|by at) (?=(?:the )?\w+(?: building| one| place)? "
+     r"(?:when|whenever|if|once|as soon as|and|to)\b)", "go to "),  # "swing by green when they call": a visit
+    (r"\b(to|at|till) (the )?(?:read|reed)(?=\s*(?:[.!?,;]|$)| building| one)", r"\1 \2red"),
     (r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
     (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
     (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"\btheres\b", "there is"),
@@ -77,6 +104,8 @@ _SUBS = (
     (r"\bu\b", "you"), (r"\bur\b", "your"), (r"\bpls\b|\bplz\b", "please"), (r"'re\b", " are"), (r"'ll\b", " will"),
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
+    (r"\s+[-\u2013\u2014]+\s+(?=(?:whenever|when|if|once) (?:it|they|he|she) (?:does|do|calls?|rings?|phones?)\b)",
+     ". "),  # "yellow's been calling a lot - whenever they do, ...": the statement, then its condition
     (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
     (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
     (r"\bas and when\b", "whenever"), (r"\b(the|its|their|that|this|each|a) load\b", r"\1 goods"),
@@ -288,6 +317,13 @@ CARGO_NOUNS = {"good", "goods", "cargo", "package", "parcel", "shipment", "freig
 PLACE_NOUNS = {"building", "house", "shop", "store", "warehouse", "depot", "site", "office", "place",
                "location", "customer", "client", "spot", "station", "one", "block", "tower", "hall",
                "centre", "center", "facility", "point", "stop", "address", "premise", "destination"}
+# Colour words: in a world of coloured buildings, one that names no building is an unknown building
+# ("when pink calls": there is no pink building), not a word to skip.
+COLOURS = {"red", "blue", "green", "yellow", "orange", "purple", "black", "white", "pink", "brown", "grey",
+           "gray", "silver", "gold", "golden", "violet", "indigo", "cyan", "magenta", "teal", "navy", "maroon",
+           "beige", "turquoise", "lime", "olive", "crimson", "scarlet", "lilac", "lavender", "tan", "cream",
+           "ivory", "amber", "aqua", "burgundy", "mauve", "peach", "salmon", "khaki", "bronze", "copper",
+           "emerald", "ruby", "sapphire", "coral", "fuchsia", "charcoal", "azure", "ochre", "rose"}
 # Verbs of moving a thing: with a building as their object they would move the building.
 MOVE_VERBS = {"bring", "take", "move", "carry", "haul", "drive", "transport", "ferry", "relocate",
               "transfer", "put", "place", "push", "pull", "tow", "shift", "lug", "cart", "convey",

@@ -187,8 +187,9 @@ class InstructionInterpreter:
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
                                                                             self.world), self.world), self.world)))
         starts: list[int] = []  # where each part's tasks begin in out
-        parts = [_headed(p, self.world) for p in parts]
+        parts = [_aside_tail(_headed(p, self.world), self.world) for p in parts]
         said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or n and _aftertalk(p)
+                or n and _aside(p, self.world) or not n and len(parts) > 1 and _roster(p, self.world)
                 for n, p in enumerate(parts)]
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
@@ -252,10 +253,15 @@ class InstructionInterpreter:
                     clause = Clause(clause.action, asked, False, clause.flip, asked + clause.units)
                     asked = None
                 if scene is not None:
-                    lent = _in_scene(_stated(clause, scene, self.world), scene, self.world)
+                    lent = _in_scene(_calling_now(_stated(clause, scene, self.world), scene, self.world), scene,
+                                     self.world)
                     if unread is not None and (lent is clause or self.clauses.has_marker(scene) and (
                             lent.condition is None or lent.condition is clause.condition)):
                         raise unread  # the refused part lends nothing, or not its condition: it was an order
+                    if lent is clause and not any(x.kind == "w" and x.w in lx.COPULAS for x in scene) and any(
+                            a.kind == "ent" and b.kind == "w" and b.n in self.world.value_words
+                            for a, b in zip(scene, scene[1:])):
+                        raise Refuse("instruction", STATEMENT)  # "Notes for the robot: telly off. ...": unread
                     clause = lent
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
@@ -354,13 +360,19 @@ class InstructionInterpreter:
         goals = self.frames.action(clause.action, standing=False,
                                    cond_cargo=self.frames.speaks_of_goods(clause.condition),
                                    after=_follows(clause) and calling)
+        where = next((x.ent for x in clause.condition if x.kind == "ent"), None) \
+            if any(x.text == WHERE for x in clause.condition) else None
+        others = [g for g in goals if where is not None and where not in g.subjects]
+        if others and len(others) < len(goals):  # "open the microwave, take the mug out of it and put it on
+            return self.constraints.standing(others) + self.constraints.combine(  # the table": where the mug
+                conds, [g for g in goals if g not in others])  # is, no condition of the microwave's
         return self.constraints.combine(conds, goals)
 
 
 _SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
                "now", "and", "then", "every", "so", "again", "old", "busy", "there", "is", "are", "that", "keeps",
                "keep", "tends", "to", "seems", "meant", "supposed", "ending", "getting", "wandering", "living",
-               "room"}
+               "room", "today", "later", "all", "morning", "day", "week", "afternoon", "been", "has", "have"}
 
 
 def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
@@ -836,6 +848,27 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     return Clause(clause.action, [x for x in scene if x.kind != "punct"], False, clause.flip, clause.units)
 
 
+def _calling_now(clause: Clause, scene: list[Unit], world: World) -> Clause:
+    """'Blue is calling! Get their goods over to orange.': in a delivery world, a statement that
+    one building calls, before an order with no condition of its own on its goods ('their', 'the
+    goods'), has that call as its condition."""
+    if clause.condition is not None or not world.delivery:
+        return clause
+    words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _NOW)]
+    if len(words) < 2 or words[0].kind != "ent" or words[0].ent not in world.places or any(
+            x.kind != "w" or x.w not in lx.COPULAS and x.w not in lx.VALUE_SYNONYMS["calling"] and x.w != "'s"
+            for x in words[1:]) or not any(x.w in lx.VALUE_SYNONYMS["calling"] for x in words[1:]):
+        return clause
+    goods = [x for x in clause.action if x.kind == "cargo"]
+    if len(goods) != 1 or goods[0].owner not in (None, REF, words[0].ent) or any(
+            x.kind in ("ent", "cargo") and x.ent == words[0].ent for x in clause.action):
+        return clause  # ("Blue is calling. Take red's goods to ...": not the caller's goods)
+    return Clause(clause.action, words, False, clause.flip, clause.units)
+
+
+_NOW = {"now", "right", "just", "again", "currently", "already"}
+
+
 def _belongs(part: list[Unit]) -> bool:
     """A statement of where a thing belongs ('The towel belongs in the closet.'): before an order
     about the same thing it sets the scene, it is no order of its own."""
@@ -898,6 +931,62 @@ def _could_ask(ws: list[str], k: int, world: World, after: bool) -> bool:
         w in lx.MODALS - {"has", "have", "like"}
 
 
+def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
+    """'... switch the radio on, it's way too quiet in here', 'Open the dishwasher, I'll unload it
+    later.': after an order and a comma, what the writer will do or how things are, asking
+    nothing, is left out."""
+    for c in range(len(part) - 2, 0, -1):
+        if part[c].w != ",":
+            continue
+        head = part[:c]
+        if not any(x.kind == "ent" for x in head) or not any(
+                x.kind == "w" and x.w in lx.ACTION_VERBS and x.w not in lx.COPULAS for x in head):
+            return part
+        end = len(part)
+        while end > c + 1 and part[end - 1].kind == "punct":
+            end -= 1
+        if _aside(part[c + 1:end], world):
+            return head + [x for x in part[end:] if x.w != ","]
+    return part
+
+
+def _aside(part: list[Unit], world: World) -> bool:
+    """Whether a clause only says what the writer will do ('I'll unload it later', 'I'm going to
+    lie down') or how things are ('it's too quiet in here'), naming nothing of the world and with
+    no word that could limit or take back an order."""
+    words = [x for x in part if x.kind != "punct"]
+    said = tuple(x.w or x.text for x in words)
+    if any(said[-len(p):] == p and all(w in ("i", "am", "just", "now", "so") for w in said[:-len(p)])
+           for p in _OFF_TO_BED):
+        return True  # "..., I'm going to bed"
+    if len(words) < 3 or any(x.kind in ("ent", "cargo") for x in words):
+        return False
+    ws = [x.w for x in words]
+    writer = next((len(p) for p in _WRITER_DOES if tuple(ws[:len(p)]) == p), 0)
+    if any((w in _ASIDE_BLOCKS and not (w == "too" and k + 1 < len(ws))) or w in lx.COND_MARKERS_FLAT or
+           w in world.value_words and not world.delivery and not writer and not (k and ws[k - 1] in (
+               "too", "so", "very", "really")) for k, w in enumerate(ws)):  # ("too quiet": very; the writer's own)
+        return False
+    if writer:
+        return not any(w in ("you", "your", "want", "need", "needs", "like", "prefer", "would", "should", "must",
+                             "please", "asked", "told") for w in ws[writer:])
+    return ws[0] in ("it", "its", "that", "this", "there") and (ws[0] == "its" or ws[1] in lx.COPULAS) and \
+        not any(w in lx.ACTION_VERBS and w not in lx.COPULAS for w in ws[1:])
+
+
+_OFF_TO_BED = tuple(tuple(p.split()) for p in (
+    "going to bed", "off to bed", "heading to bed", "going to lie down on the sofa"))
+# What the writer will do, or is off to ("I'll unload it later", "I'm going to lie down").
+_WRITER_DOES = tuple(tuple(p.split()) for p in (
+    "i am just going to", "i am going to", "we are going to", "i will", "we will", "i am off", "i am heading",
+    "i have", "i had", "i was", "i am"))
+# Words that keep a clause after an order from being an aside: they could limit or take it back.
+_ASIDE_BLOCKS = {"not", "no", "never", "nothing", "nobody", "only", "instead", "except", "unless", "until", "till",
+                 "before", "after", "but", "or", "else", "otherwise", "too", "also", "either", "both", "same", "then",
+                 "and", "actually", "wait", "sorry", "mean", "meant", "cancel", "forget", "ignore", "kidding", "joking",
+                 "leave", "back", "again", "first"}
+
+
 def _aftertalk(part: list[Unit]) -> bool:
     """'... It's been going all morning.', 'It has been on since lunch.': after an order, what the
     thing has been doing, with nothing to do and no limit on the order: a remark."""
@@ -913,6 +1002,9 @@ def _exclaimed(part: list[Unit], world: World) -> bool:
     """'Long day!', 'Crazy week.': a message's first sentence of three words at most, with no verb
     and nothing of the world, nor a word that could limit an order ('Tomorrow.', 'Not now.')."""
     words = [x for x in part if x.kind != "punct"]
+    if len(words) == 2 and words[0].w in _MOODS and words[1].w in ("night", "day", "week", "shift", "morning",
+                                                                  "evening", "afternoon", "one"):
+        return True  # "Long night."
     return 0 < len(words) <= 3 and all(x.kind == "w" and x.w.isalpha() and x.w not in _NOT_REMARK and
                                        x.w not in lx.DANGER and x.w not in lx.ACTION_VERBS and
                                        x.w not in lx.COND_MARKERS_FLAT and x.w not in lx.MODALS and
@@ -920,14 +1012,43 @@ def _exclaimed(part: list[Unit], world: World) -> bool:
                                        not past_verb(x.w) for x in words)
 
 
+_MOODS = {"long", "busy", "crazy", "rough", "hard", "tough", "hectic", "mad", "insane", "quiet", "slow", "late",
+          "early", "manic", "mental", "brutal", "exhausting", "nightmare", "another", "what"}
+
+
+def _roster(part: list[Unit], world: World) -> bool:
+    """'Two regulars today, red and yellow.', 'Only two buildings matter today, red and yellow.': a
+    first sentence that only lists the buildings the orders are about (read by 'the other one'),
+    asking nothing."""
+    words = [x for x in part if x.kind != "punct"]
+    ents = [x for x in words if x.kind == "ent"]
+    if not world.delivery or len(ents) < 2 or any(x.kind == "ent" and x.ent not in world.places or
+                                                  x.kind in ("pron", "cargo") for x in words):
+        return False
+    return all(x.kind == "ent" or x.w in _ROSTER_WORDS for x in words) and len(words) - len(ents) <= 8
+
+
+_ROSTER_WORDS = {"two", "three", "both", "only", "just", "buildings", "building", "regulars", "regular", "customers",
+                 "customer", "clients", "stops", "today", "tonight", "matter", "matters", "are", "is", "there", "the",
+                 "and", "we", "have", "got", "on", "route", "run", "shift", "this", "my", "our", "list", "for", "of",
+                 "them", "they", "callers", "accounts", "main", "usual", "ones"}
+
+
 def _headed(part: list[Unit], world: World) -> list[Unit]:
     """'New standing order from the office: whenever purple calls, ...': a label before a colon
     that names nothing of the world and could not limit what follows (no condition, time,
     negation or 'only') goes."""
     c = next((k for k, x in enumerate(part) if x.w == ":"), None)
-    if c is None or c == 0 or c > 8 or c + 2 >= len(part):
+    if c is None:  # "New rule, when red calls ...": a label of a noun of orders before a comma
+        c = next((k for k, x in enumerate(part[:4]) if x.w == ","), None)
+        if c is None or not any(x.w in _LABEL_NOUNS for x in part[:c]) or c + 2 >= len(part) or not (
+                part[c + 1].w in lx.COND_MARKERS_FLAT or part[c + 1].w in lx.ACTION_VERBS):
+            return part
+    if c == 0 or c > 8 or c + 2 >= len(part):
         return part
     head = part[:c]
+    if head[-1].w in _LIST_NOUNS:  # "Today's runs:": the day of a list, no limit on its orders
+        head = [x for x in head if x.w not in ("today", "tonight", "'s", "is")]
     sign = any(x.w in _CALL_SIGNS for x in head)  # "Van two from base:": a number names the van
     if not all(x.w in _LABEL_WORDS or x.w in _CALL_SIGNS or sign and x.w in _NUMBER_WORDS for x in head):
         return part  # ("Rules we scrapped last month:", "Wrong thread:", "Note to self:": no label of an order)
@@ -945,7 +1066,12 @@ _LABEL_WORDS = {"new", "standing", "order", "orders", "rule", "rules", "instruct
                 "a", "an", "my", "our", "office", "boss", "manager", "management", "hq", "headquarters", "update",
                 "updated", "important", "urgent", "quick", "favour", "favor", "me", "us", "to", "message", "request",
                 "job", "jobs", "task", "tasks", "reminder", "notice", "dispatcher", "team", "customer", "service",
-                "routing", "route", "delivery", "deliveries", "pickup", "pickups"}
+                "routing", "route", "delivery", "deliveries", "pickup", "pickups", "note", "notes", "for", "robot",
+                "list", "todo", "runs", "run", "plan", "chores", "things", "stuff", "do", "today", "tonight", "todays",
+                "daily", "of"}
+_LABEL_NOUNS = {"rule", "order", "orders", "update", "reminder", "instruction", "instructions", "notice", "request"}
+_LIST_NOUNS = {"runs", "jobs", "orders", "tasks", "list", "plan", "chores", "rules", "notes", "stuff", "things",
+               "deliveries", "pickups", "instructions", "todo"}
 _CALL_SIGNS = {"van", "truck", "lorry", "unit", "car", "vehicle", "driver", "courier", "base", "dispatch", "control"}
 _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
 # Words after which a verb of doing is a noun ("your shift", "the drive")
@@ -993,6 +1119,10 @@ def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
     left out)."""
     ent = next(x for x in scene if x.kind in ("ent", "cargo"))
     if clause.condition is not None and points_back(clause.condition):
+        named = {x.ent for j, x in enumerate(scene) if x.kind == "ent" and not any(
+            y.w in lx.TO_PREPS | lx.AT_PREPS for y in scene[max(0, j - 2):j])}
+        if len(named) > 1 and any(x.kind == "pron" and x.w == "it" for x in clause.condition):
+            raise Refuse("condition", f"'it' could be {' or '.join(sorted(named))}: name the one meant")
         cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and (
             x.w in _SCENE_DROP or x.w.isalpha() and not world.is_known(x.w)))]
         return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)

@@ -114,6 +114,8 @@ class Clauses:
         if c is None or c < 2 or c + 1 >= len(u) or (u[0].kind == "w" and u[0].w in lx.ACTION_VERBS):
             return None
         head, rest = u[:c], strip_lead(u[c + 1:])
+        while len(head) > 2 and head[-1].kind == "w" and head[-1].w in ("again", "now", "still", "already", "today"):
+            head = head[:-1]  # "the remote is on the sofa again, ..."
         ents = [k for k, x in enumerate(head) if x.kind == "ent"]
         if len(ents) == 2 and rest and starts_action(rest) and any(x.kind == "pron" and x.w in ("it", "them")
                                                                    for x in rest) and \
@@ -147,7 +149,8 @@ class Clauses:
             if y.w in lx.CLAUSE_END or y.w == ",":
                 break
             rest.append(y.w)
-        return bool(rest) and (rest[-1] in ("too", "also") or rest[-2:] == ["as", "well"] or rest[0] == "likewise")
+        return bool(rest) and (rest[-1] in ("too", "also") or rest[-2:] == ["as", "well"] or rest[0] == "likewise" or
+                               rest[:3] == ["do", "the", "same"] and len(rest) > 4 and rest[3] in ("for", "with", "to"))
 
     def fragment(self, units: list[Unit]) -> Fragment | None:
         """A clause that only names other things ('and the radio too', 'do the same for red',
@@ -297,6 +300,39 @@ class Clauses:
             return (units[i].w,)
         return None
 
+    def _said_then(self, cur: list[Unit], rest: list[Unit]) -> bool:
+        """Whether a comma stands between a statement about one thing (no order, no condition) and
+        an order on 'it' that says no condition either: the statement sets the scene, as after a stop."""
+        rest = list(itertools.takewhile(lambda y: y.w not in lx.CLAUSE_END, rest))
+        lead, act = strip_lead(cur), strip_lead(rest)
+        things = {x.ent for x in cur if x.kind == "ent"}
+        if not lead or not act or len(things) != 1 or starts_action(lead) or not starts_action(act) or \
+                self.has_marker(cur) or self.has_marker(rest) or any(x.w in (",", ":") for x in cur) or \
+                not any(x.kind == "w" and (x.w in lx.COPULAS or x.w in ("'s", "lying", "sitting", "left"))
+                        for x in cur) or not any(x.kind == "pron" and x.w in ("it", "them") for x in act):
+            return False
+        thing = next(iter(things))
+        if thing not in self.world.movables and thing not in self.world.states:
+            return False
+        return self._juxtaposed(cur + [Unit(",", ",", "punct")] + rest) is None
+
+    def _switched(self, cur: list[Unit], rest: list[Unit]) -> bool:
+        """Whether 'and' stands between 'turn the X on' and 'the Y off': two things, two states."""
+        if self.world.delivery or len(cur) < 3 or cur[-1].kind != "w" or cur[-2].kind != "ent" or \
+                cur[-1].n not in self.world.value_words or not starts_action(strip_lead(cur) or cur):
+            return False
+        k = 0
+        while k < len(rest) and rest[k].kind == "w" and rest[k].w in lx.DETERMINERS:
+            k += 1
+        if k + 1 >= len(rest) or rest[k].kind != "ent" or rest[k].ent not in self.world.states or \
+                rest[k + 1].kind != "w" or rest[k + 1].n not in self.world.value_words or \
+                rest[k + 1].w == cur[-1].w:
+            return False
+        end = next((j for j, x in enumerate(rest) if x.w in lx.CLAUSE_END), len(rest))
+        if self.has_marker(cur) or self.has_marker(rest[:end]):
+            return False  # (a condition: of both, or of one? refused as before)
+        return k + 2 == len(rest) or rest[k + 2].kind == "punct" or rest[k + 2].w == "please"
+
     def split(self, units: list[Unit]) -> list[list[Unit]]:
         out, cur = [], []
         gapping = False
@@ -345,6 +381,16 @@ class Clauses:
                 out.append(cur)  # "put the book on the shelf and the paper on the desk": one more thing, its place
                 cur = []
                 gapping = True  # (", the mug in the sink and the apple in the fridge": the list goes on)
+                i += 1
+                continue
+            if u.w == "," and self._said_then(cur, units[i + 1:]):
+                out.append(cur)  # "the towel's been lying around all day, put it away": the scene, then the order
+                cur = []
+                i += 1
+                continue
+            if u.w == "and" and self._switched(cur, units[i + 1:]):
+                out.append(cur)  # "turn the computer on and the tv off": each its own state
+                cur = []
                 i += 1
                 continue
             if (u.w == "," or tail) and cur:  # ", and the radio too", ", and do the same for red": an ellipsis
@@ -574,10 +620,10 @@ _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "w
                     "who", "which", "how"}
 # Words around "the mug ... on the couch" in a statement of where a thing is, before an order on it
 FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "some", "oh", "so", "and", "i", "think",
-                 "see", "saw", "noticed", "also", "well"}
+                 "see", "saw", "noticed", "also", "well", "any", "all", "every"}
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
-                  "somewhere", "probably", "around", "out", "back", "it"}
+                  "somewhere", "probably", "around", "out", "back", "it", "you", "find", "see", "spot"}
 # The mark of a condition read from where a thing is said to be, beside the action ("the mug in the
 # sink to the dishwasher"): an ellipsis after it does not repeat it ("... and the plate to the cabinet")
 WHERE = "where"

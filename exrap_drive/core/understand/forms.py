@@ -21,7 +21,10 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "could you please", "could you possibly", "could you kindly", "could you", "can you please", "can you",
     "will you please", "will you", "any chance you could", "any chance you can", "is there any chance you could",
     "i would appreciate it if you could", "i would appreciate it if you would", "i would appreciate it if you",
-    "i would appreciate it if", "i would be grateful if", "i would love it if", "i would like it if",
+    "i would appreciate it if", "i would appreciate if you could", "i would appreciate if you would",
+    "i would appreciate if you", "i would really appreciate if you could", "appreciate if you could",
+    "be a love and", "be a darling and", "be an angel and", "be a star and", "be a good robot and",
+    "i would be grateful if", "i would love it if", "i would like it if",
     "i would love it if you could", "i would love it if you", "i would like it if you could",
     "i would like it if you", "i would be grateful if you could", "i would be grateful if you",
     "it would be great if you could", "it would be great if you", "it would be nice if you could",
@@ -176,7 +179,13 @@ _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "that is all", "that is it", "that will be all", "that is everything", "got it", "that is all for now",
     "thank you", "thank you so much", "thanks a lot", "much appreciated", "you are a star", "you are the best",
     "over", "over and out", "out", "roger", "copy that", "ten four", "that is an order",  # a radio's sign-off
-    "nite", "night night", "good night", "goodnight", "nighty night", "sorry", "sorry about that"))
+    "nite", "night night", "good night", "goodnight", "nighty night", "sorry", "sorry about that",
+    "going to sleep", "off to sleep", "going to bed", "off to bed", "i am going to bed", "i am off to bed",
+    "i am going to sleep", "i am going to lie down", "going to lie down", "going to crash", "bye", "bye now",
+    "see you", "see you later", "ttyl", "much obliged", "thank you kindly", "now", "right now",
+    "now please", "please", "asap", "quickly", "quick"))
+_ADDRESSED = {"sir", "madam", "maam", "mate", "boss", "dear", "love", "buddy", "pal", "team", "all", "everyone",
+              "robot", "x", "xx", "xxx"}  # "Thank you sir.", "Thanks mate."
 
 
 def _leading(words: list[str]) -> list[str]:
@@ -191,12 +200,11 @@ def _leading(words: list[str]) -> list[str]:
         c = next((k for k in range(1, min(4, len(words))) if words[k] == ","), None)
         if c is not None and c + 1 < len(words):
             i = c + 1
-    for k in range(i, len(words)):  # "... Regards, M.", "... Thanks, Sam", "... That's all!": a sign-off
-        if k and words[k - 1] in (".", "!", "?") and (words[k] in _SIGN_OFFS and len(words) - k <= 6 or any(
-                tuple(words[k:k + len(p)]) == p and all(w in lx.PUNCT or w in _INTERJECTIONS
+    for k in range(len(words) - 1, i, -1):  # "... Regards, M.", "... Thanks, Sam", "... That's all!": a sign-off
+        if words[k - 1] in (".", "!", "?") and (words[k] in _SIGN_OFFS and len(words) - k <= 6 or any(
+                tuple(words[k:k + len(p)]) == p and all(w in lx.PUNCT or w in _INTERJECTIONS or w in _ADDRESSED
                                                         for w in words[k + len(p):]) for p in _LAST_WORDS)):
-            words = words[:k]  # (not "..., best to close it")
-            break
+            words = words[:k]  # (not "..., best to close it"); "That's it. Going to sleep.": each, last first
     while i < len(words):
         if not out or out[-1] in _BOUNDARY:
             nice = next((p for p in _PLEASANTRIES if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words)
@@ -226,6 +234,7 @@ _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
 )), key=lambda h: len(h[0]), reverse=True))
+_SAME_GOODS = {"it", "them", "its", "their", "the", "goods", "stuff", "things", "parcels", "cargo", "freight"}
 _RESTART = {"i", "mean", "meant", ",", "no"}  # "sorry, I meant ...", "actually no, ...": more of the marker
 _ARTICLES = {"the", "a", "an", "my", "your", "our"}
 _PARTICLES = {"on", "off", "up", "down", "back", "away", "out", "over"}
@@ -282,8 +291,9 @@ def _interrupting(words: list[str]) -> list[str]:
         alone = len(commas) == 2 and "and" not in s[commas[1]:]  # (no more after it for the condition to reach)
         if alone and commas[0] >= 2 and s[commas[0] + 1] in _MARKER_WORDS and \
                 s[0] not in lx.ACTION_VERBS and s[0] not in _MARKER_WORDS and \
-                not any(w in _MARKER_WORDS or w in lx.ACTION_VERBS for w in s[:commas[0]]) and \
-                commas[1] + 1 < len(s) and s[commas[1] + 1] in _PREDICATE_STARTS:
+                not any(w in _MARKER_WORDS or w in lx.ACTION_VERBS and not (j and s[j - 1] in _OWNERS)
+                        for j, w in enumerate(s[:commas[0]])) and \
+                commas[1] + 1 < len(s) and s[commas[1] + 1] in _PREDICATE_STARTS:  # ("red's stuff": a noun)
             a, b = commas[0], commas[1]
             s = s[:a] + s[b + 1:] + [","] + s[a + 1:b]
         elif alone and commas[0] >= 2 and s[commas[0] + 1] in ("if", "when", "whenever", "once") and \
@@ -297,6 +307,7 @@ def _interrupting(words: list[str]) -> list[str]:
     return out
 
 
+_OWNERS = {"'s", "the", "its", "their"}
 _MARKER_WORDS = {"when", "whenever", "once", "if", "as", "after", "every", "each", "any"}
 # Words a subject's verb phrase begins with ("... get dropped at white", "... should go to red")
 _PREDICATE_STARTS = {"get", "gets", "go", "goes", "should", "must", "need", "needs", "are", "is", "have", "has",
@@ -366,9 +377,13 @@ def _stutter(words: list[str]) -> list[str]:
     for w in words:
         out.append(w)
         for n in (3, 2, 1):
-            if len(out) >= 2 * n + 1 and out[-n - 1] == "," and out[-2 * n - 1:-n - 1] == out[-n:] and \
-                    out[-n] in _STUTTERED and all(x.isalpha() for x in out[-n:]):
-                del out[-n - 1:]
+            gap = 0  # the comma, or the dots of a pause ("if yellow... if yellow calls"), between the two
+            while len(out) > n + gap and out[-n - gap - 1] in (",", "."):
+                gap += 1
+            if gap and (gap == 1 or "," not in out[-n - gap:-n]) and len(out) >= 2 * n + gap and \
+                    out[-2 * n - gap:-n - gap] == out[-n:] and out[-n] in _STUTTERED | _MARKER_WORDS and \
+                    all(x.isalpha() for x in out[-n:]) and (out[-n - 1] == "," or gap > 1 or n > 1):
+                del out[-n - gap:]
                 break
     return out
 
@@ -418,6 +433,25 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
             continue
         to = max((j for j in range(start, end) if words[j] in lx.TO_PREPS | lx.AT_PREPS), default=None)
         det = max((j for j in range(start, end) if words[j] in _ARTICLES), default=None)
+        stop = next((j for j in range(len(rest)) if rest[j] in lx.CLAUSE_END), len(rest))
+        if rest[0] in lx.ACTION_VERBS and to is not None:  # "... to blue. Sorry, I meant deliver to black."
+            prep = next((j for j in range(1, min(stop, 4)) if rest[j] in lx.TO_PREPS | lx.AT_PREPS), None)
+            if prep is not None and 0 < stop - prep - 1 <= 3 and all(w in _SAME_GOODS for w in rest[1:prep]) and \
+                    not any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE or w in lx.COND_MARKERS_FLAT
+                            for w in rest[prep + 1:stop]):
+                j = to + 1  # the destination taken back ends after its name ("to red when black calls")
+                while j < end and words[j] in lx.DETERMINERS:
+                    j += 1
+                j += 1 + (j + 1 < end and words[j + 1] in ("building", "one", "place"))
+                return words[:to] + rest[prep:stop] + words[j:end] + rest[stop:]
+        if rest[0] in ("when", "whenever", "if", "once") and words[end:end + 1] in ([","], ["."], ["!"], [";"]) and \
+                0 < stop <= 6 and not any(w in lx.ACTION_VERBS or w in lx.TO_PREPS for w in rest[1:stop]):
+            s0 = max((j + 1 for j in range(end) if words[j] in (".", "!", "?", ";")), default=0)
+            c = max((j for j in range(s0, end) if words[j] == rest[0] or words[j] in ("when", "whenever", "if",
+                                                                                        "once")), default=None)
+            if c is not None:  # "When purple calls, take ... Sorry, I meant when white calls.": the condition anew
+                comma = next((j for j in range(c + 1, end) if words[j] == ","), end)
+                return words[:c] + rest[:stop] + words[comma:end] + words[end:end + 1] + rest[stop + 1:]
         if rest[0] in lx.TO_PREPS | lx.AT_PREPS and to is not None:
             return words[:to] + rest
         if rest[0] == words[start] and rest[0] in lx.COND_MARKERS_FLAT:

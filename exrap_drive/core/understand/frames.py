@@ -572,6 +572,7 @@ class Frames:
         dsts: list[str] = []
         moved = carried = False
         verbs = [x.w for x in u if x.kind == "w" and x.w in lx.ACTION_VERBS]
+        visits: list[str] = []  # places driven to before any goods are named: where goods are picked up
         i = 0
         last_verb = None
         while i < len(u):
@@ -602,6 +603,8 @@ class Frames:
                         srcs += [g for g in group if g not in srcs]
                     elif role == "dst":
                         dsts += [g for g in group if g not in dsts]
+                        if last_verb in lx.GO_VERBS and not any(y.kind == "cargo" for y in u[:i]):
+                            visits += group  # "go to green when they call and drop their goods at purple"
                     elif role is None:
                         raise Refuse("action", f"'{x.w} {group[0]}' says neither where goods come from "
                                                "nor where they go")
@@ -653,6 +656,9 @@ class Frames:
             if named or any(x.kind == "pron" for x in u):
                 raise Refuse("action", "it names no goods to deliver and no destination")
             raise Refuse("action", "it names nothing this world knows")
+        if len(visits) == 1 and len(dsts) > 1 and cargo:  # the visit, then the goods taken on: their source
+            dsts = [d for d in dsts if d != visits[0]]
+            srcs += [v for v in visits if v not in srcs]
         owners = [x.owner for x in cargo if x.owner is not None]
         for o in owners:
             if o not in srcs:

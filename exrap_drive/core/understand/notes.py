@@ -31,8 +31,12 @@ _BULLET = re.compile(r"^(?:\d{1,2}\s*[.):]|[-*+\u2022\u25cf\u00b7\u2023\u25e6\u2
 _ARROW = re.compile(r"\s*(?:-+>|=+>|\u2192|\u21d2|\u27f6|\u27f9|\u279c|\u27a1|\u21a6)\s*")
 _ON_CALL = re.compile(r"\(\s*(?:on|upon|at|by|when|whenever|if|each|every|any)\s*(?:a\s+|each\s+|every\s+)?"
                       r"(?:it\s+|they\s+)?(?:calls?|called|requests?|requested|time it calls)\s*\)", re.I)
+_ON_CALL_END = re.compile(r",?\s+(?:on|upon|per|at)\s+(?:a\s+|each\s+|every\s+|any\s+)?call\s*(?=[.!]?\s*$)",
+                          re.I | re.M)
+_INLINE_FORM = re.compile(r"^\s*(?:cond|condition|trigger|if|when)\s*:\s*([^.;:\n]+?)\s*[.;/|]\s*"
+                          r"(?:act|action|actions|then|do)\s*:\s*([^:\n]+)$", re.I)
 _CONDITION_LABELS = {"condition", "conditions", "cond", "trigger", "if", "when", "whenever", "event", "on"}
-_ACTION_LABELS = {"action", "actions", "do", "then", "task", "goal", "response", "what"}
+_ACTION_LABELS = {"action", "actions", "act", "do", "then", "task", "goal", "response", "what"}
 _VALUE_NOTES = {"on", "off", "open", "opened", "closed", "shut"}
 _END = ".!?;:,"
 # Headings that judge what is under them ("Not allowed:", "Avoid:", "Wrong:"): never dropped.
@@ -43,6 +47,9 @@ _VERDICTS = lx.JUDGING | {"never", "exceptions", "no", "not", "mistakes", "caref
 def unnote(text: str, world) -> str:
     """The text with the shapes of a note written out as sentences (see the module's docstring)."""
     text = _ON_CALL.sub(", whenever it calls", text)
+    text = _INLINE_FORM.sub(lambda m: f"when {m.group(1)}, {m.group(2)}", text)  # "cond: radio on. act: tv on"
+    if _ARROW.search(text):  # "Red->White on call."
+        text = _ON_CALL_END.sub(", whenever it calls", text)
     text = _ASIDE.sub(lambda m: _aside(m, world), text)
     if world.delivery:
         text = _form(_call_heading(text, world), world)
@@ -52,7 +59,7 @@ def unnote(text: str, world) -> str:
         text = _BULLET.sub("", text.strip())
     if _ARROW.search(text):
         text = _arrows(text, world)
-    return re.sub(r"(?<![\w'])([A-Za-z][\w ]{0,30}?)\s*:\s*(on|off|open|closed|shut)\b(?=\s*(?:[.!;,]|$))",
+    return re.sub(r"(?<![\w'])([A-Za-z][\w ]{0,30}?)\s*:\s*(on|off|open|closed|shut|close)\b(?=\s*(?:[.!;,]|$))",
                   lambda m: _value_note(m, world), text)
 
 
@@ -149,7 +156,7 @@ def _value_note(m: re.Match, world) -> str:
     units = world.mentions(m.group(1))
     if any(x.kind == "ent" and x.ent in world.states for x in units) and \
             not any(x.kind == "w" and x.w in lx.COND_MARKERS_FLAT for x in units):
-        return f"make {m.group(1)} {m.group(2)}"  # "TV: off"
+        return f"make {m.group(1)} {'closed' if m.group(2).lower() == 'close' else m.group(2)}"  # "TV: off"
     return m.group(0)
 
 

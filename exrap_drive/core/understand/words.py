@@ -315,9 +315,16 @@ class World:
             after = units[i + 2] if i + 2 < len(units) else None
             if u.kind == "ent" and nxt is not None and u.ent not in self.rooms and self._modifies(u, nxt, after):
                 u = Unit(u.w, u.n, "modified", u.ent, text=f"{u.text} {nxt.text or nxt.w}")
-            if self.delivery and u.kind == "w" and u.w.isalpha() and u.w not in self.known and nxt is not None \
-                    and nxt.kind == "w" and nxt.n in lx.PLACE_NOUNS - {"one", "place", "spot", "point", "stop"}:
+            colour = self.delivery and u.kind == "w" and u.w in lx.COLOURS and (u.w,) not in self._aliases
+            if self.delivery and u.kind == "w" and u.w.isalpha() and (u.w not in self.known or colour) and \
+                    nxt is not None and nxt.kind == "w" and \
+                    nxt.n in lx.PLACE_NOUNS - {"one", "place", "spot", "point", "stop"}:
                 u = Unit(u.w, u.n, "noplace", None, text=f"{u.w} {nxt.w}")  # "the pink building"
+            elif colour and (
+                    nxt is not None and (nxt.w in lx.VALUE_SYNONYMS["calling"] or nxt.w in ("one", "'s")) or
+                    out and out[-1].w in ("to", "from", "at", "till", "until", "for") and (nxt is None or nxt.kind in (
+                        "punct", "ent") or nxt.w in ("and", "when", "whenever", "if", "once", "as", "then"))):
+                u = Unit(u.w, u.n, "noplace", None, text=f"{u.w} building")  # "when pink calls", "to pink"
             if u.kind == "w" and u.w == "off" and out and any(
                     x.kind == "ent" and x.ent in lx.ENTITY_STATE_WORDS for x in out[-4:]) and \
                     out[-1].w in ("goes", "going", "went", "gone", "go"):
@@ -587,7 +594,9 @@ _SUBPLACES = {"car", "parking", "lot", "roof", "garage", "yard", "manager", "own
               "lobby", "basement", "neighbour", "neighbor", "tenant", "tenants", "customer", "customers"}
 _PART_NOUNS = {"door", "doors", "lid", "hatch", "unit", "set", "itself", "again", "please", "now", "too"}
 _NOUNS = (lx.CARGO_NOUNS | lx.SERVICE_NOUNS | lx.PLACE_NOUNS | {"case", "cover", "charger", "cable", "table", "shelf",
-                                                              "screen", "button", "plug", "stand", "holder"}) \
+                                                              "screen", "button", "plug", "stand", "holder", "light",
+                                                              "lamp", "rack", "rail", "tray", "lid", "mat", "bag",
+                                                              "box", "strap", "clip", "juice", "pie", "sauce"}) \
     - {"one", "place", "spot", "point", "stop", "side", "pickup", "pick", "picked", "collected", "fetched",
        "collecting", "collection", "visit", "service", "delivery"}
 _NOT_NOUNS = {"somewhere", "anywhere", "everywhere", "nowhere", "elsewhere", "around", "about", "lately",
@@ -595,7 +604,7 @@ _NOT_NOUNS = {"somewhere", "anywhere", "everywhere", "nowhere", "elsewhere", "ar
               "yet", "already", "together", "alone", "ever", "once", "twice", "often", "soon", "afterwards"}
 _PHRASE_END = (lx.COPULAS | lx.TO_PREPS | lx.AT_PREPS | {"and", "or", "off", "from", "when", "whenever", "if",
                                                          "once", "out", "of", "should", "must", "needs", "need",
-                                                         "has", "have", "goes", "go"})
+                                                         "has", "have", "goes", "go", "back", "away"})
 _VAGUE_STOP = {",", ";", ".", "and", "if", "when", "whenever", "once", "then"}
 
 
