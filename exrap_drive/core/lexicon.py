@@ -55,7 +55,7 @@ _SUBS = (
     (r"(\w)'s own\b", r"\1's"), (r"\b(its|their|his|her) own\b", r"\1"),  # "pick up yellow's own goods"
     (r"\b(when|whenever|if|once|until|till) (the )?(\w+)( building| place| one)? (?:cause|cawls|coles)\b",
      r"\1 \2\3\4 calls"),  # "when yellow cause": what speech-to-text hears for "calls"
-    (r"\b(?:the|a) (?:kitten|chicken) table\b", "the kitchen table"), (r"\b(?:the|a) sync\b", "the sink"),
+    (r"\b(?:the|a) (?:kitten|chicken) table\b", "the kitchen table"), (r"\b(?:the|a) (?:sync|zinc)\b", "the sink"),
     (r"^\s*(?:two|three|four|a few|a couple of|some) (?:things|rules|jobs|tasks|requests|instructions)\s*[.:]", " "),
     (r"(^\s*|[.;!?]\s*)(?:one|two|three|four|five|first|second|third|firstly|secondly|thirdly|lastly|finally)\s*:",
      r"\1 "),  # "Two rules. One: ... Two: ..."
@@ -63,24 +63,35 @@ _SUBS = (
      "when there is a call from"),
     (r"(?<=[,(])\s*not (?:now|yet|again|today|tonight|tomorrow|just yet)\b", " notnow "),  # ", not now": a delay
     (r"\bnot (?:now|just yet|today|tonight|tomorrow)(?=\s*(?:[.!?,;)]|$))", " notnow "),  # "... off not now"
-    (r",\s*i mean\s*,", ","), (r"\b(?:apart from|besides)\b", " except "),
+    (r",\s*i mean\s*,(?!\s*(?:the )?\w+(?: building| one)?\s*(?:[.!?]|$))", ","),
+    (r"\b(?:apart from|besides)\b", " except "),
     (r"\bi(?: am|'m) (?:pretty |quite |fairly |very |not |so |almost )?(?:sure|certain|positive)\b", " i think "),
     (r"(^|[,.!?;]\s*|\band |\bso |\banyway |\bactually )(?:i (?:think|guess|reckon|believe|suspect)|i am pretty sure)"
      r"(?: that)? (?=(?:i|we|someone|somebody|the|my|you) )", r"\1"),  # "I think I left the closet open"
     (r"\bdrop(?:-| )?off (at|to)\b", r"drop \1"),
     (r"(^|[\n:;]|\s)\s*\(?[1-9][.)]\s+(?=[a-z])", r"\1 ; "),  # a numbered list: "1) mug back 2) alarm off"
     (r"\bthats\b", "that is"),
-    (r"\bsame (?:destination|place|drop(?:-off| off)?|spot|address|building|deal|again|as before|as above)\b",
-     "do the same"),  # "If green calls, same destination."
-    (r"(^|[.!?;]\s*)also,? (when|whenever|if|once) (\w+(?: \w+){1,3}?)\s*(?=[.!?;]?\s*$)", r"\1 \2 \3, do the same"),
+    (r"(^|[,.!?;]\s*)(?:go |head |drive )?(?:straight |right |directly |over )?to (the )?(\w+)( building| one)? with "
+     r"(their|its|the|his|her) (goods|stuff|parcels|load|things|cargo)\b", r"\1 take \5 \6 to \2\3\4"),
+    (r"\b(?:could|can|would) (it|they|them|the \w+) (?:go|be put|be moved|be placed|be returned|be taken)( back)?"
+     r"(?= (?:on|in|into|onto|inside|to|back|where)\b)", r"please put \1\2"),  # "could it go on the desk?"
+    (r"(^|[.!?]\s*)for the (?:second|third|fourth|fifth|hundredth|millionth|last) time,\s*", r"\1 "),
+    (r"\b(?:get|grab|pull|fish|fetch) (it|them) out (?=and |then |, ?)", r"take \1 out "),
+    (r"\bat your (?:earliest )?convenience\b", " "),
+    (r"^\s*it would be (?:greatly |much |really |very much )?appreciated if\b", "please make sure"),
+    (r"\b(leave|keep) (the \w+) (?:where it is|as it is|alone|be),? but\b", " "),  # "Leave the plate where ..., but"
+    (r"\bsame (?:destination|place|drop(?:-off| off)?|spot|address|building|deal|again|as before|as above)"
+     r"(?=\s*(?:[.!?;,]|$))", "do the same"),  # "If green calls, same destination."
+    (r"(^|[.!?;]\s*)also,? (when|whenever|if|once) ((?:the )?\w+(?: building| one)? (?:calls?|rings?|phones?))"
+     r"\s*(?=[.!?;]?\s*$)", r"\1 \2 \3, do the same"),
     (r"\b(?:is|are) (?:headed|heading|bound|destined) (?:for|to)\b", "go to"),
-    (r"\b(?:the )?load (goes|go|should go|must go|heads)\b", r"the goods \1"),
+    (r"(?<!'s )\b(?:the )?load (goes|go|should go|must go|heads)\b", r"the goods \1"),
     (r"\b(?:so |and )?(?:take it easy|drive safe(?:ly)?|stay safe|be careful out there|mind how you go)\b", " "),
     (r"\bwhere(?: is|'s) ((?:the|my|your|our) \w+(?: \w+)?)\s*\?\s*(?:oh|ah|found it)?,?\s*(?:it is |it's |there,? )?"
      r"((?:on|in|inside|under) (?:the |my )?\w+(?: \w+)?)\s*[.!]", r"\1 is \2."),  # "Where's the X? Oh, on the bed."
-    (r"\b(is|are) (on|off|open|closed|running)\b([^.!?]*?)\bmake sure (the \w+) (?:is not|isn't|aren't|are not)"
-     r"(?=\s*(?:[.!]|$))", r"\1 \2\3make sure \4 is not \2"),  # "..., make sure the TV isn't."
-    (r"\bmake (the \w+|it) out\b", r"turn \1 off"), (r"\bde\b", "the"),
+    (r"\b((?:if|when|whenever|once|while) [^.!?]*?\b(?:is|are) (on|off|open|closed|running)\b[^.!?]*?)\bmake sure "
+     r"(the \w+) (?:is not|isn't|aren't|are not)(?=\s*(?:[.!]|$))", r"\1make sure \3 is not \2"),
+    (r"\bmake (the \w+|it) out(?=\s*(?:[.!?,;]|please|$))", r"turn \1 off"), (r"\bde\b", "the"),
     (r"\bif (?:you|u) could (.+?),? that(?: would|'d| will|'ll) be (?:lovely|great|amazing|brilliant|perfect|nice|fab|"
      r"ace|wonderful|fantastic|a big help|a help|helpful)\b", r"please \1"),
     (r"\brn\b", "now"), (r"\s*\b(?:yaar|yar|ji|na)\s*(?=[.!?]*\s*$)", " "),
@@ -99,6 +110,9 @@ _SUBS = (
     (r"\bshan't\b", "shall not"), (r"\bain't\b", "is not"), (r"n't\b", " not"),
     (r"\b(it|that|there|what|here|who|this)'s\b", r"\1 is"), (r"\btheres\b", "there is"),
     (r"\bon (?:a |any )?call from\b", "upon a call from"),
+    (r"\bupon (?:the )?receipt of (?:a |any )?(?:call|request|pickup request) from\b", "upon a call from"),
+    (r"(^|[.!?]\s*)(?:incoming |any )?calls? from (the )?(\w+)( building)?\s*:", r"\1 when \2\3\4 calls,"),
+    (r"\bit all (goes|go|should go|needs to go|has to go)\b", r"the goods \1"),
     (r"\b(is|are|was|were|does|do|did|has|have|had|should|would|could|must)nt\b", r"\1 not"),
     (r"\b(dont)\b", "do not"), (r"\b(wont)\b", "will not"), (r"\b(cant)\b", "can not"),
     (r"\bu\b", "you"), (r"\bur\b", "your"), (r"\bpls\b|\bplz\b", "please"), (r"'re\b", " are"), (r"'ll\b", " will"),
@@ -171,7 +185,8 @@ CLAUSE_END = {";", ".", "!", "?"}
 COND_MARKERS: tuple[tuple[str, ...], ...] = tuple(sorted((
     ("if",), ("when",), ("whenever",), ("once",), ("while",), ("whilst",), ("unless",), ("upon",),
     ("in", "case"), ("in", "case", "of"), ("just", "in", "case"), ("in", "the", "event", "that"),
-    ("in", "the", "event", "of"), ("each", "time"), ("every", "time"), ("any", "time"), ("anytime",),
+    ("in", "the", "event", "of"), ("each", "time"), ("every", "time"), ("any", "time"), ("next", "time"),
+    ("the", "next", "time"), ("anytime",),
     ("as", "soon", "as"), ("as", "long", "as"), ("the", "moment"), ("the", "minute"), ("the", "instant"),
     ("the", "second"), ("provided", "that"), ("provided",), ("providing",), ("assuming", "that"),
     ("assuming",), ("supposing",), ("suppose",), ("every", "single", "time"), ("should",), ("after",),
@@ -425,3 +440,8 @@ PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "
               # out of place: what the goal's default condition says ("a book somewhere unorganized")
               "unorganized", "unorganised", "disorganized", "disorganised", "untidy", "messy", "misplaced",
               "scattered", "astray", "loose", "stray", "lost"}
+
+
+# "when blue calls, blue goods to red": a colour before goods is the building's
+_SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|cargo|freight|load|things)\b",
+                  r"\1's \2"),)

@@ -316,3 +316,29 @@ def test_twenty_instructions_embed_few_texts():
     dt, alone, batched = bench()
     print(f"20 instructions interpreted in {dt:.3f} s; texts embedded: {alone} alone, {batched} in batches")
     assert alone <= 20 and alone + batched <= 50
+
+
+@pytest.mark.slow
+def test_a_fourteenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences by a dozen kinds of writer (a parent, a teenager, a dispatcher, a learner of
+    English, dictation, ...), 45 to refuse, written blind at the start of session 16: 115/150
+    (76.7%), 1 silent misread on first sight (at 9ea32b7); seven rows that repeat earlier sets
+    removed (108/143)."""
+    _blind("held38", 143, interps, 0.93)
+
+
+@pytest.mark.slow
+def test_a_fifteenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 short everyday messages, 47 to refuse, written blind at the start of session 16:
+    121/150 (80.7%), 2 silent misreads on first sight (at 9ea32b7); eight rows that repeat earlier
+    sets removed (113/142)."""
+    _blind("held39", 142, interps, 0.95)
+
+
+@pytest.mark.slow
+def test_a_sixteenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 messages by busy, annoyed, chatty or formal writers, many of several sentences, 46 to
+    refuse, written blind in session 16 after held38's and held39's changes: 112/150 (74.7%), 1
+    silent misread on first sight (at 81c3023); seventeen rows that repeat earlier sets removed
+    (95/133)."""
+    _blind("held41", 133, interps, 0.83)

@@ -46,6 +46,7 @@ from exrap_drive.core.understand.similarity import (
     Similarity,
     shared_minilm,
 )
+from exrap_drive.core.understand.spelling import english
 from exrap_drive.core.understand.words import NONE, REF, Unit, World, starts_action, strip_lead
 from exrap_drive.errors import GroundingError
 
@@ -187,10 +188,11 @@ class InstructionInterpreter:
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
                                                                             self.world), self.world), self.world)))
         starts: list[int] = []  # where each part's tasks begin in out
-        parts = [_aside_tail(_headed(p, self.world), self.world) for p in parts]
+        parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
         said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or n and _aftertalk(p)
-                or n and _aside(p, self.world) or not n and len(parts) > 1 and _roster(p, self.world)
-                for n, p in enumerate(parts)]
+                or n and _aside(p, self.world) or not n and len(parts) > 1 and _roster(p, self.world) and
+                _callers(parts[1:]) <= {x.ent for x in p if x.kind == "ent"}
+                for n, p in enumerate(parts)]  # (a roster names every building that calls in the orders)
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
@@ -225,7 +227,7 @@ class InstructionInterpreter:
                 try:
                     more = self._ellipsis(frag, prev, prev_tasks)
                 except Refuse:
-                    if not frag.dest or not self._alone(part):
+                    if not (frag.dest or frag.condition is not None) or not self._alone(part):
                         raise
                     more = None  # "closet shut. cup to sink.": no gap of "shut", a note of its own
                 if more is not None:
@@ -258,11 +260,9 @@ class InstructionInterpreter:
                     if unread is not None and (lent is clause or self.clauses.has_marker(scene) and (
                             lent.condition is None or lent.condition is clause.condition)):
                         raise unread  # the refused part lends nothing, or not its condition: it was an order
-                    if lent is clause and not any(x.kind == "w" and x.w in lx.COPULAS for x in scene) and any(
-                            a.kind == "ent" and b.kind == "w" and b.n in self.world.value_words
-                            for a, b in zip(scene, scene[1:])):
-                        raise Refuse("instruction", STATEMENT)  # "Notes for the robot: telly off. ...": unread
-                    clause = lent
+                    if lent is clause and _note(scene, self.world):
+                        raise Refuse("instruction", STATEMENT)  # "Stuff for Sam: telly off. ...": unread
+                    clause = _there_said(lent, scene, self.world)
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
@@ -830,7 +830,7 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
         scene = scene[:cut]
     words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
     lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
-    if lead and any(x.w in ("there", "see", "saw", "noticed") for x in scene[:lead + 1]):
+    if lead and any(x.w in ("there", "see", "saw", "noticed", "left", "forgot", "dropped") for x in scene[:lead + 1]):
         words = words[lead:]  # "There's a mug on the couch.", "I saw the book on the bed."
     ents = [k for k, x in enumerate(words) if x.kind == "ent"]
     if len(ents) != 2 or ents[0] != next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in lx.DETERMINERS),
@@ -845,7 +845,23 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if thing not in world.movables or place not in world.places or not set(between) <= FOUND_BETWEEN or \
             not any(w in lx.AT_PREPS for w in between) or ents[1] != len(words) - 1:
         return clause
-    return Clause(clause.action, [x for x in scene if x.kind != "punct"], False, clause.flip, clause.units)
+    return Clause(clause.action, [x for x in scene if x.kind != "punct" and not (
+        x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})], False, clause.flip, clause.units)
+
+
+def _there_said(clause: Clause, scene: list[Unit], world: World) -> Clause:
+    """'The mug lives in the cabinet. Put it there.': a 'there' of an order with no condition and
+    no place of its own is the one place the scene names."""
+    act = clause.action
+    k = next((i for i, x in enumerate(act) if x.kind == "w" and x.w == "there" and not (
+        i + 1 < len(act) and act[i + 1].w in ("is", "are", "'s"))), None)
+    places = {x.ent for x in scene if x.kind == "ent" and x.ent in world.places}
+    if clause.condition is not None or k is None or len(places) != 1 or world.delivery or any(
+            x.kind == "ent" and x.ent in world.places for x in act):
+        return clause
+    place = next(iter(places))
+    at = [Unit("in", "in"), Unit("", place, "ent", place, text=place)]
+    return Clause(act[:k] + at + act[k + 1:], None, clause.negating, clause.flip, clause.units)
 
 
 def _calling_now(clause: Clause, scene: list[Unit], world: World) -> Clause:
@@ -931,6 +947,32 @@ def _could_ask(ws: list[str], k: int, world: World, after: bool) -> bool:
         w in lx.MODALS - {"has", "have", "like"}
 
 
+def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
+    """'Could the apple go back where it belongs? It's been sitting on the desk all week.': a
+    sentence after an order on one thing that only says where 'it' is reads as the statement
+    before the order ('The apple has been sitting on the desk. ...'), whose place is the condition."""
+    out = list(parts)
+    for n in range(1, len(out)):
+        words = [x for x in out[n] if x.kind != "punct"]
+        if len(words) < 3 or words[0].kind != "pron" or words[0].w != "it" or world.delivery:
+            continue
+        places = [k for k, x in enumerate(words) if x.kind == "ent"]
+        if len(places) != 1 or words[places[0]].ent not in world.places or not any(
+                x.w in lx.AT_PREPS for x in words[1:places[0]]) or not all(
+                x.kind == "w" and (x.w in FOUND_BETWEEN or x.w in lx.COPULAS or x.w in ("been", "has"))
+                for x in words[1:places[0]]) or not all(x.kind == "w" and x.w in _SCENE_DROP | {"again", "now", "still"}
+                                                       for x in words[places[0] + 1:]):
+            continue
+        things = {x.ent for x in out[n - 1] if x.kind == "ent" and x.ent in world.movables}
+        if len(things) != 1 or not starts_action(strip_lead(out[n - 1]) or out[n - 1]) and not any(
+                x.w in ("could", "can", "would", "please") for x in out[n - 1][:2]):
+            continue
+        thing = next(iter(things))
+        said = [Unit("", thing, "ent", thing, text=thing)] + words[1:]
+        out[n - 1:n + 1] = [said, out[n - 1]]
+    return out
+
+
 def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
     """'... switch the radio on, it's way too quiet in here', 'Open the dishwasher, I'll unload it
     later.': after an order and a comma, what the writer will do or how things are, asking
@@ -963,6 +1005,10 @@ def _aside(part: list[Unit], world: World) -> bool:
         return False
     ws = [x.w for x in words]
     writer = next((len(p) for p in _WRITER_DOES if tuple(ws[:len(p)]) == p), 0)
+    if writer and not any(w in _WRITER_OWN for w in ws[writer:writer + 3]):
+        return False  # (what else the writer will do may take the order back: "I'll do it myself")
+    if any(w in _NOT_ASIDE or w in lx.DANGER - {"later", "in", "here", "there"} for w in ws):
+        return False  # ("it's a joke", "it's for tomorrow", "it's blue's day off")
     if any((w in _ASIDE_BLOCKS and not (w == "too" and k + 1 < len(ws))) or w in lx.COND_MARKERS_FLAT or
            w in world.value_words and not world.delivery and not writer and not (k and ws[k - 1] in (
                "too", "so", "very", "really")) for k, w in enumerate(ws)):  # ("too quiet": very; the writer's own)
@@ -970,7 +1016,9 @@ def _aside(part: list[Unit], world: World) -> bool:
     if writer:
         return not any(w in ("you", "your", "want", "need", "needs", "like", "prefer", "would", "should", "must",
                              "please", "asked", "told") for w in ws[writer:])
-    return ws[0] in ("it", "its", "that", "this", "there") and (ws[0] == "its" or ws[1] in lx.COPULAS) and \
+    if world.delivery and any(w in lx.VALUE_SYNONYMS["calling"] for w in ws):
+        return False  # ("they are calling again")
+    return ws[0] in ("it", "its", "that", "this", "there", "they") and (ws[0] == "its" or ws[1] in lx.COPULAS) and \
         not any(w in lx.ACTION_VERBS and w not in lx.COPULAS for w in ws[1:])
 
 
@@ -980,6 +1028,16 @@ _OFF_TO_BED = tuple(tuple(p.split()) for p in (
 _WRITER_DOES = tuple(tuple(p.split()) for p in (
     "i am just going to", "i am going to", "we are going to", "i will", "we will", "i am off", "i am heading",
     "i have", "i had", "i was", "i am"))
+# What the writer does that leaves the order as it is ("I'll unload it later", "I'm going to lie down")
+_WRITER_OWN = {"bed", "sleep", "lie", "nap", "rest", "crash", "collapse", "shower", "bath", "out", "home", "unload",
+               "empty", "eat", "cook", "working", "work", "busy", "knackered", "exhausted", "tired", "shattered",
+               "beat", "off", "heading", "leaving", "popping", "running"}
+# Words that make a would-be aside a limit, a doubt or a retraction
+_NOT_ASIDE = {"joke", "joking", "kidding", "wrong", "mistake", "changed", "mind", "cancel", "cancelling", "canceling",
+              "undo", "myself", "ourselves", "handle", "confirm", "decide", "sure", "unsure", "thoughts", "test",
+              "testing", "needed", "necessary", "fine", "ok", "okay", "done", "closed", "shut", "broken", "day",
+              "tomorrow", "tonight", "week", "maybe", "perhaps", "might", "see", "watch", "use", "using", "need",
+              "want", "care", "matter", "matters", "point", "pointless", "useless", "empty", "full"}
 # Words that keep a clause after an order from being an aside: they could limit or take it back.
 _ASIDE_BLOCKS = {"not", "no", "never", "nothing", "nobody", "only", "instead", "except", "unless", "until", "till",
                  "before", "after", "but", "or", "else", "otherwise", "too", "also", "either", "both", "same", "then",
@@ -1009,7 +1067,8 @@ def _exclaimed(part: list[Unit], world: World) -> bool:
                                        x.w not in lx.DANGER and x.w not in lx.ACTION_VERBS and
                                        x.w not in lx.COND_MARKERS_FLAT and x.w not in lx.MODALS and
                                        x.n not in world.value_words and x.w not in lx.COPULAS and
-                                       not past_verb(x.w) for x in words)
+                                       not past_verb(x.w) and (len(x.w) <= 3 or x.w in english() or
+                                                                world.is_known(x.w)) for x in words)
 
 
 _MOODS = {"long", "busy", "crazy", "rough", "hard", "tough", "hectic", "mad", "insane", "quiet", "slow", "late",
@@ -1028,10 +1087,31 @@ def _roster(part: list[Unit], world: World) -> bool:
     return all(x.kind == "ent" or x.w in _ROSTER_WORDS for x in words) and len(words) - len(ents) <= 8
 
 
+def _note(part: list[Unit], world: World) -> bool:
+    """Whether a part (after its last colon) is a jotted order: things and what to make of them,
+    nothing else ('telly off', 'mug back')."""
+    c = max((k for k, x in enumerate(part) if x.w == ":"), default=-1)
+    rest = [x for x in part[c + 1:] if x.kind != "punct"]
+    return bool(rest) and any(x.kind == "ent" for x in rest) and all(
+        x.kind == "ent" or x.kind == "w" and (x.w in lx.DETERMINERS or x.n in world.value_words or x.w in _NOTE_WORDS)
+        for x in rest)
+
+
+_NOTE_WORDS = {"back", "away", "in", "on", "into", "onto", "inside", "to", "and", "please", "now", "out", "up", "down"}
+
+
+def _callers(parts: list[list[Unit]]) -> set[str]:
+    """The buildings said to call ('red calls', 'when the red building rings')."""
+    calling = lx.VALUE_SYNONYMS["calling"]
+    return {x.ent for q in parts for i, x in enumerate(q) if x.kind == "ent" and any(
+        y.kind == "w" and y.w in calling for y in q[i + 1:i + 3])}
+
+
 _ROSTER_WORDS = {"two", "three", "both", "only", "just", "buildings", "building", "regulars", "regular", "customers",
                  "customer", "clients", "stops", "today", "tonight", "matter", "matters", "are", "is", "there", "the",
                  "and", "we", "have", "got", "on", "route", "run", "shift", "this", "my", "our", "list", "for", "of",
-                 "them", "they", "callers", "accounts", "main", "usual", "ones"}
+                 "them", "they", "callers", "accounts", "main", "usual", "ones", "books", "board", "rota",
+                 "schedule", "sheet", "roster", "patch", "area", "loop"}
 
 
 def _headed(part: list[Unit], world: World) -> list[Unit]:
@@ -1047,6 +1127,8 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
     if c == 0 or c > 8 or c + 2 >= len(part):
         return part
     head = part[:c]
+    if part[c].w == ":" and any(x.w in _SET_ASIDE for x in head):
+        raise Refuse("instruction", f"'{' '.join(x.w or x.text for x in head)}:' sets aside what follows")
     if head[-1].w in _LIST_NOUNS:  # "Today's runs:": the day of a list, no limit on its orders
         head = [x for x in head if x.w not in ("today", "tonight", "'s", "is")]
     sign = any(x.w in _CALL_SIGNS for x in head)  # "Van two from base:": a number names the van
@@ -1069,6 +1151,10 @@ _LABEL_WORDS = {"new", "standing", "order", "orders", "rule", "rules", "instruct
                 "routing", "route", "delivery", "deliveries", "pickup", "pickups", "note", "notes", "for", "robot",
                 "list", "todo", "runs", "run", "plan", "chores", "things", "stuff", "do", "today", "tonight", "todays",
                 "daily", "of"}
+# Words of a label that set aside what follows it ("Ignore this list:", "Jobs done:", "Old rules:")
+_SET_ASIDE = {"ignore", "ignored", "old", "skip", "skipped", "done", "did", "completed", "finished", "cancelled",
+              "canceled", "scrapped", "past", "previous", "draft", "example", "examples", "sample", "test", "obsolete",
+              "void", "wrong", "yesterday", "hold", "paused"}
 _LABEL_NOUNS = {"rule", "order", "orders", "update", "reminder", "instruction", "instructions", "notice", "request"}
 _LIST_NOUNS = {"runs", "jobs", "orders", "tasks", "list", "plan", "chores", "rules", "notes", "stuff", "things",
                "deliveries", "pickups", "instructions", "todo"}
@@ -1097,8 +1183,9 @@ _RETRACTS = {"kidding", "joking", "joke", "wrong", "mistake", "mistaken", "error
 def _told(part: list[Unit]) -> bool:
     """'Someone left it on the bed again', 'I forgot it there': what a person did, in the past."""
     words = [x for x in part if x.kind != "punct"]
-    return len(words) > 1 and words[0].kind == "w" and words[0].w in lx.PEOPLE and words[1].kind == "w" and \
-        past_verb(words[1].w)
+    k = 2 if len(words) > 2 and words[1].w in ("has", "have", "had", "'s", "is") else 1  # "someone's left it open"
+    return len(words) > k and words[0].kind == "w" and words[0].w in lx.PEOPLE and words[k].kind == "w" and \
+        past_verb(words[k].w) and not any(x.w in _RETRACTS or x.w in _NOT_ASIDE for x in words)
 
 
 def _watches(part: list[Unit]) -> bool:
@@ -1123,6 +1210,9 @@ def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
             y.w in lx.TO_PREPS | lx.AT_PREPS for y in scene[max(0, j - 2):j])}
         if len(named) > 1 and any(x.kind == "pron" and x.w == "it" for x in clause.condition):
             raise Refuse("condition", f"'it' could be {' or '.join(sorted(named))}: name the one meant")
+        if any(x.kind == "w" and (x.w in lx.NEGATORS or x.w in lx.NEGATING_VERBS or x.n in lx.NEGATING_VERBS)
+               for x in scene):
+            raise Refuse("condition", "'it does' follows a statement of what does not happen: say the condition")
         cond = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and (
             x.w in _SCENE_DROP or x.w.isalpha() and not world.is_known(x.w)))]
         return Clause(clause.action, cond, clause.negating, clause.flip, clause.units)

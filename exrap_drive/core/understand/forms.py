@@ -234,6 +234,10 @@ _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
 )), key=lambda h: len(h[0]), reverse=True))
+# Words that make a correction more than a replacement ("Sorry, I meant when white calls too.")
+_NOT_PLAIN = {"too", "also", "well", "first", "then", "or", "and", "but", "stops", "stop", "stopped", "stopping",
+              "only", "again", "before", "after", "until", "till", "unless", "except", "instead", "either", "both",
+              "every", "each", "next", "last", "on", "at", "by", "via"}
 _SAME_GOODS = {"it", "them", "its", "their", "the", "goods", "stuff", "things", "parcels", "cargo", "freight"}
 _RESTART = {"i", "mean", "meant", ",", "no"}  # "sorry, I meant ...", "actually no, ...": more of the marker
 _ARTICLES = {"the", "a", "an", "my", "your", "our"}
@@ -434,7 +438,9 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         to = max((j for j in range(start, end) if words[j] in lx.TO_PREPS | lx.AT_PREPS), default=None)
         det = max((j for j in range(start, end) if words[j] in _ARTICLES), default=None)
         stop = next((j for j in range(len(rest)) if rest[j] in lx.CLAUSE_END), len(rest))
-        if rest[0] in lx.ACTION_VERBS and to is not None:  # "... to blue. Sorry, I meant deliver to black."
+        plain = not any((w in _NOT_PLAIN and not (w == "on" and rest[j] in lx.COPULAS)) or w in lx.DANGER or
+                        w in lx.NEGATORS or w.isdigit() for j, w in enumerate(rest[1:stop]))  # ("... is on": a state)
+        if rest[0] in lx.ACTION_VERBS and to is not None and plain:  # "... to blue. Sorry, I meant deliver to black."
             prep = next((j for j in range(1, min(stop, 4)) if rest[j] in lx.TO_PREPS | lx.AT_PREPS), None)
             if prep is not None and 0 < stop - prep - 1 <= 3 and all(w in _SAME_GOODS for w in rest[1:prep]) and \
                     not any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE or w in lx.COND_MARKERS_FLAT
@@ -444,8 +450,9 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
                     j += 1
                 j += 1 + (j + 1 < end and words[j + 1] in ("building", "one", "place"))
                 return words[:to] + rest[prep:stop] + words[j:end] + rest[stop:]
-        if rest[0] in ("when", "whenever", "if", "once") and words[end:end + 1] in ([","], ["."], ["!"], [";"]) and \
-                0 < stop <= 6 and not any(w in lx.ACTION_VERBS or w in lx.TO_PREPS for w in rest[1:stop]):
+        if rest[0] in ("when", "whenever", "if", "once") and plain and \
+                words[end:end + 1] in ([","], ["."], ["!"], [";"]) and 0 < stop <= 6 and \
+                not any(w in lx.ACTION_VERBS or w in lx.TO_PREPS for w in rest[1:stop]):
             s0 = max((j + 1 for j in range(end) if words[j] in (".", "!", "?", ";")), default=0)
             c = max((j for j in range(s0, end) if words[j] == rest[0] or words[j] in ("when", "whenever", "if",
                                                                                         "once")), default=None)

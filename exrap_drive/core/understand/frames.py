@@ -656,10 +656,12 @@ class Frames:
             if named or any(x.kind == "pron" for x in u):
                 raise Refuse("action", "it names no goods to deliver and no destination")
             raise Refuse("action", "it names nothing this world knows")
-        if len(visits) == 1 and len(dsts) > 1 and cargo:  # the visit, then the goods taken on: their source
+        visited = len(visits) == 1 and len(dsts) > 1 and cargo and not srcs and all(
+            x.owner in (None, REF) for x in cargo)
+        if visited:  # the visit, then the goods taken on there: their source
             dsts = [d for d in dsts if d != visits[0]]
-            srcs += [v for v in visits if v not in srcs]
-        owners = [x.owner for x in cargo if x.owner is not None]
+            srcs = list(visits)
+        owners = [x.owner for x in cargo if x.owner is not None and not visited]
         for o in owners:
             if o not in srcs:
                 srcs.append(o)  # REF: the caller's ("its goods and green's goods")

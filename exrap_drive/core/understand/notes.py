@@ -41,7 +41,9 @@ _VALUE_NOTES = {"on", "off", "open", "opened", "closed", "shut"}
 _END = ".!?;:,"
 # Headings that judge what is under them ("Not allowed:", "Avoid:", "Wrong:"): never dropped.
 _VERDICTS = lx.JUDGING | {"never", "exceptions", "no", "not", "mistakes", "careful", "warning", "problems", "issues",
-                          "broken"}
+                          "broken", "ignore", "old", "skip", "skipped", "hold", "done", "did", "completed", "finished",
+                          "cancelled", "canceled", "scrapped", "past", "previous", "draft", "example", "examples",
+                          "sample", "test", "yesterday", "last"}
 
 
 def unnote(text: str, world) -> str:
@@ -59,8 +61,10 @@ def unnote(text: str, world) -> str:
         text = _BULLET.sub("", text.strip())
     if _ARROW.search(text):
         text = _arrows(text, world)
-    return re.sub(r"(?<![\w'])([A-Za-z][\w ]{0,30}?)\s*:\s*(on|off|open|closed|shut|close)\b(?=\s*(?:[.!;,]|$))",
+    text = re.sub(r"(?<![\w'])([A-Za-z][\w ]{0,30}?)\s*:\s*(on|off|open|closed|shut|close)\b(?=\s*(?:[.!;,]|$))",
                   lambda m: _value_note(m, world), text)
+    return re.sub(r"(?:(?<=^)|(?<=[.!;]\s))\s*([A-Za-z][\w ]{0,30}?)\s*:\s*([A-Za-z][\w ]{0,30}?)(?=\s*(?:[.!;]|$))",
+                  lambda m: _place_note(m, world), text)
 
 
 # "Pickups when they call:", "Routes, only when the pickup building calls:", "when they call:"
@@ -157,6 +161,16 @@ def _value_note(m: re.Match, world) -> str:
     if any(x.kind == "ent" and x.ent in world.states for x in units) and \
             not any(x.kind == "w" and x.w in lx.COND_MARKERS_FLAT for x in units):
         return f"make {m.group(1)} {'closed' if m.group(2).lower() == 'close' else m.group(2)}"  # "TV: off"
+    return m.group(0)
+
+
+def _place_note(m: re.Match, world) -> str:
+    """'Book: bookshelf.': a note of the place a thing goes to."""
+    thing = [x for x in world.mentions(m.group(1)) if x.kind != "punct"]
+    place = [x for x in world.mentions(m.group(2)) if x.kind != "punct"]
+    if len(thing) == 1 and thing[0].kind == "ent" and thing[0].ent in world.movables and len(place) == 1 and \
+            place[0].kind == "ent" and place[0].ent in world.places:
+        return f"{m.group(1)} to {m.group(2)}"
     return m.group(0)
 
 

@@ -200,6 +200,9 @@ class World:
         a thing of the world and from no other word of the lists."""
         if len(word) < 4 or word not in english() or self.is_known(word):
             return None
+        second = {k[1] for k in self._aliases if len(k) == 2 and k[0] == before and slips(word, k[1], 1) <= 1}
+        if len(second) == 1:
+            return next(iter(second))  # "the coffee stable": the second word of a two-word name
         fixed = self.speller.correct(word)
         if not fixed or not ((fixed,) in self._aliases and before in lx.DETERMINERS | {"my", "your", "our"} or
                              before is not None and (before, fixed) in self._aliases):

@@ -49,6 +49,29 @@ from tests.core.instruction_set import pairs
      [("plate not inside dishwasher", "plate inside dishwasher"),
       ("mug not inside dishwasher", "mug inside dishwasher")]),
     ("make the tv out", [("tv is on", "tv is off")]),
+    # where the thing is, said after the order
+    ("Could the towel go back where it belongs? It's been lying on the bed all day.",
+     [("towel on bed", "towel inside closet")]),
+    ("Put the book back. It is on the sofa again.", [("book on sofa", "book on bookshelf")]),
+    ("I dropped my phone on the bed, could it go on the desk?", [("cellphone on bed", "cellphone on desk")]),
+    ("the plate's been on the desk since yesterday, put it in the sink", [("plate on desk", "plate inside sink")]),
+    # 'there': the one place the scene names
+    ("The plate lives in the cabinet. Put it there.", [("plate not inside cabinet", "plate inside cabinet")]),
+    # what someone did, with 'has'
+    ("Shut the closet please. Someone's left it open again.", [("closet is open", "closet is closed")]),
+    ("The paper is in the microwave for some reason. Fish it out and put it on the desk.",
+     [("paper inside microwave", "paper on desk")]),
+    ("Keep the mug where it is, but the plate needs to go in the sink.",
+     [("plate not inside sink", "plate inside sink")]),
+    ("It would be much appreciated if the towel could be returned to the closet.",
+     [("towel not inside closet", "towel inside closet")]),
+    ("For the hundredth time, the book belongs on the shelf. Put it there.",
+     [("book not on bookshelf", "book on bookshelf")]),
+    ("Mug: dishwasher. Remote: coffee table.",
+     [("mug not inside dishwasher", "mug inside dishwasher"),
+      ("remotecontrol not on coffeetable", "remotecontrol on coffeetable")]),
+    ("leave the phone on the kitchen cable", [("cellphone not on kitchentable", "cellphone on kitchentable")]),
+    ("just put the plate in the zinc", [("plate not inside sink", "plate inside sink")]),
 ])
 def test_household_messages(home, text, want):
     assert pairs(home, text) == want
@@ -108,6 +131,20 @@ def test_household_messages_refused(home, text):
      [("green is calling", "goods_green at black"), ("black is calling", "goods_black at green")]),
     ("Dear sir, whenever white is calling, please take their goods to red. Thank you sir.",
      [("white is calling", "goods_white at red")]),
+    ("Delivery rules: if white calls, green. If green calls, white.",
+     [("white is calling", "goods_white at green"), ("green is calling", "goods_green at white")]),
+    ("Purple rings a lot these days. Next time it does, take its goods to black.",
+     [("purple is calling", "goods_purple at black")]),
+    ("Orange and white are both on the rota today. If orange calls, its goods go to red; if the other one calls, "
+     "take its goods to blue.",
+     [("orange is calling", "goods_orange at red"), ("white is calling", "goods_white at blue")]),
+    ("if black calls could you take their stuff to green? they're always so nice",
+     [("black is calling", "goods_black at green")]),
+    ("When yellow calls, take their goods to red, I mean, purple.", [("yellow is calling", "goods_yellow at purple")]),
+    ("Calls from orange: deliver to white.", [("orange is calling", "goods_orange at white")]),
+    ("Upon receipt of a call from the red building, ship its goods to the black building.",
+     [("red is calling", "goods_red at black")]),
+    ("when green calls, green stuff to blue", [("green is calling", "goods_green at blue")]),
 ])
 def test_delivery_messages(drive, text, want):
     assert pairs(drive, text) == want
@@ -123,4 +160,48 @@ def test_delivery_messages(drive, text, want):
     "when blue calls take its goods to the teal one",
 ])
 def test_delivery_messages_refused(drive, text):
+    assert pairs(drive, text) is None
+
+
+# The review of these rules: each misread it found is now refused (or read right), and kept here.
+@pytest.mark.parametrize("text", [
+    "When the tv is on, turn the radio off. Sorry, I meant when the computer is on too.",
+    "don't turn the computer on and the tv off",
+    "stop turning the computer on and the tv off",
+    "Put the mug in the sink. I've changed my mind.",
+    "Put the mug in the sink. I'll do it myself.",
+    "Put the mug in the sink. I'll confirm later.",
+    "put the mug in the sink, I'll confirm later",
+    "Turn the tv off, I'm going to watch it",
+    "1) mug back 2) alarm off",
+    "1) xyzzy 2) alarm off",
+    "when the tv is on, turn the radio off. also when the computer is on",
+    "make the radio out to be broken",
+    "the tv is on and make sure the computer isn't",
+    "Ignore this list:\n- tv off\n- fridge shut",
+    "Old list: tv off, fridge shut",
+])
+def test_household_review_refused(home, text):
+    assert pairs(home, text) is None
+
+
+@pytest.mark.parametrize("text", [
+    "When purple calls, take the goods to yellow. Sorry, I meant when white calls too.",
+    "When purple calls, take the goods to yellow. Sorry, I meant deliver to black too.",
+    "When purple calls, take the goods to yellow. Sorry, I meant go to black first.",
+    "When purple calls, take the goods to yellow. Sorry, I meant when white stops calling.",
+    "When purple calls, take the goods to yellow. Sorry, I meant deliver to black on Mondays.",
+    "Purple might not call later. If it does, take its goods to black.",
+    "Purple hasn't called today. Whenever it does, take its goods to black.",
+    "yellow hasn't been calling - whenever they do, their goods go to green",
+    "go to green when they call and drop red's goods at purple",
+    "go to green when red and green call and drop their goods at purple",
+    "When red calls, take the goods to blue. I'll handle it.",
+    "When red calls, take the goods to blue, it's blue's day off.",
+    "If blue calls, take its goods to white. If green calls, take its goods to black. If red calls, same place as "
+    "blue.",
+    "When purple calls, red's load goes to yellow.",
+    "Only red and yellow today. When red calls take its goods to yellow; when green calls take theirs to blue.",
+])
+def test_delivery_review_refused(drive, text):
     assert pairs(drive, text) is None
