@@ -342,3 +342,13 @@ def test_a_sixteenth_blind_set_reads_without_a_silent_misread(interps):
     silent misread on first sight (at 81c3023); seventeen rows that repeat earlier sets removed
     (95/133)."""
     _blind("held41", 133, interps, 0.83)
+
+
+@pytest.mark.slow
+def test_a_second_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds, 45 to refuse, written blind at the start of session 16
+    and kept sealed until its rules were done: 126/150 (84.0%), 2 silent misreads before the session
+    (9ea32b7), 131/150 (87.3%), 2 silent misreads on first sight of the session's rules (ea8bde9);
+    eight rows that repeat earlier sets removed (118/142 and 123/142). Its two misreads ('it' after
+    two callers, a skill the van lacks before the delivery) were fixed after it was scored."""
+    _blind("held40", 142, interps, 0.87)

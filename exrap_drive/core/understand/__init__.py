@@ -1222,6 +1222,8 @@ def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
              if x.kind == "ent" or x.kind == "cargo" and x.owner not in (None, REF)}
     if k is not None and half[k].w in _THEY and len(named) > 1:
         return clause  # "red calls a lot and so does blue; when they call ...": not the first of them
+    if k is not None and half[k].w == "it" and world.delivery and len(named) > 1:
+        raise Refuse("condition", f"'it' could be {' or '.join(sorted(named))}: name the one meant")
     things = {x.ent for j, x in enumerate(scene) if x.kind == "ent" and not world.delivery and not any(
         y.w in lx.TO_PREPS | lx.AT_PREPS for y in scene[max(0, j - 2):j])}
     if k is not None and half[k].w == "it" and len(things) > 1:

@@ -633,6 +633,9 @@ class Frames:
             i += 1
         extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
                  and self.unknown_verb(u, k + 1)]
+        extra += [x.w for k, x in enumerate(u) if x.kind == "w" and x.w in _VAN_LACKS and k + 1 < len(u) and (
+            u[k + 1].kind in ("pron", "ent", "cargo") or u[k + 1].w in lx.DETERMINERS) and (
+            k == 0 or u[k - 1].w in ("and", "then", ",", "please", "first"))]  # "wash the van and then take ..."
         if extra:
             raise Refuse("action", f"it also asks to '{extra[0]} ...', which no skill here does")
         values = self.value_spots(u)
@@ -683,6 +686,12 @@ class Frames:
             raise Refuse("action", f"it names several destinations ({', '.join(dsts)}); goods go to one")
         subjects = srcs or [REF]
         return Goal("delivery", subjects, place=dsts[0], words=" ".join(ws))
+
+
+# What a delivery van's driver is asked to do that no skill here does
+_VAN_LACKS = {"wash", "clean", "refuel", "fuel", "fix", "repair", "paint", "charge", "cook", "feed", "service",
+              "inspect", "sign", "count", "weigh", "wrap", "unpack", "pack", "scan", "photograph", "sweep", "wipe",
+              "lock", "unlock", "invoice", "bill"}
 
 
 def parity(units: Sequence[Unit], start: int = 0, end: int | None = None) -> bool:

@@ -202,6 +202,10 @@ def test_household_review_refused(home, text):
     "blue.",
     "When purple calls, red's load goes to yellow.",
     "Only red and yellow today. When red calls take its goods to yellow; when green calls take theirs to blue.",
+    # (held40's two misreads, fixed after it was scored: made-up sentences of their shapes)
+    "Green and black both ring all day. When it rings, take its goods to white.",
+    "When orange calls, refuel the van and then take their goods to red.",
+    "when white calls, clean the goods and take them to black",
 ])
 def test_delivery_review_refused(drive, text):
     assert pairs(drive, text) is None
