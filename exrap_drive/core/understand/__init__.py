@@ -190,9 +190,10 @@ class InstructionInterpreter:
         starts: list[int] = []  # where each part's tasks begin in out
         parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
         said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or n and _aftertalk(p)
-                or n and _aside(p, self.world) or not n and len(parts) > 1 and _roster(p, self.world) and
+                or n and _aside(p, self.world) and _orders(parts[n - 1])
+                or not n and len(parts) > 1 and _roster(p, self.world) and
                 _callers(parts[1:]) <= {x.ent for x in p if x.kind == "ent"}
-                for n, p in enumerate(parts)]  # (a roster names every building that calls in the orders)
+                for n, p in enumerate(parts)]  # (an aside after an order; a roster of every building that calls)
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
@@ -1098,6 +1099,11 @@ def _note(part: list[Unit], world: World) -> bool:
 
 
 _NOTE_WORDS = {"back", "away", "in", "on", "into", "onto", "inside", "to", "and", "please", "now", "out", "up", "down"}
+
+
+def _orders(part: list[Unit]) -> bool:
+    """Whether a part asks for something (a verb of doing, not a copula)."""
+    return any(x.kind == "w" and x.w in lx.ACTION_VERBS and x.w not in lx.COPULAS for x in part)
 
 
 def _callers(parts: list[list[Unit]]) -> set[str]:
