@@ -442,6 +442,7 @@ PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "
               "scattered", "astray", "loose", "stray", "lost"}
 
 
-# "when blue calls, blue goods to red": a colour before goods is the building's
+# "when blue calls, blue goods to red": a colour before goods is the building's (appended here, after the
+# other rewrites, because COLOURS is defined below them)
 _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|cargo|freight|load|things)\b",
                   r"\1's \2"),)
