@@ -829,7 +829,8 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
                 not any(y.kind == "ent" for y in scene[k + 1:])), None)
     if cut is not None:  # "The book's lying on the bed again, it doesn't belong there.": a remark after the place
         scene = scene[:cut]
-    words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
+    kept = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
+    words = kept
     lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
     if lead and any(x.w in ("there", "see", "saw", "noticed", "left", "forgot", "dropped") for x in scene[:lead + 1]):
         words = words[lead:]  # "There's a mug on the couch.", "I saw the book on the bed."
@@ -846,8 +847,7 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if thing not in world.movables or place not in world.places or not set(between) <= FOUND_BETWEEN or \
             not any(w in lx.AT_PREPS for w in between) or ents[1] != len(words) - 1:
         return clause
-    return Clause(clause.action, [x for x in scene if x.kind != "punct" and not (
-        x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})], False, clause.flip, clause.units)
+    return Clause(clause.action, kept, False, clause.flip, clause.units)
 
 
 def _there_said(clause: Clause, scene: list[Unit], world: World) -> Clause:
@@ -982,8 +982,7 @@ def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
         if part[c].w != ",":
             continue
         head = part[:c]
-        if not any(x.kind == "ent" for x in head) or not any(
-                x.kind == "w" and x.w in lx.ACTION_VERBS and x.w not in lx.COPULAS for x in head):
+        if not any(x.kind == "ent" for x in head) or not _orders(head):
             return part
         end = len(part)
         while end > c + 1 and part[end - 1].kind == "punct":

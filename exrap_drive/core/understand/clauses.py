@@ -76,10 +76,7 @@ class Clauses:
         if not marks:
             c = self._juxtaposed(u)
             if c is not None:  # "green calls, goods to orange", "radio on, switch it off"
-                cond = u[:c]
-                while len(cond) > 2 and cond[-1].kind == "w" and cond[-1].w in _SINCE:
-                    cond = cond[:-1]  # "the mug's been on the sofa all day, ..."
-                return self._where(Clause(u[c + 1:], cond, False, units=units))
+                return self._where(Clause(u[c + 1:], _without_since(u[:c]), False, units=units))
             return self._where(Clause(u, units=units))
         i, m = marks[0]
         negating = m in lx.NEGATING_MARKERS
@@ -117,8 +114,7 @@ class Clauses:
         if c is None or c < 2 or c + 1 >= len(u) or (u[0].kind == "w" and u[0].w in lx.ACTION_VERBS):
             return None
         head, rest = u[:c], strip_lead(u[c + 1:])
-        while len(head) > 2 and head[-1].kind == "w" and head[-1].w in _SINCE:
-            head = head[:-1]  # "the remote is on the sofa again, ..."
+        head = _without_since(head)
         ents = [k for k, x in enumerate(head) if x.kind == "ent"]
         if len(ents) == 2 and rest and starts_action(rest) and any(x.kind == "pron" and x.w in ("it", "them")
                                                                    for x in rest) and \
@@ -321,8 +317,8 @@ class Clauses:
 
     def _switched(self, cur: list[Unit], rest: list[Unit]) -> bool:
         """Whether 'and' stands between 'turn the X on' and 'the Y off': two things, two states."""
-        if any(x.kind == "w" and (x.w in lx.NEGATORS or x.w in lx.NEGATING_VERBS or x.n in lx.NEGATING_VERBS or
-                                  x.w in ("forget", "avoid", "quit")) for x in cur):
+        if any(x.kind == "w" and (x.w in lx.NEGATORS or x.w in lx.NEGATING_VERBS or x.n in lx.NEGATING_VERBS)
+               for x in cur):
             return False  # "don't turn the computer on and the tv off": the negation covers both
         if self.world.delivery or len(cur) < 3 or cur[-1].kind != "w" or cur[-2].kind != "ent" or \
                 cur[-1].n not in self.world.value_words or not starts_action(strip_lead(cur) or cur):
@@ -635,6 +631,14 @@ FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", 
 # How long a thing has been where it is, after the place ("on the sofa again", "... all day")
 _SINCE = {"again", "now", "still", "already", "today", "all", "day", "week", "morning", "afternoon", "evening",
           "night", "since", "yesterday", "ages", "awhile"}
+
+
+def _without_since(head: list[Unit]) -> list[Unit]:
+    """A statement of where a thing is without how long it has been there: 'the mug's been on the
+    sofa all day' -> 'the mug's been on the sofa'."""
+    while len(head) > 2 and head[-1].kind == "w" and head[-1].w in _SINCE:
+        head = head[:-1]
+    return head
 # The mark of a condition read from where a thing is said to be, beside the action ("the mug in the
 # sink to the dishwasher"): an ellipsis after it does not repeat it ("... and the plate to the cabinet")
 WHERE = "where"

@@ -200,7 +200,7 @@ class World:
         a thing of the world and from no other word of the lists."""
         if len(word) < 4 or word not in english() or self.is_known(word):
             return None
-        second = {k[1] for k in self._aliases if len(k) == 2 and k[0] == before and slips(word, k[1], 1) <= 1}
+        second = {w for w in self._second_words.get(before, ()) if slips(word, w, 1) <= 1}
         if len(second) == 1:
             return next(iter(second))  # "the coffee stable": the second word of a two-word name
         fixed = self.speller.correct(word)
@@ -231,6 +231,15 @@ class World:
         hits = {n for n in self._names if _sound(n) == key and _first_vowel(n) == _first_vowel(word)
                 and slips(word, n, 2) <= 2}
         return next(iter(hits)) if len(hits) == 1 else None
+
+    @cached_property
+    def _second_words(self) -> dict[str, set[str]]:
+        """The second words of two-word names, by their first ('coffee' -> {'table'})."""
+        out: dict[str, set[str]] = {}
+        for k in self._aliases:
+            if len(k) == 2:
+                out.setdefault(k[0], set()).add(k[1])
+        return out
 
     @cached_property
     def _names(self) -> frozenset[str]:
