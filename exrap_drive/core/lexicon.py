@@ -45,7 +45,7 @@ _SUBS = (
      r"\1 \2\3\4"),  # "their goods go to green not purple": the one named first
     (r"\b(could|can|would|will) (?:the|my|our) (?:van|truck|driver|lorry|robot|courier)\b", r"\1 you"),
     (r"^\s*(?:(?:are )?(?:you|u) (?:there|around|about|free)|anyone there|hello)\s*\?+", " "),
-    (r"\b(\w+)( building| one| place)? (?:gets|receives|should get|will get|takes delivery of) "
+    (r"(?<!or )(?<!and )\b(\w+)( building| one| place)? (?:gets|receives|should get|will get|takes delivery of) "
      r"(?:the|their|its|all the) (goods|stuff|parcels|cargo|load|freight)\b", r"the \3 go to \1\2"),
     (r"\b(\w+) (?:has|have) (?:some )?(goods|stuff|parcels|things|cargo|freight) (?:to send|to go|to be sent|to ship|"
      r"for) to\b", r"\1's \2 go to"),  # "purple has goods to send to red whenever they call"
@@ -65,7 +65,9 @@ _SUBS = (
     (r"\bnot (?:now|just yet|today|tonight|tomorrow)(?=\s*(?:[.!?,;)]|$))", " notnow "),  # "... off not now"
     (r",\s*i mean\s*,(?!\s*(?:the )?\w+(?: building| one)?\s*(?:[.!?]|$))", ","),
     (r"\b(?:apart from|besides)\b", " except "),
-    (r"\bi(?: am|'m) (?:pretty |quite |fairly |very |not |so |almost )?(?:sure|certain|positive)\b", " i think "),
+    (r"\b(?:i(?: am|'m) )?(?:not (?:so |too |quite |entirely |totally |really |100% )?|un)(?:sure|certain|positive)\b",
+     " notsure "),  # "I'm not sure you should ...": a doubt, never "I think"
+    (r"\bi(?: am|'m) (?:pretty |quite |fairly |very |so |almost )?(?:sure|certain|positive)\b", " i think "),
     (r"(^|[,.!?;]\s*|\band |\bso |\banyway |\bactually )(?:i (?:think|guess|reckon|believe|suspect)|i am pretty sure)"
      r"(?: that)? (?=(?:i|we|someone|somebody|the|my|you) )", r"\1"),  # "I think I left the closet open"
     (r"\bdrop(?:-| )?off (at|to)\b", r"drop \1"),
@@ -93,8 +95,46 @@ _SUBS = (
      r"(the \w+) (?:is not|isn't|aren't|are not)(?=\s*(?:[.!]|$))", r"\1make sure \3 is not \2"),
     (r"\bmake (the \w+|it) out(?=\s*(?:[.!?,;]|please|$))", r"turn \1 off"), (r"\bde\b", "the"),
     (r"\bif (?:you|u) could (.+?),? that(?: would|'d| will|'ll) be (?:lovely|great|amazing|brilliant|perfect|nice|fab|"
-     r"ace|wonderful|fantastic|a big help|a help|helpful)\b", r"please \1"),
-    (r"\brn\b", "now"), (r"\s*\b(?:yaar|yar|ji|na)\s*(?=[.!?]*\s*$)", " "),
+     r"ace|wonderful|fantastic|a big help|a help|helpful|super|awesome|ideal|one (?:less )?thing off my (?:list|mind)|"
+     r"a (?:weight|load) off my mind|a lifesaver|a life saver)\b", r"please \1"),
+    (r"\b(?:plase|pleas|pleae|pleese|pleeze|pleez|plis|pliz|pleaze|pleasee+)\b", "please"),
+    (r"\brn\b", "now"),
+    (r"(^|[.!?,:]\s*)(?:please |kindly )?be advised(?: that)?\s*[:,]?", r"\1 "),  # "Van two, be advised: ..."
+    (r"(?<=[.!?])\s*(?:over and out|over|copy|copy that|roger|roger that)\s*[.!?]*\s*$", " "),  # radio talk
+    (r"\b(?:won'?t|will not|wont|doesn'?t|does not|never) stop (calling|ringing|phoning|buzzing)\b", r"keeps \1"),
+    (r"\b(must|should|shall) to\b", r"\1"),  # "you must to bring"
+    (r"\bthe (?:driver|van|courier|truck)(?= (?:shall|should|must|will|is to|needs to|has to)\b)", "you"),
+    (r"\b(goods|stuff|things|parcels?|packages?|cargo|load|boxes)(?: should| must| will)? head(?:s)? (?=to\b)",
+     r"\1 go "),  # "orange's goods head to black"
+    (r"\bso like(?= (?:if|when|whenever|just)\b)", "so"), (r"(?<=\w) k\s*$", " "),  # "ok so like if ... k"
+    (r"(^|[.!?]\s*)(?:a |quick |little |short )?note (?:for|to) (?:the |my |our )?(?:robot|bot|you|driver|van|team)"
+     r"\s*[.!:]", r"\1 "),  # "Note for the robot. ..."
+    (r"(^|[.!?]\s*)(?:can|could|would|will) (?:you|u) do me a (?:favou?r|solid)\s*\?", r"\1 "),
+    (r"(^|[.!?]\s*)(?:so )?sorry to (?:bother|trouble|pester|bug) (?:you|u)(?: again)?\s*[.!,]", r"\1 "),
+    (r"\b(goods|stuff|things|parcels?|packages?|cargo|load|boxes|deliver(?:y|ies))(?: is|'s| are|'re) going (?=to\b)",
+     r"\1 go "),  # "their stuff's going to purple"
+    (r"\s*\b(?:yaar|yar|ji|na)\s*(?=[.!?]*\s*$)", " "),
+    (r"(^|[.!?]\s*)(?:please )?(?:note|see|find) (?:the )?following(?: \w+)?\s*[.:]", r"\1 "),  # an opener
+    (r"\b(the \w+(?: \w+)?|it) (?:can|may|could) (?:stay|remain|be left) (?=(?:as it is|as is|where it is|alone|like "
+     r"that|how it is|the way it is|however it is)(?:\s*(?:though|too))?\s*(?:[.!,;]|$))", r"leave \1 "),
+    (r"\b(leave|keep) (the \w+(?: \w+)?|it) (?:however|whatever way|whichever way) it is\b", r"\1 \2 as it is"),
+    (r"\bmake (the \w+|it) to be\b", r"make \1"), (r"\bplease you\b", "please"),
+    (r"\bcn\b", "can"), (r"\bda\b", "the"),  # "cn u put da towel ..."
+    (r"^\s*(?:ugh|urgh|argh|meh|omg|jeez|gosh|blimey|sigh|phew|whew|welp|ooh|ahh)\b[\s,.!]*", " "),  # "ugh mug in sink"
+    (r"(^|[.!?]\s*)(?:when|whenever|if) (?:you|u)(?: have|'ve| get| got|'ve got) (?:a|the) (?:moment|minute|sec|second|"
+     r"chance|mo|min)\s*,\s*", r"\1 "),  # "When you've a moment, ..."
+    (r"(^|[.!?]\s*)(?:please )?(?:take|get|grab|pull|fish) (the \w+) out of (the \w+(?: \w+)?) and (?:put|place|pop|"
+     r"stick|move) (?:it|them)\b(?![^.!?]*\band\b)", r"\1\2 is in \3. take it out and put it"),
+    # ("Take the mug out of the sink and put it away.": where it is, then the order)
+    (r"(^|[.!?,]\s*)(?:please,? )?(?:you|u) can (?=(?:make|put|close|open|turn|switch|take|bring|shut)\b)",
+     r"\1please "),  # "Please, you can make the TV off?"
+    (r"(^|[.!?]\s*)(?:is|it is|it's) (?:it )?possible (?:to |you |for you to |that you )?"
+     r"(?=(?:make|put|close|open|turn|switch|take|bring|shut)\b)", r"\1please "),
+    # ("Is possible put apple on the table of kitchen?")
+    (r"(^|[.!?;\n]\s*)((?:the )?[a-z]+(?: [a-z]+)?)\s+[-\u2013\u2014]+\s+(on|off|open|closed|shut)(?=\s*(?:[.!;]|$))",
+     r"\1\2 \3"),  # "Alarm clock - off. Computer - off."
+    (r"(^|[.!?]\s*)why (is|are) (the [\w ]+?) ((?:on|in|inside) [\w ]+?)\s*\?+", r"\1\3 \2 \4."),  # rhetorical
+    (r"\s+(?:after|afterwards|after that)(?=\s*[.!]?\s*$)", " "),  # "... and shut the closet after"
     (r"(^|[.!?]\s*)(?:there is |there's )?no (?:rush|hurry|pressure|stress)(?: at all| whatsoever)?"
      r"\s*(?:[,.!]|\s-)\s*(?:but )?",
      r"\1 "),  # "No rush at all, but could you ..."
@@ -217,12 +257,21 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "couple", "few", "several", "breakfast", "lunch", "dinner", "supper", "brunch", "bedtime", "dawn", "dusk",
           "sunset", "sunrise", "awhile", "meanwhile", "anymore", "second", "third", "fourth", "fifth", "firsttime",
           "onceonly", "callfirst", "calllast", "viceversa",
-          "notnow"}
+          "notnow", "mondays", "tuesdays", "wednesdays", "thursdays", "fridays", "saturdays", "sundays",
+          "nextweek", "january", "february", "april", "june",
+          "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
+          "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
+          "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
+          "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
+          "cookfor"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
         "callfirst": "first", "calllast": "last", "viceversa": "vice versa",
-        "notnow": "not now"}
+        "notnow": "not now", "noneed": "no need", "maystay": "may stay", "notsure": "not sure",
+        "formerly": "used to", "partly": "part of", "nextweek": "a week, month or year",
+        "goahead": "my go-ahead", "myself": "I will do it",
+        "cookfor": "make someone food or drink"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
@@ -327,7 +376,7 @@ NO_ACTION = {"ignore", "ignored", "disregard", "nothing", "alone", "wait", "skip
              "nevermind"}
 # Words for the thing carried in a delivery world (the world's own word for its goods is added).
 CARGO_NOUNS = {"good", "goods", "cargo", "package", "parcel", "shipment", "freight", "item", "stuff",
-               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article", "gear"}
+               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article", "gear", "junk"}
 # Nouns after a place name that name the place itself ("the green building", "the red shop").
 PLACE_NOUNS = {"building", "house", "shop", "store", "warehouse", "depot", "site", "office", "place",
                "location", "customer", "client", "spot", "station", "one", "block", "tower", "hall",
@@ -445,4 +494,53 @@ PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "
 # "when blue calls, blue goods to red": a colour before goods is the building's (appended here, after the
 # other rewrites, because COLOURS is defined below them)
 _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|cargo|freight|load|things)\b",
-                  r"\1's \2"),)
+                  r"\1's \2"),
+                 # speech-to-text: "bring their stuff two orange", "when the white won calls"
+                 (r"\b(goods|stuff|cargo|things|parcels|it|them|load|over|back|straight|down|junk) (?:two|too) "
+                  r"(?=(?:the )?(?:" + "|".join(sorted(COLOURS)) + r")\b)", r"\1 to "),
+                 (r"\b(the (?:" + "|".join(sorted(COLOURS)) + r")) won\b", r"\1 one"),
+                 # what a task cannot say: no need, a permission, a stretch of time, a delay, a part of the goods
+                 (r"\b(?:there is |there 's )?no need(?: (?:to|for|in))?\b|\bno (?:point|reason) (?:to|for|in)\b|"
+                  r"\b(?:you )?(?:do not|will not) "
+                  r"(?:have|need) to\b|\bneed not\b|\bneedn\b|\b(?:do not|never) bother\b|\b(?:do not|never) worry "
+                  r"about\b|\bnot (?:necessary|needed|required)\b|\b(?:do not|does not|will not) need\b", " noneed "),
+                 (r"\b(?:can|could|may|might) (?:stay|remain|be left|sit|keep)\b|"
+                  r"\b(?:is|are) (?:allowed|permitted|free|"
+                  r"ok|okay|fine) to\b|\b(?:do not|would not) mind\b|\bhappy for\b", " maystay "),
+                 (r"\bthat is (?:all|it|everything) for now\b", " "),  # a sign-off
+                 (r"\b(?:next|this|every|each|in a|within a|for a|by the end of the|the end of the|once a|twice a) "
+                  r"(?:week|month|year|fortnight)\b|\b(?:next|this|every) (?:few )?(?:weeks|months|years)\b|"
+                  r"\bin (?:a few |two |three |some )?(?:weeks|months|years)\b", " nextweek "),
+                 (r"\bprobably(?=\s*(?:[.!?;]|$))|,\s*probably\b|\b(?:should|must|can|could) probably\b", " maybe "),
+                 (r"\bfor (?:a|one) (?:sec|secs|second|bit|tick|jiffy|min|mo)\b|\bfor now\b|\bfor the time being\b|"
+                  r"\b(?:briefly|temporarily|momentarily)\b", " awhile "),
+                 (r"\bin (?:a|one) (?:sec|second|minute|min|moment|mo|bit|tick|jiffy|while)\b|\b(?:shortly|soonish)\b|"
+                  r"(?<!the )\blatter\b|"
+                  r"\bafter (?:school|work|class|practice|dinner|lunch|"
+                  r"breakfast|i (?:get|come) (?:back|home))\b|\bby the time\b|\b(?:right|soon|just|shortly|straight|"
+                  r"immediately) after\b", " later "),
+                 (r"\b(?:now and then|from time to time|every now and again|one more time|once more)\b", " sometimes "),
+                 (r"\b(?:some|part|most|one|a few|several|many|none) of (?:its|their|the|his|her|\w+ 's)\b",
+                  " partly "),
+                 (r"\bused to\b", " formerly "), (r"\blast time\b", " formerly "),
+                 # a go-ahead of the writer's, which the world cannot observe
+                 (r"\b(?:after|once|when|whenever|as soon as) (?:i|we) (?:confirm|approve|give the word|give the go|"
+                  r"signal|nod|okay it|ok it|say go)\b|\bon my (?:signal|say so|say|word|command|go|mark|cue)\b|"
+                  r"\b(?:wait for|until|till) (?:my|the|our) (?:go ahead|go|signal|ok|okay|word|say so|cue|approval)\b|"
+                  r"\b(?:check|confirm|double check|clear it|run it by) (?:with|by) (?:me|us)\b|"
+                  r"\blet (?:me|us) know (?:first|before)\b|\b(?:ping|ask|text|call|tell) (?:me|us) (?:first|before)\b|"
+                  r"\bafter (?:asking|checking with) "
+                  r"(?:me|us)\b", " goahead "),
+                 # cooking for someone: a skill no robot here has
+                 (r"\b(?:make|brew|prepare|fix|whip up|cook|pour) (?:me|us|him|her|them|myself|yourself) "
+                  r"(?:a |an |some |"
+                  r"the )?(?=\w)", " cookfor "),
+                 # what the writer will do themself: no order for the robot
+                 (r"(^|[.!?,;]\s*|\band |\bbut )let (?:me|us) (?=(?:close|open|turn|switch|put|take|get|do|handle|"
+                  r"deal|move|bring|deliver|shut)\b)", r"\1 myself "),
+                 (r"\b(?:i|we) (?:will|am going to|are going to|shall|can) "
+                  r"(?:get|do|handle|take care of|deal with|sort|"
+                  r"grab|sort out) (?:it|that|this|them)\b", " myself "),
+                 (r"\bthrow(?:s|ing|n)? (?:\w+ ){0,3}?(?:away|out)\b|\bthrow (?:away|out)\b", " bin "),
+                 (r"\b(?:back )?where (?:you|i|we|they|someone|somebody) (?:found|left|got|had|put) (?:it|them)\b|"
+                  r"\b(?:back )?where (?:it|they) (?:was|were)\b", " formerly "))

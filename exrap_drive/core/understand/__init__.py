@@ -185,15 +185,22 @@ class InstructionInterpreter:
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
         units = _former(units)
+        opened = {id(units[k + 1]) for k in range(len(units) - 1) if units[k].w in lx.CLAUSE_END}  # sentence starts
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
                                                                             self.world), self.world), self.world)))
         starts: list[int] = []  # where each part's tasks begin in out
+        parts = _before_anyway(parts, self.world)
         parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
-        said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or n and _aftertalk(p)
-                or n and _aside(p, self.world) and _orders(parts[n - 1])
+        said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or
+                n and n == len(parts) - 1 and _again(p, self.world)
+                or n and _aftertalk(p)
+                or n and (_aside(p, self.world) or _writer_remark(p, self.world) or _left_be(p, parts[:n])) and
+                _orders(parts[n - 1])
                 or not n and len(parts) > 1 and _roster(p, self.world) and
                 _callers(parts[1:]) <= {x.ent for x in p if x.kind == "ent"}
                 for n, p in enumerate(parts)]  # (an aside after an order; a roster of every building that calls)
+        if len(parts) > 1 and said[0] and self.world.delivery and _roster(parts[0], self.world):
+            parts = parts[:1] + [_roster_other(p, parts[0]) for p in parts[1:]]  # "... the other one": of the two
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
@@ -214,6 +221,9 @@ class InstructionInterpreter:
             if same is not None and not same.subjects and same.dest is None and not same.unknown:
                 part, asked = asked + [Unit(",", ",", "punct")] + part, None  # "Cabinet open? Same."
             frag = self.clauses.fragment(part) if prev is not None and asked is None else None
+            if frag is not None and n and _bare_names(part) and id(part[0]) in opened:
+                raise Refuse("instruction", f"'{' '.join(x.text or x.w for x in part if x.kind != 'punct')}' alone "
+                                            "after the order: say whether it replaces a name or adds one")
             if frag is not None and not set(frag.values) <= {x.w for x in prev.action}:
                 frag = None  # "turn the tv off and the radio on": a state of its own, no repeat of "off"
             if frag is not None:
@@ -261,6 +271,11 @@ class InstructionInterpreter:
                     if unread is not None and (lent is clause or self.clauses.has_marker(scene) and (
                             lent.condition is None or lent.condition is clause.condition)):
                         raise unread  # the refused part lends nothing, or not its condition: it was an order
+                    if unread is not None and any(x.kind == "w" and x.w in lx.DANGER and x.w not in _SCENE_DROP and
+                                                  k and scene[k - 1].w in ("by", "at", "before", "after", "from",
+                                                                           "until", "till", "on")
+                                                  for k, x in enumerate(scene)):
+                        raise unread  # "White's goods are usually ready by noon. When they're ready, ...": a time
                     if lent is clause and _note(scene, self.world):
                         raise Refuse("instruction", STATEMENT)  # "Stuff for Sam: telly off. ...": unread
                     clause = _there_said(lent, scene, self.world)
@@ -348,8 +363,16 @@ class InstructionInterpreter:
 
     def _tasks(self, clause: Clause) -> list[Task]:
         """Frames, then constraints, for one cut clause."""
-        if clause.condition is None:
-            goals = self.frames.action(clause.action, standing=True)
+        said = [x.w for x in clause.action if x.kind != "punct"]
+        if clause.condition is not None and said and (said[-1] in ("anyway", "anyways", "regardless", "anyhow") or
+                                                      said[-2:] in (["either", "way"], ["the", "same"]) or
+                                                      said[-3:] == ["no", "matter", "what"]) and (
+                clause.negating or any(x.kind == "w" and x.w in lx.NEGATORS for x in clause.condition)):
+            raise Refuse("condition", "'anyway' after a condition that says what does not hold sets the "
+                                      "condition aside; say the order without it")  # "If black doesn't call, ..."
+        judged = any(x.kind == "w" and (x.w in lx.GOOD_WORDS or x.w in lx.BAD_WORDS) for x in clause.units or ())
+        if clause.condition is None:  # ("It is good for maintenance if the microwave is always open.": a wish)
+            goals = self.frames.action(clause.action, standing=True, judged=judged)
             if clause.flip:
                 goals = [negated(g) for g in goals]
             return self.constraints.standing(goals)
@@ -358,7 +381,7 @@ class InstructionInterpreter:
             clause = Clause(_bare_value(clause.action, clause.condition, self.world), clause.condition,
                             clause.negating, clause.flip, clause.units)
         calling = all(c.kind == "state" and c.values <= self.world.call_values and not c.negated for c in conds)
-        goals = self.frames.action(clause.action, standing=False,
+        goals = self.frames.action(clause.action, standing=False, judged=judged,
                                    cond_cargo=self.frames.speaks_of_goods(clause.condition),
                                    after=_follows(clause) and calling)
         where = next((x.ent for x in clause.condition if x.kind == "ent"), None) \
@@ -373,7 +396,8 @@ class InstructionInterpreter:
 _SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
                "now", "and", "then", "every", "so", "again", "old", "busy", "there", "is", "are", "that", "keeps",
                "keep", "tends", "to", "seems", "meant", "supposed", "ending", "getting", "wandering", "living",
-               "room", "today", "later", "all", "morning", "day", "week", "afternoon", "been", "has", "have"}
+               "room", "today", "later", "all", "morning", "day", "week", "afternoon", "been", "has", "have",
+               "probably", "likely", "lunchtime", "midday", "teatime", "around"}
 
 
 def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
@@ -873,8 +897,9 @@ def _calling_now(clause: Clause, scene: list[Unit], world: World) -> Clause:
         return clause
     words = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _NOW)]
     if len(words) < 2 or words[0].kind != "ent" or words[0].ent not in world.places or any(
-            x.kind != "w" or x.w not in lx.COPULAS and x.w not in lx.VALUE_SYNONYMS["calling"] and x.w != "'s"
-            for x in words[1:]) or not any(x.w in lx.VALUE_SYNONYMS["calling"] for x in words[1:]):
+            x.kind != "w" or x.w not in lx.COPULAS and x.w not in lx.VALUE_SYNONYMS["calling"] and x.w not in (
+                "'s", "has", "have") for x in words[1:]) or not any(
+            x.w in lx.VALUE_SYNONYMS["calling"] for x in words[1:]):
         return clause
     goods = [x for x in clause.action if x.kind == "cargo"]
     if len(goods) != 1 or goods[0].owner not in (None, REF, words[0].ent) or any(
@@ -923,6 +948,8 @@ def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
     or a past verb), and has no word that could ask, limit or take back an order (no condition,
     state, verb of doing, negation, quantity or 'only', 'instead', 'too'): a remark, left out."""
     words = [x for x in part if x.kind != "punct"]
+    if tuple(x.w for x in words) in _REMARK_IDIOMS:
+        return True  # "... no idea who put it in there"
     if len(words) < 2 or any(x.kind != "w" for x in words):
         return False
     ws = [x.w for x in words]
@@ -945,7 +972,12 @@ def _could_ask(ws: list[str], k: int, world: World, after: bool) -> bool:
     verb = w in lx.ACTION_VERBS - {"have", "has", "had"} and not (k and ws[k - 1] in _NOUN_BEFORE)
     state = not world.delivery and (w in world.value_words or lx.norm(w) in world.value_words)
     return w in _NOT_REMARK or after and w in _RETRACTS or verb or state or w in lx.COND_MARKERS_FLAT or \
-        w in lx.MODALS - {"has", "have", "like"}
+        w in lx.MODALS - {"has", "have", "like"} or w in _REVERSALS or \
+        w in lx.DANGER and w not in _ANYWAY_TIMES | {"today", "later", "awhile"}
+
+
+# Words that turn an order round ("Route is reversed this week.")
+_REVERSALS = {"reversed", "reverse", "backwards", "swapped", "opposite", "inverted", "flipped"}
 
 
 def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
@@ -974,6 +1006,53 @@ def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
     return out
 
 
+def _before_anyway(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
+    """'Long night, the baby was up three times ... Anyway, if you could put the plate back ...':
+    the talk before an 'anyway' that starts a later sentence is left out, when it names nothing of
+    the world, orders nothing and could limit nothing (no condition, negation, modal, state, time
+    of the order, quantity, test or doubt: "Everything off please. Anyway, ..." stays)."""
+    at = next((n for n, p in enumerate(parts) if n and next((x.w for x in p if x.kind != "punct"), None) in
+               _ANYWAY), None)
+    if at is None:
+        return parts
+    talk = [x for p in parts[:at] for x in p]
+    talk = [x for x in talk if x.kind != "punct" or x.w == ","]
+    while talk and talk[0].w == ",":
+        talk = talk[1:]
+    if len(talk) > 2 and talk[0].w in ("it", "this") and talk[1].w == "is":
+        comma = next((k for k, x in enumerate(talk) if x.w == ","), 2)
+        talk = talk[comma:] if comma <= 6 else talk[2:]  # "Hey, it's Sam from dispatch, ..."
+    if any(x.kind in ("ent", "cargo", "pron") or x.kind == "w" and (
+            x.w in lx.COND_MARKERS_FLAT or x.w in lx.NEGATORS or x.w in _ANYWAY_BLOCKS or
+            x.w in lx.MODALS - {"have", "has", "like"} or x.w in lx.DANGER and x.w not in _ANYWAY_TIMES or
+            x.w in world.value_words or x.w in _RETRACTS - {"meant", "for", "change"} or x.w in _ANYWAY_DOUBTS)
+            for x in talk) or any(starts_action(strip_lead(p) or p) for p in parts[:at]):
+        return parts
+    first = parts[at]
+    k = next(i for i, x in enumerate(first) if x.kind != "punct")
+    while k < len(first) and (first[k].w in _ANYWAY or first[k].kind == "punct"):
+        k += 1  # "Anyway, reminder for today: ...": the 'anyway' goes too
+    return [first[k:]] + parts[at + 1:]
+
+
+_ANYWAY = {"anyway", "anyways", "anyhow"}
+# Words of the talk before 'anyway' that doubt or take back what follows
+_ANYWAY_DOUBTS = {"joke", "joking", "kidding", "sure", "unsure", "maybe", "perhaps", "might", "test", "testing",
+                  "confirm", "decide", "thoughts", "mind", "changed", "cancel", "myself", "handle", "wrong", "ignore"}
+# Times of the talk before 'anyway' that tell of the writer's day, not of the order
+_ANYWAY_TIMES = {"morning", "night", "evening", "afternoon", "today", "yesterday", "minutes", "three", "half",
+                 "breakfast", "lunch", "dinner"}
+# Words of the talk before 'anyway' that could still bear on the order
+_ANYWAY_BLOCKS = {"only", "just", "except", "instead", "unless", "until", "till", "but", "cancel", "ignore", "forget",
+                  "wait", "rule", "rules", "order", "orders", "please", "everything", "all", "nothing", "every", "each",
+                  "both", "either", "same", "usual", "routine", "test", "testing", "trial", "trialling", "practice",
+                  "reverse", "reversed", "backwards", "swap", "says", "said", "disagrees", "wrong", "starting",
+                  "schedule", "plan", "exercise", "pretend", "approval", "pending", "scratch", "first", "part",
+                  "route", "routes", "deliveries", "pickups", "runs", "devices", "appliances", "doors", "screens",
+                  "drill", "simulation", "simulated", "max", "maximum", "minimum", "unconfirmed", "waiting",
+                  "confirmation", "hold", "max", "limit", "hypothetical", "example", "demo"}
+
+
 def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
     """'... switch the radio on, it's way too quiet in here', 'Open the dishwasher, I'll unload it
     later.': after an order and a comma, what the writer will do or how things are, asking
@@ -982,6 +1061,9 @@ def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
         if part[c].w != ",":
             continue
         head = part[:c]
+        tail = tuple(x.w for x in part[c + 1:] if x.kind != "punct")
+        if tail in _REMARK_IDIOMS:  # "My mobile is in the fridge, don't ask."
+            return head + [x for x in part[c + 1:] if x.kind == "punct" and x.w != ","]
         if not any(x.kind == "ent" for x in head) or not _orders(head):
             return part
         end = len(part)
@@ -1037,12 +1119,66 @@ _NOT_ASIDE = {"joke", "joking", "kidding", "wrong", "mistake", "changed", "mind"
               "undo", "myself", "ourselves", "handle", "confirm", "decide", "sure", "unsure", "thoughts", "test",
               "testing", "needed", "necessary", "fine", "ok", "okay", "done", "closed", "shut", "broken", "day",
               "tomorrow", "tonight", "week", "maybe", "perhaps", "might", "see", "watch", "use", "using", "need",
-              "want", "care", "matter", "matters", "point", "pointless", "useless", "empty", "full"}
+              "want", "care", "matter", "matters", "point", "pointless", "useless", "empty", "full", "still",
+              "watching",
+              "reading", "cooking", "optional", "suggestion", "idea", "hypothetical", "drill", "practice", "job",
+              "already", "anyway", "choice", "call", "decision", "business", "problem"}
 # Words that keep a clause after an order from being an aside: they could limit or take it back.
 _ASIDE_BLOCKS = {"not", "no", "never", "nothing", "nobody", "only", "instead", "except", "unless", "until", "till",
                  "before", "after", "but", "or", "else", "otherwise", "too", "also", "either", "both", "same", "then",
                  "and", "actually", "wait", "sorry", "mean", "meant", "cancel", "forget", "ignore", "kidding", "joking",
                  "leave", "back", "again", "first"}
+
+
+def _left_be(part: list[Unit], before: list[list[Unit]]) -> bool:
+    """'... The radio can stay as it is.' (read 'leave the radio as it is'), 'Leave the tv alone.':
+    after an order, a sentence that keeps one thing as it is asks for nothing."""
+    ws = [x for x in part if x.kind != "punct"]
+    if len(ws) < 3 or ws[0].w != "leave":
+        return False
+    k = 1 + (ws[1].w in lx.DETERMINERS)
+    if k >= len(ws) or not ws[k].is_ent or any(x.kind == "ent" and x.ent == ws[k].ent for p in before for x in p):
+        return False  # ("Turn the tv off. The tv can stay as it is.": the order taken back)
+    return tuple(x.w for x in ws[k + 1:] if x.w not in ("though", "too", "please")) in _LEFT_AS
+
+
+_LEFT_AS = {("as", "it", "is"), ("as", "is"), ("alone",), ("where", "it", "is"), ("be",), ("how", "it", "is"),
+            ("the", "way", "it", "is"), ("like", "that")}
+
+
+def _writer_remark(part: list[Unit], world: World) -> bool:
+    """'... I keep forgetting.', '... I've got a pile of emails to go through later.': after an
+    order, a sentence about the writer alone, naming nothing of the world, pointing at nothing
+    ('it', 'them'), in one of a few shapes (_WRITER_HAS; "I'm / I'll be" + a word of _WRITER_OWN),
+    and with no word that could limit, doubt or take back the order."""
+    words = [x for x in part if x.kind != "punct"]
+    ws = [x.w for x in words]
+    if len(ws) < 2 or ws[0] not in ("i", "we") or any(x.kind in ("ent", "cargo", "pron") for x in words):
+        return False
+    k = 1
+    while k < len(ws) and ws[k] in ("am", "are", "will", "have", "has", "had", "just", "really", "always", "so"):
+        k += 1
+    said = tuple(ws[k:k + 2])
+    if not (said in _WRITER_HAS or ws[k - 1:k] in (["am"], ["are"], ["will"])
+            and said[:1] and said[0] in _WRITER_OWN | {"be"} and (said[0] != "be" or ws[k + 1:k + 2] and ws[k + 1] in
+                                                               _WRITER_OWN | {"back", "late", "away"})):
+        return False  # ("I misspoke.", "I'm reconsidering.", "I just started a wash.": what else it may mean)
+    if said[1:] == ("to",) and ws[k + 2:k + 3] not in (["bed"], ["sleep"], ["work"], ["school"], ["the"]):
+        return False  # "I go to sleep now", "I'm off to the shops" (not "I'm going to ...": what?)
+    return not any(w in _NOT_ASIDE or w in _RETRACTS or w in _ASIDE_BLOCKS or w in lx.NEGATORS or
+                   w in lx.COND_MARKERS_FLAT or w in _ASKS or w in lx.DANGER and w != "later" or
+                   not world.delivery and lx.norm(w) in world.value_words or
+                   world.delivery and w in lx.VALUE_SYNONYMS["calling"] for w in ws[1:])
+
+
+# What the writer does again and again, or has to get through, that leaves an order as it is
+_WRITER_HAS = {("keep", "forgetting"), ("keep", "losing"), ("keep", "meaning"), ("go", "to"), ("going", "to"),
+               ("off", "to"), ("got", "a"), ("got", "loads"), ("got", "so"), ("got", "too"), ("got", "lots"),
+               ("got", "tons"),
+               ("got", "stuff"), ("got", "work"), ("got", "emails")}
+# Words of a would-be remark of the writer's that ask or bid
+_ASKS = {"you", "your", "please", "should", "must", "want", "wanted", "need", "needs", "would", "could", "can", "may",
+         "let", "shall", "prefer", "rather", "hope", "expect", "ask", "asked", "told", "said", "say", "remind"}
 
 
 def _aftertalk(part: list[Unit]) -> bool:
@@ -1071,6 +1207,19 @@ def _exclaimed(part: list[Unit], world: World) -> bool:
                                                                 world.is_known(x.w)) for x in words)
 
 
+def _again(part: list[Unit], world: World) -> bool:
+    """'... kids again', '... the dog again!': a last sentence of who did it again, after an order."""
+    words = [x for x in part if x.kind != "punct"]
+    if not 2 <= len(words) <= 3 or words[-1].w != "again" or part[-1].w == "?":
+        return False
+    return all(x.kind == "w" and x.w.isalpha() and x.w in english() and x.w in _WHO_AGAIN for x in words[:-1])
+
+
+# Who did it again ("kids again", "the dog again")
+_WHO_AGAIN = {"kids", "kid", "the", "dog", "dogs", "cat", "cats", "children", "boys", "girls", "teenagers", "flatmates",
+              "roommates", "husband", "wife", "son", "daughter", "brother", "sister", "my", "puppy", "kitten"}
+
+
 _MOODS = {"long", "busy", "crazy", "rough", "hard", "tough", "hectic", "mad", "insane", "quiet", "slow", "late",
           "early", "manic", "mental", "brutal", "exhausting", "nightmare", "another", "what"}
 
@@ -1085,6 +1234,30 @@ def _roster(part: list[Unit], world: World) -> bool:
                                                   x.kind in ("pron", "cargo") for x in words):
         return False
     return all(x.kind == "ent" or x.w in _ROSTER_WORDS for x in words) and len(words) - len(ents) <= 8
+
+
+def _bare_names(part: list[Unit]) -> bool:
+    """'... to blue. white.': a sentence of names alone, which could correct the order or add to it."""
+    words = [x for x in part if x.kind != "punct"]
+    return bool(words) and all(x.is_ent or x.kind == "w" and x.w in lx.DETERMINERS | {"building", "one"}
+                               for x in words)
+
+
+def _roster_other(part: list[Unit], roster: list[Unit]) -> list[Unit]:
+    """'Only two stops matter today, white and orange. Whenever white calls, ferry its goods to the
+    other one.': of a roster of two, 'the other one' in a sentence that names one of them is the other."""
+    pair = list(dict.fromkeys(x.ent for x in roster if x.kind == "ent"))
+    named = {x.ent for x in part if x.kind == "ent"}
+    k = next((i for i, x in enumerate(part) if x.w == "other" and not (i + 1 < len(part) and part[i + 1].w == "than")),
+             None)
+    if len(pair) != 2 or k is None or len(named & set(pair)) != 1 or named - set(pair):
+        return part
+    if k + 1 < len(part) and not (part[k + 1].w in ("one", "building", "place", "stop") or part[k + 1].kind == "punct"):
+        return part  # ("... to the other side of town")
+    start = k - 1 if k and part[k - 1].w in ("the", "that") else k
+    end = k + 1 + (k + 1 < len(part) and part[k + 1].w in ("one", "building", "place", "stop"))
+    left = next(e for e in pair if e not in named)
+    return part[:start] + [Unit("", left, "ent", left, text=left)] + part[end:]
 
 
 def _note(part: list[Unit], world: World) -> bool:
@@ -1123,6 +1296,10 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
     """'New standing order from the office: whenever purple calls, ...': a label before a colon
     that names nothing of the world and could not limit what follows (no condition, time,
     negation or 'only') goes."""
+    c = next((k for k, x in enumerate(part[:4]) if x.w == ","), None)
+    if c and any(x.w in _CALL_SIGNS for x in part[:c]) and all(
+            x.w in _CALL_SIGNS or x.w in _NUMBER_WORDS or x.w in ("the", "this", "is") for x in part[:c]):
+        part = part[c + 1:]  # "Van two, ...", "Unit four, standing instruction: ...": who is called
     c = next((k for k, x in enumerate(part) if x.w == ":"), None)
     if c is None:  # "New rule, when red calls ...": a label of a noun of orders before a comma
         c = next((k for k, x in enumerate(part[:4]) if x.w == ","), None)
@@ -1134,13 +1311,15 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
     head = part[:c]
     if part[c].w == ":" and any(x.w in _SET_ASIDE for x in head):
         raise Refuse("instruction", f"'{' '.join(x.w or x.text for x in head)}:' sets aside what follows")
-    if head[-1].w in _LIST_NOUNS:  # "Today's runs:": the day of a list, no limit on its orders
+    if head[-1].w in _LIST_NOUNS or head[0].w in _LIST_NOUNS:  # "Today's runs:", "Reminder for today:": the day
+        # of a list, no limit on its orders
         head = [x for x in head if x.w not in ("today", "tonight", "'s", "is")]
     sign = any(x.w in _CALL_SIGNS for x in head)  # "Van two from base:": a number names the van
     if not all(x.w in _LABEL_WORDS or x.w in _CALL_SIGNS or sign and x.w in _NUMBER_WORDS for x in head):
         return part  # ("Rules we scrapped last month:", "Wrong thread:", "Note to self:": no label of an order)
     limits = (_NOT_REMARK | _RETRACTS | lx.VOID_LABELS) - _LABEL_WORDS - {"this", "that", "these", "those"}
-    if any(x.kind != "w" for x in head) or head[0].w in lx.ACTION_VERBS or any(
+    if any(x.kind != "w" for x in head) or head[0].w in lx.ACTION_VERBS and not (
+            head[0].w in _CALL_SIGNS and len(head) > 1) or any(
             x.w in limits or x.w in lx.DANGER and not (sign and x.w in _NUMBER_WORDS) or x.w in lx.COND_MARKERS_FLAT
             or x.w in world.value_words and not world.delivery or x.w in lx.DANGER_IN_CONDITION and not (
                 sign and x.w in _NUMBER_WORDS) for x in head):
@@ -1157,11 +1336,17 @@ _LABEL_WORDS = {"new", "standing", "order", "orders", "rule", "rules", "instruct
                 "list", "todo", "runs", "run", "plan", "chores", "things", "stuff", "do", "today", "tonight", "todays",
                 "daily", "of"}
 # Words of a label that set aside what follows it ("Ignore this list:", "Jobs done:", "Old rules:")
-_SET_ASIDE = {"ignore", "ignored", "old", "skip", "skipped", "done", "did", "completed", "finished", "cancelled",
+_SET_ASIDE = {"unconfirmed", "possible", "retired", "superseded", "denied", "unapproved", "proposed", "tentative",
+              "provisional", "status", "issues", "problems", "complaints", "observations", "fyi", "handled", "sorted",
+              "fixed",
+              "someday", "ideas", "wishlist", "future", "eventually", "peeves", "hate", "current", "state", "report",
+              "log", "history", "mistakes", "broken", "noticed",
+              "ignore", "ignored", "old", "skip", "skipped", "done", "did", "completed", "finished", "cancelled",
               "canceled", "scrapped", "past", "previous", "draft", "example", "examples", "sample", "test", "obsolete",
               "void", "wrong", "yesterday", "hold", "paused"}
 _LABEL_NOUNS = {"rule", "order", "orders", "update", "reminder", "instruction", "instructions", "notice", "request"}
-_LIST_NOUNS = {"runs", "jobs", "orders", "tasks", "list", "plan", "chores", "rules", "notes", "stuff", "things",
+_LIST_NOUNS = {"reminder", "reminders", "runs", "jobs", "orders", "tasks", "list", "plan", "chores", "rules", "notes",
+               "stuff", "things",
                "deliveries", "pickups", "instructions", "todo"}
 _CALL_SIGNS = {"van", "truck", "lorry", "unit", "car", "vehicle", "driver", "courier", "base", "dispatch", "control"}
 _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
@@ -1169,7 +1354,9 @@ _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight",
 _NOUN_BEFORE = {"the", "a", "an", "your", "my", "our", "his", "her", "their"}
 # Said in passing, asking nothing ("don't even ask", "don't judge me").
 _REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
-    "do not even ask", "do not ask me why", "do not ask", "do not judge me", "do not worry", "no idea why"))
+    "do not even ask", "do not ask me why", "do not ask", "do not judge me", "do not worry", "no idea why",
+    "no idea who put it there", "no idea who put it in there", "no idea who left it there", "no idea how",
+    "who knows why", "god knows why"))
 # Words that keep a sentence from being a remark: they could ask, limit or take back an order.
 _NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actually", "wait", "forget", "cancel",
                "scratch", "ignore", "stop", "only", "just", "except", "unless", "until", "till", "before", "after",
@@ -1177,7 +1364,8 @@ _NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actual
                "likewise", "everything", "anything", "all", "every", "each", "any", "else", "other", "another",
                "both", "rest", "please", "need", "needs", "want", "wants", "wanted", "should", "must", "shall",
                "ensure", "sure", "make", "let", "rather", "prefer", "or", "it", "them",
-               "this", "that", "these", "those", "one", "ones", "thing", "things", "stuff", "goods"}
+               "this", "that", "these", "those", "one", "ones", "thing", "things", "stuff", "goods", "others", "more",
+               "first", "then", "later", "yet", "done", "skip"}
 # ... and after an order, words that could take it back ("I was kidding.", "My request was cancelled.")
 _RETRACTS = {"kidding", "joking", "joke", "wrong", "mistake", "mistaken", "error", "accident", "accidentally",
              "cancelled", "canceled", "withdrawn", "changed", "change", "meant", "test", "testing", "scrapped",

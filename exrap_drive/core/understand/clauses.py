@@ -630,7 +630,7 @@ FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", 
                   "has", "had"}
 # How long a thing has been where it is, after the place ("on the sofa again", "... all day")
 _SINCE = {"again", "now", "still", "already", "today", "all", "day", "week", "morning", "afternoon", "evening",
-          "night", "since", "yesterday", "ages", "awhile"}
+          "night", "since", "yesterday", "ages", "awhile", "for", "days", "weeks", "month", "months", "hours", "whole"}
 
 
 def _without_since(head: list[Unit]) -> list[Unit]:

@@ -259,7 +259,7 @@ class Constraints:
                 covered |= set(mine)
             if all(m for _c, m in per) and covered == {f for _o, f in gfacts}:
                 tasks = per
-            elif len(real) == 1 and real[0].joint:  # "if the TV and the radio are both on, switch off ..."
+            elif len(real) == 1 and real[0].joint:
                 raise Refuse("condition", "a task has one condition; this one needs "
                                           f"{' and '.join(cf.text() for _s, cf in cfacts)} at once")
             elif len(real) == 1 and len({s for s, _c in cfacts}) == len(cfacts):

@@ -581,6 +581,9 @@ def _left_alone(words: list[str]) -> list[str]:
                                      or before[at + len(thing):at + len(thing) + 1] in ([","], ["and"]))
         if at is not None and not listed:
             continue
+        if at is None and (thing in (["it"], ["them"], ["that"]) or any(
+                words[b:b + len(thing)] == thing for b in range(begin))):
+            continue  # "Turn the tv off. Leave the tv as it is.": the order taken back, never dropped
         if at is not None:  # out of the list: with its article and the comma or "and" before it
             a = at
             while a > 0 and before[a - 1] in _ARTICLES:

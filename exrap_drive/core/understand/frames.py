@@ -26,12 +26,16 @@ from exrap_drive.core.understand.words import (
     Unit,
     World,
     cut_reason,
+    doubting_remark,
     listing,
     place_after,
     starts_action,
     stems,
     strip_lead,
 )
+
+# A condition that ends on one of these stops before it says anything ("if the fridge is...")
+_BARE_COPULAS = {"is", "are", "was", "were", "be", "been", "being", "'s", "stays", "remains", "gets"}
 
 
 @dataclass
@@ -87,6 +91,9 @@ class Frames:
         if stray:  # "if it's raining when red calls", "after dark": never dropped
             raise Refuse("condition", f"'{stray}' is nothing this world observes (it observes "
                                       f"{self.world.observes()})")
+        said = [x for x in units if x.kind != "punct"]
+        if len(said) > 1 and said[-1].kind == "w" and said[-1].w in _BARE_COPULAS and said[-2].is_ent:
+            raise Refuse("condition", "it stops before it says what the condition is")  # "if the fridge is..."
         items: list[Cond] = []
         pending: list[str] = []
         seg = 0
@@ -260,10 +267,16 @@ class Frames:
             out[i] = (x.w, j)
         return out
 
-    def action(self, units: list[Unit], standing: bool, cond_cargo: bool = False, after: bool = False) -> list[Goal]:
+    def action(self, units: list[Unit], standing: bool, cond_cargo: bool = False, after: bool = False,
+               judged: bool = False) -> list[Goal]:
         """The goals of an action; `after`: the action follows its condition (where a building
-        named alone is a destination: 'when white calls: orange')."""
+        named alone is a destination: 'when white calls: orange'); `judged`: the sentence judges the
+        action good or bad ('It is good ... if the microwave is always open'), so a statement in it
+        is the state wished for, not a report."""
         u = strip_lead(units)
+        remark = doubting_remark(u)
+        if remark is not None:
+            raise Refuse("action", f"the remark {remark!r} after the order could take it back or put it off")
         u = cut_purpose(u)
         if not u:
             raise Refuse("action", "there is no action")
@@ -273,8 +286,15 @@ class Frames:
         if self.world.delivery and not standing and after:
             u = self._bare_destination(u)
         u = self._telegraphic(u)
-        if not directive(u):
-            raise Refuse("instruction", STATEMENT)
+        if not directive(u, judged):
+            raise Refuse("instruction", REPORT if reports(u) and not judged else STATEMENT)
+        vague = self._vague_source(u)
+        if vague is not None:  # "move the plate from the table to the sink": which table?
+            raise Refuse("action", f"'{vague}' names no one place of this world; say which")
+        said = _said_after(u)
+        if said is not None:  # "turn the tv off, the radio is fine": a remark on the radio, no order for it
+            raise Refuse("action", f"after the order it says how {said} is or what {said} does; say what to do, "
+                                   "if anything")
         if self.world.delivery:
             return [self._delivery(u, cond_cargo)]
         if any(x.w == "or" and starts_action(strip_lead(u[k + 1:])) for k, x in enumerate(u)):
@@ -327,12 +347,40 @@ class Frames:
         return [Unit("take", "take"), Unit("", "goods", "cargo", owner=REF, text="its goods"), Unit("to", "to"),
                 u[names[0]]]  # (the caller's goods, also where the condition speaks of a pickup)
 
+    def _vague_source(self, u: list[Unit]) -> str | None:  # ('from the table')
+        """A word after 'from' or 'off' that is no place of the world ('from the table', 'off the
+        counter'): the place the thing is taken from, which must not be dropped."""
+        if self.world.delivery:
+            return None
+        for k, x in enumerate(u):
+            if x.kind != "w" or x.w not in ("from", "off"):
+                continue
+            j = k + 1
+            while j < len(u) and u[j].kind == "w" and u[j].w in lx.DETERMINERS:
+                j += 1
+            if j == k + 1 or j >= len(u):
+                continue  # ("turn it off", "from now on")
+            y = u[j]
+            if y.kind == "w" and y.w.isalpha() and y.w not in lx.PREP_SKIP and y.w not in lx.ACTION_VERBS and \
+                    (j + 1 == len(u) or u[j + 1].kind != "ent"):
+                return f"{x.w} the {y.w}" if j > k + 1 else f"{x.w} {y.w}"
+        return None
+
     def _telegraphic(self, u: list[Unit]) -> list[Unit]:
         """An order without its verb: "green's goods to purple", "into the sink with it", "back
         on the shelf" -> take / put ... (only where no word of it is a verb)."""
         notes = self._state_notes(u)
         if notes is not None:
             return notes
+        verb = next((k for k, x in enumerate(u) if x.kind == "w" and x.w != "please" and (
+            x.w in lx.ACTION_VERBS or x.w in lx.COPULAS or x.w in lx.MODALS or base_verb(x.w) is not None or
+            x.w in lx.NEGATORS)), None)
+        if verb is not None and verb > 2 and u[verb - 1].w in ("and", ",", "then") and starts_action(u[verb:]) and \
+                not self.world.delivery:  # "towel in the closet and shut the closet": a note, then an order
+            note = [x for x in u[:verb - 1] if x.w not in ("please", "now")]
+            head = self._telegraphic(note)
+            if head is not note and head and head[0].w == "put":
+                return head + u[verb - 1:]
         if any(x.kind == "w" and (x.w in lx.ACTION_VERBS or x.w in lx.COPULAS or x.w in lx.MODALS or
                                   base_verb(x.w) is not None or x.w in lx.NEGATORS) for x in u):
             return u
@@ -520,6 +568,10 @@ class Frames:
         if near and not locs:
             raise Refuse("action", f"'{near[0]} ...' is a relation to a place this world cannot say; "
                                     "say in or on which place")
+        if locs and len(subjects) > 1 and any(x.kind == "w" and x.w in lx.HOME_WORDS and any(
+                y.is_ent and k not in objects for k, y in enumerate(u[max(j for _p, j in locs.values()):i], start=max(
+                    j for _p, j in locs.values()))) for i, x in enumerate(u)):
+            raise Refuse("action", "a place for one thing and 'away' or 'back' for another: say each on its own")
         if locs or there or (home and not values):
             neg = parity(u, 0, min(locs) if locs else len(u))
             dests = []
@@ -775,6 +827,8 @@ def _taking_out(words: str) -> bool:
 
 
 STATEMENT = "it reads as a statement, not as something to do"
+# A statement that may be a house rule or a complaint: never dropped as a scene that lends nothing
+REPORT = "it says how things are or what someone did, which could be a rule or a complaint; say what to do"
 _OFTEN = {"always", "usually", "often", "constantly", "forever", "still", "again", "normally", "generally", "just"}
 
 
@@ -791,12 +845,16 @@ def _habitual(u: list[Unit], k: int) -> bool:
         w in ("ends", "end", "winds", "wind", "ended", "wound") and nxt == "up"
 
 
-def directive(u: list[Unit]) -> bool:
+def directive(u: list[Unit], judged: bool = False) -> bool:
     if any(_habitual(u, k) for k in range(1, len(u))):
         return False  # "the mug and the plate keep ending up on the sofa": what happens, no order
+    if any(x.w == "already" and k and u[k - 1].w in ("is", "are", "'s", "was", "were") for k, x in enumerate(u)):
+        return False  # "(wait) it's already closed": how things are, nothing to do
     first = next((x for x in u if not (x.kind == "w" and x.w in lx.NEGATORS | {"do", "ever", "you"})), None)
     if first is not None and first.kind == "w" and first.w in lx.ACTION_VERBS:
         return True
+    if not judged and any(_never_does(u, k) or _reports(u, k) for k in range(1, len(u))):
+        return False
     return any(x.kind == "w" and (x.w in lx.MODALS and not _perfect(u, k) and not _keeps_doing(u, k)
                                   or x.w in lx.NEGATORS)
                for k, x in enumerate(u)) or any(x.w == "i" and any(y.w in _I_WISH for y in u[k + 1:k + 3])
@@ -806,6 +864,113 @@ def directive(u: list[Unit]) -> bool:
 # "I want ...", "I need ...": a wish of the speaker's is an order ("I keep telling everyone" is not)
 _I_WISH = {"want", "wanna", "need", "like", "prefer", "expect", "wish", "require", "asked", "ask", "hope", "insist",
            "demand", "love"}
+
+
+def reports(u: list[Unit]) -> bool:
+    """Whether a clause reports how things are, or complains ('the fridge is always open', 'the tv
+    won't turn off', 'you didn't close it'): see `_reports` and `_never_does`."""
+    return any(_never_does(u, k) or _reports(u, k) for k in range(1, len(u))) or any(
+        x.w == "already" and k and u[k - 1].w in ("is", "are", "'s", "was", "were") for k, x in enumerate(u))
+
+
+def _never_does(u: list[Unit], k: int) -> bool:
+    """'the closet door never stays shut', 'the tv is never off': what a thing does or is, said
+    of it with no modal; a complaint, no order (not 'never leave it open', 'tv not on')."""
+    if u[k].w != "never" or not any(x.is_ent or x.kind == "pron" for x in u[:k]):
+        return False
+    if any(x.kind == "w" and x.w in lx.MODALS for x in u[:k]):
+        return False
+    nxt = u[k + 1] if k + 1 < len(u) else None
+    before = u[k - 1] if k else None
+    return before is not None and before.kind == "w" and before.w in ("is", "are", "'s") and not (
+        nxt is not None and nxt.w in ("left", "to", "allowed", "kept")) or \
+        nxt is not None and nxt.kind == "w" and nxt.w.endswith("s") and nxt.w in _DOES
+
+
+def _reports(u: list[Unit], k: int) -> bool:
+    """'the fridge isn't closed', 'you didn't close the fridge', 'the tv won't turn on', 'the
+    fridge is always open!': a negation or an 'always' after a subject and its copula or auxiliary
+    reports how things are or what someone did; it orders nothing (not 'the tv should not be on',
+    'the tv is not to be on', "the stove can't be on", 'do not ...')."""
+    if u[k].kind != "w" or u[k].w not in ("not", "never", "always"):
+        return False
+    j = k - 1
+    while j >= 0 and u[j].kind == "w" and u[j].w in _REPORT_ADVERBS:
+        j -= 1
+    if j < 0:
+        return False
+    nxt = next((x.w for x in u[k + 1:] if not (x.kind == "w" and x.w in _REPORT_ADVERBS)), None)
+    p = u[j]
+    i = j - 1  # the subject, before any 'still' ("the tv still isn't off")
+    while i > 0 and u[i].kind == "w" and u[i].w in _REPORT_ADVERBS:
+        i -= 1
+    if u[k].w == "always":  # "the fridge is always open!": a complaint, not "keep it open"
+        return p.kind == "w" and p.w in ("is", "are", "'s", "was", "were") and i >= 0 and _subject(u[i]) and \
+            nxt is not None and nxt not in ("to", "be", "kept", "left")
+    if p.is_ent or p.kind == "pron" and p.w in ("it", "they"):
+        return nxt is not None and nxt != "to"  # "fridge not closed", "tv still not off"
+    if p.kind != "w" or i < 0 or not _subject(u[i]) or any(x.kind == "w" and x.w in lx.MODALS - {
+            "always", "never", "has", "have", "keep", "kept", "stay", "stays", "go", "goes", "remain", "remains"}
+                                                                 for x in u[:j]):
+        return False
+    if p.w in ("is", "are", "'s", "was", "were"):
+        return nxt not in ("to", "allowed", "supposed", "left", "kept", None)  # (not "the tv is not to be on",
+        # "the fridge is never left open": a rule)
+    if p.w in ("can", "could", "will", "would"):
+        return nxt != "be"  # "the fridge won't close", "I can't open it" (not "the stove can't be on")
+    return p.w in ("did", "does", "do", "have", "has", "had") and nxt not in _WISHES  # "you didn't close the fridge"
+
+
+def _said_after(u: list[Unit]) -> str | None:
+    """The thing a statement after an order and a comma is about ('..., the radio is fine', '...,
+    the plate's already in the sink'), or None."""
+    for j in range(1, len(u) - 2):  # "close the fridge of the tv is on": a statement inside the order
+        if u[j].is_ent and u[j + 1].kind == "w" and u[j + 1].w in ("is", "are", "'s") and any(
+                y.kind == "w" and y.w in lx.ACTION_VERBS and y.w not in lx.COPULAS for y in u[:j]) and not any(
+                y.kind == "w" and y.w in _SEES for y in u[:j]):
+            return u[j].ent
+    for k, x in enumerate(u):
+        if x.w != "," or not any(y.kind == "w" and y.w in lx.ACTION_VERBS for y in u[:k]):
+            continue
+        j = k + 1
+        while j < len(u) and u[j].kind == "w" and u[j].w in lx.DETERMINERS:
+            j += 1
+        if j + 1 < len(u) and u[j].is_ent and u[j + 1].kind == "w" and u[j + 1].w in _SAID_VERBS:
+            return u[j].ent
+        if j + 1 < len(u) and u[j].kind == "w" and u[j].w in ("i", "we", "they", "he", "she", "someone", "somebody") \
+                and any(y.w in _IN_USE or y.w in lx.ACTION_VERBS and y.w not in _NOT_DOING for y in u[j + 1:]) \
+                and not any(y.w in ("leave", "keep") for y in u[:k]):
+            return u[j].w  # ", I'm still using it": what someone does, which the order must not pass over
+    return None
+
+
+# What someone does with a thing that an order on it would cut short ("..., I'm still using it")
+_IN_USE = {"still", "using", "use", "reading", "cooking", "leaving", "need", "needs",
+           "done", "finished", "working", "started", "starting", "running", "recording", "downloading", "eating"}
+# Verbs of a person's clause after an order that do not do anything to the world ("i keep forgetting")
+_NOT_DOING = {"keep", "keeps", "go", "going", "be", "want", "wanna", "need", "like", "have", "has", "had", "see",
+              "sleep", "forget", "forgetting", "is", "am", "are", "was"}
+# Words before a statement in an order that make it the order's object ("make sure the tv is off")
+_SEES = {"sure", "ensure", "make", "check", "that", "if", "when", "whenever", "whether", "see", "want", "need", "keep",
+         "until", "till", "while", "once", "so", "confirm", "verify"}
+# What a statement about a thing says of it ("the radio is fine", "the closet stays open")
+_SAID_VERBS = {"is", "are", "was", "were", "'s", "seems", "looks", "belongs", "stays", "remains", "does", "has",
+               "can", "could", "might", "may", "maystay", "will", "works", "sits", "lives"}
+
+
+def _subject(x: Unit) -> bool:
+    """A thing, 'it'/'they', or a person (who did or did not do something)."""
+    return x.is_ent or x.kind == "pron" and x.w in ("it", "they") or x.kind == "w" and x.w in (
+        "i", "you", "we", "he", "she", "someone", "somebody", "nobody", "everyone", "everybody", "anyone", "kids",
+        "door")
+
+
+_WISHES = {"want", "wanna", "like", "wish", "fancy", "expect"}  # "I don't want the computer left on": an order
+_REPORT_ADVERBS = {"still", "yet", "really", "even", "just", "ever", "already", "properly", "quite", "fully",
+                   "completely", "totally"}
+# What a thing does, said of it ("never stays shut", "never gets closed")
+_DOES = {"stays", "gets", "keeps", "remains", "closes", "shuts", "opens", "works", "seems", "looks", "goes", "turns",
+         "switches", "ends", "calls", "rings", "phones"}
 
 
 def _keeps_doing(u: list[Unit], k: int) -> bool:

@@ -43,7 +43,9 @@ _END = ".!?;:,"
 _VERDICTS = lx.JUDGING | {"never", "exceptions", "no", "not", "mistakes", "careful", "warning", "problems", "issues",
                           "broken", "ignore", "old", "skip", "skipped", "hold", "done", "did", "completed", "finished",
                           "cancelled", "canceled", "scrapped", "past", "previous", "draft", "example", "examples",
-                          "sample", "test", "yesterday", "last"}
+                          "sample", "test", "yesterday", "last", "status", "complaints", "observations", "fyi",
+                          "handled", "sorted", "fixed", "someday", "ideas", "wishlist", "future", "eventually",
+                          "peeves", "hate", "current", "state", "report", "log", "history", "found", "noticed"}
 
 
 def unnote(text: str, world) -> str:
@@ -176,6 +178,8 @@ def _place_note(m: re.Match, world) -> str:
 
 def _lines(text: str, world) -> str:
     lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    if any(_TICKED.search(ln) for ln in lines):  # "[x] tv off", "tv off ✓": done already, never done again
+        return "Done: " + " ".join(lines)
     items = [bool(_BULLET.match(ln)) and not re.match(r"^\d+\.\d", ln) for ln in lines]
     kept = [(_BULLET.sub("", ln) if item else ln, item) for ln, item in zip(lines, items)]
     lines = [ln for ln, _ in kept if ln]  # (not "2." with nothing after it)
@@ -202,6 +206,12 @@ def _lines(text: str, world) -> str:
         if ln.endswith(":") and k + 1 < len(lines) and _heading(ln[:-1], world):
             continue  # "Deliveries:"
         judged = ln.endswith(":") and any(w in lx.NEGATORS or w in _VERDICTS or w in lx.NEGATING_VERBS for w in words)
+        if judged and k + 1 < len(lines) and set(words) - {":"} <= _NO_RUSH and set(words) & _RUSH:
+            continue  # "No rush:" / "Not urgent:": the items, in no hurry
+        if judged and k + 1 < len(lines) and any(w in lx.NEGATORS for w in words) and not set(words) - {":"} <= _BANS:
+            out += ["Status:"]  # "Not needed:", "Not sure:": what the list is for is no order (refused)
+            under = True
+            continue
         if judged and k + 1 < len(lines):
             out += [ln]  # "Never:" / "Avoid:" over its lines: it covers them all
             under = True
@@ -218,6 +228,16 @@ def _lines(text: str, world) -> str:
     if under:
         out.append(".")
     return re.sub(r"\s+", " ", " ".join(out)).replace(" ,", ",").replace(" .", ".")
+
+
+# A ticked item of a checklist
+_TICKED = re.compile(r"^\s*\[[xX\u2713\u2714]\]|[\u2713\u2714\u2705]|~~")
+# Headings that only say the items are in no hurry ("No rush:", "Not urgent:")
+_RUSH = {"rush", "hurry", "urgent", "biggie", "pressure", "stress", "panic"}
+_NO_RUSH = _RUSH | {"no", "not", "big", "super", "too", "at", "all", "but", "a", "in"}
+# The words of a heading that forbids its items ("Never:", "Do not:", "Things to avoid:")
+_BANS = {"never", "not", "no", "do", "dont", "don", "t", "avoid", "allowed", "forbidden", "banned", "prohibited",
+         "things", "to", "stuff", "please", "ever", "donts", "rules", "go", "nogo", "let", "leave", "ok", "okay"}
 
 
 def _heading(line: str, world) -> bool:

@@ -262,6 +262,7 @@ class World:
                 ws[i] = "off"  # "turn it of."
             elif w == "of" and i and ws[i - 1] in ("turn", "switch", "shut", "turned", "switched", "power"):
                 ws[i] = "off"  # "turn of the computer"
+        ws = self._of_the(ws)
         ws = unwrap(ws, lambda w: (lx.norm(w),) in self._aliases)
         ns = [lx.norm(w) for w in ws]
         out: list[Unit] = []
@@ -269,6 +270,9 @@ class World:
         while i < len(ws):
             for k in range(min(self._max_alias, len(ws) - i), 0, -1):
                 ent = self._aliases.get(tuple(ns[i:i + k]))
+                if ent is not None and k > 1 and ns[i + k - 1] == "stop" and i + k < len(ws) \
+                        and ws[i + k].endswith("ing"):
+                    ent = None  # "when yellow stops calling": a verb, not "the yellow stop"
                 if ent is not None:
                     out.append(Unit("", ent, "ent", ent, text=" ".join(ws[i:i + k])))
                     i += k
@@ -288,6 +292,19 @@ class World:
         out = self._possessives(out)
         if self.delivery:
             out = self._cargo(out)
+        return out
+
+    def _of_the(self, ws: list[str]) -> list[str]:
+        """'the table of the kitchen' -> the kitchen table: a name of two words said the other way
+        round with 'of' (as speakers of many languages say it)."""
+        out = list(ws)
+        for i in range(len(out) - 2, -1, -1):
+            if i + 2 >= len(out) or out[i + 1] != "of":
+                continue
+            j = i + 2 + (out[i + 2] in ("the", "a"))
+            if j < len(out) and (lx.norm(out[j]), lx.norm(out[i])) in self._aliases and \
+                    (lx.norm(out[i]),) not in self._aliases:
+                out[i:j + 1] = [out[j], out[i]]
         return out
 
     def _segment(self, word: str) -> list[str]:
@@ -626,18 +643,50 @@ _REMARK_VERBS = {"is", "are", "was", "were", "has", "have", "keeps", "always", "
 
 def cut_reason(u: list[Unit]) -> list[Unit]:
     """Drop a reason or remark after the order: '... because it is open', '... as it has been
-    left on', ', it has been open all day', ', they are dirty'."""
+    left on', ', it has been open all day', ', they are dirty' (never one that doubts it: see
+    `doubting_remark`)."""
+    i = _remark_at(u)
+    return u if i is None or doubting_remark(u) else u[:i]
+
+
+def doubting_remark(u: list[Unit]) -> str | None:
+    """The remark after an order that takes it back, puts it off or doubts it (', it's a joke',
+    ', it's for tomorrow', ', it's not time yet'; of a delivery, ', it's closed'), or None."""
+    i = _remark_at(u)
+    if i is None or u[i].w in _REASONS:
+        return None
+    remark = [y for k, y in enumerate(u[i + 1:]) if not (k == 1 and y.w == "never")]  # ", it never stays shut"
+    delivery = any(y.kind == "cargo" for y in u[:i])
+    if any(y.kind == "w" and (y.w in _REMARK_DOUBTS or y.w in lx.NEGATORS or y.w in lx.DANGER and y.w not in
+                              _REMARK_SINCE or delivery and y.w in _REMARK_CLOSED) for y in remark):
+        return " ".join(y.text or y.w for y in remark)
+    return None
+
+
+def _remark_at(u: list[Unit]) -> int | None:
+    """Where a reason or remark after the order starts."""
     for i in range(1, len(u)):
         x, nxt = u[i], u[i + 1] if i + 1 < len(u) else None
         if x.kind == "w" and x.w in _REASONS:
-            return u[:i]
+            return i
         if nxt is None or not (nxt.kind == "pron" or nxt.w in ("that", "this")):
             continue
         after = [y.w for y in u[i + 2:i + 4]]
         if x.w in ("as", ",") and after[:1] and after[0] in _REMARK_VERBS and after[1:2] != ["to"] and any(
                 y.kind == "w" and y.w in lx.ACTION_VERBS for y in u[:i]):
-            return u[:i]  # (not ", it has to be ...", nor "For maintenance, it's good to ...")
-    return u
+            return i  # (not ", it has to be ...", nor "For maintenance, it's good to ...")
+    return None
+
+
+# A remark after an order that takes it back, puts it off or doubts it: not a reason to drop
+_REMARK_DOUBTS = {"joke", "joking", "kidding", "mistake", "wrong", "test", "testing", "sure", "unsure", "needed",
+                  "necessary", "myself", "cancel", "cancelled", "canceled", "yet", "pointless", "useless", "already",
+                  "optional", "suggestion", "drill", "practice", "using", "watching", "reading", "cooking", "use"}
+# ... and, of a delivery, one that says its building cannot take it ("..., it's closed")
+_REMARK_CLOSED = {"closed", "shut", "gone", "moved", "away", "demolished", "unavailable", "full", "empty", "off"}
+# Time words that only say how long a state has lasted (", it has been on for hours")
+_REMARK_SINCE = {"awhile", "today", "morning", "afternoon", "evening", "night", "tonight", "hours", "minutes", "all",
+                 "day", "ages", "again", "still"}
 
 
 def _in_order(short: str, name: str) -> bool:
