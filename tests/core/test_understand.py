@@ -352,3 +352,46 @@ def test_a_second_sealed_blind_set_reads_without_a_silent_misread(interps):
     eight rows that repeat earlier sets removed (118/142 and 123/142). Its two misreads ('it' after
     two callers, a skill the van lacks before the delivery) were fixed after it was scored."""
     _blind("held40", 142, interps, 0.87)
+
+
+@pytest.mark.slow
+def test_a_seventeenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences by a dozen kinds of writer, 45 to refuse, written blind at the start of session
+    17: 118/150 (78.7%), 1 silent misread on first sight (at 3d806b9); ten rows that repeat earlier
+    sets removed (108/140)."""
+    _blind("held42", 140, interps, 0.87)
+
+
+@pytest.mark.slow
+def test_an_eighteenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 messages of two to five sentences as left in a shared app (context, remarks, questions,
+    corrections), 45 to refuse, written blind at the start of session 17: 111/150 (74.0%), 1 silent
+    misread on first sight (at 3d806b9); nine rows that repeat earlier sets removed (102/141)."""
+    _blind("held43", 141, interps, 0.80)
+
+
+@pytest.mark.slow
+def test_a_nineteenth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds, 45 to refuse, written blind in session 17 after the first
+    rules of the session: 133/150 (88.7%), 2 silent misreads on first sight (the same at 3d806b9);
+    eleven rows that repeat earlier sets removed (122/139)."""
+    _blind("held45", 139, interps, 0.91)
+
+
+@pytest.mark.slow
+def test_a_third_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds, 45 to refuse, written blind at the start of session 17 and
+    kept sealed until its rules were done: 137/150 (91.3%), 1 silent misread, the same before the
+    session (3d806b9) and on first sight of its rules; twelve rows that repeat earlier sets removed
+    (125/138). Its misread ('from the table': which table?) was fixed after it was scored."""
+    _blind("held44", 138, interps, 0.90)
+
+
+@pytest.mark.slow
+def test_a_fourth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds, half one line and half two or three sentences, 45 to
+    refuse, written blind in session 17 and kept sealed until its rules were done: 112/150 (74.7%)
+    before the session (3d806b9), 116/150 (77.3%) on first sight of its rules, 2 silent misreads
+    both times; six rows that repeat earlier sets removed (106/144 and 110/144). Its misreads ('make
+    me a cup of tea', goods 'ready by noon') were fixed after it was scored."""
+    _blind("held46", 144, interps, 0.77)
