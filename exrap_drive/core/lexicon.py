@@ -96,6 +96,7 @@ _SUBS = (
     (r"\bmake (the \w+|it) out(?=\s*(?:[.!?,;]|please|$))", r"turn \1 off"), (r"\bde\b", "the"),
     (r"\bif (?:you|u) could (.+?),? that(?: would|'d| will|'ll) be (?:lovely|great|amazing|brilliant|perfect|nice|fab|"
      r"ace|wonderful|fantastic|a big help|a help|helpful|super|awesome|ideal|one (?:less )?thing off my (?:list|mind)|"
+     r"one (?:less|fewer) thing(?: to (?:worry|think) about)?|"
      r"a (?:weight|load) off my mind|a lifesaver|a life saver)\b", r"please \1"),
     (r"\b(?:plase|pleas|pleae|pleese|pleeze|pleez|plis|pliz|pleaze|pleasee+)\b", "please"),
     (r"\brn\b", "now"),
@@ -131,6 +132,7 @@ _SUBS = (
     (r"(^|[.!?]\s*)(?:is|it is|it's) (?:it )?possible (?:to |you |for you to |that you )?"
      r"(?=(?:make|put|close|open|turn|switch|take|bring|shut)\b)", r"\1please "),
     # ("Is possible put apple on the table of kitchen?")
+    (r"\b(?:not|don't|do not|never|no)\b[^.!?;,\n]*?\s[-\u2013\u2014]+\s+(?:on|off|open|closed|shut)\b", " negnote "),
     (r"(^|[.!?;\n]\s*)((?:the )?[a-z]+(?: [a-z]+)?)\s+[-\u2013\u2014]+\s+(on|off|open|closed|shut)(?=\s*(?:[.!;]|$))",
      r"\1\2 \3"),  # "Alarm clock - off. Computer - off."
     (r"(^|[.!?]\s*)why (is|are) (the [\w ]+?) ((?:on|in|inside) [\w ]+?)\s*\?+", r"\1\3 \2 \4."),  # rhetorical
@@ -237,7 +239,9 @@ NEGATING_MARKERS = {("unless",)}
 
 # People: never the subject of a state ("if someone leaves the fridge open").
 PEOPLE = {"you", "someone", "somebody", "anyone", "anybody", "everyone", "everybody", "people",
-          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever"}
+          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever",
+          "kids", "kid", "children", "child", "son", "daughter", "husband", "wife", "partner", "flatmate",
+          "roommate", "housemate", "guests", "visitors"}
 
 # -- negation --------------------------------------------------------------------------------
 NEGATORS = {"not", "never", "no", "nobody", "noone", "nowhere"}
@@ -261,6 +265,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "nextweek", "january", "february", "april", "june",
           "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
           "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
+          "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "someonesgoods",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
           "cookfor"}
@@ -269,6 +274,10 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
         "callfirst": "first", "calllast": "last", "viceversa": "vice versa",
         "notnow": "not now", "noneed": "no need", "maystay": "may stay", "notsure": "not sure",
+        "allbuildings": "everyone's", "cancels": "calls off", "notdest": "a label that is no destination",
+        "aftercall": "after another building", "unlessalso": "unless (inside another condition)",
+        "negnote": "'not' in a note of a state", "unclearfix": "a correction of the caller or of the destination",
+        "someonesgoods": "goods of someone who is no building",
         "formerly": "used to", "partly": "part of", "nextweek": "a week, month or year",
         "goahead": "my go-ahead", "myself": "I will do it",
         "cookfor": "make someone food or drink"}
@@ -317,6 +326,7 @@ LEAD_FILLERS = (
     ("i", "would", "like", "you", "to"), ("go", "ahead", "and"), ("immediately",), ("quickly",),
     ("right", "away"), ("always",), ("ok",), ("okay",), ("oh",), ("hey",), ("well",), ("first",),
     ("simply",), ("promptly",), ("definitely",), ("also", "please"), ("anyway",), ("anyways",), ("anyhow",),
+    ("yeah",), ("yep",), ("yup",),
 )
 # A purpose after the action ("... to sterilize them", "... for preheat") carries no task.
 PURPOSE = {"to", "for", "so"}
@@ -491,6 +501,23 @@ PERCEPTION = {"find", "finds", "found", "notice", "notices", "noticed", "see", "
               "scattered", "astray", "loose", "stray", "lost"}
 
 
+def _in_condition(m: re.Match) -> bool:
+    """Whether a match stands in a condition still open ("if the fridge is open no the closet ..."),
+    where a correction could be of the condition or of the order."""
+    before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
+    return bool(before) and before[0] in {"if", "when", "whenever", "once", "while", "unless", "after"} and \
+        not any(w in ACTION_VERBS and w not in VERB_VALUES for w in before[1:])
+
+
+def _blocked(m: re.Match) -> str:
+    """'... to blue. Blue's bay is blocked, so make it white instead.': a correction of the last
+    destination, when the building said to be blocked is that destination; else left as said."""
+    said = re.findall(r"\b(?:to|at|into) (?:the )?(\w+)", m.string[:m.start()])
+    if m.group(3) in ("their", "its", "the") or said and said[-1] == m.group(3):
+        return m.group(1) + "actually make that " + m.group(4)
+    return m.group(0)
+
+
 # "when blue calls, blue goods to red": a colour before goods is the building's (appended here, after the
 # other rewrites, because COLOURS is defined below them)
 _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|cargo|freight|load|things)\b",
@@ -543,4 +570,88 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"grab|sort out) (?:it|that|this|them)\b", " myself "),
                  (r"\bthrow(?:s|ing|n)? (?:\w+ ){0,3}?(?:away|out)\b|\bthrow (?:away|out)\b", " bin "),
                  (r"\b(?:back )?where (?:you|i|we|they|someone|somebody) (?:found|left|got|had|put) (?:it|them)\b|"
-                  r"\b(?:back )?where (?:it|they) (?:was|were)\b", " formerly "))
+                  r"\b(?:back )?where (?:it|they|the \w+|my \w+|your \w+) (?:was|were|used to be|had been)\b",
+                  " formerly "),
+                 # other names of the caller and its goods, of the washing machine, of "do the same"
+                 (r"\bthe (?:caller|calling (?:building|one|place)|building calling|one calling)\s*'s\b", "its"),
+                 (r"\b(?:on|upon|with|at) (?=when there is a call\b)", " "),  # "on a pickup request from yellow"
+                 (r"\bthe (goods|stuff|parcels|cargo|freight|things|packages|boxes) (?:belonging to|that belongs? to|"
+                  r"which belongs? to|owned by) (?:the )?(" + "|".join(sorted(COLOURS)) + r")(?= building\b| one\b|"
+                  r" place\b|\s*[,.;!?]| (?:go|goes|must|should|need|needs|are|is|to|get|gets|have|has)\b|\s*$)",
+                  r"\2's \1"),
+                 (r"\b(?:belonging to|that belongs? to|which belongs? to|owned by) (?!the )(?!(?:"
+                  + "|".join(sorted(COLOURS)) + r")\b)\w+", " someonesgoods "),  # "goods belonging to Sam": whose?
+                 (r"\b(towels?\b[^.!?;]*?\b(?:in|into)) the (?:wash|laundry)\b"
+                  r"(?!\s+\w*(?:bin|basket|room|pile|bag|hamper))",
+                  r"\1 the washing machine"),  # "chuck the towel in the wash"
+                 (r"\btreat (the )?(\w+)( building| one)? the same(?: way)?\b", r"do the same for \1\2\3"),
+                 (r"\bper ?pull\b", "purple"),  # what speech-to-text hears
+                 # "if red or blue calls, take their goods to green and white respectively": one by one
+                 (r"\b(when|whenever|if|once) (?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:or|and) "
+                  r"(?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:calls?|rings?|phones?)\s*,?\s*"
+                  r"(take|bring|deliver|send|carry|haul|move|drop|run) (?:their|its|the) (goods|stuff|parcels|cargo|"
+                  r"freight|things|packages|boxes) (?:to|at) (?:the )?(\w+)(?: building)? and (?:the )?(\w+)"
+                  r"(?: building)?,? respectively\b",
+                  r"\1 \2 calls, \4 its \5 to \6, and \1 \3 calls, \4 its \5 to \7"),
+                 # a retraction or a correction said with no stop before it ("turn off the tv never mind",
+                 # "close the fridge i mean the closet"): the stop or the comma it goes with
+                 (r"(?<=\w)(?<!\bnot)(?<!\bto)(?<!\bdo)\s*[,(\-\u2013\u2014]?\s*(?=\b(?:never ?mind|forget (?:it|that|"
+                  r"about it|all that)|scratch that|cancel that|just kidding|only joking|just joking|kidding|jk|"
+                  r"wait no|actually no|actually (?:do not|dont)|no wait (?:do not|dont)|not really|disregard that|"
+                  r"ignore that)\b\s*(?:[.!?,;)]|$))", ". "),
+                 (r"(?<=\w)\s+(?:wait no|actually no|no wait|oh wait)\s+(?=(?:close|open|turn|switch|put|take|bring|"
+                  r"shut|move|deliver|drop|the|to)\b)", ", no wait, "),  # "close the fridge wait no close the closet"
+                 (r"(?<=\w)(?<!\bis)(?<!\bare)(?<!\bwas)(?<!'s)(?<!\bor)(?<!\band)(?<!\bif)(?<!\bsay)"
+                  r"(?<!\bto)(?<!\bat)(?<!\bin)(?<!\bon)(?<!\binto)(?<!\bonto)"
+                  r"\s+(?:(?:uh|um|er|erm|oh) )?(?:no|correction|make that)"
+                  r"(?:\s+(?=(?:the|my|your|to|into|in|on|onto|at)\b)|\s+(?=(?:" + "|".join(sorted(COLOURS)) + r")\b))",
+                  lambda m: m.group(0) if _in_condition(m) else ", no, "),
+                 (r"(?<=\w)(?<!\bis)(?<!\bare)(?<!\bwas)(?<!'s)(?<!\bor)(?<!\band)(?<!\bif)(?<!\bsay)"
+                  r"(?<!\bwhat)\s+(?:i mean|i meant|correction|make that)\s+(?!(?:to|it|that|this|well|business|you|"
+                  r"i|we|what|by)\b)(?=\w)", lambda m: m.group(0) if _in_condition(m) else ", no, "),
+                 (r"(?:^|(?<=\s))[:;]-?[(/\\|]+(?=\s|$)|\u2639|\U0001f620|\U0001f621|\U0001f624|\U0001f612", " frown "),
+                 (r"(?<!where )(?<!thing )(?<!one )(?<!body )(?<!or )\belse\b", " otherwise "),  # "..., else off"
+                 (r"\b(?:halfway|half way|part of the way|partway|most of the way)\b", " partly "),  # not all the way
+                 (r"\b(call|calls|called|calling|ring|rings|rang) (?:it |them |that |the \w+ )?off\b", " cancels "),
+                 (r"\b((?:when|if|whenever|once) (?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building)? "
+                  r"(?:calls?|rings?|phones?)\b[^.!?;]*?)\b(?:everyone|everybody|anyone|anybody)\s*'s"
+                  r"(?= (?:goods|stuff|parcels|cargo|things|packages|boxes|freight|load|deliveries)\b)",
+                  r"\1 allbuildings "),  # "When red calls, take everyone's goods to blue": whose?  # whose goods?
+                 (r"\b(?:the )?(?:" + "|".join(sorted(COLOURS)) + r") (street|lane|road|avenue|door|doors|sign|park|"
+                  r"square|gate|line|wall|roof|fence|bridge|corner|junction|bin|bins|"
+                  r"sticker)\b", r"the \1"),  # "to blue street": no building
+                 (r"\b(?:origin|source|sender|from|via|through|previously|formerly|was|were|old|backup|back up|"
+                  r"alternative|alternatively|plan b|fallback|pickup|pick up|collect from|collection|start|"
+                  r"starting point|stopover|stop)\s*[:=]\s*(?=(?:the )?(?:" + "|".join(sorted(COLOURS)) + r")\b)",
+                  " notdest "),  # "When red calls, origin: blue.": blue is no destination
+                 (r"(?<=[a-z,]) after (?=(?:the )?(?:" + "|".join(sorted(COLOURS)) + r")\b)", " aftercall "),
+                 (r"\b(when|whenever|if|once|as soon as)\b([^.!?;]*?,)\s*unless\b", r"\1\2 unlessalso"),
+                 # a question the writer answers ("Where does the towel go? The closet, obviously."): the answer
+                 (r"\bwhere (?:does|do|should|will|would|must|can) ((?:the|my|your) \w+(?: \w+)?|(?:\w+ ?'s|its|their) "
+                  r"(?:goods|stuff|parcels|cargo|things|packages|boxes))( \w+)? go((?: when| if| whenever| once)"
+                  r"[^?.!]+)?\s*\?+\s*(?:(?:in|into|on|onto|to|inside) )?(?:the |my )?(\w+(?: (?:table|shelf|machine|"
+                  r"clock|building))?)(?:,? (?:obviously|of course|naturally|surely|duh|i guess|please))?\s*(?=[.!]|$)",
+                  r"\1\2 go to the \4\3"),
+                 (r"\bwhat about ((?:the|my|your) \w+(?: \w+)?)\s*\?+\s*(off)\b", r"\1 \2"),
+                 (r"\bwhat (?:happens|do (?:i|you|we) do|should (?:i|you|we) do|then) (when|if|whenever|once) "
+                  r"([^?.!]+)\?+\s*", r"\1 \2, "),  # "What happens when orange calls? Their stuff goes to green."
+                 (r"(^|[.!]\s*)should i ([^?.!]+?)\s*\?+\s*(?:yes|yeah|yep|yup|definitely|absolutely)(?: please)?\b"
+                  r"(?!\s*[,.!]?\s*(?:no|not|or|right|nope|never|maybe)\b)",
+                  r"\1please \2"),
+                 # a correction that gives its reason ("Blue's bay is blocked, so make it white instead.")
+                 (r"([.!]\s*)((?:actually |but |however |oh |sorry |)(?:the )?(\w+)(?: building)?\s*(?:'s)? "
+                  r"(?:\w+ ){0,2}(?:is|are|'s) (?:blocked|closed|shut|busy|full|unavailable|out of action|down)"
+                  r"(?: today| now| this week|\s+nextweek)?)"
+                  r"\s*,?\s*so (?:make (?:it|that)|use|go with|send (?:it|them) to|take (?:it|them) to) (?:the )?("
+                  + "|".join(sorted(COLOURS)) + r")(?: building)?(?: instead)?(?=\s*(?:[.!]|$))", _blocked),
+                 # a mild go-ahead said with a negation ("no harm in closing it", "can't hurt to"): not its opposite
+                 (r"\b(?:there is |there 's )?no harm (?:in )?|\b(?:can not|cannot|could not|would not|will not) "
+                  r"hurt to\b|\bnot a bad idea(?: to)?\b|\b(?:i have |i 've got )?no (?:problem|objection|issue)s? "
+                  r"(?:with|to|if)\b", " maybe "),
+                 (r"\b(?:i|you|we|he|she|they|the kids?|the baby|everyone|someone|somebody) (?:wake|wakes|woke|"
+                  r"waking|get|gets) up\b", " later "),  # a person waking: nothing this world observes
+                 (r"\b(" + "|".join(sorted(COLOURS)) + r")\s*'s(?=\s*(?:[.,;!?]|and\b|then\b|too\b|as well\b|$))",
+                  r"\1's goods"),  # "... and pick up blue's": its goods
+                 # "put the mug in the sink, but only if it's on the sofa": the condition ("Only when ..." opening
+                 # a sentence stays, for the order before it)
+                 (r"(?<=\w)(\s*,)?\s+(?:but )?only (?=(?:if|when|whenever|once)\b)", r"\1 "))

@@ -21,6 +21,7 @@ Anything that cannot be read is refused, never guessed.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from itertools import pairwise
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Execution, Fact, Interpretation, Query, Vocabulary
@@ -143,24 +144,25 @@ class InstructionInterpreter:
         if not instruction.strip():
             raise Refusal(instruction, "instruction", "it is empty")
         units = self.world.mentions(unnote(instruction, self.world))
+        marks = _report_marks(instruction)
         try:
-            out = self._read(units)
+            out = self._read(units, marks)
             if not out:
                 raise Refuse("instruction", "it asks for no action")
         except Refuse as r:
-            out = self._second_reading(units)
+            out = self._second_reading(units, marks)
             if out is None:
                 raise Refusal(instruction, r.part, r.detail, self.suggestions.suggest(instruction, units)) from None
         return list(dict.fromkeys(out))
 
-    def _second_reading(self, units: list[Unit]) -> list[Task] | None:
+    def _second_reading(self, units: list[Unit], marks: frozenset[str]) -> list[Task] | None:
         """A refused sentence read again with a reference resolved from the whole message ('when the
         other one calls'); None when that changes nothing or is refused too."""
         again = _other_caller(units, self.world)
         if again == units:
             return None
         try:
-            return self._read(again) or None
+            return self._read(again, marks) or None
         except Refuse:
             return None
 
@@ -172,7 +174,7 @@ class InstructionInterpreter:
         """A canonical English sentence for a task."""
         return self.suggestions.say(cond, goal)
 
-    def _read(self, units: list[Unit]) -> list[Task]:
+    def _read(self, units: list[Unit], marks: frozenset[str] = frozenset()) -> list[Task]:
         """The clauses of one instruction in order: an elliptical clause repeats the previous one
         for other things ("..., and the radio too"); a statement that only sets the scene ("The
         radio sometimes gets switched off.") lends its subject and its predicate to the next
@@ -189,7 +191,11 @@ class InstructionInterpreter:
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
                                                                             self.world), self.world), self.world)))
         starts: list[int] = []  # where each part's tasks begin in out
-        parts = _before_anyway(parts, self.world)
+        reported = None if POLITE in marks else next((p for p in parts if _reported_note(p, self.world, marks)), None)
+        if reported is not None:  # "fridge open again", "Emergency: stove on.", "Close it. Btw tv on."
+            raise Refuse("instruction", f"'{_said(reported)}' reads as a report of how things are, not as an "
+                                        "order: say what to change")
+        parts = _later_condition(_before_anyway(parts, self.world), self.clauses)
         parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
         said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or
                 n and n == len(parts) - 1 and _again(p, self.world)
@@ -588,20 +594,35 @@ def _pair(units: list[Unit], world: World) -> list[Unit]:
 
 
 def _topic(part: list[Unit]) -> list[Unit]:
-    """'The fridge, please close it.', 'The television, make it on please': a thing named first,
-    then an order on 'it', is the order on that thing."""
-    k = 0
+    """'The fridge, please close it.', 'The television, make it on please', 'As for orange: when it
+    calls, ...', 'Handle orange like this: when it calls, ...': a thing named first, then an order
+    or a condition on 'it', is the order on that thing."""
+    words = [x.w for x in part]
+    lead_in = next((len(t) for t in _TOPIC_LEADS if tuple(words[:len(t)]) == t), 0)
+    k = lead_in
     while k < len(part) and part[k].kind == "w" and part[k].w in lx.DETERMINERS:
         k += 1
-    if k + 2 >= len(part) or part[k].kind != "ent" or part[k + 1].w not in (",", ":"):
+    thing = k
+    if lead_in and words[0] in ("handle", "treat", "do") and k + 2 < len(part):
+        k += 2 if tuple(words[k + 1:k + 3]) in (("like", "this"), ("as", "follows"), ("this", "way")) else 0
+        if k == thing or part[k + 1].w != ":":
+            return part  # ("handle orange like this:", not "handle orange:")
+    if k + 2 >= len(part) or part[thing].kind != "ent" or part[k + 1].w not in (",", ":"):
         return part
     rest = part[k + 2:]
     lead = strip_lead(rest)
     p = next((j for j, x in enumerate(rest) if x.kind == "pron"), None)
-    if not lead or not starts_action(lead) or p is None or rest[p].w not in ("it", "them") or \
+    asks = bool(lead) and (starts_action(lead) or lead_in and lead[0].w in lx.COND_MARKERS_FLAT)
+    if not asks or p is None or rest[p].w not in ("it", "them", "they") or \
             any(x.kind in ("ent", "cargo") for x in rest[:p]):
         return part
-    return rest[:p] + [part[k]] + rest[p + 1:]
+    return rest[:p] + [part[thing]] + rest[p + 1:]
+
+
+# Words that name the topic of what follows ("As for orange: ...")
+_TOPIC_LEADS = tuple(sorted((tuple(p.split()) for p in (
+    "as for", "for", "regarding", "about", "concerning", "re", "with", "as regards", "when it comes to",
+    "handle", "treat", "do")), key=len, reverse=True))
 
 
 def _gapped_call(units: list[Unit], world: World) -> list[Unit]:
@@ -617,7 +638,7 @@ def _gapped_call(units: list[Unit], world: World) -> list[Unit]:
         it = [x.w for x in out[j:j + 2]] in (["it", "is"], ["that", "is"])  # "if it's orange, ..."
         j += 2 * it
         j += j < len(out) and out[j].w == "the"
-        if not (out[k].w in lx.COND_MARKERS_FLAT and j + 1 < len(out) and out[j].kind == "ent" and
+        if not (out[k].w in lx.COND_MARKERS_FLAT - {"after"} and j + 1 < len(out) and out[j].kind == "ent" and
                 out[j].ent in world.places and out[j + 1].w == ",") or k and out[k - 1].w == "then":
             k += 1
             continue
@@ -1006,6 +1027,102 @@ def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
     return out
 
 
+def _said(part: list[Unit]) -> str:
+    return " ".join(x.text or x.w for x in part if x.kind != "punct")
+
+
+def _report_marks(instruction: str) -> frozenset[str]:
+    """The words of a message that mark a note as a report and that the forms drop before the
+    parts are read ('lol', 'btw', 'Help!'); POLITE for a message of one sentence that says
+    'please', whose note is an order ('tv off again please')."""
+    said = lx.words(instruction)
+    marks = {w for w in said if w in _RAW_REPORT_MARKS}
+    if any(a == "help" and b in ("!", ".") for a, b in pairwise(said)):
+        marks.add("help")
+    if not any(w in lx.CLAUSE_END for w in said[:-1]) and any(w in ("please", "pls", "plz", "kindly") for w in said):
+        marks.add(POLITE)
+    return frozenset(marks)
+
+
+POLITE = "<polite>"
+
+
+def _reported_note(part: list[Unit], world: World, marks: frozenset[str] = frozenset()) -> bool:
+    """A note of a thing and its state with a word that marks it as a report ('fridge open
+    again', 'tv still on', 'Emergency: stove on.', 'Btw tv on.', 'tv on :('): it tells how things
+    are, and reading it as an order would make the state it complains of."""
+    said = [x for x in part if x.kind != "punct"]
+    if not marks and not any(x.kind == "w" and x.w in _REPORT_MARKS for x in said) or part[-1].w == "?":
+        return False  # ("computer still on? turn it off ...": a question, read as one)
+    cut = max((k + 1 for k, x in enumerate(part[:6]) if x.w in (":", ",", "!")), default=0)
+    body = [x for x in part[cut:] if x.kind != "punct" and not (x.kind == "w" and (
+        x.w in _REPORT_MARKS or x.w in lx.DETERMINERS))]
+    if not body or body[0].kind != "ent" or len(body) < 2:
+        return False
+    return all(x.kind == "w" and (x.w in world.value_words or x.n in world.value_words or x.w in lx.AT_PREPS or
+                                  x.w in ("as", "like", "over", "there", "here", "now", "and"))
+               or x.kind == "ent" and x.ent in world.places for x in body[1:])
+
+
+# ... and those of them that the forms drop before the parts are read
+_RAW_REPORT_MARKS = {"lol", "lmao", "btw", "fyi", "heads", "smh", "ffs", "ugh", "argh", "sigh"}
+# Words that mark a note of a state as a report, not an order
+_REPORT_MARKS = {"again", "still", "always", "usual", "lol", "btw", "emergency", "warning", "help", "problem",
+                 "problems", "issue", "issues", "update", "alert", "heads", "psa", "fyi", "previously", "earlier",
+                 "noticed", "yikes", "oops", "whoops", "omg", "frown", "apparently", "currently", "seriously",
+                 "status", "report", "observed", "found", "spotted", "saw", "checked"}
+
+
+def _later_condition(parts: list[list[Unit]], clauses: Clauses) -> list[list[Unit]]:
+    """'Take purple's goods to black. Only when purple calls, though.': a sentence that is only
+    'only' and a condition, after an order that has none, is that order's condition."""
+    out = list(parts)
+    n = 1
+    while n < len(out):
+        said = [x for x in out[n] if x.kind != "punct" or x.w == ","]
+        led = []
+        while said and said[0].w in _LATER_LEADS:
+            led.append(said[0].w)
+            said = said[1:]
+        while said and (said[-1].w in _LATER_TAILS or said[-1].w == ","):
+            said = said[:-1]
+        if len(led) > 1 and led[-2] in ("that", "this", "it") and led[-1] in ("is", "applies", "holds") and said and \
+                clauses.marker_at(said, 0, True):  # ("This applies whenever yellow calls.")
+            said = [Unit("only", "only")] + said  # "That's only when red calls.": its "only" went with the words
+        prev = out[n - 1]
+        if len(said) < 3 or said[0].w != "only" or not clauses.marker_at(said, 1, True) or \
+                any(x.w in ("only", "not", "never", "no", "too", "also", "and", "then", ",") or x.w in lx.PEOPLE
+                    for x in said[1:]) or not clauses.only_condition(said[1:]) or \
+                clauses.has_marker(prev) or not _asks_delivery(prev) \
+                or any(x.w == "only" for x in prev):
+            n += 1
+            continue
+        end = len(prev)
+        while end and prev[end - 1].kind == "punct":
+            end -= 1
+        out[n - 1:n + 1] = [prev[:end] + [Unit(",", ",", "punct")] + said[1:] + prev[end:]]
+    for n, part in enumerate(out):  # "Only if the fridge is open, close it.": the condition of its own order
+        k = next((i for i, x in enumerate(part) if x.kind != "punct"), None)
+        if k is not None and k + 1 < len(part) and part[k].w == "only" and clauses.marker_at(part, k + 1, True) and \
+                _orders(part[k + 1:]) and not (n and _asks_delivery(out[n - 1]) and not clauses.has_marker(out[n - 1])):
+            out[n] = part[:k] + part[k + 1:]  # (after an order with no condition: whose condition is it?)
+    return out
+
+
+def _asks_delivery(part: list[Unit]) -> bool:
+    """Whether a part orders something, or says where things go ('Purple's stuff goes to red.',
+    "Red's goods to blue.")."""
+    return _orders(part) or any(x.w in ("goes", "go", "gets") for x in part) or any(
+        x.w in lx.TO_PREPS and y.kind == "ent" for x, y in pairwise(part))
+
+
+# Said before and after the 'only' of a later condition ("But only when ..., though.")
+_LATER_LEADS = {"but", "and", "oh", "ok", "okay", "so", "though", "mind", "you", "-", "that", "this", "it", "is",
+                "'s", "obviously", "of", "course", "naturally", "applies", "holds"}
+_LATER_TAILS = {"though", "tho", "please", "pls", "mind", "you", "ok", "okay", "thanks", "thx", "obviously", "of",
+                "course", "naturally"}
+
+
 def _before_anyway(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
     """'Long night, the baby was up three times ... Anyway, if you could put the plate back ...':
     the talk before an 'anyway' that starts a later sentence is left out, when it names nothing of
@@ -1298,7 +1415,7 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
     negation or 'only') goes."""
     c = next((k for k, x in enumerate(part[:4]) if x.w == ","), None)
     if c and any(x.w in _CALL_SIGNS for x in part[:c]) and all(
-            x.w in _CALL_SIGNS or x.w in _NUMBER_WORDS or x.w in ("the", "this", "is") for x in part[:c]):
+            x.w in _CALL_SIGNS or _number(x.w) or x.w in ("the", "this", "is") for x in part[:c]):
         part = part[c + 1:]  # "Van two, ...", "Unit four, standing instruction: ...": who is called
     c = next((k for k, x in enumerate(part) if x.w == ":"), None)
     if c is None:  # "New rule, when red calls ...": a label of a noun of orders before a comma
@@ -1315,14 +1432,14 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
         # of a list, no limit on its orders
         head = [x for x in head if x.w not in ("today", "tonight", "'s", "is")]
     sign = any(x.w in _CALL_SIGNS for x in head)  # "Van two from base:": a number names the van
-    if not all(x.w in _LABEL_WORDS or x.w in _CALL_SIGNS or sign and x.w in _NUMBER_WORDS for x in head):
+    if not all(x.w in _LABEL_WORDS or x.w in _CALL_SIGNS or sign and _number(x.w) for x in head):
         return part  # ("Rules we scrapped last month:", "Wrong thread:", "Note to self:": no label of an order)
     limits = (_NOT_REMARK | _RETRACTS | lx.VOID_LABELS) - _LABEL_WORDS - {"this", "that", "these", "those"}
     if any(x.kind != "w" for x in head) or head[0].w in lx.ACTION_VERBS and not (
             head[0].w in _CALL_SIGNS and len(head) > 1) or any(
-            x.w in limits or x.w in lx.DANGER and not (sign and x.w in _NUMBER_WORDS) or x.w in lx.COND_MARKERS_FLAT
+            x.w in limits or x.w in lx.DANGER and not (sign and _number(x.w)) or x.w in lx.COND_MARKERS_FLAT
             or x.w in world.value_words and not world.delivery or x.w in lx.DANGER_IN_CONDITION and not (
-                sign and x.w in _NUMBER_WORDS) for x in head):
+                sign and _number(x.w)) for x in head):
         return part  # (a delivery world's "order" in a label names no caller: the rest must)
     return part[c + 1:]
 
@@ -1350,6 +1467,13 @@ _LIST_NOUNS = {"reminder", "reminders", "runs", "jobs", "orders", "tasks", "list
                "deliveries", "pickups", "instructions", "todo"}
 _CALL_SIGNS = {"van", "truck", "lorry", "unit", "car", "vehicle", "driver", "courier", "base", "dispatch", "control"}
 _NUMBER_WORDS = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"}
+
+
+def _number(w: str) -> bool:
+    """A number that names a van ("Van two", "Unit 4")."""
+    return w in _NUMBER_WORDS or w.isdigit() and len(w) <= 3
+
+
 # Words after which a verb of doing is a noun ("your shift", "the drive")
 _NOUN_BEFORE = {"the", "a", "an", "your", "my", "our", "his", "her", "their"}
 # Said in passing, asking nothing ("don't even ask", "don't judge me").

@@ -185,6 +185,19 @@ class Clauses:
             x.w in _SAME or x.w == "too" and body[0].w in ("that", "this") for x in body)
         if same:  # "When yellow calls, do the same.": the clause before, for the condition's thing
             return Fragment([], None, cond, [], False, [])
+        if body and body[-1].w in lx.NEGATORS:
+            return None  # "Close the fridge, closet no.": not another for the same
+        bare = [x for x in body if x.kind == "ent"]
+        if self.world.delivery and cond is not None and bare and not any(x.kind in ("cargo", "poss", "pron") or
+                                                                     x.w in lx.TO_PREPS | lx.AT_PREPS for x in body):
+            if len(bare) == 1 and len(body) <= 2 and all(x.kind == "ent" or x.w in ("then", "please", "pls", "too")
+                                                          for x in body) and units[-1].w != "?" and any(
+                    x.n in self.world.call_values or x.w in self.world.call_values for x in cond):
+                return Fragment([], bare[0].ent, cond, [], False, [])  # "When green calls, white.": where to
+            return None  # ("When green calls, white, I guess.": not said plainly)
+        if self.world.delivery and len(bare) > 1 and not any(x.w in lx.TO_PREPS | lx.AT_PREPS | {"and", "or", "&"}
+                                                             for x in body):
+            return None  # "For green, white.": which is the caller, which the destination?
         values = [x.w for k, x in enumerate(body) if x.kind == "w" and x.w in self.world.value_words
                   and not any(y.kind == "ent" for y in body[k + 1:])]  # "..., and the radio on"
         subjects, dest, prep, unknown, other = [], None, False, [], False
@@ -264,8 +277,29 @@ class Clauses:
             if not dest and not (seen and home):  # "books left on the sofa should be shelved": home
                 continue
             action = u[:i + 1] + [y for y in rest if not (y.kind == "w" and y.w == "and" and rest.index(y) == 0)]
-            where = [Unit("", x.ent, "ent", x.ent, text=x.text), Unit("is", "is", text=WHERE), Unit("at", "at"),
-                     Unit("", u[p].ent, "ent", u[p].ent, text=u[p].text)]
+            things = [x]  # "the phone and the remote from the sofa": where both are
+            b = i - 1
+            while b >= 0 and u[b].kind == "w" and u[b].w in lx.DETERMINERS:
+                b -= 1
+            while j == i + 1 and u[k].w in ("from", "off", "of") and b >= 1 and u[b].w in ("and", ","):
+                if u[b].w == "and" and u[b - 1].w == ",":
+                    b -= 1
+                if b < 1 or u[b - 1].kind != "ent" or u[b - 1].ent not in w.movables:
+                    break
+                things.insert(0, u[b - 1])
+                b -= 2
+                while b >= 0 and u[b].kind == "w" and u[b].w in lx.DETERMINERS:
+                    b -= 1
+            kept = {y.ent for y in things}
+            if any(y.kind == "ent" and y.ent in w.movables and y.ent not in kept for y in u):
+                raise Refuse("condition", f"it says where the {x.ent} is, not where the other things are: "
+                                          "say each on its own")  # "put the book and any mugs on the sofa in ..."
+            named: list[Unit] = []
+            for y in things:
+                named += [Unit("and", "and")] if named else []
+                named.append(Unit("", y.ent, "ent", y.ent, text=y.text))
+            where = named + [Unit("is", "is", text=WHERE), Unit("at", "at"),
+                             Unit("", u[p].ent, "ent", u[p].ent, text=u[p].text)]
             if clause.condition is None or _points_back(clause.condition):
                 return Clause(action, where, False, units=clause.units)
             return Clause(action, clause.condition, clause.negating, clause.flip, clause.units)
@@ -285,6 +319,8 @@ class Clauses:
         return u
 
     def marker_at(self, units: list[Unit], i: int, clause_start: bool) -> tuple[str, ...] | None:
+        if i >= len(units):
+            return None
         for m in lx.COND_MARKERS:
             k = len(m)
             if i + k <= len(units) and all(units[i + j].kind == "w" and units[i + j].w == m[j] for j in range(k)):
@@ -344,7 +380,7 @@ class Clauses:
             if u.w in lx.CLAUSE_END:
                 gapping = False
                 if u.w != "?" and not any(x.kind == "punct" and x.w == "," and x.text == "stop" for x in cur) and \
-                        self._only_condition(cur):  # "When purple calls... take the goods to orange."
+                        self.only_condition(cur):  # "When purple calls... take the goods to orange."
                     j = i
                     while j < len(units) and units[j].w in lx.CLAUSE_END:
                         j += 1
@@ -494,7 +530,7 @@ class Clauses:
             k += 1
         return k == len(units) or units[k].w in lx.CLAUSE_END | {",", "and"}
 
-    def _only_condition(self, units: list[Unit]) -> bool:
+    def only_condition(self, units: list[Unit]) -> bool:
         """Whether units open with a condition marker and hold that condition and nothing else."""
         units = strip_lead(units)
         if not units or not self.marker_at(units, 0, True):
@@ -623,7 +659,8 @@ _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "w
 # Words around "the mug ... on the couch" in a statement of where a thing is, before an order on it
 FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "some", "oh", "so", "and", "i", "think",
                  "see", "saw", "noticed", "also", "well", "any", "all", "every", "left", "forgot", "dropped", "someone",
-                 "somebody", "we", "you"}
+                 "somebody", "we", "you", "kids", "kid", "children", "husband", "wife", "partner", "flatmate",
+                 "roommate", "housemate", "son", "daughter", "guests", "he", "she", "they"}
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
                   "somewhere", "probably", "around", "out", "back", "it", "you", "find", "see", "spot", "been",

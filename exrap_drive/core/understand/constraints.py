@@ -9,6 +9,7 @@ gets the negated goal as its condition: the task is due whenever its goal does n
 
 from __future__ import annotations
 
+from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Fact
 from exrap_drive.core.understand.frames import OTHER, Cond, Goal
 from exrap_drive.core.understand.refusals import Refuse
@@ -199,12 +200,21 @@ class Constraints:
                     where = [s for c in conds for s in c.subjects if s in self.world.places]
                 if len(set(where)) == 1:
                     g.kind, g.place = "loc", where[0]
-        # the action's pronouns point at the condition's subjects
+        # the action's pronouns point at the condition's subjects; one 'it' at one of them, which one
+        both = len({s for c in conds for s in c.subjects if s != REF}) > 1 and (  # (not 'the tv or the radio')
+            len([c for c in conds if c.kind != "none"]) > 1 or any(c.joint for c in conds))
         for g in goals:
+            if both and g.pronoun == "it" and REF in g.subjects and g.kind != "delivery":
+                fit = list(dict.fromkeys(r for r in topics if r != g.place and self._can_act(g, r)))
+                if len(fit) > 1:
+                    raise Refuse("action", f"'it' could be the {fit[0]} or the {fit[1]}: name the one to act on")
             refs = topics
             if g.kind == "delivery":
                 refs = [self.world.owner_of.get(t, t) for t in topics]
             g.facts = self.resolve_goal(g, refs)
+            if "both" in g.words.split() and len({f.subject for _o, f in g.facts}) < 2:
+                raise Refuse("action", "'both' points at one thing only: name the two")  # "if the closet is open,
+                # close both"
         owners = list(dict.fromkeys(o for g in goals for o, _f in g.facts))
         gfacts = [(o, f) for g in goals for o, f in g.facts]
         goal_subjects = {f.subject for _o, f in gfacts} | set(owners) | \
@@ -213,6 +223,9 @@ class Constraints:
         for c in conds:
             if REF in c.subjects:
                 c.subjects = [s for s in c.subjects if s != REF] + [o for o in owners if o not in c.subjects]
+        heard = next((s for c in conds if c.sound for s in c.subjects if s not in lx.ENTITY_STATE_WORDS), None)
+        if heard is not None:  # "open the microwave when it beeps": done, or on? nothing this world observes
+            raise Refuse("condition", f"a sound says nothing of the state of the {heard}")
         if all(c.kind == "none" and not c.subjects for c in conds):
             words = conds[0].words if conds else ""
             raise Refuse("condition", f"'{words}' is nothing this world observes")
@@ -271,7 +284,8 @@ class Constraints:
         for c, goal in tasks:
             for g in goal:  # "when red calls, take blue's goods to white"
                 owner = self.world.owner_of.get(g.subject)
-                if owner is not None and c.value in self.world.call_values and not c.negated and owner != c.subject:
+                if owner is not None and owner != c.subject and (
+                        c.value in self.world.call_values and not c.negated or c.subject in self.world.places):
                     raise Refuse("goal", f"{owner}'s goods wait only while {owner} calls, and the condition is "
                                          f"{c.text()}")
             if c in goal:

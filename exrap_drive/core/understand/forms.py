@@ -50,6 +50,9 @@ _POLITE = tuple(sorted((tuple(p.split()) for p in (
     "i would be really grateful if you could", "i would be so grateful if you could",
     "i would be most grateful if", "i would be very grateful if", "you can to", "you can please", "you please",
 )), key=len, reverse=True))
+# The short words of the wrappers, which a slip of three or four letters may be ("cna you", "yuo")
+POLITE_WORDS = frozenset(w for p in _POLITE for w in p if w.isalpha() and len(w) <= 4) & {
+    "can", "you", "will", "just", "need", "want", "mind", "kind", "must", "make", "sure"}
 _BOUNDARY = {",", ";", ".", "!", "?", ":", "and", "then"}
 # Auxiliaries that open a passive, longest first: "is to be", "should be", "gets", "got".
 _PASSIVE = tuple(sorted((tuple(p.split()) for p in (
@@ -234,6 +237,9 @@ _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
 )), key=lambda h: len(h[0]), reverse=True))
+# Markers that take back the whole order before them when a new order follows
+_RETRACTING = {("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("no", "sorry"), ("no", ",", "sorry"),
+               ("i", "meant"), ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"), ("scratch", "that")}
 # Words that make a correction more than a replacement ("Sorry, I meant when white calls too.")
 _NOT_PLAIN = {"too", "also", "well", "first", "then", "or", "and", "but", "stops", "stop", "stopped", "stopping",
               "only", "again", "before", "after", "until", "till", "unless", "except", "instead", "either", "both",
@@ -450,6 +456,9 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
                     j += 1
                 j += 1 + (j + 1 < end and words[j + 1] in ("building", "one", "place"))
                 return words[:to] + rest[prep:stop] + words[j:end] + rest[stop:]
+        if hit in _RETRACTING and rest[0] in lx.ACTION_VERBS and plain and start < end and \
+                words[start] in lx.ACTION_VERBS and not any(w in lx.COND_MARKERS_FLAT for w in words[start:end]):
+            return words[:start] + rest  # "close the fridge, wait no, close the closet": the order anew
         if rest[0] in ("when", "whenever", "if", "once") and plain and \
                 words[end:end + 1] in ([","], ["."], ["!"], [";"]) and 0 < stop <= 6 and \
                 not any(w in lx.ACTION_VERBS or w in lx.TO_PREPS for w in rest[1:stop]):
@@ -459,7 +468,13 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
             if c is not None:  # "When purple calls, take ... Sorry, I meant when white calls.": the condition anew
                 comma = next((j for j in range(c + 1, end) if words[j] == ","), end)
                 return words[:c] + rest[:stop] + words[comma:end] + words[end:end + 1] + rest[stop + 1:]
+        said = _said_with(words, to, end) if to is not None else []  # "to white when green calls - ..."
         if rest[0] in lx.TO_PREPS | lx.AT_PREPS and to is not None:
+            if said and any(w in _CALLS for w in rest[:stop]):
+                return words[:m] + ["unclearfix"] + rest
+            if said:
+                k = next((j for j in range(1, len(rest)) if rest[j] in lx.PUNCT), len(rest))
+                return words[:to] + rest[:k] + said + _not_again(rest[k:], words[to + 1:end - len(said)])
             return words[:to] + rest
         if rest[0] == words[start] and rest[0] in lx.COND_MARKERS_FLAT:
             return words[:start] + rest  # "When red, sorry, I mean when yellow calls, ...": said again
@@ -467,9 +482,15 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         if not 0 < len(phrase) <= 4 or any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE for w in phrase):
             continue  # "Close it. Sorry, could you also ...": a new sentence, not a correction
         if to is not None and to < end - 1 and rest[0] not in _ARTICLES:
+            if said:  # ("take ... to white when green calls - actually make that yellow")
+                after = _not_again(rest[len(phrase):], words[to + 1:end - len(said)])
+                if any(w in _CALLS for w in phrase) or _not_again(after, said) != after:
+                    return words[:m] + ["unclearfix"] + rest  # "... when green calls - no, yellow calls": the caller?
+                return words[:to + 1] + phrase + said + after
             return words[:to + 1] + rest  # "to blue no wait green", "in the sink, no, the sofa"
         named = [j for j in range(start, end) if is_name(words[j])]
-        if len(phrase) == 1 and is_name(phrase[0]) and len(named) == 1:
+        if is_name(phrase[0]) and len(named) == 1 and (len(phrase) == 1 or end - start == 2 and not any(
+                is_name(w) for w in phrase[1:])):  # ("When red, sorry, green calls, ...": the caller anew)
             j = named[0]  # "when red calls, sorry, I mean black, take ...": the one name taken back
             return words[:j] + phrase + words[j + 1:end] + rest[1:]
         if det is not None:  # the phrase from its determiner to the first particle, preposition or comma
@@ -477,6 +498,35 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
                            lx.TO_PREPS | lx.AT_PREPS or words[j] in _BOUNDARY), end)
             return words[:det] + phrase + words[np_end:end] + rest[len(phrase):]
     return None
+
+
+_CALLS = {"call", "calls", "calling", "called", "rings", "ring", "phones", "buzzes", "when", "if", "whenever"}
+
+
+def _said_with(words: list[str], to: int, end: int) -> list[str]:
+    """The condition said after the destination taken back ('to white when green calls'), which
+    the correction keeps; [] if none."""
+    j = to + 1
+    while j < end and words[j] in _ARTICLES:
+        j += 1
+    j += 1 + (j + 1 < end and words[j + 1] in ("building", "one", "place"))
+    return words[j:end] if j < end and words[j] in lx.COND_MARKERS_FLAT else []
+
+
+def _not_again(rest: list[str], taken: list[str]) -> list[str]:
+    """The rest of a correction without its ', not white' when white is what it took back."""
+    k = 0
+    while k < len(rest) and rest[k] == ",":
+        k += 1
+    if rest[k:k + 1] != ["not"]:
+        return rest
+    m = k + 1
+    while m < len(rest) and rest[m] in _ARTICLES:
+        m += 1
+    if m < len(rest) and rest[m] in taken and rest[m] not in _ARTICLES:
+        m += 1 + (m + 1 < len(rest) and rest[m + 1] in ("building", "one", "place"))
+        return rest[m:]
+    return rest
 
 
 def _instead(words: list[str], is_name=lambda w: False) -> list[str]:

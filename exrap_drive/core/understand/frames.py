@@ -35,6 +35,39 @@ from exrap_drive.core.understand.words import (
 )
 
 # A condition that ends on one of these stops before it says anything ("if the fridge is...")
+# After "you" in a condition: what the robot is, not what it does ("once you have ...")
+_YOU_AUX = {"have", "had", "are", "were", "will", "would", "do", "did", "just", "already", "can", "first"}
+# Verbs of the robot's own doing that are not a look at the world ("when you see", "when you get a call")
+_NOT_STEPS = lx.PERCEPTION | {"see", "check", "get", "find", "watch", "have", "do", "try", "remember", "wait",
+                              "please", "always", "never", "stay", "remain", "let", "allow", "make", "ensure",
+                              "answer", "respond", "attend", "handle", "call", "come", "pass", "use", "bear",
+                              "visit", "go", "head", "drive", "travel", "proceed", "navigate", "run", "hurry",
+                              "rush", "swing"}
+
+
+def _own_step(said: list[Unit]) -> str | None:
+    """A condition that is the robot's own doing ("after turning off the tv", "once you have shut
+    the fridge", "when you put the mug away"): the words that say it, or None."""
+    k = 0
+    if said and said[0].w in ("you", "u"):
+        k = 1
+        while k < len(said) and said[k].w in _YOU_AUX:
+            k += 1
+    elif not (said and said[0].kind == "w" and said[0].w.endswith("ing")):
+        return None
+    if k >= len(said) or said[k].kind != "w":
+        return None
+    verb = base_verb(said[k].w) or said[k].w
+    if verb not in lx.ACTION_VERBS or verb in _NOT_STEPS or said[k].w in _NOT_STEPS:
+        return None
+    shown = []
+    for x in said[:k + 4]:
+        shown.append(x.text or x.w or x.n)
+        if x.is_ent:
+            break
+    return " ".join(shown)
+
+
 _BARE_COPULAS = {"is", "are", "was", "were", "be", "been", "being", "'s", "stays", "remains", "gets"}
 
 
@@ -50,6 +83,7 @@ class Cond:
     words: str = ""
     unknown: list[str] = field(default_factory=list)  # words no list knows ("dirty"): unobservable
     joint: bool = False  # several subjects joined by "and": all at once ("if the TV and the radio are both on")
+    sound: bool = False  # said by a sound ("when it beeps"), which only an alarm clock's state makes
 
 
 @dataclass
@@ -63,6 +97,7 @@ class Goal:
     negated: bool = False
     words: str = ""
     alternatives: bool = False  # subjects joined by "or": which one, unless a condition picks
+    pronoun: str = ""  # the pronoun that stands for the subject ("it", "them"), if one does
     facts: list[tuple[str, Fact]] = field(default_factory=list)  # (owner, fact), once resolved
 
 
@@ -94,6 +129,20 @@ class Frames:
         said = [x for x in units if x.kind != "punct"]
         if len(said) > 1 and said[-1].kind == "w" and said[-1].w in _BARE_COPULAS and said[-2].is_ent:
             raise Refuse("condition", "it stops before it says what the condition is")  # "if the fridge is..."
+        if not self.world.delivery:
+            unseen = next((x.w for x in units if x.kind == "w" and (x.w in _UNSEEN_HOME or x.w in _RINGS and any(
+                y.kind == "ent" and y.ent not in lx.ENTITY_STATE_WORDS for y in units))), None)
+            if unseen:  # "if it's annoying", "when it's not in use", "when the microwave beeps": never dropped
+                raise Refuse("condition", f"'{unseen}' is nothing this world observes (it observes "
+                                          f"{self.world.observes()})")
+            nowhere = self._no_place(units)
+            if nowhere:  # "if it's on the table": which table? never dropped
+                raise Refuse("condition", f"'{nowhere}' is no place of this world (places: "
+                                          f"{listing(self.world.places)})")
+        step = _own_step(said)
+        if step:  # "after turning off the tv, close the fridge": a sequence, not a state to wait for
+            raise Refuse("condition", f"'{step}' is a step of your own before the order, not something to "
+                                      "wait for; give the steps as orders, one after the other")
         items: list[Cond] = []
         pending: list[str] = []
         seg = 0
@@ -164,6 +213,9 @@ class Frames:
             pending = []
             seg = i + 1
             i += 1
+        if not self.world.delivery and any(x.kind == "w" and x.w in _RINGS for x in units):
+            for c in items:
+                c.sound = True  # ("when it beeps": of what, the combine knows)
         topics = [s for s in pending if s is not None]
         if not items:
             words = " ".join(x.w if x.kind in ("w",) else "it" for x in units
@@ -347,6 +399,24 @@ class Frames:
         return [Unit("take", "take"), Unit("", "goods", "cargo", owner=REF, text="its goods"), Unit("to", "to"),
                 u[names[0]]]  # (the caller's goods, also where the condition speaks of a pickup)
 
+    def _no_place(self, u: list[Unit]) -> str | None:
+        """'on the table', 'in the drawer' in a home condition: a place word that names no place of
+        the world (the table: the kitchen table or the coffee table?)."""
+        for k, x in enumerate(u):
+            if x.kind != "w" or x.w not in ("on", "in", "inside", "under", "at", "onto", "into"):
+                continue
+            j = k + 1
+            while j < len(u) and u[j].kind == "w" and u[j].w in ("the", "a", "my", "your", "our", "that", "this"):
+                j += 1
+            if j == k + 1 or j >= len(u):
+                continue  # ("is on", "turned on and")
+            y = u[j]
+            if y.kind == "w" and y.w.isalpha() and y.w not in lx.PREP_SKIP and y.w not in lx.ACTION_VERBS and \
+                    y.n not in self.world.value_words and y.w not in _BENIGN_IN_CONDITION and \
+                    y.w not in _ROOMS and base_verb(y.w) is None and (j + 1 == len(u) or u[j + 1].kind != "ent"):
+                return " ".join(z.w for z in u[k:j + 1])
+        return None
+
     def _vague_source(self, u: list[Unit]) -> str | None:  # ('from the table')
         """A word after 'from' or 'off' that is no place of the world ('from the table', 'off the
         counter'): the place the thing is taken from, which must not be dropped."""
@@ -526,9 +596,24 @@ class Frames:
         if not u:
             return None
         ws = [x.w for x in u if x.kind == "w"]
+        if not self.world.delivery:
+            pick = next((x.w or x.text for k, x in enumerate(u) if (
+                x.kind == "w" and x.w == "either" and (k + 1 == len(u) or u[k + 1].kind == "punct" or u[k + 1].w in (
+                    "of", "one", "on", "off", "open", "closed", "shut")) or
+                x.kind == "vague" and x.text.split()[:1] in (["anything"], ["everything"], ["whichever"]) and any(
+                    w in self.world.value_words for w in x.text.split()[1:]) or
+                x.w == "one" and k and (u[k - 1].w in lx.ACTION_VERBS or u[k - 1].w in ("on", "off", "up", "down",
+                                                                                       "out", "shut")))), None)
+            if pick:  # "turn one off", "close either", "turn off anything that's on": which?
+                raise Refuse("action", f"'{pick}' leaves open which thing to act on: name it")
         odd = self.unknown_thing(u) or self.unknown_noun(u) or self.unknown_setting(u)
         if odd:
             raise Refuse("action", f"it names '{odd}', which is not in this world")
+        left = next((x for k, x in enumerate(u[:-1]) if x.is_ent and u[k + 1].w in ("no", "not") and (
+            k + 2 == len(u) or u[k + 2].kind == "punct")), None)
+        if left is not None:  # "Close the fridge, closet no.": left out, or added?
+            raise Refuse("action", f"'{left.text or left.ent} {u[u.index(left) + 1].w}' leaves it unclear whether "
+                                   f"the {left.ent} is in the order; say 'not the {left.ent}'")
         locs = self.prep_places(u)
         objects = {j for _p, j in locs.values()}
         values = self.value_spots(u)
@@ -537,6 +622,7 @@ class Frames:
                 (j := place_after(u, i + 1 + (i + 1 < len(u) and u[i + 1].w in ("to", "of", "from"))))
                 is not None and u[j].ent in self.world.places]
         subjects: list[str] = []
+        pronoun = ""
         ents = [i for i, x in enumerate(u) if x.is_ent and i not in objects]
         alternatives = any(u[k].w == "or" for k in range(ents[0], ents[-1])) if len(ents) > 1 else False
         for i, x in enumerate(u):
@@ -548,6 +634,7 @@ class Frames:
                     subjects.append(s)
             elif x.kind == "pron" and REF not in subjects and not subjects:
                 subjects.append(REF)
+                pronoun = x.w
         home = any(w in lx.HOME_WORDS for w in ws) or (ws and ws[0] in lx.HOME_VERBS) or \
             any(a == "where" and b in ("it", "they") for a, b in pairwise(ws))
         there = "there" in ws and not any(a == "there" and b in ("is", "are") for a, b in pairwise(ws))
@@ -590,13 +677,13 @@ class Frames:
             if not subjects:
                 subjects = [NONE]
             return Goal(kind, subjects, place=dests[0] if dests else None, negated=neg, words=words,
-                         alternatives=alternatives)
+                         alternatives=alternatives, pronoun=pronoun)
         if values:
             vals = set()
             for v in values.values():
                 vals |= v
             return Goal("state", subjects or [NONE], values=frozenset(vals), negated=neg, words=words,
-                         alternatives=alternatives)
+                         alternatives=alternatives, pronoun=pronoun)
         if any(w in lx.NO_ACTION for w in ws):
             return None
         # a remark beside the action ("..., nobody is watching") states, it does not ask
@@ -716,6 +803,12 @@ class Frames:
         if visited:  # the visit, then the goods taken on there: their source
             dsts = [d for d in dsts if d != visits[0]]
             srcs = list(visits)
+        whose = {x.owner for x in cargo if x.owner is not None} | {
+            u[k].ent for k in range(len(u) - 1) if u[k].kind == "ent" and u[k + 1].kind == "poss"}
+        if REF in whose and len(whose) > 1:  # "take their goods and green's to blue": the caller's goods only
+            named = sorted(w for w in whose if w != REF)
+            raise Refuse("action", f"it names the goods of more than one building ({', '.join(named)} and the "
+                                   "caller's, or two named); say one delivery per call")
         owners = [x.owner for x in cargo if x.owner is not None and not visited]
         for o in owners:
             if o not in srcs:
@@ -1023,6 +1116,16 @@ _TO_GOODS = lx.MOVE_VERBS | lx.PICK_VERBS | lx.DROP_VERBS | lx.DELIVER_VERBS
 _TO_STATE = {"be", "stay", "remain", "get", "become", "keep", "go", "sit", "lie", "end"}
 
 # Words of a condition that no list knows but that say nothing to observe ("when that happens").
+# Rooms, which say where a thing of the house is without naming a place to put it on or in
+_ROOMS = {"living", "room", "lounge", "kitchen", "bedroom", "bathroom", "hall", "hallway", "study", "office", "house",
+          "flat", "home", "den", "dining", "corner", "background"}
+# Words of a home condition for what no sensor of this world sees: use, feelings, how long, what is done
+_UNSEEN_HOME = {"use", "idle", "annoying", "annoys", "annoy", "bother", "bothers", "bothering", "long", "longer",
+                "muted", "nothing", "loud", "noisy", "busy", "finished", "done", "ready", "empty", "full", "hot",
+                "cold", "warm", "boring", "broken", "working", "needed"}
+# Sounds that say an alarm clock is on, and say nothing of the state of anything else ("when the microwave beeps")
+_RINGS = {"ring", "rings", "rang", "ringing", "beep", "beeps", "beeping", "beeped", "buzz", "buzzing", "buzzes",
+          "sounding", "sounds", "ding", "dings", "pings", "chimes"}
 _BENIGN_IN_CONDITION = {"happens", "happen", "happened", "happening", "something", "anything", "whatever",
                         "receiving", "receive", "receives", "received", "gone", "wide", "ever", "anyway"}
 

@@ -14,7 +14,7 @@ from functools import cached_property
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Vocabulary
-from exrap_drive.core.understand.forms import unwrap
+from exrap_drive.core.understand.forms import POLITE_WORDS, unwrap
 from exrap_drive.core.understand.spelling import Speller, english, slips
 
 REF = "<ref>"  # a pronoun, resolved against the other half of the clause
@@ -168,7 +168,7 @@ class World:
         known |= _NOT_NOUNS
         self.known = {lx.norm(w) for w in known} | known
         short = {w for key in self._spoken for w in key} | set(self.value_words) | lx.COMMON_WORDS | lx.CARGO_NOUNS | \
-            {w for m in lx.COND_MARKERS for w in m}
+            {w for m in lx.COND_MARKERS for w in m} | POLITE_WORDS  # "cna you": can
         verbs = {w for w in lx.ACTION_VERBS if len(w) <= 4}  # "mvoe": a swap only ("cat" is no "cart")
         self.speller = Speller(self.known, meaning, short, verbs)
 
