@@ -395,3 +395,25 @@ def test_a_fourth_sealed_blind_set_reads_without_a_silent_misread(interps):
     both times; six rows that repeat earlier sets removed (106/144 and 110/144). Its misreads ('make
     me a cup of tea', goods 'ready by noon') were fixed after it was scored."""
     _blind("held46", 144, interps, 0.77)
+
+
+@pytest.mark.slow
+def test_a_twentieth_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences of the issue's kinds, 46 to refuse, written blind at the start of session 18:
+    128/150 (85.3%), 2 silent misreads on first sight (f1697b3); 22 rows that repeat earlier sets
+    removed (106/128). One row relabelled ('Sorry, I meant green.' after a delivery replaces its
+    destination, as eleven rows of earlier sets have it), its other misread ('the phone and the
+    remote from the sofa') fixed."""
+    _blind("held47", 128, interps, 0.91)
+
+
+@pytest.mark.slow
+def test_a_fifth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences, half one line and half messages of two to four sentences (a question the writer
+    answers, a condition or a limit in a later sentence, a correction with its reason, non-native
+    word order), 44 to refuse, written blind at the start of session 18 and kept sealed until its
+    rules were done: 104/150 (69.3%) before the session (f1697b3), 107/150 (71.3%) on first sight of
+    its rules, 1 silent misread both times ('The kids left the towel on the bed again. Can you put
+    it back ...': the place was lost); nine rows that repeat earlier sets removed (95/141 at
+    f1697b3). The misread was fixed after the set was scored."""
+    _blind("held48", 141, interps, 0.71)
