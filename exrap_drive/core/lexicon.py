@@ -266,6 +266,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
           "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
           "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "someonesgoods",
+          "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
           "cookfor"}
@@ -277,7 +278,9 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "allbuildings": "everyone's", "cancels": "calls off", "notdest": "a label that is no destination",
         "aftercall": "after another building", "unlessalso": "unless (inside another condition)",
         "negnote": "'not' in a note of a state", "unclearfix": "a correction of the caller or of the destination",
-        "someonesgoods": "goods of someone who is no building",
+        "someonesgoods": "goods of someone who is no building", "yeahno": "yeah no",
+        "ignorethat": "ignore that ...", "staysso": "'stays' said of a second thing", "andit": "'and it' at the end",
+        "jointcall": "calling at the same time",
         "formerly": "used to", "partly": "part of", "nextweek": "a week, month or year",
         "goahead": "my go-ahead", "myself": "I will do it",
         "cookfor": "make someone food or drink"}
@@ -644,6 +647,18 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"(?: today| now| this week|\s+nextweek)?)"
                   r"\s*,?\s*so (?:make (?:it|that)|use|go with|send (?:it|them) to|take (?:it|them) to) (?:the )?("
                   + "|".join(sorted(COLOURS)) + r")(?: building)?(?: instead)?(?=\s*(?:[.!]|$))", _blocked),
+                 # a yes that is a no, a state to ignore, a second thing that "stays", a trailing "and it", part
+                 # of the goods, two calls at once: nothing a task can say, never dropped
+                 (r"\b(?:yeah|yes|yep|yup)\s*,?\s*no\b(?!\s*,?\s*(?:wait|sorry)\b)", " yeahno "),
+                 (r"\b(?:ignore|never ?mind|disregard|forget about|do not worry about) (?:that|the fact that|"
+                  r"how|whether|if) (?=(?:the|my|your|it|there|someone|somebody|they|he|she)\b)", " ignorethat "),
+                 (r"\band (?:the |my |your )?\w+ (?:stays|remains|can stay|should stay|stay|remain) "
+                  r"(?=(?:open|closed|shut|on|off)\b)", " staysso "),
+                 (r"\b(?:and|&) (?:it|them)\s*(?=[.!?]|$)", " andit "),
+                 (r"\b(?:take|bring|deliver|carry|move|drop|haul|send|run) (?:a|one|a single|an) (?:box|package|"
+                  r"parcel|crate|load|bag|item|pallet|sack)\b", " partly "),
+                 (r"\b(?:call|calls|ring|rings|phone|phones) (?:at the same time|together|at once|simultaneously|"
+                  r"both at once)\b", " jointcall "),
                  # a mild go-ahead said with a negation ("no harm in closing it", "can't hurt to"): not its opposite
                  (r"\b(?:there is |there 's )?no harm (?:in )?|\b(?:can not|cannot|could not|would not|will not) "
                   r"hurt to\b|\bnot a bad idea(?: to)?\b|\b(?:i have |i 've got )?no (?:problem|objection|issue)s? "

@@ -193,3 +193,27 @@ def test_second_review_refused(request, world, text):
 ])
 def test_second_review_read(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
+
+
+# -- misreads the first reviewer saw again from earlier reviews, closed last -------------------------
+@pytest.mark.parametrize("world,text", [
+    ("home", "Yeah no shut the cabinet"),
+    ("home", "Shut the cabinet, never mind that the radio is on"),
+    ("home", "Switch the computer off and the radio stays on."),
+    ("home", "Whenever the closet is open, shut the cabinet and it."),
+    ("drive", "When orange calls, take a parcel to black."),
+    ("drive", "When black and white call at the same time, take their goods to red."),
+])
+def test_old_misreads_refused(request, world, text):
+    assert pairs(request.getfixturevalue(world), text) is None
+
+
+@pytest.mark.parametrize("world,text,want", [
+    ("home", "open the cabinet and put the plate in it",
+     [("cabinet is closed", "cabinet is open"), ("plate not inside cabinet", "plate inside cabinet")]),
+    ("home", "never mind the radio, switch off the computer", [("computer is on", "computer is off")]),
+    ("drive", "When black and white call, take their goods to red.",
+     [("black is calling", "goods_black at red"), ("white is calling", "goods_white at red")]),
+])
+def test_old_misreads_neighbours_read(request, world, text, want):
+    assert pairs(request.getfixturevalue(world), text) == want
