@@ -239,9 +239,11 @@ NEGATING_MARKERS = {("unless",)}
 
 # People: never the subject of a state ("if someone leaves the fridge open").
 PEOPLE = {"you", "someone", "somebody", "anyone", "anybody", "everyone", "everybody", "people",
-          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever",
-          "kids", "kid", "children", "child", "son", "daughter", "husband", "wife", "partner", "flatmate",
-          "roommate", "housemate", "guests", "visitors"}
+          "i", "we", "user", "resident", "person", "he", "she", "me", "us", "whoever", "child", "visitors"}
+# The people of a household ("the kids left the towel on the bed"): people, and who leaves things about
+HOUSEHOLD = {"kids", "kid", "children", "son", "daughter", "husband", "wife", "partner", "flatmate", "roommate",
+             "housemate", "guests"}
+PEOPLE |= HOUSEHOLD
 
 # -- negation --------------------------------------------------------------------------------
 NEGATORS = {"not", "never", "no", "nobody", "noone", "nowhere"}

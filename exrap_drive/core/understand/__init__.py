@@ -228,7 +228,7 @@ class InstructionInterpreter:
                 part, asked = asked + [Unit(",", ",", "punct")] + part, None  # "Cabinet open? Same."
             frag = self.clauses.fragment(part) if prev is not None and asked is None else None
             if frag is not None and n and _bare_names(part) and id(part[0]) in opened:
-                raise Refuse("instruction", f"'{' '.join(x.text or x.w for x in part if x.kind != 'punct')}' alone "
+                raise Refuse("instruction", f"'{_said(part)}' alone "
                                             "after the order: say whether it replaces a name or adds one")
             if frag is not None and not set(frag.values) <= {x.w for x in prev.action}:
                 frag = None  # "turn the tv off and the radio on": a state of its own, no repeat of "off"
@@ -1028,6 +1028,7 @@ def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
 
 
 def _said(part: list[Unit]) -> str:
+    """A part's words as written, for a message."""
     return " ".join(x.text or x.w for x in part if x.kind != "punct")
 
 

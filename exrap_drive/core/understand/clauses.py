@@ -659,8 +659,7 @@ _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "w
 # Words around "the mug ... on the couch" in a statement of where a thing is, before an order on it
 FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "some", "oh", "so", "and", "i", "think",
                  "see", "saw", "noticed", "also", "well", "any", "all", "every", "left", "forgot", "dropped", "someone",
-                 "somebody", "we", "you", "kids", "kid", "children", "husband", "wife", "partner", "flatmate",
-                 "roommate", "housemate", "son", "daughter", "guests", "he", "she", "they"}
+                 "somebody", "we", "you", "he", "she", "they"} | lx.HOUSEHOLD
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
                   "somewhere", "probably", "around", "out", "back", "it", "you", "find", "see", "spot", "been",
