@@ -35,6 +35,10 @@ _SUBS = (
      r"(?:the )?(?=\w+(?: building| one)?\s*(?:[.!?,;]|$))", "go to "),  # "... were going to blue but now it's green"
     (r"\bthanks a (?:mil|million|bunch|ton|heap|lot)\b", "thanks"),
     (r"(\w)[-\u2013\u2014]\s+(?=sorry|no\b|wait|i mean|actually|er\b|um\b|uh\b)", r"\1, "),  # "When yellow- sorry, ..."
+    (r"(^|[.!?;]\s*|,\s*|\s[-\u2013\u2014]+\s*)(?:(?:ok|okay|so|oh|hmm|right|um|uh)[,\s]+)?(?:(?:a |one )?"
+     r"(?:slight |small |little |quick |tiny )?change (?:of|in|to the) plans?|new plan|plan change|"
+     r"(?:the )?plans? (?:have |has )?changed|on second thoughts?|second thoughts?|on reflection|come to think of it|"
+     r"thinking about it)\s*[:,!.\-\u2013\u2014]*\s*", r"\1actually, "),  # "Change of plan: ...": a correction
     (r"\b(?:tee|tea|t) ?vee\b|\b(?:tee|tea) v\b", "tv"), (r"\b(can|could|would|will) you to\b", r"\1 you"),
     (r"\b(inside|outside) of\b", r"\1"), (r"\bcomma\b", ","), (r"\b(?:full stop|period)(?=\s*$)", "."),
     (r"\b(?:ngl|tbh|fr|imo|lowkey|deadass)\b", " "),
@@ -111,7 +115,8 @@ _SUBS = (
     (r"(^|[.!?]\s*)(?:a |quick |little |short )?note (?:for|to) (?:the |my |our )?(?:robot|bot|you|driver|van|team)"
      r"\s*[.!:]", r"\1 "),  # "Note for the robot. ..."
     (r"(^|[.!?]\s*)(?:can|could|would|will) (?:you|u) do me a (?:favou?r|solid)\s*\?", r"\1 "),
-    (r"(^|[.!?]\s*)(?:so )?sorry to (?:bother|trouble|pester|bug) (?:you|u)(?: again)?\s*[.!,]", r"\1 "),
+    (r"(^|[.!?,]\s*)(?:so |and )?(?:(?:i am|i'm|im) )?sorry to (?:bother|trouble|pester|bug|disturb) (?:you|u)"
+     r"(?: again| like this| so late| so early| on a sunday)?\s*(?:[.!,]|$)", r"\1 "),
     (r"\b(goods|stuff|things|parcels?|packages?|cargo|load|boxes|deliver(?:y|ies))(?: is|'s| are|'re) going (?=to\b)",
      r"\1 go "),  # "their stuff's going to purple"
     (r"\s*\b(?:yaar|yar|ji|na)\s*(?=[.!?]*\s*$)", " "),
@@ -157,6 +162,30 @@ _SUBS = (
     (r"\bit all (goes|go|should go|needs to go|has to go)\b", r"the goods \1"),
     (r"\b(is|are|was|were|does|do|did|has|have|had|should|would|could|must)nt\b", r"\1 not"),
     (r"\b(dont)\b", "do not"), (r"\b(wont)\b", "will not"), (r"\b(cant)\b", "can not"),
+    (r"\b(?:cud|cld|culd|coud|cood|kud|kould)(?= (?:you|u|ya|yu|the|someone|somebody)\b)", "could"),
+    (r"\b(?:wud|wld|woud|wuld)(?= (?:you|u|ya|yu)\b)", "would"), (r"\b(?:cn|kan|cann)(?= (?:you|u|ya|yu)\b)", "can"),
+    (r"\b(?:ya|yu)(?= (?:close|open|turn|switch|put|take|bring|shut|move|deliver|drop|pick|grab|get|carry)\b)", "you"),
+    (r"(^|[.!?;,]\s*|\band )(?:than|thn|thne)\b(?= (?:close|open|turn|switch|put|take|bring|shut|move|deliver|drop|"
+     r"pick|grab|carry|get)\b)", r"\1then"),  # "... Than close it.": a slip of "then"
+    (r"(^|[.!?]\s*)((?:(?:so|ok|okay|but) )?(?:anyway|anyways|anyhow))\s+(?=(?:could|can|would|will|please|pls|"
+     r"kindly)\b)", r"\1\2, "),  # "... my gran gave it to me. Anyway could you ...?"
+    (r"\(\s*(?:(?:it )?(?:was not|wasn't|wasnt)|not)(?: done)? (?:by )?(?:me|us|mine|my fault|our fault)\b"
+     r"[^()]*\)", " "),
+    (r",\s*(?:and )?(?:(?:it )?(?:was not|wasn't|wasnt)|not) (?:by )?(?:me|us)(?: (?:lol|haha|obviously|i swear|"
+     r"for once|btw))?\s*(?=[,.;!?])", ""),  # "Fridge was left open again (not by me lol)": who did it, aside
+    # "... open again so could you shut it"
+    (r"(?<=\w)(?<!\bif)\s+(so|and|but) (?=(?:could|can|would|will) (?:you|u)\b)", r", \1 "),
+    # a dispatcher's radio: who is called, and the words that only keep the line ("Van two, come in.", "Copy?")
+    (r"^\s*(?:this is )?(?:dispatch|base|control|hq|the office)(?: here)?(?: to| for| calling)? (?:all )?"
+     r"(?:vans?|units?|"
+     r"trucks?|drivers?|cars?|lorr(?:y|ies))(?: (?:\d+|one|two|three|four|five|six|seven|eight|nine|ten))?"
+     r"(?:\s*,?\s*(?:over|come in|do you copy|this is (?:dispatch|base|control)))?\s*[,.!:]", " "),
+    (r"(^|[.!?]\s*)(?:(?:van|unit|truck|driver|car|lorry) (?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s*,?"
+     r"\s*)?(?:come in|do you copy|you copy|copy|over|over and out|roger that|roger|ten four)\s*[?.!]+", r"\1 "),
+    (r"\bwhere (does|do|should|would|will) ([a-z' ]{1,40}?) (?:normally |usually |actually )?(?:live|belong|"
+     r"sit|stay|get kept|go back)\s*\?", r"where \1 \2 go?"),  # "Where does the towel live? The closet."
+    # "... to green and do the same for yellow"
+    (r"(?<=\w)\s+(and|then)\s+(?=(?:please )?(?:do|does) the same (?:for|with)\b)", r", \1 "),
     (r"\bu\b", "you"), (r"\bur\b", "your"), (r"\bpls\b|\bplz\b", "please"), (r"'re\b", " are"), (r"'ll\b", " will"),
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
@@ -331,7 +360,7 @@ LEAD_FILLERS = (
     ("i", "would", "like", "you", "to"), ("go", "ahead", "and"), ("immediately",), ("quickly",),
     ("right", "away"), ("always",), ("ok",), ("okay",), ("oh",), ("hey",), ("well",), ("first",),
     ("simply",), ("promptly",), ("definitely",), ("also", "please"), ("anyway",), ("anyways",), ("anyhow",),
-    ("yeah",), ("yep",), ("yup",),
+    ("yeah",), ("yep",), ("yup",), ("yes",),
 )
 # A purpose after the action ("... to sterilize them", "... for preheat") carries no task.
 PURPOSE = {"to", "for", "so"}
@@ -514,6 +543,40 @@ def _in_condition(m: re.Match) -> bool:
         not any(w in ACTION_VERBS and w not in VERB_VALUES for w in before[1:])
 
 
+_RUN_ON_AFTER = {"if", "when", "whenever", "once", "until", "till", "because", "since", "as", "cause", "so", "that",
+                 "and", "but", "or", "unless", "while", "after", "before", "cos", "coz", "cuz", "where", "whether"}
+
+
+def _run_on(m: re.Match) -> str:
+    """'close the closet door its been open all day': a reason run on after an order with no stop,
+    given its comma (else the order's 'open' would be read as its goal)."""
+    before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
+    if not before or before[-1] in _RUN_ON_AFTER or any(w in _RUN_ON_AFTER - {"and", "but", "or", "so"}
+                                                           for w in before):
+        return m.group(0)
+    return ", " if any(w in ACTION_VERBS for w in before) else m.group(0)
+
+
+def _described(m: re.Match) -> str:
+    """'Note: red's the one on the corner, not purple.': a sentence that only tells a building
+    apart asks nothing and goes; one that could ask ('red is the one to deliver to') stays."""
+    said = m.group(0).split()
+    if any(w in ACTION_VERBS or w in ("to", "should", "must", "goes", "go", "gets", "when", "whenever", "if", "only",
+                                      "not", "never", "calls", "calling", "call") for w in said[3:]) and not (
+            said[-2:-1] == ["not"] or "not" in said and said.index("not") >= len(said) - 4):
+        return m.group(0)
+    return m.group(1) + " "
+
+
+def _then_after_please(m: re.Match) -> str:
+    """'tv on please, then close the closet': two orders ('please' ends the first), not a
+    condition and its order; left alone inside a condition."""
+    before = re.split(r"[.!?;]", m.string[:m.start()])[-1].split()
+    if any(w in ("if", "when", "whenever", "once", "while", "unless", "after", "until", "till") for w in before):
+        return m.group(0)
+    return m.group(1) + ". then"
+
+
 def _blocked(m: re.Match) -> str:
     """'... to blue. Blue's bay is blocked, so make it white instead.': a correction of the last
     destination, when the building said to be blocked is that destination; else left as said."""
@@ -591,6 +654,21 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"\1 the washing machine"),  # "chuck the towel in the wash"
                  (r"\btreat (the )?(\w+)( building| one)? the same(?: way)?\b", r"do the same for \1\2\3"),
                  (r"\bper ?pull\b", "purple"),  # what speech-to-text hears
+                 (r"(^|(?<=[.!?])\s*)(?:note\s*:?\s*|fyi\s*:?\s*|btw\s*:?\s*|just so you know\s*,?\s*)?(?:the )?(?:"
+                  + "|".join(sorted(COLOURS)) + r")(?: building)?(?: 's| is) the (?:\w+ )?(?:one|building|place)"
+                  r"(?= (?:on|by|near|next|at|behind|across|opposite|with|beside|past|up|down|round|around)\b)"
+                  r"[^.!?]*(?:[.!?]|$)", _described),
+                 (r"(^|[.!?;,]\s*)(?:and |also |and also )?(?:the )?(" + "|".join(sorted(COLOURS)) +
+                  r")(?: building| one)?"
+                  r",? (?:the )?same(?: thing| way)?(?: please)?(?=\s*(?:[.!?;]|$))", r"\1do the same for \2"),
+                 (r"\b(please|pls|plz)\s*,?\s*(?:and\s+)?then\b", _then_after_please),
+                 (r"(?<=[a-z])\s+(?=(?:its|it 's|it is|it has|it was|they have|they were|they are|they 've) "
+                  r"(?:been|left|"
+                  r"still|always|just|sat|sitting|lying|stood|standing|on|off|open|closed|shut|dirty|empty|full)\b)",
+                  _run_on),
+                 # a radio's "Blue's on the line.": the building calls
+                 (r"\b(?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building| shop| place| site| depot)?(?: 's| is"
+                  r"| are) (?:on the (?:line|phone|radio|blower)|holding)\b", r"\1 is calling"),
                  # "if red or blue calls, take their goods to green and white respectively": one by one
                  (r"\b(when|whenever|if|once) (?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:or|and) "
                   r"(?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:calls?|rings?|phones?)\s*,?\s*"

@@ -195,7 +195,7 @@ class InstructionInterpreter:
         if reported is not None:  # "fridge open again", "Emergency: stove on.", "Close it. Btw tv on."
             raise Refuse("instruction", f"'{_said(reported)}' reads as a report of how things are, not as an "
                                         "order: say what to change")
-        parts = _later_condition(_before_anyway(parts, self.world), self.clauses)
+        parts = _later_condition(_before_anyway(parts, self.world), self.clauses, self.world)
         parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
         said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or
                 n and n == len(parts) - 1 and _again(p, self.world)
@@ -210,6 +210,13 @@ class InstructionInterpreter:
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
+            taken = _taken_back(part, self.world)
+            kept = _without(taken[0], out, standing, prev_tasks, starts) if taken is not None else None
+            if kept is not None:  # "... Actually forget the fridge, open the cabinet.": its orders out
+                out, standing, prev_tasks, starts = kept
+                part = taken[1]
+                if not part:
+                    continue
             starts.append(len(out))
             if any(x.w == "viceversa" for x in part):  # "..., and vice versa": the previous part reversed
                 tasks = _reversed(part, out[starts[-2]:] if len(starts) > 1 else [], self.world)
@@ -227,6 +234,9 @@ class InstructionInterpreter:
             if same is not None and not same.subjects and same.dest is None and not same.unknown:
                 part, asked = asked + [Unit(",", ",", "punct")] + part, None  # "Cabinet open? Same."
             frag = self.clauses.fragment(part) if prev is not None and asked is None else None
+            if frag is not None and n and _bare_names(part) and id(part[0]) in opened and {
+                    x.ent for x in part if x.kind == "ent"} <= {f.value for _c, goal in prev_tasks for f in goal}:
+                continue  # "..., no wait, on the kitchen table. Kitchen table.": the place said again
             if frag is not None and n and _bare_names(part) and id(part[0]) in opened:
                 raise Refuse("instruction", f"'{_said(part)}' alone "
                                             "after the order: say whether it replaces a name or adds one")
@@ -960,7 +970,15 @@ def _sets_scene(part: list[Unit]) -> bool:
     if any(x.w in (":", ",") and k + 1 < len(part) and part[k + 1].kind == "w" and part[k + 1].w in lx.ACTION_VERBS
            and part[k + 1].w not in lx.COPULAS for k, x in enumerate(part)):
         return False  # "Kitchen: close the fridge": an order after its label, no statement
+    if any(x.w == "you" and k + 1 < len(words) and words[k + 1].kind == "w" and words[k + 1].w in _ASKED_VERBS
+           for k, x in enumerate(words[:3])):
+        return False  # "cuold you close the fridge": an order the words before it hide, never a scene
     return watch or not (first.kind == "w" and first.w in lx.ACTION_VERBS)
+
+
+# Verbs that after a leading "you" ask for something ("... you close the fridge")
+_ASKED_VERBS = {"bring", "carry", "close", "deliver", "drop", "fetch", "grab", "move", "open", "pick", "place",
+                "pop", "put", "return", "send", "shut", "stick", "switch", "take", "turn", "unload", "load"}
 
 
 def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
@@ -979,7 +997,11 @@ def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
             del ws[at:at + len(idiom)]
     if len(ws) < len(words) and all(w in ("and", "so", "honestly", "seriously", "just", "really") for w in ws):
         return True  # "don't ask me why": nothing but what is said in passing
-    if not ws or any(_could_ask(ws, k, world, after) for k in range(len(ws))):
+    told = any(w in ("i", "me", "my", "we", "us", "our") for w in ws) and any(past_verb(w) for w in ws) and not any(
+        w in ("you", "your", "will", "going", "gonna", "tomorrow", "tonight", "next", "until", "till", "by", "before",
+              "after", "every", "each") for w in ws)  # the writer's own story: "took me an hour to get in"
+    if not ws or any(_could_ask(ws, k, world, after) and not (told and ws[k] in lx.DANGER and not (
+            ws[k] in lx.COND_MARKERS_FLAT or ws[k] in _NOT_REMARK)) for k in range(len(ws))):
         return False
     return any(w in lx.COPULAS or w == "'s" or past_verb(w) for w in ws)
 
@@ -1025,6 +1047,74 @@ def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
         said = [Unit("", thing, "ent", thing, text=thing)] + words[1:]
         out[n - 1:n + 1] = [said, out[n - 1]]
     return out
+
+
+# "forget (about) the X", "scratch X", "scrap the X one", "never mind X": an order before taken back by its
+# subject's name
+_TAKE_BACK = tuple(tuple(p.split()) for p in (
+    "forget about", "forget", "scratch", "scrap", "skip", "cancel", "ditch", "never mind about", "never mind",
+    "nevermind", "strike", "cross off", "cross out"))
+_TAKE_BACK_LEAD = {",", "actually", "oh", "hmm", "ok", "okay", "and", "so", "wait", "no", "um", "uh", "oops", "sorry",
+                   "but", "also", "just", "please"}
+_TAKE_BACK_TAILS = {"one", "ones", "bit", "part", "job", "order", "delivery", "pickup", "run", "task", "thing",
+                    "building",
+                    "please", "too", "then", "for", "now", "today"}
+# The first words of a reason given after the comma ("..., they cancelled", "..., I'll do it myself")
+_REASON_STARTS = {"i", "we", "they", "he", "she", "someone", "somebody", "that", "it", "its", "their", "there",
+                  "the", "kids", "my", "our", "mum", "dad", "since", "because", "cause", "as", "myself"}
+
+
+def _taken_back(part: list[Unit], world: World) -> tuple[set[str], list[Unit]] | None:
+    """('forget the fridge, open the cabinet' ->) the names an order is taken back by, and what
+    the part asks after them ([] for nothing, or a reason given for it); None for no such part."""
+    k = 0
+    while k < len(part) and part[k].kind in ("w", "punct") and part[k].w in _TAKE_BACK_LEAD:
+        k += 1
+    verb = next((v for v in _TAKE_BACK if [x.w for x in part[k:k + len(v)]] == list(v)
+                 and all(x.kind == "w" for x in part[k:k + len(v)])), None)
+    if verb is None:
+        return None
+    j = k + len(verb)
+    names: set[str] = set()
+    while j < len(part) and part[j].kind != "punct":
+        x = part[j]
+        if x.kind == "ent" and x.ent is not None:
+            names.add(x.ent)
+        elif x.kind == "cargo" and x.owner not in (None, REF):
+            names.add(x.owner)
+        elif not (x.kind == "w" and (x.w in ("the", "about", "that", "those", "this", "and", "'s") or
+                                      x.w in _TAKE_BACK_TAILS)):
+            return None  # ("forget to close it", "skip the queue": no name of an order)
+        j += 1
+    if not names:
+        return None
+    rest = part[j:]
+    while rest and rest[0].kind == "punct" and rest[0].w in (",", ";", ":"):
+        rest = rest[1:]
+    if rest and rest[0].kind in ("w", "pron") and rest[0].w in _REASON_STARTS | {"'s"} or rest and rest[0].kind in (
+            "ent", "pron") and len(rest) > 1 and rest[1].w in ("'s", "is", "are", "was", "has", "have", "will"):
+        rest = []  # "..., they cancelled", "..., red's closed today": the reason, which asks nothing
+    return names, [x for x in rest if x.kind != "punct"] and rest
+
+
+def _without(names: set[str], out: list[Task], standing: list[Task], prev_tasks: list[Task], starts: list[int]):
+    """The tasks said so far without those whose subject (a thing, or a caller) `names` takes
+    back; None where no task is about them (nothing said before: 'never mind the radio, ...'),
+    refused where a name is also a place a task keeps."""
+    def subjects(task: Task) -> set[str]:
+        cond, goal = task
+        own = {f.subject for f in (cond, *goal)}
+        return own | {s[len("goods_"):] for s in own if s.startswith("goods_")}
+    said = " and ".join(sorted(names))
+    if any(f.value in names for t in out for f in (t[0], *t[1])):
+        raise Refuse("instruction", f"taking back {said} is unclear: {said} is also a place an order names; "
+                                    "say which order to drop")
+    gone = [t for t in out if subjects(t) & names]
+    if not gone:
+        return None
+    keep = [t for t in out if t not in gone]
+    starts = [sum(1 for t in out[:s] if t not in gone) for s in starts]
+    return keep, [t for t in standing if t not in gone], [t for t in prev_tasks if t not in gone], starts
 
 
 def _said(part: list[Unit]) -> str:
@@ -1074,13 +1164,17 @@ _REPORT_MARKS = {"again", "still", "always", "usual", "lol", "btw", "emergency",
                  "status", "report", "observed", "found", "spotted", "saw", "checked"}
 
 
-def _later_condition(parts: list[list[Unit]], clauses: Clauses) -> list[list[Unit]]:
+def _later_condition(parts: list[list[Unit]], clauses: Clauses, world: World) -> list[list[Unit]]:
     """'Take purple's goods to black. Only when purple calls, though.': a sentence that is only
-    'only' and a condition, after an order that has none, is that order's condition."""
+    'only' and a condition, after an order that has none, is that order's condition (an aside
+    after it, 'they're the ones paying', left out)."""
     out = list(parts)
     n = 1
     while n < len(out):
         said = [x for x in out[n] if x.kind != "punct" or x.w == ","]
+        c = max((k for k, x in enumerate(said) if x.w == ","), default=None)
+        if c is not None and said[:1] and said[0].w in _LATER_LEADS | {"only"} and _aside(said[c + 1:], world):
+            said = said[:c]  # ("Only when green calls though, they're the ones paying.")
         led = []
         while said and said[0].w in _LATER_LEADS:
             led.append(said[0].w)

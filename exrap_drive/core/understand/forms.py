@@ -186,6 +186,7 @@ _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "going to sleep", "off to sleep", "going to bed", "off to bed", "i am going to bed", "i am off to bed",
     "i am going to sleep", "i am going to lie down", "going to lie down", "going to crash", "bye", "bye now",
     "see you", "see you later", "ttyl", "much obliged", "thank you kindly", "now", "right now",
+    "so do that", "do that", "just do that", "do that please", "so do that please", "please do that",
     "now please", "please", "asap", "quickly", "quick"))
 _ADDRESSED = {"sir", "madam", "maam", "mate", "boss", "dear", "love", "buddy", "pal", "team", "all", "everyone",
               "robot", "x", "xx", "xxx"}  # "Thank you sir.", "Thanks mate."
@@ -218,6 +219,9 @@ def _leading(words: list[str]) -> list[str]:
             j = i
             while j < len(words) and words[j] in _INTERJECTIONS:  # "hey so, ..."
                 j += 1
+            if not out and words[j:j + 2] == ["actually", ","] and j + 2 < len(words):
+                i = j + 2  # "Actually, turn off the radio.": nothing before it to take back
+                continue
             hit = next((p for p in _OPENERS if tuple(words[j:j + len(p)]) == p and j + len(p) < len(words)
                         and words[j + len(p)] in (",", ":", "!")), None)
             if hit:
@@ -236,6 +240,7 @@ _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
     ("i meant", True), ("sorry", False), ("or rather", True), ("no sorry", True), ("no , sorry", True),
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
+    ("make that", False),
 )), key=lambda h: len(h[0]), reverse=True))
 # Markers that take back the whole order before them when a new order follows
 _RETRACTING = {("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("no", "sorry"), ("no", ",", "sorry"),
@@ -244,6 +249,9 @@ _RETRACTING = {("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("no", "
 _NOT_PLAIN = {"too", "also", "well", "first", "then", "or", "and", "but", "stops", "stop", "stopped", "stopping",
               "only", "again", "before", "after", "until", "till", "unless", "except", "instead", "either", "both",
               "every", "each", "next", "last", "on", "at", "by", "via"}
+_TAKES_BACK = {"forget", "scratch", "scrap", "skip", "cancel", "ditch", "never", "nevermind", "strike", "cross",
+               "leave",
+               "drop", "ignore", "disregard"}
 _SAME_GOODS = {"it", "them", "its", "their", "the", "goods", "stuff", "things", "parcels", "cargo", "freight"}
 _RESTART = {"i", "mean", "meant", ",", "no"}  # "sorry, I meant ...", "actually no, ...": more of the marker
 _ARTICLES = {"the", "a", "an", "my", "your", "our"}
@@ -404,11 +412,38 @@ def _corrected(words: list[str], is_name=lambda w: False) -> list[str]:
     radio no wait the tv' -> 'turn on the tv' (the last phrase before the marker, from its
     determiner); 'take the goods to blue no wait green' -> '... to green'."""
     for _ in range(3):
-        fixed = _correct_once(words, is_name)
+        fixed = _instead_last(words, is_name) or _correct_once(words, is_name)
         if fixed is None:
             return words
         words = fixed
     return words
+
+
+def _instead_last(words: list[str], is_name) -> list[str] | None:
+    """'... to blue. (Actually,) take them to purple instead.': a later sentence that ends in
+    'instead' read as a correction of the one before; None where it corrects nothing (and its
+    'instead' is left to be refused)."""
+    for e in range(2, len(words)):
+        if words[e - 1] != "instead" or words[e] not in (".", "!") and e != len(words) - 1 or \
+                words[e - 2] in lx.PUNCT:
+            continue
+        e = e if words[e] in (".", "!") else len(words)
+        s = max((b + 1 for b in range(e - 1) if words[b] in (".", "!", "?", ";")), default=0)
+        if not s or words[s - 1] == ";":
+            return None  # ("do not deliver to green; deliver to black instead": the one turned down, said)
+        s0 = max((b + 1 for b in range(s - 1) if words[b] in (".", "!", "?", ";")), default=0)
+        if any(w in lx.NEGATORS or w in ("do", "dont") and words[b + 1:b + 2] == ["not"]
+               for b, w in enumerate(words[s0:s], s0)):
+            return None  # ("Don't take it to blue. Take it to green instead.": not a correction of the one before)
+        body = words[s:e - 1]
+        marked = next((p for p, _ in _CORRECTIONS if tuple(body[:len(p)]) == p), None)
+        said = body if marked else ["actually", ","] + body
+        trial = words[:s] + said + words[e:]
+        fixed = _correct_once(trial, is_name)
+        if fixed is not None and fixed.count(said[0]) < trial.count(said[0]):
+            return fixed
+        return None
+    return None
 
 
 def _correct_once(words: list[str], is_name) -> list[str] | None:
@@ -435,8 +470,8 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
                 continue  # (the sink of another clause, or of none)
             after = comma + 1
         rest = words[after:]
-        if not rest or end <= start:
-            continue
+        if not rest or end <= start or rest[0] in _TAKES_BACK:
+            continue  # ("Actually scratch the closet, ...": an order taken back by name, not a new phrase)
         if rest[:2] in (["make", "that"], ["make", "it"]):
             rest = rest[2:]
         if not rest:
@@ -444,8 +479,9 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         to = max((j for j in range(start, end) if words[j] in lx.TO_PREPS | lx.AT_PREPS), default=None)
         det = max((j for j in range(start, end) if words[j] in _ARTICLES), default=None)
         stop = next((j for j in range(len(rest)) if rest[j] in lx.CLAUSE_END), len(rest))
-        plain = not any((w in _NOT_PLAIN and not (w == "on" and rest[j] in lx.COPULAS)) or w in lx.DANGER or
-                        w in lx.NEGATORS or w.isdigit() for j, w in enumerate(rest[1:stop]))  # ("... is on": a state)
+        plain = not any((w in _NOT_PLAIN and not (w == "on" and (rest[j] in lx.COPULAS or rest[j + 2:j + 3] in (
+            ["the"], ["my"], ["your"], ["our"])))) or w in lx.DANGER or w in lx.NEGATORS or w.isdigit()
+            for j, w in enumerate(rest[1:stop]))  # ("... is on": a state; "on the shelf": a place)
         if rest[0] in lx.ACTION_VERBS and to is not None and plain:  # "... to blue. Sorry, I meant deliver to black."
             prep = next((j for j in range(1, min(stop, 4)) if rest[j] in lx.TO_PREPS | lx.AT_PREPS), None)
             if prep is not None and 0 < stop - prep - 1 <= 3 and all(w in _SAME_GOODS for w in rest[1:prep]) and \
@@ -604,7 +640,7 @@ def _left_alone(words: list[str]) -> list[str]:
     alone comes out of the list before; 'turn off the computer but leave the tv alone': a thing
     no order names, left as it is, asks for nothing."""
     for k in range(1, len(words)):
-        if words[k] != "leave" or words[k - 1] not in ("but", "and", ",", "actually", "just", "."):
+        if words[k] != "leave" or words[k - 1] not in ("but", "and", ",", "actually", "just", ".", "?", "!"):
             continue
         j = k + 1
         while j < len(words) and words[j] in _ARTICLES:
@@ -625,7 +661,14 @@ def _left_alone(words: list[str]) -> list[str]:
         if any(w in lx.COND_MARKERS_FLAT for w in words[begin:finish]):
             continue  # ("when the radio is on, turn off the tv but leave the radio alone": its condition)
         before = words[:start]
-        at = next((i for i in range(len(before) - len(thing), begin - 1, -1) if before[i:i + len(thing)] == thing),
+        reach = begin  # a sentence of its own leaves a thing of the list just before ("... the radio. Leave the tv.")
+        if start == begin and begin and words[begin - 1] in (".", "!", "?"):
+            reach = max((b + 1 for b in range(begin - 1) if words[b] in (".", "!", "?", ";")), default=0)
+            if not (words[reach] in lx.ACTION_VERBS - lx.COPULAS or any(
+                    w in ("please", "you") and words[i + 1] in lx.ACTION_VERBS for i, w in enumerate(words[reach:begin],
+                                                                                                   reach))):
+                reach = begin  # ("The tv and the radio are both on. Leave the tv, ...": no order to leave it out of)
+        at = next((i for i in range(len(before) - len(thing), reach - 1, -1) if before[i:i + len(thing)] == thing),
                   None)
         listed = at is not None and (before[at - 1:at] in ([","], ["and"]) or before[at - 2:at - 1] in ([","], ["and"])
                                      or before[at + len(thing):at + len(thing) + 1] in ([","], ["and"]))
@@ -643,6 +686,8 @@ def _left_alone(words: list[str]) -> list[str]:
             elif at + len(thing) < len(before) and before[at + len(thing)] in (",", "and"):
                 thing = thing + [before[at + len(thing)]]
             rest = words[stop:]
+            if rest[:1] == [","] and reach < begin:  # "... Leave the tv, the kids are watching.": a remark of its own
+                rest = ["."] + rest[1:]
             return before[:a] + before[at + len(thing):] + rest
         if tail and (stop == len(words) or words[stop] in lx.PUNCT):
             return words[:start] + words[stop:]
@@ -910,7 +955,39 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                     return ["take"] + _located(seg[:i]) + ["to"] + seg[j + 1:]  # "are bound for yellow"
                 if j < len(seg) and seg[j] in preps and (arrive[-1] != "bound" or seg[j] in lx.TO_PREPS):
                     return ["take"] + _located(seg[:i]) + seg[j:]
-    return seg
+    return _fronted(seg, order)
+
+
+# Verbs a speaker of another word order puts after what they move ("his goods you bring to black")
+_FRONT_VERBS = {"bring", "take", "deliver", "carry", "send", "put", "move", "place", "drop", "haul", "ship", "return"}
+_FRONT_STARTS = {"the", "his", "her", "their", "its", "goods", "stuff", "things", "parcels", "cargo", "to", "into",
+                 "in", "on", "onto"}
+_NOT_BEFORE_VERB = {"to", "will", "should", "must", "can", "could", "would", "please", "and", "or", "then", "not",
+                    "do", "i", "we", "they", "he", "she", "'s", "is", "are", "be", "that", "which", "who", "never",
+                    "always", "also", "just", "you", "to"}
+
+
+def _fronted(seg: list[str], order: bool) -> list[str]:
+    """'his goods you bring to black', 'to orange take', 'the towel in the closet you put it':
+    the thing (or place) said before the verb, turned round to the verb first. Only where the
+    verb ends the stretch, follows 'you', or the sentence is an order (it has a condition)."""
+    if not seg or seg[0] not in _FRONT_STARTS:
+        return seg
+    v = next((k for k in range(1, len(seg)) if seg[k] in _FRONT_VERBS), None)
+    if v is None or any(w in lx.ACTION_VERBS | lx.MODALS | lx.COPULAS | lx.COND_MARKERS_FLAT and w not in _SAME_GOODS
+                        for w in seg[:v]) or \
+            any(w in lx.COPULAS for w in seg[v + 1:]):
+        return seg  # ("the goods you take to black are heavy": a statement)
+    you = seg[v - 1] == "you" and (v < 2 or seg[v - 2] not in ("that", "which", "if", "when", "what"))
+    last = v == len(seg) - 1
+    if not (you or last or order) or not you and seg[v - 1] in _NOT_BEFORE_VERB and not (
+            last and v >= 2 and seg[v - 2] in lx.TO_PREPS):
+        return seg
+    before = seg[:v - 1] if you else seg[:v]
+    after = seg[v + 1:]
+    if after[:1] in (["it"], ["them"]) and any(w not in lx.TO_PREPS | lx.AT_PREPS for w in before):
+        after = after[1:]  # "the towel, in the closet you put it": 'it' is the towel said first
+    return [seg[v]] + before + after
 
 
 def _located(subject: list[str]) -> list[str]:
