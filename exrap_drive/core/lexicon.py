@@ -37,8 +37,8 @@ _SUBS = (
     (r"(\w)[-\u2013\u2014]\s+(?=sorry|no\b|wait|i mean|actually|er\b|um\b|uh\b)", r"\1, "),  # "When yellow- sorry, ..."
     (r"(^|[.!?;]\s*|,\s*|\s[-\u2013\u2014]+\s*)(?:(?:ok|okay|so|oh|hmm|right|um|uh)[,\s]+)?(?:(?:a |one )?"
      r"(?:slight |small |little |quick |tiny )?change (?:of|in|to the) plans?|new plan|plan change|"
-     r"(?:the )?plans? (?:have |has )?changed|on second thoughts?|second thoughts?|on reflection|come to think of it|"
-     r"thinking about it)\s*[:,!.\-\u2013\u2014]*\s*", r"\1actually, "),  # "Change of plan: ...": a correction
+     r"(?:the )?plans? (?:have |has )?changed|on second thoughts?|second thoughts?)\s*[:,!.\-\u2013\u2014]*\s*",
+     r"\1actually, "),  # "Change of plan: ...": a correction
     (r"\b(?:tee|tea|t) ?vee\b|\b(?:tee|tea) v\b", "tv"), (r"\b(can|could|would|will) you to\b", r"\1 you"),
     (r"\b(inside|outside) of\b", r"\1"), (r"\bcomma\b", ","), (r"\b(?:full stop|period)(?=\s*$)", "."),
     (r"\b(?:ngl|tbh|fr|imo|lowkey|deadass)\b", " "),
@@ -169,12 +169,12 @@ _SUBS = (
      r"pick|grab|carry|get)\b)", r"\1then"),  # "... Than close it.": a slip of "then"
     (r"(^|[.!?]\s*)((?:(?:so|ok|okay|but) )?(?:anyway|anyways|anyhow))\s+(?=(?:could|can|would|will|please|pls|"
      r"kindly)\b)", r"\1\2, "),  # "... my gran gave it to me. Anyway could you ...?"
-    (r"\(\s*(?:(?:it )?(?:was not|wasn't|wasnt)|not)(?: done)? (?:by )?(?:me|us|mine|my fault|our fault)\b"
-     r"[^()]*\)", " "),
+    (r"\(\s*(?:(?:it )?(?:was not|wasn't|wasnt)|not)(?: done)? (?:by )?(?:me|us|mine|my fault|our fault)"
+     r"(?:\s+(?:lol|haha|honestly|obviously|i swear|for once|btw|this time))*\s*[!.]*\s*\)", " "),
     (r",\s*(?:and )?(?:(?:it )?(?:was not|wasn't|wasnt)|not) (?:by )?(?:me|us)(?: (?:lol|haha|obviously|i swear|"
      r"for once|btw))?\s*(?=[,.;!?])", ""),  # "Fridge was left open again (not by me lol)": who did it, aside
     # "... open again so could you shut it"
-    (r"(?<=\w)(?<!\bif)\s+(so|and|but) (?=(?:could|can|would|will) (?:you|u)\b)", r", \1 "),
+    (r"(?<=\w)(?<!\bif)\s+(so|and|but) (?=(?:could|can|would|will) (?:you|u) (?:\w+ )?(?:it|them)\b)", r", \1 "),
     # a dispatcher's radio: who is called, and the words that only keep the line ("Van two, come in.", "Copy?")
     (r"^\s*(?:this is )?(?:dispatch|base|control|hq|the office)(?: here)?(?: to| for| calling)? (?:all )?"
      r"(?:vans?|units?|"
@@ -186,6 +186,12 @@ _SUBS = (
      r"sit|stay|get kept|go back)\s*\?", r"where \1 \2 go?"),  # "Where does the towel live? The closet."
     # "... to green and do the same for yellow"
     (r"(?<=\w)\s+(and|then)\s+(?=(?:please )?(?:do|does) the same (?:for|with)\b)", r", \1 "),
+    # "put the towel back and the book on the desk": 'back' is the towel's own place; the book has its own
+    (r"\b(put|pop|place|return|stick|move|bring|take)((?: (?:the|my|your|that|this))? \w+(?: \w+)?) (back|away)"
+     r",? (and|then|and then) (?=(?:the|my|your|that|this) (?:\w+ ){1,3}?(?:on|in|into|onto|inside|to)\b)",
+     r"\1\2 \3, \4 \1 "),
+    (r"(^|[.!?]\s*)(?:about|re|regarding|concerning|as for|as to) (the|my|your|our) ([a-z]+(?: [a-z]+)?)\s*[:,\-]\s*"
+     r"(?:it's|it 's|it is|its)\s+", r"\1\2 \3 is "),  # "About the book: it's on the kitchen table again."
     (r"\bu\b", "you"), (r"\bur\b", "your"), (r"\bpls\b|\bplz\b", "please"), (r"'re\b", " are"), (r"'ll\b", " will"),
     (r"'ve\b", " have"), (r"'d\b", " would"), (r"\bi'm\b", "i am"),
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
@@ -296,7 +302,8 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "nextweek", "january", "february", "april", "june",
           "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
           "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
-          "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "someonesgoods",
+          "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "unclearpick",
+          "someonesgoods",
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
@@ -309,6 +316,7 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "allbuildings": "everyone's", "cancels": "calls off", "notdest": "a label that is no destination",
         "aftercall": "after another building", "unlessalso": "unless (inside another condition)",
         "negnote": "'not' in a note of a state", "unclearfix": "a correction of the caller or of the destination",
+        "unclearpick": "a correction that could replace more than one thing said before it",
         "someonesgoods": "goods of someone who is no building", "yeahno": "yeah no",
         "ignorethat": "ignore that ...", "staysso": "'stays' said of a second thing", "andit": "'and it' at the end",
         "jointcall": "calling at the same time",
@@ -551,9 +559,11 @@ def _run_on(m: re.Match) -> str:
     """'close the closet door its been open all day': a reason run on after an order with no stop,
     given its comma (else the order's 'open' would be read as its goal)."""
     before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
-    if not before or before[-1] in _RUN_ON_AFTER or any(w in _RUN_ON_AFTER - {"and", "but", "or", "so"}
-                                                           for w in before):
-        return m.group(0)
+    after = re.split(r"[.!?;]", m.string[m.end():])[0]
+    if not before or before[-1] in _RUN_ON_AFTER | {"sure", "check"} or any(
+            w in _RUN_ON_AFTER - {"and", "but", "or", "so"} for w in before) or re.search(
+            r",|\b(?:and|then|but|so|or|also)\b", after):
+        return m.group(0)  # (an order after the reason: "close the fridge it is open and turn off the tv")
     return ", " if any(w in ACTION_VERBS for w in before) else m.group(0)
 
 
@@ -566,6 +576,16 @@ def _described(m: re.Match) -> str:
             said[-2:-1] == ["not"] or "not" in said and said.index("not") >= len(said) - 4):
         return m.group(0)
     return m.group(1) + " "
+
+
+def _run_on_then(m: re.Match) -> str:
+    """'close the fridge it is open and turn off the tv': the reason run on, then a new order."""
+    before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
+    if not before or before[-1] in _RUN_ON_AFTER | {"sure", "check"} or any(
+            w in _RUN_ON_AFTER - {"and", "but", "or", "so"} for w in before) or not any(
+            w in ACTION_VERBS for w in before):
+        return m.group(0)
+    return ", " + m.group(1) + ". " + m.group(2) + " "
 
 
 def _then_after_please(m: re.Match) -> str:
@@ -654,7 +674,11 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"\1 the washing machine"),  # "chuck the towel in the wash"
                  (r"\btreat (the )?(\w+)( building| one)? the same(?: way)?\b", r"do the same for \1\2\3"),
                  (r"\bper ?pull\b", "purple"),  # what speech-to-text hears
-                 (r"(^|(?<=[.!?])\s*)(?:note\s*:?\s*|fyi\s*:?\s*|btw\s*:?\s*|just so you know\s*,?\s*)?(?:the )?(?:"
+                 # a slip of "goods"
+                 (r"\b(their|there|thier|ther|thir|its|it 's|the|his|her|our|your|\w+ 's) gods\b", r"\1 goods"),
+                 (r"\b(?:the )?(goods|stuff|parcels|cargo|freight|things) (?:collected|picked up|coming|fetched) from "
+                  r"(?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)?\b", r"\2 's \1"),
+                 (r"((?<=[.!?])\s*)(?:note\s*:?\s*|fyi\s*:?\s*|btw\s*:?\s*|just so you know\s*,?\s*)?(?:the )?(?:"
                   + "|".join(sorted(COLOURS)) + r")(?: building)?(?: 's| is) the (?:\w+ )?(?:one|building|place)"
                   r"(?= (?:on|by|near|next|at|behind|across|opposite|with|beside|past|up|down|round|around)\b)"
                   r"[^.!?]*(?:[.!?]|$)", _described),
@@ -662,13 +686,17 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r")(?: building| one)?"
                   r",? (?:the )?same(?: thing| way)?(?: please)?(?=\s*(?:[.!?;]|$))", r"\1do the same for \2"),
                  (r"\b(please|pls|plz)\s*,?\s*(?:and\s+)?then\b", _then_after_please),
+                 (r"(?<=[a-z])\s+((?:its|it 's|it is|it has|it was|they have|they were|they are|they 've) (?:been|left|"
+                  r"still|always|just|sat|sitting|lying|on|off|open|closed|shut|dirty|empty|full)(?: [a-z]+){0,4}?)"
+                  r"\s+(and|then|and then)\s+(?=(?:close|open|turn|switch|put|take|bring|shut|move|pop|place|stick|"
+                  r"grab|carry|deliver|drop|pick|leave|keep|make|get|unplug)\b)", _run_on_then),
                  (r"(?<=[a-z])\s+(?=(?:its|it 's|it is|it has|it was|they have|they were|they are|they 've) "
                   r"(?:been|left|"
                   r"still|always|just|sat|sitting|lying|stood|standing|on|off|open|closed|shut|dirty|empty|full)\b)",
                   _run_on),
                  # a radio's "Blue's on the line.": the building calls
                  (r"\b(?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building| shop| place| site| depot)?(?: 's| is"
-                  r"| are) (?:on the (?:line|phone|radio|blower)|holding)\b", r"\1 is calling"),
+                  r"| are) on the (?:line|phone|radio|blower)\b", r"\1 is calling"),
                  # "if red or blue calls, take their goods to green and white respectively": one by one
                  (r"\b(when|whenever|if|once) (?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:or|and) "
                   r"(?:the )?(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:calls?|rings?|phones?)\s*,?\s*"

@@ -417,3 +417,27 @@ def test_a_fifth_sealed_blind_set_reads_without_a_silent_misread(interps):
     it back ...': the place was lost); nine rows that repeat earlier sets removed (95/141 at
     f1697b3). The misread was fixed after the set was scored."""
     _blind("held48", 141, interps, 0.71)
+
+
+@pytest.mark.slow
+def test_a_set_of_orders_changed_after_they_are_given_reads_without_a_silent_misread(interps):
+    """150 sentences, two thirds messages of two to five sentences whose order changes after it is
+    given (a partial retraction, a change of plan, 'leave X, the other one ...', a narrowing, a
+    question answered, a remark naming another thing or building), 45 to refuse, written blind at
+    the start of session 19: 98/150 (65.3%), 2 silent misreads on first sight (at d5dfd17: '... (not
+    by me lol) so could you shut it', 'cud you put the book ... . and the apple ...'); eight rows
+    that repeat earlier sets removed (90/142 at d5dfd17)."""
+    _blind("held49", 142, interps, 0.81)
+
+
+@pytest.mark.slow
+def test_a_sixth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences, a held-out exam of every kind (one-line orders with slang and slips; polite,
+    passive, elliptical and list orders; messages where context matters), 48 to refuse, written
+    blind at the start of session 19 and kept sealed until its rules were done: 125/150 (83.3%)
+    before the session (d5dfd17), 124/150 (82.7%) on first sight of its rules, 2 silent misreads
+    both times ('Put the towel back and the other one on the desk': both to the desk; 'About the
+    book: it's on the kitchen table again. Put it back.': the place lost); thirteen rows that
+    repeat earlier sets removed. The misreads and the one row the rules broke ('The red building is
+    the one by the river. When it calls, ...') were fixed after the set was scored."""
+    _blind("held50", 137, interps, 0.82)

@@ -210,6 +210,9 @@ class InstructionInterpreter:
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
+            restated = _restated(part, self.world) if out and self.world.delivery else None
+            if restated is not None:  # "... Actually, when red calls, take them to green.": red's order anew
+                part = restated
             taken = _taken_back(part, self.world)
             kept = _without(taken[0], out, standing, prev_tasks, starts) if taken is not None else None
             if kept is not None:  # "... Actually forget the fridge, open the cabinet.": its orders out
@@ -325,6 +328,17 @@ class InstructionInterpreter:
                 continue
             if n + 1 < len(parts) and prev is None and scene is None and _belongs(part):
                 scene = part  # "The towel belongs in the closet; when it's ..., put it back there."
+                continue
+            if restated is not None:
+                callers = {c.subject for c, _g in tasks}
+                gone = [t for t in out if t[0].subject in callers]
+                if not tasks or not gone:
+                    raise Refuse("instruction", f"'{_said(part)}' corrects no order said before it: say what it "
+                                                "replaces")
+                at = out.index(gone[0])  # the new order in the place of the one it replaces
+                starts = [sum(1 for t in out[:s] if t not in gone) for s in starts]
+                out = [t for t in out[:at] if t not in gone] + tasks + [t for t in out[at:] if t not in gone]
+                prev, prev_tasks, scene, unread = clause, tasks, None, None
                 continue
             out.extend(tasks)
             if clause.condition is None:
@@ -890,6 +904,13 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if lead and any(x.w in ("there", "see", "saw", "noticed", "left", "forgot", "dropped") for x in scene[:lead + 1]):
         words = words[lead:]  # "There's a mug on the couch.", "I saw the book on the bed."
     ents = [k for k, x in enumerate(words) if x.kind == "ent"]
+    if len(ents) > 2 and words[ents[-1]].ent in world.places and ents[-1] == len(words) - 1 and all(
+            words[k].ent in world.movables for k in ents[:-1]) and any(
+            x.w in lx.AT_PREPS for x in words[ents[-2] + 1:ents[-1]]) and any(
+            x.kind == "ent" and x.ent in {words[k].ent for k in ents[:-1]} or x.kind == "pron" or x.w == "other"
+            for x in clause.action):
+        raise Refuse("condition", f"'{_said(scene)}' says where several things are: say the condition of each "
+                                  "order ('if the ... is on the ..., ...')")  # (one condition per clause: whose?)
     if len(ents) != 2 or ents[0] != next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in lx.DETERMINERS),
                                          None):
         return clause
@@ -1064,6 +1085,31 @@ _REASON_STARTS = {"i", "we", "they", "he", "she", "someone", "somebody", "that",
                   "the", "kids", "my", "our", "mum", "dad", "since", "because", "cause", "as", "myself"}
 
 
+# Words that open a correction said as a whole order again ("Actually, when red calls, ...")
+_RESTATE_LEADS = {"actually", "sorry", "correction", "wait", "no", "oops", "i", "mean", "meant", "rather", ",", ":",
+                  "update", "so"}
+
+
+def _restated(part: list[Unit], world: World) -> list[Unit] | None:
+    """'Actually, when red calls, take them to green.', 'Correction: for red, take theirs to
+    yellow.': a delivery order said again after a correction's opener, which replaces the orders of
+    the same caller before it; the part without its opener ('for red,' as 'when red calls,'), or
+    None."""
+    k = 0
+    while k < len(part) and part[k].kind in ("w", "punct") and part[k].w in _RESTATE_LEADS:
+        k += 1
+    if not k or not any(x.w in ("actually", "sorry", "correction", "update", "rather", "oops") for x in part[:k]) or \
+            k >= len(part):
+        return None
+    rest = part[k:]
+    if rest[0].w in ("when", "whenever", "if", "once"):
+        return rest
+    if rest[0].w == "for" and len(rest) > 3 and rest[1].kind == "ent" and rest[2].w == ",":
+        call = [Unit("when", "when"), rest[1], Unit("calls", "call"), Unit(",", ",", "punct")]
+        return call + rest[3:]
+    return None
+
+
 def _taken_back(part: list[Unit], world: World) -> tuple[set[str], list[Unit]] | None:
     """('forget the fridge, open the cabinet' ->) the names an order is taken back by, and what
     the part asks after them ([] for nothing, or a reason given for it); None for no such part."""
@@ -1091,8 +1137,12 @@ def _taken_back(part: list[Unit], world: World) -> tuple[set[str], list[Unit]] |
     rest = part[j:]
     while rest and rest[0].kind == "punct" and rest[0].w in (",", ";", ":"):
         rest = rest[1:]
-    if rest and rest[0].kind in ("w", "pron") and rest[0].w in _REASON_STARTS | {"'s"} or rest and rest[0].kind in (
-            "ent", "pron") and len(rest) > 1 and rest[1].w in ("'s", "is", "are", "was", "has", "have", "will"):
+    one = not any(x.w in (",", ";", "and", "then", "but", "so") for x in rest)  # (a reason, then an order: both)
+    if one and (rest and rest[0].kind in ("w", "pron") and rest[0].w in _REASON_STARTS | {"'s"} and (
+            rest[0].w in ("i", "we", "they", "he", "she", "someone", "somebody", "myself") or not any(
+                x.w in lx.ACTION_VERBS - lx.COPULAS for x in rest)) or rest and rest[0].kind in ("ent", "pron") and
+                len(rest) > 1 and rest[1].w in ("'s", "is", "are", "was", "has", "have", "will") and not any(
+                x.w in lx.ACTION_VERBS - lx.COPULAS for x in rest[2:])):
         rest = []  # "..., they cancelled", "..., red's closed today": the reason, which asks nothing
     return names, [x for x in rest if x.kind != "punct"] and rest
 
@@ -1106,6 +1156,9 @@ def _without(names: set[str], out: list[Task], standing: list[Task], prev_tasks:
         own = {f.subject for f in (cond, *goal)}
         return own | {s[len("goods_"):] for s in own if s.startswith("goods_")}
     said = " and ".join(sorted(names))
+    if any(t[0].subject in names and not any(g.subject.removeprefix("goods_") in names for g in t[1]) for t in out):
+        raise Refuse("instruction", f"taking back {said} is unclear: {said} is the condition of an order; say "
+                                    "whether the order or its condition goes")
     if any(f.value in names for t in out for f in (t[0], *t[1])):
         raise Refuse("instruction", f"taking back {said} is unclear: {said} is also a place an order names; "
                                     "say which order to drop")

@@ -470,8 +470,14 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
                 continue  # (the sink of another clause, or of none)
             after = comma + 1
         rest = words[after:]
-        if not rest or end <= start or rest[0] in _TAKES_BACK:
+        if not rest or end <= start or rest[0] in _TAKES_BACK or rest[0] == "for":
             continue  # ("Actually scratch the closet, ...": an order taken back by name, not a new phrase)
+        stop0 = next((j for j in range(len(rest)) if rest[j] in lx.CLAUSE_END), len(rest))
+        if any(w in ("too", "also") or w == "well" and j and rest[j - 1] == "as" for j, w in enumerate(rest[:stop0])):
+            continue  # "Make that the cabinet too.": one more, not a replacement
+        if rest[0] not in ("when", "whenever", "if", "once") and any(w in _CALLS - {"when", "if", "whenever"}
+                                                                     for w in rest[:stop0]):
+            return words[:m] + ["unclearfix"] + rest  # "Make that green calls.": the caller, or the destination?
         if rest[:2] in (["make", "that"], ["make", "it"]):
             rest = rest[2:]
         if not rest:
@@ -482,6 +488,11 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         plain = not any((w in _NOT_PLAIN and not (w == "on" and (rest[j] in lx.COPULAS or rest[j + 2:j + 3] in (
             ["the"], ["my"], ["your"], ["our"])))) or w in lx.DANGER or w in lx.NEGATORS or w.isdigit()
             for j, w in enumerate(rest[1:stop]))  # ("... is on": a state; "on the shelf": a place)
+        s0 = max((j + 1 for j in range(end) if words[j] in (".", "!", "?", ";")), default=0)
+        if rest[0] in lx.ACTION_VERBS and to is not None and plain and "them" in rest[1:stop] and \
+                sum(w in lx.TO_PREPS | lx.AT_PREPS for w in words[s0:end]) > 1:
+            return words[:m] + ["unclearpick"] + rest  # "... the mug in the sink and the plate in the cabinet. ..., put
+            # them in the dishwasher": both, or the last?
         if rest[0] in lx.ACTION_VERBS and to is not None and plain:  # "... to blue. Sorry, I meant deliver to black."
             prep = next((j for j in range(1, min(stop, 4)) if rest[j] in lx.TO_PREPS | lx.AT_PREPS), None)
             if prep is not None and 0 < stop - prep - 1 <= 3 and all(w in _SAME_GOODS for w in rest[1:prep]) and \
@@ -529,6 +540,11 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
                 is_name(w) for w in phrase[1:])):  # ("When red, sorry, green calls, ...": the caller anew)
             j = named[0]  # "when red calls, sorry, I mean black, take ...": the one name taken back
             return words[:j] + phrase + words[j + 1:end] + rest[1:]
+        c0 = max((j for j in range(s0, det) if words[j] == ","), default=s0) if det is not None else s0
+        first = next((j for j in range(c0, det) if words[j] in _ARTICLES), None) if det is not None else None
+        if first is not None and any(words[j] == "and" or words[j] in lx.COND_MARKERS_FLAT
+                                     for j in range(first, det)):
+            return words[:m] + ["unclearpick"] + rest  # "Close the fridge and the cabinet. The closet instead.": which?
         if det is not None:  # the phrase from its determiner to the first particle, preposition or comma
             np_end = next((j for j in range(det + 1, end) if words[j] in _PARTICLES or words[j] in
                            lx.TO_PREPS | lx.AT_PREPS or words[j] in _BOUNDARY), end)
@@ -668,6 +684,10 @@ def _left_alone(words: list[str]) -> list[str]:
                     w in ("please", "you") and words[i + 1] in lx.ACTION_VERBS for i, w in enumerate(words[reach:begin],
                                                                                                    reach))):
                 reach = begin  # ("The tv and the radio are both on. Leave the tv, ...": no order to leave it out of)
+        placed = end + 1 < len(words) and words[end] in ("on", "in", "inside", "at") and words[end + 1] in _ARTICLES
+        if reach < begin and end < len(words) and (placed or words[end] in _LEFT_AS and not any(
+                w in _LEFT_AS[words[end]] for w in words[reach:begin])):
+            continue  # ("... Leave the radio off.", "... Leave the mug on the desk.": as the order has it)
         at = next((i for i in range(len(before) - len(thing), reach - 1, -1) if before[i:i + len(thing)] == thing),
                   None)
         listed = at is not None and (before[at - 1:at] in ([","], ["and"]) or before[at - 2:at - 1] in ([","], ["and"])
@@ -686,8 +706,15 @@ def _left_alone(words: list[str]) -> list[str]:
             elif at + len(thing) < len(before) and before[at + len(thing)] in (",", "and"):
                 thing = thing + [before[at + len(thing)]]
             rest = words[stop:]
-            if rest[:1] == [","] and reach < begin:  # "... Leave the tv, the kids are watching.": a remark of its own
-                rest = ["."] + rest[1:]
+            tail_said = rest[1:next((e for e in range(1, len(rest)) if rest[e] in lx.CLAUSE_END), len(rest))]
+            if rest[:1] == [","] and reach < begin and any(
+                    w in lx.COPULAS or w in ("i", "we", "they", "he", "she", "am", "'s") for w in tail_said) and \
+                    not any(
+                    w in ("too", "also", "and", "well", "then", "but") or w in lx.ACTION_VERBS - lx.COPULAS
+                    for w in tail_said):
+                rest = ["."] + rest[1:]  # "... Leave the tv, the kids are watching.": a remark of its own
+            elif rest[:1] == [","] and reach < begin:
+                continue  # ("... Leave the radio, the tv too.": more than a remark after it)
             return before[:a] + before[at + len(thing):] + rest
         if tail and (stop == len(words) or words[stop] in lx.PUNCT):
             return words[:start] + words[stop:]
@@ -695,6 +722,9 @@ def _left_alone(words: list[str]) -> list[str]:
 
 
 _NAME_TAILS = {"building", "one", "place", "clock", "table", "machine", "'s"}
+# A state a thing is left in, and the words of an order it undoes ("... turn off the tv. Leave the tv on.")
+_LEFT_AS = {"on": ("off", "close", "shut"), "open": ("close", "shut", "closed"), "off": ("on", "open"),
+            "closed": ("open",), "shut": ("open",)}
 
 
 def _named_after(out: list[str], k: int, is_name=lambda w: False) -> bool:
@@ -908,7 +938,10 @@ def _active(words: list[str], polite: bool = False) -> list[str]:
         if i == len(words) or words[i] in (",", ";", ".", "!", "?"):
             end = next((k for k in range(i, len(words)) if words[k] in (";", ".", "!", "?")), len(words))
             order = polite or any(w in lx.COND_MARKERS_FLAT or w == "means" for w in words[sentence:end])
-            out += _turn(words[start:i], order, polite)
+            seg = words[start:i]
+            turned = _turn(seg, order, polite)
+            out += _fronted(seg, order, words[i] if i < len(words) else ".",
+                            end < len(words) and words[end] == "?") if turned == seg else turned
             if i < len(words):
                 out.append(words[i])
                 if words[i] in (";", ".", "!", "?"):
@@ -955,7 +988,7 @@ def _turn(seg: list[str], order: bool = True, polite: bool = False) -> list[str]
                     return ["take"] + _located(seg[:i]) + ["to"] + seg[j + 1:]  # "are bound for yellow"
                 if j < len(seg) and seg[j] in preps and (arrive[-1] != "bound" or seg[j] in lx.TO_PREPS):
                     return ["take"] + _located(seg[:i]) + seg[j:]
-    return _fronted(seg, order)
+    return seg
 
 
 # Verbs a speaker of another word order puts after what they move ("his goods you bring to black")
@@ -967,11 +1000,13 @@ _NOT_BEFORE_VERB = {"to", "will", "should", "must", "can", "could", "would", "pl
                     "always", "also", "just", "you", "to"}
 
 
-def _fronted(seg: list[str], order: bool) -> list[str]:
+def _fronted(seg: list[str], order: bool, after: str = ".", asked: bool = False) -> list[str]:
     """'his goods you bring to black', 'to orange take', 'the towel in the closet you put it':
     the thing (or place) said before the verb, turned round to the verb first. Only where the
-    verb ends the stretch, follows 'you', or the sentence is an order (it has a condition)."""
-    if not seg or seg[0] not in _FRONT_STARTS:
+    verb ends the stretch, follows 'you', or the sentence is an order (it has a condition); never
+    in a question, nor where more follows 'you' and the verb ('The apple you put in the fridge
+    went bad.', '..., wrong place.')."""
+    if not seg or seg[0] not in _FRONT_STARTS or asked:
         return seg
     v = next((k for k in range(1, len(seg)) if seg[k] in _FRONT_VERBS), None)
     if v is None or any(w in lx.ACTION_VERBS | lx.MODALS | lx.COPULAS | lx.COND_MARKERS_FLAT and w not in _SAME_GOODS
@@ -979,6 +1014,8 @@ def _fronted(seg: list[str], order: bool) -> list[str]:
             any(w in lx.COPULAS for w in seg[v + 1:]):
         return seg  # ("the goods you take to black are heavy": a statement)
     you = seg[v - 1] == "you" and (v < 2 or seg[v - 2] not in ("that", "which", "if", "when", "what"))
+    if you and not order and (after not in lx.CLAUSE_END or seg[v + 1:] not in ([], ["it"], ["them"])):
+        return seg  # (what was done, said of the thing: no order turned round)
     last = v == len(seg) - 1
     if not (you or last or order) or not you and seg[v - 1] in _NOT_BEFORE_VERB and not (
             last and v >= 2 and seg[v - 2] in lx.TO_PREPS):

@@ -184,3 +184,42 @@ def test_other_word_orders_drive(drive, text, want):
 ])
 def test_other_word_orders_home(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
+
+
+# -- 'back' is the first thing's own place; a scene of several things lends no one condition ----------
+@pytest.mark.parametrize("text,want", [
+    ("Put the mug back and the cellphone on the desk.",
+     [("mug not inside cabinet", "mug inside cabinet"), ("cellphone not on desk", "cellphone on desk")]),
+    ("Put the remote away, and the apple in the fridge.",
+     [("remotecontrol not on coffeetable", "remotecontrol on coffeetable"),
+      ("apple not inside fridge", "apple inside fridge")]),
+    ("put the towel back and the paper too",
+     [("towel not inside closet", "towel inside closet"), ("paper not on desk", "paper on desk")]),
+    ("About the towel: it's on the bed again. Put it away.", [("towel on bed", "towel inside closet")]),
+    ("The apple and the paper are on the bed. Turn the radio on.", [("radio is off", "radio is on")]),
+    ("The mug and the book are both on the sofa. Put the mug in the sink.", None),
+])
+def test_back_and_scenes_of_several_things(home, text, want):
+    assert pairs(home, text) == want
+
+
+# -- a delivery order said again after a correction's opener replaces the caller's order ------------
+@pytest.mark.parametrize("text,want", [
+    ("When orange calls, take their goods to red. Actually, when orange calls, take them to black.",
+     [("orange is calling", "goods_orange at black")]),
+    ("When green calls take theirs to white, and when blue calls take theirs to red. Change of plan for green, "
+     "take theirs to purple.",
+     [("green is calling", "goods_green at purple"), ("blue is calling", "goods_blue at red")]),
+    ("whenever yellow calls, goods to blue. correction: for yellow, take them to orange.",
+     [("yellow is calling", "goods_yellow at orange")]),
+    ("When white calls, take thier gods to red.", [("white is calling", "goods_white at red")]),
+    ("Parcels collected from purple are to go to black whenever purple calls.",
+     [("purple is calling", "goods_purple at black")]),
+])
+def test_restated_and_slipped_drive(drive, text, want):
+    assert pairs(drive, text) == want
+
+
+def test_a_restated_order_of_another_caller_is_refused(drive):
+    assert pairs(drive, "When red calls, take their goods to blue. Actually, when white calls, take them to green.") \
+        is None
