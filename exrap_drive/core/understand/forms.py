@@ -476,7 +476,8 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         if any(w in ("too", "also") or w == "well" and j and rest[j - 1] == "as" for j, w in enumerate(rest[:stop0])):
             continue  # "Make that the cabinet too.": one more, not a replacement
         if rest[0] not in ("when", "whenever", "if", "once") and any(w in _CALLS - {"when", "if", "whenever"}
-                                                                     for w in rest[:stop0]):
+                                                                     for w in rest[:stop0]) and \
+                not any(w in lx.COND_MARKERS_FLAT for w in words[start:end]):
             return words[:m] + ["unclearfix"] + rest  # "Make that green calls.": the caller, or the destination?
         if rest[:2] in (["make", "that"], ["make", "it"]):
             rest = rest[2:]
