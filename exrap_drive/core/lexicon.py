@@ -551,6 +551,11 @@ def _in_condition(m: re.Match) -> bool:
         not any(w in ACTION_VERBS and w not in VERB_VALUES for w in before[1:])
 
 
+# What takes back an order by its subject's name ("forget the fridge", "scrap the black one")
+TAKE_BACK = ("forget about", "forget", "scratch", "scrap", "skip", "cancel", "ditch", "never mind about", "never mind",
+             "nevermind", "strike", "cross off", "cross out")
+# "it's been", "they were" ...: how a run-on reason begins
+_IT_WAS = r"(?:its|it 's|it is|it has|it was|they have|they were|they are|they 've)"
 _RUN_ON_AFTER = {"if", "when", "whenever", "once", "until", "till", "because", "since", "as", "cause", "so", "that",
                  "and", "but", "or", "unless", "while", "after", "before", "cos", "coz", "cuz", "where", "whether"}
 
@@ -558,13 +563,17 @@ _RUN_ON_AFTER = {"if", "when", "whenever", "once", "until", "till", "because", "
 def _run_on(m: re.Match) -> str:
     """'close the closet door its been open all day': a reason run on after an order with no stop,
     given its comma (else the order's 'open' would be read as its goal)."""
-    before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
     after = re.split(r"[.!?;]", m.string[m.end():])[0]
-    if not before or before[-1] in _RUN_ON_AFTER | {"sure", "check"} or any(
-            w in _RUN_ON_AFTER - {"and", "but", "or", "so"} for w in before) or re.search(
-            r",|\b(?:and|then|but|so|or|also)\b", after):
+    if not _after_an_order(m) or re.search(r",|\b(?:and|then|but|so|or|also)\b", after):
         return m.group(0)  # (an order after the reason: "close the fridge it is open and turn off the tv")
-    return ", " if any(w in ACTION_VERBS for w in before) else m.group(0)
+    return ", "
+
+
+def _after_an_order(m: re.Match) -> bool:
+    """Whether what a run-on reason follows is an order with no condition or 'because' before it."""
+    before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
+    return bool(before) and before[-1] not in _RUN_ON_AFTER | {"sure", "check"} and not any(
+        w in _RUN_ON_AFTER - {"and", "but", "or", "so"} for w in before) and any(w in ACTION_VERBS for w in before)
 
 
 def _described(m: re.Match) -> str:
@@ -580,12 +589,7 @@ def _described(m: re.Match) -> str:
 
 def _run_on_then(m: re.Match) -> str:
     """'close the fridge it is open and turn off the tv': the reason run on, then a new order."""
-    before = re.split(r"[.!?;,]", m.string[:m.start()])[-1].split()
-    if not before or before[-1] in _RUN_ON_AFTER | {"sure", "check"} or any(
-            w in _RUN_ON_AFTER - {"and", "but", "or", "so"} for w in before) or not any(
-            w in ACTION_VERBS for w in before):
-        return m.group(0)
-    return ", " + m.group(1) + ". " + m.group(2) + " "
+    return ", " + m.group(1) + ". " + m.group(2) + " " if _after_an_order(m) else m.group(0)
 
 
 def _then_after_please(m: re.Match) -> str:
@@ -686,12 +690,11 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r")(?: building| one)?"
                   r",? (?:the )?same(?: thing| way)?(?: please)?(?=\s*(?:[.!?;]|$))", r"\1do the same for \2"),
                  (r"\b(please|pls|plz)\s*,?\s*(?:and\s+)?then\b", _then_after_please),
-                 (r"(?<=[a-z])\s+((?:its|it 's|it is|it has|it was|they have|they were|they are|they 've) (?:been|left|"
+                 (r"(?<=[a-z])\s+(" + _IT_WAS + r" (?:been|left|"
                   r"still|always|just|sat|sitting|lying|on|off|open|closed|shut|dirty|empty|full)(?: [a-z]+){0,4}?)"
                   r"\s+(and|then|and then)\s+(?=(?:close|open|turn|switch|put|take|bring|shut|move|pop|place|stick|"
                   r"grab|carry|deliver|drop|pick|leave|keep|make|get|unplug)\b)", _run_on_then),
-                 (r"(?<=[a-z])\s+(?=(?:its|it 's|it is|it has|it was|they have|they were|they are|they 've) "
-                  r"(?:been|left|"
+                 (r"(?<=[a-z])\s+(?=" + _IT_WAS + r" (?:been|left|"
                   r"still|always|just|sat|sitting|lying|stood|standing|on|off|open|closed|shut|dirty|empty|full)\b)",
                   _run_on),
                  # a radio's "Blue's on the line.": the building calls

@@ -210,10 +210,10 @@ class InstructionInterpreter:
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
         for n, part in enumerate(parts):
-            restated = _restated(part, self.world) if out and self.world.delivery else None
+            restated = _restated(part) if out and self.world.delivery else None
             if restated is not None:  # "... Actually, when red calls, take them to green.": red's order anew
                 part = restated
-            taken = _taken_back(part, self.world)
+            taken = _taken_back(part)
             kept = _without(taken[0], out, standing, prev_tasks, starts) if taken is not None else None
             if kept is not None:  # "... Actually forget the fridge, open the cabinet.": its orders out
                 out, standing, prev_tasks, starts = kept
@@ -336,7 +336,7 @@ class InstructionInterpreter:
                     raise Refuse("instruction", f"'{_said(part)}' corrects no order said before it: say what it "
                                                 "replaces")
                 at = out.index(gone[0])  # the new order in the place of the one it replaces
-                starts = [sum(1 for t in out[:s] if t not in gone) for s in starts]
+                starts = _shifted(starts, out, gone)
                 out = [t for t in out[:at] if t not in gone] + tasks + [t for t in out[at:] if t not in gone]
                 prev, prev_tasks, scene, unread = clause, tasks, None, None
                 continue
@@ -1072,14 +1072,11 @@ def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
 
 # "forget (about) the X", "scratch X", "scrap the X one", "never mind X": an order before taken back by its
 # subject's name
-_TAKE_BACK = tuple(tuple(p.split()) for p in (
-    "forget about", "forget", "scratch", "scrap", "skip", "cancel", "ditch", "never mind about", "never mind",
-    "nevermind", "strike", "cross off", "cross out"))
+_TAKE_BACK = tuple(tuple(p.split()) for p in lx.TAKE_BACK)
 _TAKE_BACK_LEAD = {",", "actually", "oh", "hmm", "ok", "okay", "and", "so", "wait", "no", "um", "uh", "oops", "sorry",
                    "but", "also", "just", "please"}
 _TAKE_BACK_TAILS = {"one", "ones", "bit", "part", "job", "order", "delivery", "pickup", "run", "task", "thing",
-                    "building",
-                    "please", "too", "then", "for", "now", "today"}
+                    "building", "please", "too", "then", "for", "now", "today"}
 # The first words of a reason given after the comma ("..., they cancelled", "..., I'll do it myself")
 _REASON_STARTS = {"i", "we", "they", "he", "she", "someone", "somebody", "that", "it", "its", "their", "there",
                   "the", "kids", "my", "our", "mum", "dad", "since", "because", "cause", "as", "myself"}
@@ -1090,7 +1087,7 @@ _RESTATE_LEADS = {"actually", "sorry", "correction", "wait", "no", "oops", "i", 
                   "update", "so"}
 
 
-def _restated(part: list[Unit], world: World) -> list[Unit] | None:
+def _restated(part: list[Unit]) -> list[Unit] | None:
     """'Actually, when red calls, take them to green.', 'Correction: for red, take theirs to
     yellow.': a delivery order said again after a correction's opener, which replaces the orders of
     the same caller before it; the part without its opener ('for red,' as 'when red calls,'), or
@@ -1110,7 +1107,7 @@ def _restated(part: list[Unit], world: World) -> list[Unit] | None:
     return None
 
 
-def _taken_back(part: list[Unit], world: World) -> tuple[set[str], list[Unit]] | None:
+def _taken_back(part: list[Unit]) -> tuple[set[str], list[Unit]] | None:
     """('forget the fridge, open the cabinet' ->) the names an order is taken back by, and what
     the part asks after them ([] for nothing, or a reason given for it); None for no such part."""
     k = 0
@@ -1144,17 +1141,15 @@ def _taken_back(part: list[Unit], world: World) -> tuple[set[str], list[Unit]] |
                 len(rest) > 1 and rest[1].w in ("'s", "is", "are", "was", "has", "have", "will") and not any(
                 x.w in lx.ACTION_VERBS - lx.COPULAS for x in rest[2:])):
         rest = []  # "..., they cancelled", "..., red's closed today": the reason, which asks nothing
-    return names, [x for x in rest if x.kind != "punct"] and rest
+    return names, rest if any(x.kind != "punct" for x in rest) else []
 
 
 def _without(names: set[str], out: list[Task], standing: list[Task], prev_tasks: list[Task], starts: list[int]):
     """The tasks said so far without those whose subject (a thing, or a caller) `names` takes
     back; None where no task is about them (nothing said before: 'never mind the radio, ...'),
     refused where a name is also a place a task keeps."""
-    def subjects(task: Task) -> set[str]:
-        cond, goal = task
-        own = {f.subject for f in (cond, *goal)}
-        return own | {s[len("goods_"):] for s in own if s.startswith("goods_")}
+    def subjects(task: Task) -> set[str]:  # a thing, or a caller (whose goods a goal moves)
+        return {f.subject.removeprefix("goods_") for f in (task[0], *task[1])}
     said = " and ".join(sorted(names))
     if any(t[0].subject in names and not any(g.subject.removeprefix("goods_") in names for g in t[1]) for t in out):
         raise Refuse("instruction", f"taking back {said} is unclear: {said} is the condition of an order; say "
@@ -1166,8 +1161,13 @@ def _without(names: set[str], out: list[Task], standing: list[Task], prev_tasks:
     if not gone:
         return None
     keep = [t for t in out if t not in gone]
-    starts = [sum(1 for t in out[:s] if t not in gone) for s in starts]
-    return keep, [t for t in standing if t not in gone], [t for t in prev_tasks if t not in gone], starts
+    return keep, [t for t in standing if t not in gone], [t for t in prev_tasks if t not in gone], \
+        _shifted(starts, out, gone)
+
+
+def _shifted(starts: list[int], out: list[Task], gone: list[Task]) -> list[int]:
+    """Where each part's tasks begin in `out` once the tasks `gone` are taken out of it."""
+    return [sum(1 for t in out[:s] if t not in gone) for s in starts]
 
 
 def _said(part: list[Unit]) -> str:

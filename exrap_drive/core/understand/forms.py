@@ -249,9 +249,7 @@ _RETRACTING = {("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("no", "
 _NOT_PLAIN = {"too", "also", "well", "first", "then", "or", "and", "but", "stops", "stop", "stopped", "stopping",
               "only", "again", "before", "after", "until", "till", "unless", "except", "instead", "either", "both",
               "every", "each", "next", "last", "on", "at", "by", "via"}
-_TAKES_BACK = {"forget", "scratch", "scrap", "skip", "cancel", "ditch", "never", "nevermind", "strike", "cross",
-               "leave",
-               "drop", "ignore", "disregard"}
+_TAKES_BACK = {p.split()[0] for p in lx.TAKE_BACK} | {"leave", "drop", "ignore", "disregard"}
 _SAME_GOODS = {"it", "them", "its", "their", "the", "goods", "stuff", "things", "parcels", "cargo", "freight"}
 _RESTART = {"i", "mean", "meant", ",", "no"}  # "sorry, I meant ...", "actually no, ...": more of the marker
 _ARTICLES = {"the", "a", "an", "my", "your", "our"}
@@ -510,7 +508,6 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         if rest[0] in ("when", "whenever", "if", "once") and plain and \
                 words[end:end + 1] in ([","], ["."], ["!"], [";"]) and 0 < stop <= 6 and \
                 not any(w in lx.ACTION_VERBS or w in lx.TO_PREPS for w in rest[1:stop]):
-            s0 = max((j + 1 for j in range(end) if words[j] in (".", "!", "?", ";")), default=0)
             c = max((j for j in range(s0, end) if words[j] == rest[0] or words[j] in ("when", "whenever", "if",
                                                                                         "once")), default=None)
             if c is not None:  # "When purple calls, take ... Sorry, I meant when white calls.": the condition anew
@@ -998,10 +995,10 @@ _FRONT_STARTS = {"the", "his", "her", "their", "its", "goods", "stuff", "things"
                  "in", "on", "onto"}
 _NOT_BEFORE_VERB = {"to", "will", "should", "must", "can", "could", "would", "please", "and", "or", "then", "not",
                     "do", "i", "we", "they", "he", "she", "'s", "is", "are", "be", "that", "which", "who", "never",
-                    "always", "also", "just", "you", "to"}
+                    "always", "also", "just", "you"}
 
 
-def _fronted(seg: list[str], order: bool, after: str = ".", asked: bool = False) -> list[str]:
+def _fronted(seg: list[str], order: bool, boundary: str = ".", asked: bool = False) -> list[str]:
     """'his goods you bring to black', 'to orange take', 'the towel in the closet you put it':
     the thing (or place) said before the verb, turned round to the verb first. Only where the
     verb ends the stretch, follows 'you', or the sentence is an order (it has a condition); never
@@ -1015,7 +1012,7 @@ def _fronted(seg: list[str], order: bool, after: str = ".", asked: bool = False)
             any(w in lx.COPULAS for w in seg[v + 1:]):
         return seg  # ("the goods you take to black are heavy": a statement)
     you = seg[v - 1] == "you" and (v < 2 or seg[v - 2] not in ("that", "which", "if", "when", "what"))
-    if you and not order and (after not in lx.CLAUSE_END or seg[v + 1:] not in ([], ["it"], ["them"])):
+    if you and not order and (boundary not in lx.CLAUSE_END or seg[v + 1:] not in ([], ["it"], ["them"])):
         return seg  # (what was done, said of the thing: no order turned round)
     last = v == len(seg) - 1
     if not (you or last or order) or not you and seg[v - 1] in _NOT_BEFORE_VERB and not (
