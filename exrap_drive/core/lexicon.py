@@ -303,7 +303,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
           "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
           "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "unclearpick",
-          "someonesgoods",
+          "someonesgoods", "aperson", "besidename", "pastwish", "andtherest", "aposture",
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
@@ -317,7 +317,10 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "aftercall": "after another building", "unlessalso": "unless (inside another condition)",
         "negnote": "'not' in a note of a state", "unclearfix": "a correction of the caller or of the destination",
         "unclearpick": "a correction that could replace more than one thing said before it",
-        "someonesgoods": "goods of someone who is no building", "yeahno": "yeah no",
+        "someonesgoods": "goods of someone who is no building", "aperson": "a person named by a colour",
+        "aposture": "how a thing lies ('on its side')", "andtherest": "and the rest (which?)",
+        "pastwish": "what was, or should have been, done before",
+        "besidename": "a second building said beside the destination, with no word of correction", "yeahno": "yeah no",
         "ignorethat": "ignore that ...", "staysso": "'stays' said of a second thing", "andit": "'and it' at the end",
         "jointcall": "calling at the same time",
         "formerly": "used to", "partly": "part of", "nextweek": "a week, month or year",
@@ -348,6 +351,14 @@ ACTION_VERBS = {
     "respond", "attend", "pickup", "stack", "arrange", "organise", "organize", "position",
     "bear", "disregard", "skip", "forget", "quit", "avoid", "refrain",
 }
+# What a household robot is asked to do that no skill of it does ("wash the mug", "the towel needs
+# ironing", "the plate should be rinsed"): it moves things and sets devices, nothing more. A tuple, so
+# that the speller does not learn these words and correct into them ("charger" is no slip of "charge").
+HOME_LACKS = ("wash", "rinse", "clean", "scrub", "wipe", "dust", "polish", "dry", "fold", "iron", "fix", "repair",
+              "cook", "heat", "reheat", "warm", "fill", "refill", "empty", "charge", "recharge", "feed", "water",
+              "paint", "eat", "drink", "read", "cut", "peel", "slice", "hoover", "vacuum", "mop", "sweep", "sanitise",
+              "sanitize", "disinfect", "launder", "sew", "mend")
+HOME_LACKS_ADJ = ("clean", "dry", "empty", "warm")  # also words of how a thing is ("clean towels")
 MODALS = {"should", "must", "need", "needs", "ought", "shall", "has", "have", "want", "wants",
           "like", "prefer", "belong", "belongs", "go", "goes", "stay", "stays", "remain", "remains",
           "always", "never", "ensure", "sure", "keep", "kept"}
@@ -671,6 +682,24 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"which belongs? to|owned by) (?:the )?(" + "|".join(sorted(COLOURS)) + r")(?= building\b| one\b|"
                   r" place\b|\s*[,.;!?]| (?:go|goes|must|should|need|needs|are|is|to|get|gets|have|has)\b|\s*$)",
                   r"\2's \1"),
+                 # a wish about what is past ("you should have turned it off", "I wish you had closed it"),
+                 # and what someone says the robot did ("Mum says you put the mug in the sink")
+                 (r"\b(?:should|shouldn't|could|couldn't|would|wouldn't|must|might|ought to)(?: not)? have "
+                  r"(?!to\b|got to\b)(?=\w+)", " pastwish "),
+                 (r"\b(?:wish|wished|if only) (?:you|u|that you) had\b", " pastwish "),
+                 (r"\b(?:went|were taken|got taken|was taken|were delivered|got delivered|was delivered|were sent|"
+                  r"got sent|was sent|were dropped off|got dropped off|was dropped off) (?=to\b|at\b)", " pastwish "),
+                 (r"\b(?:says|said|claims|claimed|thinks|thought|reckons|told me|tells me|mentioned|swears) (?:that )?"
+                  r"(?:you|u) (?=(?:put|left|placed|moved|took|closed|opened|turned|switched|shut|set|dropped|"
+                  r"brought|delivered|already)\b)", " pastwish "),
+                 (r"\b(?:and|or|,) (?:everything else|anything else|all the rest|the rest|the like|so on|so forth|"
+                  r"stuff like that|things like that|whatever else|all that|all the others|the others)\b|\betc\b",
+                  " andtherest "),  # "turn off the tv and everything else": what else?
+                 (r"\bon (?:its|their|his|her) (?:side|sides|back|front|head|end|face)\b", " aposture "),
+                 # "turn the radio on its side": how a thing lies, no switching on
+                 (r"\b(?:mrs|mr|ms|miss|mister|missus|dr|doctor|lady|sir|lord|madam|snow|agent|uncle|aunt|auntie|"
+                  r"granny|grandma|grandpa|nan|nana|professor|prof|captain|colonel|old man|old lady|little)\.? (?:"
+                  + "|".join(sorted(COLOURS)) + r")\b", " aperson "),  # "when Mrs White calls": a person, no building
                  (r"\b(?:belonging to|that belongs? to|which belongs? to|owned by) (?!the )(?!(?:"
                   + "|".join(sorted(COLOURS)) + r")\b)\w+", " someonesgoods "),  # "goods belonging to Sam": whose?
                  (r"\b(towels?\b[^.!?;]*?\b(?:in|into)) the (?:wash|laundry)\b"
@@ -770,6 +799,9 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"parcel|crate|load|bag|item|pallet|sack)\b", " partly "),
                  (r"\b(?:call|calls|ring|rings|phone|phones) (?:at the same time|together|at once|simultaneously|"
                   r"both at once)\b", " jointcall "),
+                 (r"\b(?:when|whenever|if|once) both (?:the )?\w+(?: building| one)? and (?:the )?\w+"
+                  r"(?: building| one)?(?:s)? (?=call|ring|phone|are calling|are ringing|have called)", " jointcall "),
+                 # ("when both red and green call": at the same time)
                  # a mild go-ahead said with a negation ("no harm in closing it", "can't hurt to"): not its opposite
                  (r"\b(?:there is |there 's )?no harm (?:in )?|\b(?:can not|cannot|could not|would not|will not) "
                   r"hurt to\b|\bnot a bad idea(?: to)?\b|\b(?:i have |i 've got )?no (?:problem|objection|issue)s? "

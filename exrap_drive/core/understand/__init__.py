@@ -257,12 +257,20 @@ class InstructionInterpreter:
                 try:
                     more = self._ellipsis(frag, prev, prev_tasks)
                 except Refuse:
-                    if not (frag.dest or frag.condition is not None) or not self._alone(part):
+                    if not (frag.dest or frag.condition is not None) or not self._alone(part) or (
+                            frag.dest is not None and prev.condition is not None and not frag.toward and
+                            any(x.text == WHERE for x in prev.condition)):
                         raise
                     more = None  # "closet shut. cup to sink.": no gap of "shut", a note of its own
                 if more is not None:
                     if prev.condition is None:
                         standing.extend(more)
+                    elif out and frag.condition is None and all(c == out[-1][0] for c, _g in more) and \
+                            not any(x.text == WHERE for x in prev.condition):
+                        # "When the tv is on, close the fridge; same with the cabinet.": one condition, its goals
+                        out[-1] = (out[-1][0], tuple(dict.fromkeys(out[-1][1] + tuple(f for _c, g in more
+                                                                                        for f in g))))
+                        continue
                     out.extend(more)
                     continue
             clause = None
@@ -378,6 +386,10 @@ class InstructionInterpreter:
             news = [x.ent for x in frag.condition if x.kind == "ent"][:1]
         if not news:
             raise Refuse("instruction", "the elliptical clause names nothing to do it for")
+        if frag.dest is not None and prev.condition is not None and any(x.text == WHERE for x in prev.condition) and \
+                not frag.toward:
+            raise Refuse("instruction", "after an order that says where a thing is, the place of the next thing "
+                                        "could be where it is or where it goes: say each order in full")
         out: list[Task] = []
         for new in news:
             action = _substitute(prev.action, topic, new, frag.dest, self.world)
@@ -418,8 +430,9 @@ class InstructionInterpreter:
             if any(x.text == WHERE for x in clause.condition) else None
         others = [g for g in goals if where is not None and where not in g.subjects]
         if others and len(others) < len(goals):  # "open the microwave, take the mug out of it and put it on
-            return self.constraints.standing(others) + self.constraints.combine(  # the table": where the mug
-                conds, [g for g in goals if g not in others])  # is, no condition of the microwave's
+            own = self.constraints.standing(others)  # the table": where the mug is, no condition of the microwave's
+            moved = self.constraints.combine(conds, [g for g in goals if g not in others])
+            return own + moved if goals[0] in others else moved + own  # in the order they were said
         return self.constraints.combine(conds, goals)
 
 

@@ -39,6 +39,7 @@ class Fragment:
     unknown: list[str] = field(default_factory=list)  # words for things this world lacks
     other: bool = False  # "and the other one as well"
     values: list[str] = field(default_factory=list)  # state words it says itself ("and the radio on")
+    toward: bool = False  # its place follows "to", "into", "onto": where it goes, never where it is
 
 
 class Clauses:
@@ -52,6 +53,8 @@ class Clauses:
         for x in units:
             if x.kind == "modified":
                 raise Refuse("object", f"'{x.text}' is not the {x.ent}, and this world has no such thing")
+            if x.kind == "picked":
+                raise Refuse("object", f"'{x.text}' picks one of several, and this world has one {x.ent}")
             if x.kind == "noplace":
                 raise Refuse("object", f"there is no {x.text}; the {lx.norm(x.text.split()[-1])}s are "
                                        f"{', '.join(sorted(self.world.places))}")
@@ -201,11 +204,13 @@ class Clauses:
         values = [x.w for k, x in enumerate(body) if x.kind == "w" and x.w in self.world.value_words
                   and not any(y.kind == "ent" for y in body[k + 1:])]  # "..., and the radio on"
         subjects, dest, prep, unknown, other = [], None, False, [], False
+        toward = False
         for x in body:
             if x.w in values:
                 continue
             if x.kind == "w" and x.w in lx.TO_PREPS | lx.AT_PREPS:
                 prep = True
+                toward = toward or x.w in lx.TO_PREPS
             elif x.kind == "w" and x.w == "other" and not self.world.delivery and not prep:
                 other = True
             elif x.kind in ("ent", "cargo"):
@@ -230,7 +235,7 @@ class Clauses:
                 return None
         if not subjects and dest is None and not unknown and not other:
             return None
-        return Fragment(subjects, dest, cond, unknown, other, values)
+        return Fragment(subjects, dest, cond, unknown, other, values, toward)
 
     # -- where a thing is, said beside the action ----------------------------------------
     def _where(self, clause: Clause) -> Clause:
@@ -259,7 +264,15 @@ class Clauses:
                 continue
             rest = u[p + 1:]
             to = next((m for m, y in enumerate(rest) if y.kind == "w" and y.w in lx.TO_PREPS | {"back"}), None)
-            strong = j > i + 1 or u[k].w in ("from", "off", "of") or (  # "left on", "you find on", "from"
+            # "put away the mug on the desk", "return the book on the bed", "put the mug on the desk back":
+            # its own place is where it goes, so the place said beside it is where it is
+            tail = list(itertools.takewhile(lambda y: y.w not in ("and", ",", "then", "or"), rest))
+            away = u[k].w in ("on", "in", "inside", "from", "off") and (any(
+                y.kind == "w" and y.w == "away" for y in u[max((m + 1 for m in range(i) if u[m].w in (
+                    "and", ",", "then", "or")), default=0):i] + tail) or next((y.w for y in u if y.kind == "w"), None)
+                in lx.HOME_VERBS or any(y.kind == "w" and y.w == "back" for y in tail)) and not any(
+                y.is_ent for y in rest)
+            strong = away or j > i + 1 or u[k].w in ("from", "off", "of") or (  # "left on", "you find on", "from"
                 to is not None and all(y.kind == "w" and y.w in {"over", "across", "back"} for y in rest[:to]) and
                 only_on(rest, w) and u[k].w in ("on", "in", "inside") and
                 next((y for y in rest[to:] if y.kind == "ent"), u[p]).ent in w.places)  # "the book on the sofa to
@@ -274,7 +287,8 @@ class Clauses:
                 any(y.kind == "ent" and y.ent in w.places for y in rest)
             home = any(y.kind == "w" and (y.w in lx.HOME_WORDS or y.w in lx.HOME_VERBS) for y in u)
             seen = any(u[m].w in _SEEN for m in range(i + 1, j))  # "left on", "found on", "you find on"
-            if not dest and not (seen and home):  # "books left on the sofa should be shelved": home
+            if not dest and not (seen and home) and not away:  # "books left on the sofa should be shelved": home
+                continue
                 continue
             action = u[:i + 1] + [y for y in rest if not (y.kind == "w" and y.w == "and" and rest.index(y) == 0)]
             things = [x]  # "the phone and the remote from the sofa": where both are

@@ -195,6 +195,10 @@ class Constraints:
         # "put it there": the place the condition names
         for g in goals:
             if g.kind == "there":
+                said = f" {g.words} "
+                if any(f" {p} it " in said for p in ("on", "onto", "in", "into", "inside")) and any(
+                        c.kind == "loc" and set(c.subjects) & self.world.movables - set(g.subjects) for c in conds):
+                    raise Refuse("action", "'it' could be the thing the condition names or its place: name the place")
                 where = [c.place for c in conds if c.kind == "loc"]
                 if not where:  # "if the dishwasher is open, put the plates in": the place it speaks of
                     where = [s for c in conds for s in c.subjects if s in self.world.places]

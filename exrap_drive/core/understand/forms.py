@@ -143,7 +143,9 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
     "please", "at your earliest convenience", "when you are free", "when you have time", "whenever you have time",
     "when you get a sec", "when you have a sec", "when you get a second", "when you get a moment",
     "there is a good lad", "there is a good girl", "there is a good boy", "no worries", "no rush",
-    "if you would be so kind", "sorry",
+    "if you would be so kind", "sorry", "once you can", "as soon as you can", "soon as you can",
+    "as soon as possible", "once you are able", "when you are able", "once you get a chance",
+    "once you get the chance", "once you have a moment", "once you have time", "once you are free",
 )), key=len, reverse=True))
 
 
@@ -240,7 +242,7 @@ _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
     ("i meant", True), ("sorry", False), ("or rather", True), ("no sorry", True), ("no , sorry", True),
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
-    ("make that", False),
+    ("make that", False), ("or better", False), ("or better yet", False), ("or even better", False),
 )), key=lambda h: len(h[0]), reverse=True))
 # Markers that take back the whole order before them when a new order follows
 _RETRACTING = {("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("no", "sorry"), ("no", ",", "sorry"),
@@ -290,7 +292,8 @@ def _confirmed(words: list[str], is_name) -> list[str]:
     if ends:
         last = [w for w in words[ends[-1] + 1:] if w not in lx.PUNCT]
         names = [w for w in last if w not in _YES]
-        if names and len(last) <= 4 and all(is_name(w) and w in words[:ends[-1]] for w in names):
+        said = words[ends[-2] + 1 if len(ends) > 1 else 0:ends[-1]]  # the sentence just before it (not "on the
+        if names and len(last) <= 4 and all(is_name(w) and w in said for w in names):  # bed. No, the desk. Bed.")
             return words[:ends[-1] + 1]
     return words
 
@@ -349,6 +352,8 @@ def _narrative_time(words: list[str]) -> list[str]:
         if did is not None and any(w in ("to", "goes", "go", "should", "will", "must", "would") or w in _PAST_SAID
                                    for w in out[did + 1:k]):
             did = None  # "I asked you to turn on the tv this evening", "we agreed the tv goes off this evening"
+        if did is not None and out[did] in ("you", "u") and start == 0 and all(w in lx.PUNCT for w in out[end:]):
+            did = None  # "You put the book on the sofa yesterday.": all the message says, of the robot's own doing
         if did is not None:
             del out[k:end]
         else:
@@ -409,11 +414,48 @@ def _corrected(words: list[str], is_name=lambda w: False) -> list[str]:
     -> 'to black'; '... to black... actually no, make that red' -> '... to red'; 'turn on the
     radio no wait the tv' -> 'turn on the tv' (the last phrase before the marker, from its
     determiner); 'take the goods to blue no wait green' -> '... to green'."""
+    words = _appositive(_mean_after(words), is_name)
     for _ in range(3):
         fixed = _instead_last(words, is_name) or _correct_once(words, is_name)
         if fixed is None:
             return words
         words = fixed
+    return words
+
+
+def _mean_after(words: list[str]) -> list[str]:
+    """'Close the fridge, the closet I mean.' -> 'Close the fridge, I mean the closet.': a
+    correction whose 'I mean' comes after what it puts in."""
+    for k in range(1, len(words) - 2):
+        if words[k] != "," or words[k + 1] not in _ARTICLES:
+            continue
+        j = next((j for j in range(k + 2, min(len(words), k + 7)) if words[j:j + 2] in (["i", "mean"],
+                                                                                         ["i", "meant"])), None)
+        if j is None or any(w in lx.PUNCT for w in words[k + 1:j]) or \
+                j + 2 < len(words) and words[j + 2] not in lx.PUNCT:
+            continue
+        return words[:k + 1] + words[j:j + 2] + words[k + 1:j] + words[j + 2:]
+    return words
+
+
+def _appositive(words: list[str], is_name) -> list[str]:
+    """'... to blue, the green one.': a second building said beside the destination with no word
+    of correction: a slip, or a second place? Marked so that it is refused."""
+    for k in range(2, len(words) - 2):
+        n = k - 1 - (words[k - 1] in ("one", "building") and k > 2)  # "to the blue one, the green one"
+        if words[k] not in (",", "-", "the") or not is_name(words[n]) or words[n] in _ARTICLES or \
+                words[n - 1 - (words[n - 1] == "the" and n > 1)] not in lx.TO_PREPS | _MARKER_WORDS - {"as", "any"}:
+            continue
+        j = k + (words[k] != "the")  # ("to blue (the white one)": the brackets are gone)
+        while j < len(words) and words[j] in ("you", "know", ",", "i", "think", "like"):
+            j += 1  # "to blue, you know, the white one"
+        if words[j:j + 1] != ["the"] or j + 1 >= len(words) or not is_name(words[j + 1]) or \
+                words[j + 1] == words[n]:
+            continue
+        tail = words[j + 2:j + 3]
+        if tail in (["one"], ["building"]) and (j + 3 == len(words) or words[j + 3] in lx.PUNCT | {")"}) or \
+                not tail or tail[0] in lx.PUNCT or tail[0] == ")":
+            return words[:k + 1] + ["besidename"] + words[k + 1:]
     return words
 
 
@@ -526,6 +568,9 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         phrase = next((rest[:j] for j in range(len(rest)) if rest[j] in lx.PUNCT or rest[j] == "and"), rest)
         if not 0 < len(phrase) <= 4 or any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE for w in phrase):
             continue  # "Close it. Sorry, could you also ...": a new sentence, not a correction
+        if to is not None and to < end - 1 and rest[0] in _ARTICLES and len(phrase) > 1 and is_name(phrase[1]) and \
+                is_name(words[end - 1]):  # "to blue, I mean the green one": a building named with its article
+            phrase, rest = phrase[1:], rest[1:]
         if to is not None and to < end - 1 and rest[0] not in _ARTICLES:
             if said:  # ("take ... to white when green calls - actually make that yellow")
                 after = _not_again(rest[len(phrase):], words[to + 1:end - len(said)])

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from itertools import pairwise
+from itertools import pairwise, takewhile
 
 from exrap_drive.core import lexicon as lx
 from exrap_drive.core.types import Fact
@@ -129,6 +129,9 @@ class Frames:
         said = [x for x in units if x.kind != "punct"]
         if len(said) > 1 and said[-1].kind == "w" and said[-1].w in _BARE_COPULAS and said[-2].is_ent:
             raise Refuse("condition", "it stops before it says what the condition is")  # "if the fridge is..."
+        if len(said) > 2 and said[-1].w in ("not", "n't") and said[-2].w in _BARE_COPULAS | {"does", "did", "has"} \
+                and said[-3].is_ent:  # "if red is calling and blue is not": not what?
+            raise Refuse("condition", f"'{said[-3].text or said[-3].ent} {said[-2].w} not' does not say what it is not")
         if not self.world.delivery:
             unseen = next((x.w for x in units if x.kind == "w" and (x.w in _UNSEEN_HOME or x.w in _RINGS and any(
                 y.kind == "ent" and y.ent not in lx.ENTITY_STATE_WORDS for y in units))), None)
@@ -139,6 +142,11 @@ class Frames:
             if nowhere:  # "if it's on the table": which table? never dropped
                 raise Refuse("condition", f"'{nowhere}' is no place of this world (places: "
                                           f"{listing(self.world.places)})")
+        if said and said[0].w in ("you", "u") and all(
+                x.w in _YOU_AUX for x in takewhile(lambda x: x.w != "then", said[1:])):
+            # "turn off the tv once you can, then ...": what the robot can do, nothing to wait for
+            raise Refuse("condition", f"'{' '.join(x.w for x in takewhile(lambda x: x.w != 'then', said))}' says "
+                                      "nothing this world observes")
         step = _own_step(said)
         if step:  # "after turning off the tv, close the fridge": a sequence, not a state to wait for
             raise Refuse("condition", f"'{step}' is a step of your own before the order, not something to "
@@ -614,6 +622,9 @@ class Frames:
         if left is not None:  # "Close the fridge, closet no.": left out, or added?
             raise Refuse("action", f"'{left.text or left.ent} {u[u.index(left) + 1].w}' leaves it unclear whether "
                                    f"the {left.ent} is in the order; say 'not the {left.ent}'")
+        lacks = self._lacks(u)
+        if lacks:  # "wash the mug on the desk", "the towel on the bed needs ironing": not a place to put it
+            raise Refuse("action", f"it asks to '{lacks} ...', which no skill here does")
         locs = self.prep_places(u)
         objects = {j for _p, j in locs.values()}
         values = self.value_spots(u)
@@ -690,6 +701,18 @@ class Frames:
         aside = not any(x.kind == "w" and x.w in lx.ACTION_VERBS for x in u) and not self.unknown_verb(u, 0) \
             and (any(x.w in ("is", "are", "was", "were", "'s") for x in u) or u[0].w == "not")
         return Goal("aside" if aside else "unknown", subjects or [NONE], negated=neg, words=words)
+
+    def _lacks(self, u: list[Unit]) -> str | None:
+        """A verb of a household chore no skill does, where a verb stands: first, after 'and', 'then'
+        or a comma, or after 'needs', 'be', 'get' ('needs washing', 'should be rinsed'); None if none."""
+        if self.world.delivery:
+            return None
+        for k, x in enumerate(u):
+            lacked = sorted(stems(x.w) & set(lx.HOME_LACKS)) if x.kind == "w" else []
+            if lacked and (k == 0 or u[k - 1].w in _VERB_BEFORE) and \
+                    not (k + 1 < len(u) and u[k + 1].is_ent and x.w in lx.HOME_LACKS_ADJ):
+                return lacked[0]
+        return None
 
     def _delivery(self, u: list[Unit], cond_cargo: bool = False) -> Goal:
         """A delivery: whose goods, to where. `cond_cargo`: the condition spoke of goods, so
@@ -772,6 +795,15 @@ class Frames:
             i += 1
         extra = [u[k + 1].w for k in range(len(u) - 1) if u[k].w in ("and", "then", ",")
                  and self.unknown_verb(u, k + 1)]
+        for k in range(len(u) - 1):  # "..., then park", "... and honk", "... and bring back ...": no skill does it
+            j = k + 1 + (u[k].w == "and" and u[k + 1].w == "then")
+            if u[k].w in ("and", "then", ",") and j < len(u) and u[j].kind == "w" and (
+                    u[j].w in _VAN_EXTRA or u[j].w in lx.MOVE_VERBS - {"come", "go", "head", "drive", "return"} and
+                    j + 1 < len(u) and u[j + 1].w == "back"):
+                extra.append(u[j].w)
+        route = next((x.w for x in u if x.kind == "w" and x.w in ("via", "through", "avoiding", "bypassing")), None)
+        if route:
+            raise Refuse("action", f"'{route} ...' asks for a route, which a task cannot say: it says where goods go")
         extra += [x.w for k, x in enumerate(u) if x.kind == "w" and x.w in _VAN_LACKS and k + 1 < len(u) and (
             u[k + 1].kind in ("pron", "ent", "cargo") or u[k + 1].w in lx.DETERMINERS) and (
             k == 0 or u[k - 1].w in ("and", "then", ",", "please", "first"))]  # "wash the van and then take ..."
@@ -831,6 +863,16 @@ class Frames:
             raise Refuse("action", f"it names several destinations ({', '.join(dsts)}); goods go to one")
         subjects = srcs or [REF]
         return Goal("delivery", subjects, place=dsts[0], words=" ".join(ws))
+
+
+# Words before a verb of a chore ("and wash it", "needs washing", "should be rinsed", "get it fixed")
+_VERB_BEFORE = {"and", "then", ",", "please", "first", "just", "needs", "need", "wants", "want", "be", "been", "get",
+                "gets", "got", "to", "also", "pls", "kindly"}
+
+
+# What a driver may be asked after the delivery that no skill does ("... and honk", "..., then park")
+_VAN_EXTRA = {"honk", "hoot", "beep", "park", "wait", "stop", "call", "phone", "ring", "text", "email", "radio",
+              "refuel", "report", "knock", "stay", "idle", "rest", "sleep", "eat"}
 
 
 # What a delivery van's driver is asked to do that no skill here does

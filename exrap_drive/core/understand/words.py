@@ -344,6 +344,16 @@ class World:
             after = units[i + 2] if i + 2 < len(units) else None
             if u.kind == "ent" and nxt is not None and u.ent not in self.rooms and self._modifies(u, nxt, after):
                 u = Unit(u.w, u.n, "modified", u.ent, text=f"{u.text} {nxt.text or nxt.w}")
+            before = out[-1] if out else None
+            if u.kind == "ent" and u.ent in self.movables and not self.delivery and before is not None and \
+                    before.kind == "w" and before.w in _NOT_THIS.get(u.ent, ()):
+                out.pop()  # "the licence plate", "the toilet paper": another thing of the same word
+                u = Unit(u.w, u.n, "modified", u.ent, text=f"{before.w} {u.text}")
+            elif u.kind == "ent" and u.ent in self.movables and not self.delivery and before is not None and \
+                    before.kind == "w" and (before.w in _PICKING or before.w in ("left", "right", "top", "bottom") and
+                                            len(out) > 1 and out[-2].w in lx.DETERMINERS):
+                out.pop()  # "the bigger mug", "another plate", "the left mug": one of several
+                u = Unit(u.w, u.n, "picked", u.ent, text=f"{before.w} {u.text}")
             colour = self.delivery and u.kind == "w" and u.w in lx.COLOURS and (u.w,) not in self._aliases
             if self.delivery and u.kind == "w" and u.w.isalpha() and (u.w not in self.known or colour) and \
                     nxt is not None and nxt.kind == "w" and \
@@ -366,6 +376,8 @@ class World:
         that ends the phrase (before a verb, a preposition, a marker or the end)."""
         if nxt.kind == "ent":
             return not self.delivery and nxt.ent != u.ent
+        if nxt.kind == "w" and nxt.w in ("lid", "lids") and u.ent in self.movables and not self.delivery:
+            return True  # "the mug lid": a part of a device is the device, a lid of a mug is not the mug
         if nxt.kind != "w" or not nxt.w.isalpha() or nxt.w in _PART_NOUNS or nxt.w in _NOT_NOUNS:
             return False
         if self.delivery:  # "the white van": no building
@@ -617,6 +629,22 @@ _GRAMMAR_WORDS = {"on", "off", "open", "in", "at", "to", "it", "is", "the", "a",
 # Words that are goods only when someone's: "black's load", "its deliveries", "Red's pickups".
 _OWNED_CARGO = {"load", "loads", "delivery", "deliveries", "pickup", "pickups", "order", "orders", "collection",
                 "collections", "drop", "drops"}
+# Words before a thing that pick one of several of it ("the bigger mug", "another plate", "the last
+# apple"): this world has one of each.
+_PICKING = {"other", "another", "bigger", "smaller", "larger", "biggest", "smallest", "largest", "older", "newer",
+            "oldest", "newest", "taller", "shorter", "tallest", "shortest", "heavier", "lighter", "heaviest",
+            "lightest", "first", "second", "third", "fourth", "fifth", "last", "spare", "extra", "remaining",
+            "leftmost", "rightmost", "nearest", "closest", "farthest", "furthest", "cleaner", "dirtier", "cleanest",
+            "dirtiest", "newest", "wider", "narrower", "thicker", "thinner"}
+# Words before a thing's name that make it another thing ("the licence plate", "the toilet paper").
+_NOT_THIS = {"plate": {"license", "licence", "number", "hot", "name", "door", "home", "registration", "base",
+                       "dental", "tectonic", "reg"},
+             "paper": {"toilet", "tissue", "wrapping", "baking", "kitchen", "tracing", "sand", "crepe", "rice", "wax",
+                       "parchment", "greaseproof", "filter", "blotting", "tin", "news", "rolling", "litmus"},
+             "apple": {"crab", "toffee", "candy", "adam's", "pine", "custard", "rose"},
+             "book": {"e", "audio", "face", "cheque", "check"},
+             "mug": {"shot"},
+             "towel": {"sanitary"}}
 # What a building has that is not the building ("the red building's car park").
 _SUBPLACES = {"car", "parking", "lot", "roof", "garage", "yard", "manager", "owner", "staff", "boss", "office",
               "loading", "dock", "entrance", "gate", "reception", "back", "side", "mailbox", "letterbox",
@@ -625,7 +653,8 @@ _PART_NOUNS = {"door", "doors", "lid", "hatch", "unit", "set", "itself", "again"
 _NOUNS = (lx.CARGO_NOUNS | lx.SERVICE_NOUNS | lx.PLACE_NOUNS | {"case", "cover", "charger", "cable", "table", "shelf",
                                                               "screen", "button", "plug", "stand", "holder", "light",
                                                               "lamp", "rack", "rail", "tray", "lid", "mat", "bag",
-                                                              "box", "strap", "clip", "juice", "pie", "sauce"}) \
+                                                              "box", "strap", "clip", "juice", "pie", "sauce", "watch",
+                                                              "handle"}) \
     - {"one", "place", "spot", "point", "stop", "side", "pickup", "pick", "picked", "collected", "fetched",
        "collecting", "collection", "visit", "service", "delivery"}
 _NOT_NOUNS = {"somewhere", "anywhere", "everywhere", "nowhere", "elsewhere", "around", "about", "lately",

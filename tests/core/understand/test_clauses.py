@@ -105,8 +105,9 @@ def test_a_bare_and_with_too_is_an_ellipsis(home):
 
 
 def test_an_ellipsis_repeats_for_what_the_previous_clause_acted_on(home):
+    # one condition, so one task whose goal joins both, as "turn the radio and the computer on" reads
     assert read(home, "If the tv's on, turn the radio on, and the computer too.") == [
-        {"condition": "tv is on", "goal": "radio is on"}, {"condition": "tv is on", "goal": "computer is on"}]
+        {"condition": "tv is on", "goal": "radio is on and computer is on"}]
 
 
 @pytest.mark.parametrize("text,want", [

@@ -1,0 +1,147 @@
+"""Session 20's hunt: silent misreads a black-box tester found (1,348 probes at 77cd054, without
+reading the code), and shapes found beside them. Each is now refused, or read as a careful
+reader would; the neighbours that must keep reading are pinned too."""
+
+from __future__ import annotations
+
+import pytest
+
+from exrap_drive.errors import GroundingError
+from tests.core.instruction_set import pairs
+
+
+@pytest.mark.parametrize("world,text", [
+    # a chore no skill does, beside a place, is no order to put the thing there
+    ("home", "Wash the mug on the desk."),
+    ("home", "The mug on the desk needs washing."),
+    ("home", "The towel on the bed needs ironing."),
+    ("home", "the plate in the sink should be rinsed"),
+    ("home", "Dry the towel on the bed."),
+    ("home", "Take the mug to the sink and wash it."),
+    ("home", "Close the fridge and then vacuum."),
+    # a thing said twice with two places after 'away': where it is, or where it goes?
+    ("home", "put the mug on the desk away and the book on the bed"),
+    # what the robot can do is no condition
+    ("home", "Turn off the tv once you, then close the fridge"),
+    # a bare name after a correction that contradicts it
+    ("home", "Put the book on the bed. No wait, on the desk. The bed."),
+    ("drive", "When red calls take their goods to purple. No, green. Purple."),
+    # a second building beside the destination, with no word of correction
+    ("drive", "When red calls, take its goods to blue, the green one"),
+    ("drive", "When orange calls, bring their stuff to white, the yellow building."),
+    ("drive", "When red calls, take its goods to blue (the white one)"),
+    ("drive", "When red, the orange one, calls, take its goods to blue"),
+    ("drive", "When red calls, take its goods to the blue one, the green one"),
+    # a person named by a colour is no building
+    ("drive", "When Mrs White calls, take her parcel to yellow"),
+    ("drive", "If old man Black rings, bring his boxes to green."),
+    # what was done, or should have been, is no order
+    ("home", "If the tv was on, you should have turned it off"),
+    ("home", "I wish you had closed the fridge"),
+    ("home", "Mum says you put the mug in the sink"),
+    ("home", "Dad reckons you left the closet open."),
+    ("home", "You put the book on the sofa yesterday"),
+    ("drive", "If red called, you should have taken its goods to blue"),
+    ("drive", "Red's goods went to blue when it called"),
+    ("drive", "Yesterday green's parcels were taken to black."),
+    # one of several, where this world has one
+    ("home", "Put the bigger mug in the sink"),
+    ("home", "Put another plate in the cabinet"),
+    ("home", "put the last apple in the fridge"),
+    ("home", "Move the left book onto the desk."),
+    # another thing of the same word
+    ("home", "Put the license plate in the closet"),
+    ("home", "Put the toilet paper in the cabinet"),
+    ("home", "Put the apple watch on the desk"),
+    ("home", "Put the mug lid in the sink"),
+    # an order no skill does after the delivery, or a route
+    ("drive", "When red calls, take its goods to blue and honk"),
+    ("drive", "When red calls, take its goods to blue, then park"),
+    ("drive", "When yellow calls, deliver its goods to green and bring back the empty crates"),
+    ("drive", "When red calls, take its goods to blue via green"),
+    ("drive", "When white calls, take their load to black, going through orange."),
+    # the rest of a list, unsaid
+    ("home", "Turn off the tv and everything else"),
+    ("home", "Close the fridge, the closet etc"),
+])
+def test_hunt20_misreads_refused(request, world, text):
+    assert pairs(request.getfixturevalue(world), text) is None
+
+
+@pytest.mark.parametrize("world,text,want", [
+    # a place beside the thing, when its own place is where it goes, is where it is
+    ("home", "Put away the mug on the desk.", [("mug on desk", "mug inside cabinet")]),
+    ("home", "Put the mug on the desk away.", [("mug on desk", "mug inside cabinet")]),
+    ("home", "put the book on the bed back please", [("book on bed", "book on bookshelf")]),
+    ("home", "Return the book on the bed.", [("book on bed", "book on bookshelf")]),
+    ("home", "The mug on the desk needs putting away.", [("mug on desk", "mug inside cabinet")]),
+    # ... but not when 'away' is another thing's
+    ("home", "Put the remote away, and the apple in the fridge.",
+     [("remotecontrol not on coffeetable", "remotecontrol on coffeetable"),
+      ("apple not inside fridge", "apple inside fridge")]),
+    ("home", "Put the book back on the desk.", [("book not on desk", "book on desk")]),
+    ("home", "Take the apple on the bed to the fridge and the mug to the sink.",
+     [("apple on bed", "apple inside fridge"), ("mug not inside sink", "mug inside sink")]),
+    # a courtesy of when is no condition
+    ("home", "Turn off the tv once you can, please then close the fridge",
+     [("tv is on", "tv is off"), ("fridge is open", "fridge is closed")]),
+    ("home", "Turn off the tv as soon as you can, then close the fridge",
+     [("tv is on", "tv is off"), ("fridge is open", "fridge is closed")]),
+    ("home", "Close the fridge once you can.", [("fridge is open", "fridge is closed")]),
+    # a name said again after a correction keeps it
+    ("home", "Put the book on the bed. No wait, on the desk. Desk.", [("book not on desk", "book on desk")]),
+    ("drive", "When red calls take their goods to, uh, purple. Purple, yeah.",
+     [("red is calling", "goods_red at purple")]),
+    # corrections with an article, 'or better', and 'I mean' after what it puts in
+    ("drive", "When red calls, take its goods to blue, I mean the green one",
+     [("red is calling", "goods_red at green")]),
+    ("drive", "When red calls, take its goods to blue, or better, green", [("red is calling", "goods_red at green")]),
+    ("drive", "When red calls, take its goods to blue, sorry, the green one",
+     [("red is calling", "goods_red at green")]),
+    ("drive", "When red calls, take its goods to blue, I meant the green building",
+     [("red is calling", "goods_red at green")]),
+    ("home", "Close the fridge, the closet I mean", [("closet is open", "closet is closed")]),
+    ("home", "Turn on the radio, I mean the tv", [("tv is off", "tv is on")]),
+    # lists keep reading
+    ("home", "Close the closet, the fridge, and the dishwasher.",
+     [("closet is open", "closet is closed"), ("fridge is open", "fridge is closed"),
+      ("dishwasher is open", "dishwasher is closed")]),
+    ("drive", "When red calls, take its goods to blue, the one by the river",
+     [("red is calling", "goods_red at blue")]),
+    ("drive", "When white calls, take their goods to yellow", [("white is calling", "goods_white at yellow")]),
+    # the same condition said for one more thing: one task, its goals joined
+    ("home", "When the tv is on, close the fridge; same with the cabinet.",
+     [("tv is on", "fridge is closed and cabinet is closed")]),
+    ("home", "When the radio is on, put the mug in the sink and the plate too.",
+     [("radio is on", "mug inside sink and plate inside sink")]),
+    # the orders in the order they were said
+    ("home", "Take the book from the bed to the desk and turn on the tv",
+     [("book on bed", "book on desk"), ("tv is off", "tv is on")]),
+    ("home", "Move the towel from the bed to the closet, then shut it",
+     [("towel on bed", "towel inside closet"), ("closet is open", "closet is closed")]),
+    # harmless words after a delivery keep it
+    ("drive", "When green calls, take its goods to red, then come back.", [("green is calling", "goods_green at red")]),
+    ("drive", "When red calls, go to red, collect the goods and take them to blue",
+     [("red is calling", "goods_red at blue")]),
+    # a modal of the future, and an ordinary thing
+    ("drive", "When red calls, you would have to take its goods to blue", [("red is calling", "goods_red at blue")]),
+    ("home", "Put the dinner plate in the cabinet", [("plate not inside cabinet", "plate inside cabinet")]),
+    ("home", "Close the microwave door", [("microwave is open", "microwave is closed")]),
+    ("home", "put the phone charger on the desk", None),
+])
+def test_hunt20_neighbours_read(request, world, text, want):
+    assert pairs(request.getfixturevalue(world), text) == want
+
+
+@pytest.mark.parametrize("world,text,cause", [
+    ("home", "Wash the mug on the desk.", "no skill here does"),
+    ("home", "Put the bigger mug in the sink", "picks one of several"),
+    ("home", "Put the toilet paper in the cabinet", "is not the paper"),
+    ("drive", "When red calls, take its goods to blue via green", "route"),
+    ("drive", "When Mrs White calls, take her parcel to yellow", "a person named by a colour"),
+    ("drive", "When red calls, take its goods to blue, the green one", "beside the destination"),
+])
+def test_hunt20_refusals_name_the_cause(request, world, text, cause):
+    with pytest.raises(GroundingError) as err:
+        request.getfixturevalue(world).parse(text)
+    assert cause in str(err.value)
