@@ -303,7 +303,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
           "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
           "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "unclearpick",
-          "someonesgoods", "aperson", "besidename", "pastwish", "andtherest", "aposture",
+          "someonesgoods", "aperson", "besidename", "pastwish", "andtherest", "aposture", "ifalready",
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
@@ -318,7 +318,7 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "negnote": "'not' in a note of a state", "unclearfix": "a correction of the caller or of the destination",
         "unclearpick": "a correction that could replace more than one thing said before it",
         "someonesgoods": "goods of someone who is no building", "aperson": "a person named by a colour",
-        "aposture": "how a thing lies ('on its side')", "andtherest": "and the rest (which?)",
+        "ifalready": "'if it is already ...' after an order: what to do instead", "aposture": "how a thing lies ('on its side')", "andtherest": "and the rest (which?)",
         "pastwish": "what was, or should have been, done before",
         "besidename": "a second building said beside the destination, with no word of correction", "yeahno": "yeah no",
         "ignorethat": "ignore that ...", "staysso": "'stays' said of a second thing", "andit": "'and it' at the end",
@@ -673,7 +673,8 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"grab|sort out) (?:it|that|this|them)\b", " myself "),
                  (r"\bthrow(?:s|ing|n)? (?:\w+ ){0,3}?(?:away|out)\b|\bthrow (?:away|out)\b", " bin "),
                  (r"\b(?:back )?where (?:you|i|we|they|someone|somebody) (?:found|left|got|had|put) (?:it|them)\b|"
-                  r"\b(?:back )?where (?:it|they|the \w+|my \w+|your \w+) (?:was|were|used to be|had been)\b",
+                  r"\b(?:back )?where (?:it|they|the \w+|my \w+|your \w+) (?:was|were|used to be|had been|came from|"
+                  r"come from|comes from)\b",
                   " formerly "),
                  # other names of the caller and its goods, of the washing machine, of "do the same"
                  (r"\bthe (?:caller|calling (?:building|one|place)|building calling|one calling)\s*'s\b", "its"),
@@ -696,6 +697,8 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"stuff like that|things like that|whatever else|all that|all the others|the others)\b|\betc\b",
                   " andtherest "),  # "turn off the tv and everything else": what else?
                  (r"\bon (?:its|their|his|her) (?:side|sides|back|front|head|end|face)\b", " aposture "),
+                 (r"(?:\band |[.;!] |, (?:and )?)if (?:it|that|they|this) ?(?:'s|is|are|was|were|'re)? already\b",
+                  " ifalready "),  # "turn off the tv, and if it's already off, ...": what to do instead
                  # "turn the radio on its side": how a thing lies, no switching on
                  (r"\b(?:mrs|mr|ms|miss|mister|missus|dr|doctor|lady|sir|lord|madam|snow|agent|uncle|aunt|auntie|"
                   r"granny|grandma|grandpa|nan|nana|professor|prof|captain|colonel|old man|old lady|little)\.? (?:"

@@ -284,6 +284,12 @@ class InstructionInterpreter:
                 clause = self.clauses.cut(_topic(part))
                 if clause is None:
                     continue
+                if clause.condition is not None and n and not self.clauses.has_marker(clause.condition) and \
+                        next((x.w for x in clause.action if x.kind != "punct"), None) == "then" and \
+                        not any(x.kind == "w" and x.w in lx.COPULAS for x in clause.condition):
+                    # "put the mug on the desk and the plate in the sink, then put it in ...": an order, then
+                    raise Refuse("instruction", f"'{_said(clause.condition)}' before 'then' reads as an order "
+                                                "without its verb: say it in full")
                 if scene is not None and clause.condition is None and any(x.w in lx.COPULAS for x in scene) and \
                         self.clauses.gap_at(clause.action, 0):
                     raise Refuse("instruction", STATEMENT)  # "the plate is in the sink, the book on the shelf": said

@@ -263,6 +263,9 @@ class Clauses:
             if p >= len(u) or u[p].kind != "ent" or u[p].ent not in w.places:
                 continue
             rest = u[p + 1:]
+            if any(y.w == "then" for y in rest[:3]) and all(
+                    y.kind == "w" and y.w in lx.DETERMINERS for y in u[:i]):
+                continue  # "..., and the plate in the sink, then put it in ...": an order, then the next
             to = next((m for m, y in enumerate(rest) if y.kind == "w" and y.w in lx.TO_PREPS | {"back"}), None)
             # "put away the mug on the desk", "return the book on the bed", "put the mug on the desk back":
             # its own place is where it goes, so the place said beside it is where it is

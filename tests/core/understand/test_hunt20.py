@@ -60,6 +60,21 @@ from tests.core.instruction_set import pairs
     ("drive", "When yellow calls, deliver its goods to green and bring back the empty crates"),
     ("drive", "When red calls, take its goods to blue via green"),
     ("drive", "When white calls, take their load to black, going through orange."),
+    # 'it' after two things put in two places, the second said without its verb
+    ("home", "Put the mug on the desk and the plate in the sink, then put it in the cabinet"),
+    ("home", "Put the book on the desk and the paper on the bed, then put it on the shelf."),
+    # an otherwise branch said as 'if it's already ...'
+    ("home", "Turn off the tv, and if it's already off, turn off the radio"),
+    ("home", "Close the fridge. If it is already shut, open the closet."),
+    # where a thing came from is not known
+    ("home", "Put the plate back where it came from"),
+    # 'on it' after a thing and its place: the thing, or the place?
+    ("home", "If the book is on the desk put the paper on it"),
+    # half a condition
+    ("drive", "If red is calling and blue is not, take red's goods to blue"),
+    ("drive", "When both red and green call, take their goods to blue"),
+    # how a thing lies
+    ("home", "Turn the radio on its side"),
     # the rest of a list, unsaid
     ("home", "Turn off the tv and everything else"),
     ("home", "Close the fridge, the closet etc"),
@@ -128,6 +143,11 @@ def test_hunt20_misreads_refused(request, world, text):
     ("home", "Put the dinner plate in the cabinet", [("plate not inside cabinet", "plate inside cabinet")]),
     ("home", "Close the microwave door", [("microwave is open", "microwave is closed")]),
     ("home", "put the phone charger on the desk", None),
+    ("home", "The plate in the sink, put it in the cabinet", [("plate inside sink", "plate inside cabinet")]),
+    ("home", "If the dishwasher is open, put the plate in it", [("dishwasher is open", "plate inside dishwasher")]),
+    ("home", "Close the fridge if it's already open", [("fridge is open", "fridge is closed")]),
+    ("home", "Put the plate back where it belongs", [("plate not inside cabinet", "plate inside cabinet")]),
+    ("home", "Put the book on the top of the bookshelf", [("book not on bookshelf", "book on bookshelf")]),
 ])
 def test_hunt20_neighbours_read(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
