@@ -246,6 +246,7 @@ def words(text: str) -> list[str]:
     return list(_words(text))
 
 
+
 @lru_cache(maxsize=4096)
 def _words(text: str) -> tuple[str, ...]:
     t = text.lower()
@@ -303,7 +304,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "july", "september", "october", "november", "december", "christmas", "easter", "holiday", "holidays",
           "eventually", "someday", "sometime", "weekly", "monthly", "yearly", "annually", "noneed", "maystay",
           "allbuildings", "cancels", "notdest", "aftercall", "unlessalso", "negnote", "unclearfix", "unclearpick",
-          "someonesgoods", "aperson", "besidename", "pastwish", "andtherest", "aposture", "ifalready",
+          "someonesgoods", "aperson", "besidename", "pastwish", "andtherest", "aposture", "ifalready", "colourname",
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
@@ -318,6 +319,7 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "negnote": "'not' in a note of a state", "unclearfix": "a correction of the caller or of the destination",
         "unclearpick": "a correction that could replace more than one thing said before it",
         "someonesgoods": "goods of someone who is no building", "aperson": "a person named by a colour",
+        "colourname": "a name with a colour in it, which is no building here",
         "ifalready": "'if it is already ...' after an order: what to do instead",
         "aposture": "how a thing lies ('on its side')", "andtherest": "and the rest (which?)",
         "pastwish": "what was, or should have been, done before",
@@ -701,6 +703,20 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                  (r"(?:\band |[.;!] |, (?:and )?)if (?:it|that|they|this) ?(?:'s|is|are|was|were|'re)? already\b",
                   " ifalready "),  # "turn off the tv, and if it's already off, ...": what to do instead
                  # "turn the radio on its side": how a thing lies, no switching on
+                 # names that only have a colour in them ("Orange County", "the green grocer"): no building
+                 (r"\b(?:the )?(?:orange county|green ?grocers?|orange juice|red cross|black friday|"
+                  r"yellow pages|green party|red sea|black sea|blue cross|green belt|white pages)\b", " colourname "),
+                 # what a call says that takes the pickup back ("when red calls to cancel")
+                 (r"\b(call|calls|ring|rings|phone|phones) (?:to cancel|asking (?:us |you |me )?not to|to say "
+                  r"(?:its|their|the|his|her) (?:goods|stuff|parcels|things|order) (?:are not|is not|will not|won 't)|"
+                  r"to call off)\b",
+                  " cancels "),
+                 (r"\b(?:will not|wont) be (?:needed|necessary|required)\b", " noneed "),
+                 (r"\bor (?:something|whatever|something like that|so)\b(?=\s*[,.;!?]|\s*$)", " notsure "),
+                 # someone's wish the robot is told to set aside ("ignore my daughter's request to ...")
+                 (r"\b(?:ignore|disregard|never ?mind|forget about) (?:my |the |our |your )?\w+ ?(?:'s )?(?:request|"
+                  r"requests|wish|wishes|order|orders|instructions?|message|note|asking|demand|demands)\b|"
+                  r"\b(?:do not|never) listen to\b|\b(?:ignore|never ?mind|disregard) \w+ ,? who\b", " ignorethat "),
                  (r"\b(?:mrs|mr|ms|miss|mister|missus|dr|doctor|lady|sir|lord|madam|snow|agent|uncle|aunt|auntie|"
                   r"granny|grandma|grandpa|nan|nana|professor|prof|captain|colonel|old man|old lady|little)\.? (?:"
                   + "|".join(sorted(COLOURS)) + r")\b", " aperson "),  # "when Mrs White calls": a person, no building
@@ -817,3 +833,9 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                  # "put the mug in the sink, but only if it's on the sofa": the condition ("Only when ..." opening
                  # a sentence stays, for the order before it)
                  (r"(?<=\w)(\s*,)?\s+(?:but )?only (?=(?:if|when|whenever|once)\b)", r"\1 "))
+
+# Colours joined by a hyphen ("blue-green", "the red-and-white building", "off-white"): one colour of its
+# own, no building of this world. Read before hyphens become spaces.
+_SUBS = ((r"\b(?:" + "|".join(sorted(COLOURS)) + r")-(?:and-)?(?:" + "|".join(sorted(COLOURS)) + r")\b|"
+          r"\b(?:off|jet|pitch|snow|sky|navy|lime|pea|bottle|forest|olive|baby|royal|hot|neon|pale|dusty|burnt|"
+          r"blood|ruby|lemon|mint|sea|ocean)-(?:" + "|".join(sorted(COLOURS)) + r")\b", " colourname "),) + _SUBS

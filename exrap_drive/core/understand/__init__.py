@@ -418,6 +418,17 @@ class InstructionInterpreter:
                 clause.negating or any(x.kind == "w" and x.w in lx.NEGATORS for x in clause.condition)):
             raise Refuse("condition", "'anyway' after a condition that says what does not hold sets the "
                                       "condition aside; say the order without it")  # "If black doesn't call, ..."
+        if clause.condition is not None and "and" in said and any(
+                said[k:k + len(p)] == list(p) for p in _APART for k in range(said.index("and"), len(said))):
+            # "If the radio is on, close the fridge, and turn off the stove either way.": which part is apart?
+            raise Refuse("condition", "'either way' sets part of the order apart from its condition: say that part "
+                                      "in a sentence of its own")
+        if clause.condition is not None and len({x.ent for x in clause.action if x.kind == "ent" and
+                                                 x.ent in self.world.movables}) > 1 and any(
+                x.kind == "pron" and x.w in ("it", "its") for x in clause.condition) and not any(
+                x.kind == "ent" and x.ent in self.world.movables for x in clause.condition):
+            # "Put the mug in the sink if it's on the desk, and put the plate in the cabinet.": whose place?
+            raise Refuse("condition", "'it' in the condition could be any of the things the order moves: name it")
         judged = any(x.kind == "w" and (x.w in lx.GOOD_WORDS or x.w in lx.BAD_WORDS) for x in clause.units or ())
         if clause.condition is None:  # ("It is good for maintenance if the microwave is always open.": a wish)
             goals = self.frames.action(clause.action, standing=True, judged=judged)
@@ -440,6 +451,11 @@ class InstructionInterpreter:
             moved = self.constraints.combine(conds, [g for g in goals if g not in others])
             return own + moved if goals[0] in others else moved + own  # in the order they were said
         return self.constraints.combine(conds, goals)
+
+
+# Words that set an order apart from the condition before it ("..., and close the fridge either way")
+_APART = (("either", "way"), ("regardless",), ("in", "any", "case"), ("no", "matter", "what"), ("anyway",),
+          ("anyways",), ("whatever", "happens"), ("in", "either", "case"), ("all", "the", "same"))
 
 
 _SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
@@ -1443,6 +1459,11 @@ def _writer_remark(part: list[Unit], world: World) -> bool:
     while k < len(ws) and ws[k] in ("am", "are", "will", "have", "has", "had", "just", "really", "always", "so"):
         k += 1
     said = tuple(ws[k:k + 2])
+    if ws[k - 1:k] == ["will"] and len(ws) > k + 1 and all(
+            w in _WRITER_LATER or w in lx.DETERMINERS or w in ("the", "rest", "be", "back", "home", "out", "sort",
+                                                               "sorting", "deal", "with", "do", "finish", "tidy")
+            for w in ws[k:]) and any(w in _WRITER_LATER for w in ws[k:]):
+        return True  # "... I'll sort the rest tomorrow.", "I'll be back tonight.": the writer's own plans
     if not (said in _WRITER_HAS or ws[k - 1:k] in (["am"], ["are"], ["will"])
             and said[:1] and said[0] in _WRITER_OWN | {"be"} and (said[0] != "be" or ws[k + 1:k + 2] and ws[k + 1] in
                                                                _WRITER_OWN | {"back", "late", "away"})):
@@ -1455,6 +1476,9 @@ def _writer_remark(part: list[Unit], world: World) -> bool:
                    world.delivery and w in lx.VALUE_SYNONYMS["calling"] for w in ws[1:])
 
 
+# When the writer will do something of their own ("I'll sort the rest tomorrow")
+_WRITER_LATER = {"tomorrow", "tonight", "later", "soon", "morning", "evening", "afternoon", "weekend", "week",
+                 "this", "next", "in", "at", "on", "after", "lunch", "dinner", "work", "myself"}
 # What the writer does again and again, or has to get through, that leaves an order as it is
 _WRITER_HAS = {("keep", "forgetting"), ("keep", "losing"), ("keep", "meaning"), ("go", "to"), ("going", "to"),
                ("off", "to"), ("got", "a"), ("got", "loads"), ("got", "so"), ("got", "too"), ("got", "lots"),

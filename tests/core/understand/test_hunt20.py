@@ -1,5 +1,5 @@
-"""Session 20's hunt: silent misreads a black-box tester found (1,348 probes at 77cd054, without
-reading the code), and shapes found beside them. Each is now refused, or read as a careful
+"""Session 20's hunts: silent misreads two black-box testers found (1,348 probes at 77cd054 and 732
+at ca74ef1, without reading the code), and shapes found beside them. Each is now refused, or read as a careful
 reader would; the neighbours that must keep reading are pinned too."""
 
 from __future__ import annotations
@@ -75,6 +75,25 @@ from tests.core.instruction_set import pairs
     ("drive", "When both red and green call, take their goods to blue"),
     # how a thing lies
     ("home", "Turn the radio on its side"),
+    # a part set apart from the condition ('either way'), and 'it' in a condition over several things
+    ("home", "If the radio is on, close the fridge, and turn off the stove either way."),
+    ("home", "When the tv is on, open the cabinet and, regardless, shut the closet."),
+    ("home", "Put the mug in the sink if it's on the desk, and put the plate in the cabinet."),
+    # someone's wish the robot is told to set aside
+    ("home", "Ignore my daughter's request to turn on the tv. Close the fridge."),
+    ("home", "Don't listen to Sam, who wants the fridge closed."),
+    ("home", "Disregard dad's note about the radio, and put the book away."),
+    # colours of no building: joined by a hyphen, or in a name
+    ("drive", "When the red-and-white building calls, take its goods to blue."),
+    ("drive", "When purple calls, take its goods to blue-green."),
+    ("drive", "If the off-white place rings, bring their stuff to black."),
+    ("drive", "When red calls, take its goods to the green grocer."),
+    # a call that takes the pickup back, a job not needed, a hedge
+    ("drive", "When red calls to cancel, take its goods to blue."),
+    ("drive", "When white rings asking us not to come, take their goods to green."),
+    ("home", "Putting the mug in the sink won't be needed."),
+    ("home", "Turn the tv off or something."),
+    ("drive", "When red calls, take its goods to blue or whatever."),
     # the rest of a list, unsaid
     ("home", "Turn off the tv and everything else"),
     ("home", "Close the fridge, the closet etc"),
@@ -144,6 +163,22 @@ def test_hunt20_misreads_refused(request, world, text):
     ("home", "Close the microwave door", [("microwave is open", "microwave is closed")]),
     ("home", "put the phone charger on the desk", None),
     ("home", "The plate in the sink, put it in the cabinet", [("plate inside sink", "plate inside cabinet")]),
+    ("home", "If the radio is on, close the fridge. Turn off the stove either way.",
+     [("radio is on", "fridge is closed"), ("stove is on", "stove is off")]),
+    ("home", "Put the mug in the sink if it's on the desk.", [("mug on desk", "mug inside sink")]),
+    ("home", "Ignore the tv, close the fridge.", [("fridge is open", "fridge is closed")]),
+    ("drive", "When red and white call, take their goods to blue.",
+     [("red is calling", "goods_red at blue"), ("white is calling", "goods_white at blue")]),
+    ("drive", "Drop off blue's goods at the black building whenever blue rings.",
+     [("blue is calling", "goods_blue at black")]),
+    ("drive", "red/blue/green calls -> goods to white",
+     [("red is calling", "goods_red at white"), ("blue is calling", "goods_blue at white"),
+      ("green is calling", "goods_green at white")]),
+    # the writer's own plans after the order leave it as it is
+    ("home", "Put the apple in the fridge. I'll sort the rest tomorrow.",
+     [("apple not inside fridge", "apple inside fridge")]),
+    ("home", "Close the fridge. I'll be back later.", [("fridge is open", "fridge is closed")]),
+    ("home", "Close the fridge. I'll do it tomorrow.", None),
     ("home", "If the dishwasher is open, put the plate in it", [("dishwasher is open", "plate inside dishwasher")]),
     ("home", "Close the fridge if it's already open", [("fridge is open", "fridge is closed")]),
     ("home", "Put the plate back where it belongs", [("plate not inside cabinet", "plate inside cabinet")]),
