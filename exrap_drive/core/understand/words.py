@@ -135,7 +135,8 @@ class World:
             for place in self.places:
                 for noun in lx.PLACE_NOUNS:
                     add(f"{place} {noun}", place)
-                    add(f"{place} 's {noun}", place)
+                    if noun not in ("destination", "customer", "client"):  # (red's customer is not red)
+                        add(f"{place} 's {noun}", place)
                     add(f"{place} coloured {noun}", place)
                     add(f"{place} colored {noun}", place)
                 add(f"building {place}", place)

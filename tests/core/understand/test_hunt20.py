@@ -94,6 +94,12 @@ from tests.core.instruction_set import pairs
     ("home", "Putting the mug in the sink won't be needed."),
     ("home", "Turn the tv off or something."),
     ("drive", "When red calls, take its goods to blue or whatever."),
+    # the other branch said as 'if it isn't'
+    ("home", "If the tv is on, turn on the radio; if it's not, close the fridge."),
+    ("home", "Open the closet if the radio is off, and if it isn't, shut the cabinet."),
+    # what belongs to a building is not the building
+    ("drive", "When green calls, take its goods to red's destination."),
+    ("drive", "When green calls, take its goods to red's customer."),
     # the rest of a list, unsaid
     ("home", "Turn off the tv and everything else"),
     ("home", "Close the fridge, the closet etc"),
@@ -179,6 +185,8 @@ def test_hunt20_misreads_refused(request, world, text):
      [("apple not inside fridge", "apple inside fridge")]),
     ("home", "Close the fridge. I'll be back later.", [("fridge is open", "fridge is closed")]),
     ("home", "Close the fridge. I'll do it tomorrow.", None),
+    ("drive", "When green calls, take its goods to the red customer.", [("green is calling", "goods_green at red")]),
+    ("drive", "When green calls, take its goods to red's depot.", [("green is calling", "goods_green at red")]),
     ("home", "If the dishwasher is open, put the plate in it", [("dishwasher is open", "plate inside dishwasher")]),
     ("home", "Close the fridge if it's already open", [("fridge is open", "fridge is closed")]),
     ("home", "Put the plate back where it belongs", [("plate not inside cabinet", "plate inside cabinet")]),
