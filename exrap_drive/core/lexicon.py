@@ -702,7 +702,7 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                  (r"\bon (?:its|their|his|her) (?:side|sides|back|front|head|end|face)\b", " aposture "),
                  (r"(?:\band |[.;!] |[,;] (?:and )?)if (?:it|that|they|this) (?:'s|is|are|was|were|'re) ?(?:not|n't)"
                   r"(?=\s*[,;.!?])|(?:\band |[.;!] |[,;] (?:and )?)if (?:it|that|they|this) "
-                  r"(?:is|are|was|were|does|do)n't(?=\s*[,;.!?])", " ifalready "),  # "if the tv is on, ...; if it's not, ...": otherwise
+                  r"(?:is|are|was|were|does|do)n't(?=\s*[,;.!?])", " ifalready "),  # "...; if it's not, ...": otherwise
                  (r"(?:\band |[.;!] |, (?:and )?)if (?:it|that|they|this) ?(?:'s|is|are|was|were|'re)? already\b",
                   " ifalready "),  # "turn off the tv, and if it's already off, ...": what to do instead
                  # "turn the radio on its side": how a thing lies, no switching on
