@@ -441,3 +441,15 @@ def test_a_sixth_sealed_blind_set_reads_without_a_silent_misread(interps):
     repeat earlier sets removed. The misreads and the one row the rules broke ('The red building is
     the one by the river. When it calls, ...') were fixed after the set was scored."""
     _blind("held50", 137, interps, 0.82)
+
+
+@pytest.mark.slow
+def test_a_seventh_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 sentences, a held-out exam of every kind written as different people would (a tired
+    parent, a teenager, a dispatcher, an elderly user, a non-native speaker, a programmer), 47 to
+    refuse, written blind at the start of session 20 and kept sealed until its rules were done:
+    121/150 (80.7%) with one silent misread before the session (77cd054: 'When the tv is on, close
+    the fridge; same with the cabinet.' read as two tasks, not one task of two goals), 122/150
+    (81.3%) and no misread on the session's rules; eleven rows that repeat earlier sets removed
+    (110/139 before, 111/139 after)."""
+    _blind("held51", 139, interps, 0.79)
