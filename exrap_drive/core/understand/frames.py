@@ -622,6 +622,10 @@ class Frames:
         if left is not None:  # "Close the fridge, closet no.": left out, or added?
             raise Refuse("action", f"'{left.text or left.ent} {u[u.index(left) + 1].w}' leaves it unclear whether "
                                    f"the {left.ent} is in the order; say 'not the {left.ent}'")
+        mine = next((k for k in range(len(ws) - 2) if ws[k] in ("and", "then", "but") and ws[k + 1] in ("i", "we") and
+                     ws[k + 2] in ("will", "shall", "can", "could", "might", "may", "am", "are")), None)
+        if mine is not None:  # "put the mug in the dishwasher and I'll wash the plate": the writer's own doing
+            raise Refuse("action", f"'{' '.join(ws[mine + 1:mine + 5])} ...' is what the writer will do, not an order")
         lacks = self._lacks(u)
         if lacks:  # "wash the mug on the desk", "the towel on the bed needs ironing": not a place to put it
             raise Refuse("action", f"it asks to '{lacks} ...', which no skill here does")

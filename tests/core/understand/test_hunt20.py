@@ -100,6 +100,9 @@ from tests.core.instruction_set import pairs
     # what belongs to a building is not the building
     ("drive", "When green calls, take its goods to red's destination."),
     ("drive", "When green calls, take its goods to red's customer."),
+    # the writer's own doing after 'and' is no second thing for the order
+    ("home", "Please put the mug in the dishwasher and I'll wash the plate."),
+    ("home", "Stick the book on the shelf and we can sort the paper later."),
     # the rest of a list, unsaid
     ("home", "Turn off the tv and everything else"),
     ("home", "Close the fridge, the closet etc"),
