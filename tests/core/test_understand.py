@@ -451,5 +451,5 @@ def test_a_seventh_sealed_blind_set_reads_without_a_silent_misread(interps):
     121/150 (80.7%) with one silent misread before the session (77cd054: 'When the tv is on, close
     the fridge; same with the cabinet.' read as two tasks, not one task of two goals), 122/150
     (81.3%) and no misread on the session's rules; eleven rows that repeat earlier sets removed
-    (110/139 before, 111/139 after)."""
+    (110/139 before, 111/139 on the rules, 112/139 after a last fix)."""
     _blind("held51", 139, interps, 0.79)
