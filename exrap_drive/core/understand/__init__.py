@@ -257,9 +257,8 @@ class InstructionInterpreter:
                 try:
                     more = self._ellipsis(frag, prev, prev_tasks)
                 except Refuse:
-                    if not (frag.dest or frag.condition is not None) or not self._alone(part) or (
-                            frag.dest is not None and prev.condition is not None and not frag.toward and
-                            any(x.text == WHERE for x in prev.condition)):
+                    if not (frag.dest or frag.condition is not None) or not self._alone(part) or \
+                            _place_unclear(frag, prev):
                         raise
                     more = None  # "closet shut. cup to sink.": no gap of "shut", a note of its own
                 if more is not None:
@@ -392,8 +391,7 @@ class InstructionInterpreter:
             news = [x.ent for x in frag.condition if x.kind == "ent"][:1]
         if not news:
             raise Refuse("instruction", "the elliptical clause names nothing to do it for")
-        if frag.dest is not None and prev.condition is not None and any(x.text == WHERE for x in prev.condition) and \
-                not frag.toward:
+        if _place_unclear(frag, prev):
             raise Refuse("instruction", "after an order that says where a thing is, the place of the next thing "
                                         "could be where it is or where it goes: say each order in full")
         out: list[Task] = []
@@ -451,6 +449,13 @@ class InstructionInterpreter:
             moved = self.constraints.combine(conds, [g for g in goals if g not in others])
             return own + moved if goals[0] in others else moved + own  # in the order they were said
         return self.constraints.combine(conds, goals)
+
+
+def _place_unclear(frag: Fragment, prev: Clause) -> bool:
+    """'put the mug on the desk away and the book on the bed': after an order that says where its
+    thing is, a place said with 'on' or 'in' for the next thing could be where it is or where it goes."""
+    return frag.dest is not None and not frag.toward and prev.condition is not None and \
+        any(x.text == WHERE for x in prev.condition)
 
 
 # Words that set an order apart from the condition before it ("..., and close the fridge either way")
