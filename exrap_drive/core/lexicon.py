@@ -842,3 +842,17 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
 _SUBS = ((r"\b(?:" + "|".join(sorted(COLOURS)) + r")-(?:and-)?(?:" + "|".join(sorted(COLOURS)) + r")\b|"
           r"\b(?:off|jet|pitch|snow|sky|navy|lime|pea|bottle|forest|olive|baby|royal|hot|neon|pale|dusty|burnt|"
           r"blood|ruby|lemon|mint|sea|ocean)-(?:" + "|".join(sorted(COLOURS)) + r")\b", " colourname "),) + _SUBS
+
+# What dictation leaves of a message: punctuation said as words ("... comma this is grandma comma could
+# you ... full stop"), letters said one by one ("the T V"), and "n" typed for "and" ("off the couch n back").
+_SUBS = ((r"\s*\bcomma\b", ","), (r"\s*\b(?:full stop|new line|new paragraph)\b", "."),
+         (r"(?<!\ba)(?<!\bthe)(?<!\bthis)(?<!\bthat)\s*\bperiod\b(?=\s*(?:[a-z]|$))", "."),
+         (r"\s*\bquestion mark\b", "?"), (r"\s*\bexclamation (?:mark|point)\b", "!"), (r"\s*\bsemicolon\b", ";"),
+         (r"(?<!')\bt\.? ?v\b", "tv"), (r"(?<=[a-z]) n (?=[a-z])", " and "),
+         (r"(^|[,.;!?]\s*)its (?=\w+ing\b)", r"\1it is "),  # "kill the radio, its doing my head in"
+         (r",?\s*\b(?:while|whilst) (?:you're|you are|youre|ur|you r) (?:at it|there|up)\b", ""),  # a courtesy
+         # "... idk why but boss said so": the reason is someone else's, a remark that asks nothing
+         (r"[,;]?\s*\b(?:idk|i dunno|dunno|i do not know|i don't know|i dont know|no idea|who knows) why\b[,;]?"
+          r"(?:\s*(?:but|just|,))*\s*(?:(?:the|my|our|da)\s+)?(?:boss|manager|management|office|dispatch|hq|they|he|"
+          r"she|someone|customer|client|mum|mom|dad)\s+(?:said|says|wants|wanted|asked)\s+(?:so|it|that|for it)\b",
+          ".")) + _SUBS

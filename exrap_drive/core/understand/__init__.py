@@ -197,7 +197,9 @@ class InstructionInterpreter:
                                         "order: say what to change")
         parts = _later_condition(_before_anyway(parts, self.world), self.clauses, self.world)
         parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
-        said = [_remark(p, self.world, after=n > 0) or not n and _exclaimed(p, self.world) or
+        said = [_remark(p, self.world, after=n > 0) or _chitchat(p, self.world) or
+                all(x.kind == "punct" or x.w in _ANYWAY for x in p) or  # "... Anyway. When purple calls, ..."
+                not n and _exclaimed(p, self.world) or
                 n and n == len(parts) - 1 and _again(p, self.world)
                 or n and _aftertalk(p)
                 or n and (_aside(p, self.world) or _writer_remark(p, self.world) or _left_be(p, parts[:n])) and
@@ -209,10 +211,23 @@ class InstructionInterpreter:
             parts = parts[:1] + [_roster_other(p, parts[0]) for p in parts[1:]]  # "... the other one": of the two
         if len(parts) > 1 and not all(said):
             parts = [p for p, r in zip(parts, said) if not r]  # "Work was insane today. Close the ..."
+        parts = _abandoned(parts, self.clauses)
         for n, part in enumerate(parts):
             restated = _restated(part) if out and self.world.delivery else None
             if restated is not None:  # "... Actually, when red calls, take them to green.": red's order anew
                 part = restated
+            after = _called_off(part) if n else None
+            if after is not None and prev_tasks:  # "Put the mug in the sink. Never mind, put the book ...": the
+                if len(prev_tasks) > 1:  # order before goes, and what follows is said in its place
+                    raise Refuse("instruction", f"'{_said(part[:len(part) - len(after)])}' after several orders: "
+                                                "say which of them to drop")
+                starts = _shifted(starts, out, prev_tasks)[:-1]
+                out = [t for t in out if t not in prev_tasks]
+                standing = [t for t in standing if t not in prev_tasks]
+                prev, prev_tasks, scene, unread = None, [], None, None
+                part = after
+                if not part:
+                    continue
             taken = _taken_back(part)
             kept = _without(taken[0], out, standing, prev_tasks, starts) if taken is not None else None
             if kept is not None:  # "... Actually forget the fridge, open the cabinet.": its orders out
@@ -463,6 +478,8 @@ _APART = (("either", "way"), ("regardless",), ("in", "any", "case"), ("no", "mat
           ("anyways",), ("whatever", "happens"), ("in", "either", "case"), ("all", "the", "same"))
 
 
+_SCENE_OPENERS = {"anyway", "anyways", "anyhow", "oh", "well", "ok", "okay", "also", "btw", "fyi", "right", "plus",
+                  "look", "listen", "hey", "um", "uh", "erm", "hmm", "ah", "alright", "besides"}
 _SCENE_DROP = {"sometimes", "often", "occasionally", "regularly", "usually", "lately", "frequently", "a", "lot",
                "now", "and", "then", "every", "so", "again", "old", "busy", "there", "is", "are", "that", "keeps",
                "keep", "tends", "to", "seems", "meant", "supposed", "ending", "getting", "wandering", "living",
@@ -939,6 +956,8 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if cut is not None:  # "The book's lying on the bed again, it doesn't belong there.": a remark after the place
         scene = scene[:cut]
     kept = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
+    while kept and kept[0].kind == "w" and kept[0].w in _SCENE_OPENERS:
+        kept = kept[1:]  # "Anyway the remote is on the sofa.", "Oh, the mug's on the desk."
     words = kept
     lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
     if lead and any(x.w in ("there", "see", "saw", "noticed", "left", "forgot", "dropped") for x in scene[:lead + 1]):
@@ -957,12 +976,20 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     thing, place = words[ents[0]].ent, words[ents[1]].ent
     if not any(x.kind == "ent" and x.ent == thing or x.kind == "pron" for x in clause.action):
         return clause  # "the mug is on the sofa. put the book in the sink": no condition of the book's
-    if not only_on([x for x in clause.action if not (x.kind == "ent" and x.ent == thing)], world):
-        return clause  # "... Pop it in the sink and turn off the tv.": the place is no condition of the tv's
     between = [x.w for x in words[ents[0] + 1:ents[1]] if x.w not in lx.DETERMINERS]
     if thing not in world.movables or place not in world.places or not set(between) <= FOUND_BETWEEN or \
             not any(w in lx.AT_PREPS for w in between) or ents[1] != len(words) - 1:
         return clause
+    if not only_on([x for x in clause.action if not (x.kind == "ent" and x.ent == thing)], world):
+        # "... Pop it in the sink and turn off the tv.": the place is the condition of the mug's task
+        # alone, as in "put the mug you find on the desk in the sink and turn off the tv"
+        where = [Unit("", thing, "ent", thing, text=words[ents[0]].text), Unit("is", "is", text=WHERE),
+                 Unit("at", "at"), Unit("", place, "ent", place, text=words[ents[1]].text)]
+        act = clause.action
+        k = next((i for i, x in enumerate(act) if x.kind == "pron" and x.w == "it"), None)
+        if k is not None and not any(x.kind == "ent" for x in act[:k]):  # 'it' before any other thing: the mug
+            act = act[:k] + [Unit("", thing, "ent", thing, text=words[ents[0]].text)] + act[k + 1:]
+        return Clause(act, where, False, clause.flip, clause.units)
     return Clause(clause.action, kept, False, clause.flip, clause.units)
 
 
@@ -1064,7 +1091,67 @@ def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
     if not ws or any(_could_ask(ws, k, world, after) and not (told and ws[k] in lx.DANGER and not (
             ws[k] in lx.COND_MARKERS_FLAT or ws[k] in _NOT_REMARK)) for k in range(len(ws))):
         return False
-    return any(w in lx.COPULAS or w == "'s" or past_verb(w) for w in ws)
+    return any(w in lx.COPULAS or w == "'s" or past_verb(w) for w in ws) or any(
+        tuple(ws[:len(p)]) == p for p in _WHEREABOUTS)  # "can't talk, in a meeting"
+
+
+def _chitchat(part: list[Unit], world: World) -> bool:
+    """'Back around six.', 'stuck in traffic, 20 mins', 'We did 14 drops yesterday, a record!',
+    'Thanks for yesterday!': a sentence of the writer's day, with a time or a count in it that
+    no order is near. It names nothing of the world (no thing, place, goods or pronoun), asks
+    nothing (no condition, verb of doing, modal, negation or word that limits), ends in no ':'
+    that heads what follows, and is of one of three kinds: where the writer is or will be (it
+    starts so: 'back', 'stuck', 'in a meeting', "I'll be"), what happened (a verb in the past and
+    no word of what is to come), or thanks for something done. A bare time ('Tonight.', 'In 20
+    mins.') is none of them and stays, to be refused."""
+    words = [x for x in part if x.kind != "punct"]
+    if len(words) < 2 or part[-1].w == ":" or any(x.kind != "w" for x in words):
+        return False
+    ws = [x.w for x in words]
+    timed = [w for w in ws if w in lx.DANGER_IN_CONDITION or any(ch.isdigit() for ch in w)]
+    if not timed or any(w not in _CHAT_TIMES and not _counted(w) for w in timed):
+        return False
+    where = next((len(p) for p in _WHEREABOUTS if tuple(ws[:len(p)]) == p), 0)
+    rest = [w for w in ws[where:] if w not in timed]  # ("off to the gym", "running late": not an order)
+    if any(w in _NOT_REMARK - {"just", "all"} or w in lx.COND_MARKERS_FLAT or w in lx.MODALS - {"have", "has", "had"}
+           or w in world.value_words or lx.norm(w) in world.value_words or w in _RETRACTS - {"for"} or
+           w in _CHAT_AHEAD for w in rest):
+        return False
+    verbs = [k for k, w in enumerate(ws) if k >= where and w in lx.ACTION_VERBS and w not in _CHAT_VERBS and not (
+        k and ws[k - 1] in _NOUN_BEFORE | {"of", "for"} or ws[k - 1][:1].isdigit() or ws[k - 1] in _COUNT_WORDS)]
+    if verbs:
+        return False  # ("wait 20 mins", "give it an hour")
+    past = any(w in _CHAT_PAST or past_verb(w) for w in rest)
+    thanks = ws[0] == "for" and any(w.endswith("ing") or w in ("yesterday", "earlier", "last") for w in ws[1:])
+    return bool(where) or past or thanks
+
+
+def _counted(w: str) -> bool:
+    """'20', '3-0', '14', 'two': a number said in passing."""
+    return w in _COUNT_WORDS or any(ch.isdigit() for ch in w) and all(ch.isdigit() or ch in "-:.,/" for ch in w) or \
+        w[:-2].isdigit() and w[-2:] in ("am", "pm", "st", "nd", "rd", "th")
+
+
+# Times and counts of the writer's day that bear on no order when said apart from one
+_COUNT_WORDS = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "couple", "few", "several",
+                "half"}
+_CHAT_TIMES = _COUNT_WORDS | {"today", "yesterday", "tonight", "morning", "evening", "afternoon", "night", "hour",
+                              "hours", "minutes", "monday", "tuesday", "wednesday", "thursday", "friday", "saturday",
+                              "sunday", "weekend", "noon", "lunch", "dinner", "breakfast", "o'clock", "pm",
+                              "lunchtime", "midday"}
+# Words of what is to come, or of a time the order could wait for ("back by six, then ...")
+_CHAT_AHEAD = {"you", "your", "tomorrow", "next", "by", "before", "after", "every", "each", "then", "when",
+               "whenever", "once", "if", "while", "during", "soon", "later", "from", "starting", "since"}
+# Verbs of the writer's day that order nothing ("we did 14 drops", "back around six")
+_CHAT_VERBS = {"did", "was", "were", "had", "went", "came", "made", "got", "be", "am", "is", "are", "'s", "'m",
+               "'re", "been", "missed", "ran", "sat", "took", "left"}
+_CHAT_PAST = {"did", "was", "were", "had", "went", "came", "made", "got", "missed", "ran", "sat", "took", "lost",
+              "won", "saw", "slept", "ate", "spent"}
+# Openings of where the writer is or will be ("Back around six.", "In a meeting till ...")
+_WHEREABOUTS = tuple(tuple(p.split()) for p in (
+    "back", "home", "stuck", "running late", "late", "in a meeting", "in meetings", "at work", "on my way",
+    "on the way", "off to", "out", "away", "driving", "busy", "i will be", "i am", "we will be", "we are",
+    "i will be back", "be back", "be home", "should be back", "should be home"))
 
 
 def _could_ask(ws: list[str], k: int, world: World, after: bool) -> bool:
@@ -1145,6 +1232,44 @@ def _restated(part: list[Unit]) -> list[Unit] | None:
         call = [Unit("when", "when"), rest[1], Unit("calls", "call"), Unit(",", ",", "punct")]
         return call + rest[3:]
     return None
+
+
+def _called_off(part: list[Unit]) -> list[Unit] | None:
+    """'Never mind, put the book on the desk.', 'Oh forget it.': a part that opens by calling off
+    what was said before it, with nothing named; what it says after that ([] for nothing), or None."""
+    k = 0
+    while k < len(part) and part[k].kind in ("w", "punct") and part[k].w in _CALL_OFF_LEADS:
+        k += 1
+    said = [x.w for x in part[k:k + 3]]
+    n = next((len(p) for p in _CALL_OFF if said[:len(p)] == list(p)), 0)
+    if not n or k + n < len(part) and part[k + n].w not in (",", ";", ":", ".", "!"):
+        return None
+    rest = part[k + n:]
+    while rest and rest[0].kind == "punct":
+        rest = rest[1:]
+    return rest
+
+
+_CALL_OFF = tuple(tuple(p.split()) for p in (
+    "never mind that", "never mind it", "never mind", "nevermind", "forget it", "forget that", "cancel that",
+    "disregard that", "scratch that"))
+_CALL_OFF_LEADS = {",", "actually", "oh", "ok", "okay", "hmm", "um", "uh", "no", "wait", "sorry", "so", "and", "but",
+                   "ah", "erm", "just"}
+
+
+def _abandoned(parts: list[list[Unit]], clauses) -> list[list[Unit]]:
+    """'If the tv is... oh never mind. Just close the fridge.': a condition cut off and called off
+    in the part after it goes, with the words that call it off."""
+    out: list[list[Unit]] = []
+    for part in parts:
+        after = _called_off(part) if out else None
+        if after is not None and clauses.only_condition(out[-1]):
+            out.pop()
+            if any(x.kind != "punct" for x in after):
+                out.append(after)
+            continue
+        out.append(part)
+    return out
 
 
 def _taken_back(part: list[Unit]) -> tuple[set[str], list[Unit]] | None:
@@ -1622,6 +1747,8 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
     if c == 0 or c > 8 or c + 2 >= len(part):
         return part
     head = part[:c]
+    if part[c].w == ":" and _count_head([w for x in head for w in (x.w or x.n).split()]):
+        return part[c + 1:]  # "Only one job today:", "Three pickups to set up:": a count of what follows
     if part[c].w == ":" and any(x.w in _SET_ASIDE for x in head):
         raise Refuse("instruction", f"'{' '.join(x.w or x.text for x in head)}:' sets aside what follows")
     if head[-1].w in _LIST_NOUNS or head[0].w in _LIST_NOUNS:  # "Today's runs:", "Reminder for today:": the day
@@ -1638,6 +1765,28 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
                 sign and _number(x.w)) for x in head):
         return part  # (a delivery world's "order" in a label names no caller: the rest must)
     return part[c + 1:]
+
+
+def _count_head(ws: list[str]) -> bool:
+    """'only one job today', 'three pickups to set up', 'a couple of things for you': a count of
+    the orders that follow, with words of whom they are for or of the day (no word that limits)."""
+    k = 0
+    while k < len(ws) and ws[k] in _COUNT_LEADS:
+        k += 1
+    if k >= len(ws) or not (ws[k] in _COUNTS or ws[k].isdigit()):
+        return False
+    k += 1 + (k + 1 < len(ws) and ws[k + 1] == "of")
+    return k < len(ws) and ws[k] in _COUNTED and all(w in _COUNT_TAILS for w in ws[k + 1:])
+
+
+_COUNT_LEADS = {"only", "just", "so", "ok", "okay", "right", "alright", "and", "oh"}
+_COUNTS = {"one", "two", "three", "four", "five", "six", "a", "couple", "few", "some", "several"}
+_COUNTED = {"job", "jobs", "task", "tasks", "thing", "things", "pickup", "pickups", "run", "runs", "drop", "drops",
+            "delivery", "deliveries", "errand", "errands", "chore", "chores", "favour", "favours", "favor", "favors",
+            "request", "requests", "order", "orders", "rule", "rules", "instruction", "instructions", "note", "notes"}
+_COUNT_TAILS = {"today", "tonight", "for", "you", "to", "do", "set", "up", "sort", "the", "day", "this", "morning",
+                "evening", "afternoon", "on", "list", "lined", "please", "from", "me", "us", "now", "mate", "robot",
+                "driver", "team", "'s", "todays", "is", "are", "here", "there", "remember", "keep", "in", "mind"}
 
 
 # The words of a label over an order ("New standing order from the office:", "Quick favour from me:")
@@ -1676,7 +1825,8 @@ _NOUN_BEFORE = {"the", "a", "an", "your", "my", "our", "his", "her", "their"}
 _REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
     "do not even ask", "do not ask me why", "do not ask", "do not judge me", "do not worry", "no idea why",
     "no idea who put it there", "no idea who put it in there", "no idea who left it there", "no idea how",
-    "who knows why", "god knows why"))
+    "who knows why", "god knows why", "sorry can not talk", "can not talk", "can not talk now",
+    "can not talk right now", "cannot talk", "can not chat", "can not chat now", "can not speak", "sorry can not chat"))
 # Words that keep a sentence from being a remark: they could ask, limit or take back an order.
 _NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actually", "wait", "forget", "cancel",
                "scratch", "ignore", "stop", "only", "just", "except", "unless", "until", "till", "before", "after",

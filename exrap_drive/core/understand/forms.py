@@ -113,7 +113,7 @@ def unwrap(words: list[str], is_name=lambda w: False) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring); `is_name`
     tells a word that names a thing of the world (for corrections that name one)."""
     words = _confirmed(_filler_commas(_narrative_time(_interrupting(words))), is_name)
-    words = [w for w in _leading(_corrected(words, is_name)) if w not in _INTERJECTIONS]
+    words = [w for w in _leading(_introduced(_corrected(words, is_name), is_name)) if w not in _INTERJECTIONS]
     words = _trailing(_phrases(_stutter(words)))
     words = _if_so(_instead(_left_alone(words), is_name))
     out, polite = _drop_polite(words)
@@ -162,9 +162,12 @@ _OPENERS |= {tuple(p.split()) for p in (
     "popping out", "just leaving", "going out", "i am off", "i am heading out", "i am going to bed", "i am going out",
     "i am off to bed", "i am off to work", "i am leaving now", "i am popping out", "on my way out")}
 # Whom a message speaks to, before its first comma ("Sweetie, ...", "Bhaiya, ...", "Team, ...")
-_OPENERS |= {(w,) for w in ("sweetie", "sweetheart", "honey", "darling", "love", "hun", "babe", "kiddo", "son",
-                            "team", "everyone", "all", "sir", "madam", "maam", "boss", "bhai", "bhaiya", "didi", "dude",
-                            "bro", "mate", "robot", "assistant", "driver", "guys", "folks", "oi", "oy", "kid", "kids")}
+_ADDRESSEES = {"sweetie", "sweetheart", "honey", "darling", "love", "hun", "babe", "kiddo", "son", "team", "everyone",
+               "all", "sir", "madam", "maam", "boss", "bhai", "bhaiya", "didi", "dude", "bro", "mate", "robot",
+               "assistant", "driver", "guys", "folks", "oi", "oy", "kid", "kids"}
+_OPENERS |= {(w,) for w in _ADDRESSEES}
+# ... after a word of courtesy or greeting ("Please robot, ...", "ok team, ...")
+_OPENERS |= {(lead, w) for lead in ("please", "hey", "hi", "hello", "ok", "okay") for w in _ADDRESSEES}
 # Whole sentences of courtesy ("I hope this message finds you well."), dropped where they stand.
 _PLEASANTRIES = tuple(tuple(p.split()) for p in (
     "i hope this message finds you well", "i hope this email finds you well", "i hope this finds you well",
@@ -192,6 +195,35 @@ _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "now please", "please", "asap", "quickly", "quick"))
 _ADDRESSED = {"sir", "madam", "maam", "mate", "boss", "dear", "love", "buddy", "pal", "team", "all", "everyone",
               "robot", "x", "xx", "xxx"}  # "Thank you sir.", "Thanks mate."
+
+
+def _introduced(words: list[str], is_name) -> list[str]:
+    """'This is grandma, could you ...', "Hi, it's me.": the writer saying who writes, where a
+    clause starts, dropped with its comma or full stop."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        if not out or out[-1] in _BOUNDARY or out[-1] in _INTERJECTIONS or out[-1] in ("hello", "hi", "hey"):
+            j = i + 2
+            if words[i:j] in (["this", "is"], ["it", "is"], ["it", "'s"]):
+                j += words[j:j + 1] in (["your"], ["my"], ["the"], ["ur"])
+                k = j
+                while k < len(words) and k < j + 2 and words[k] in _WRITERS and not is_name(words[k]):
+                    k += 1
+                k += words[k:k + 1] == ["here"]
+                if k > j and k < len(words) - 1 and words[k] in (",", ".", "!"):
+                    i = k + 1
+                    continue
+        out.append(words[i])
+        i += 1
+    return out
+
+
+# Who writes, in "this is ...", "it's ... here"
+_WRITERS = {"me", "grandma", "grandpa", "granny", "gran", "nan", "nana", "nanna", "grandad", "granddad", "mum", "mom",
+            "mummy", "mommy", "mama", "dad", "daddy", "papa", "auntie", "aunt", "uncle", "owner", "landlord",
+            "landlady", "neighbour", "neighbor", "flatmate", "roommate", "housemate", "husband", "wife", "son",
+            "daughter", "boss", "manager", "dispatch", "dispatcher", "office", "hq", "base", "control"}
 
 
 def _leading(words: list[str]) -> list[str]:
@@ -890,9 +922,31 @@ def _wrapper_at(words: list[str], i: int) -> int:
                 j += 1
             return j - i
     for p in _SEE_THAT:
-        if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words) and words[i + len(p)] in _COND_START:
-            return len(p)
+        if tuple(words[i:i + len(p)]) != p:
+            continue
+        j = i + len(p) + (words[i + len(p):i + len(p) + 1] == [","])  # "Kindly ensure that, upon a call ..."
+        if j < len(words) and (words[j] in _COND_START or words[j] == "upon"):
+            _see_done(words, j)
+            return j - i
     return 0
+
+
+def _see_done(words: list[str], j: int) -> None:
+    """'ensure that, upon a call from purple, purple's goods are brought to orange': after the
+    condition, what is to be seen done ('are brought') is what should be ('should be brought')."""
+    c = next((k for k in range(j, len(words)) if words[k] == ","), None)
+    end = next((k for k in range(j, len(words)) if words[k] in (".", "!", "?", ";")), len(words))
+    if c is None or c > end:
+        return
+    k = next((k for k in range(c + 1, end - 1) if words[k] in ("is", "are") and (
+        words[k + 1] in _DONE or words[k + 1].endswith("ed") and len(words[k + 1]) > 4)), None)
+    if k is not None and not any(w in lx.NEGATORS or w in ("be", "should", "must") for w in words[c + 1:end]):
+        words[k:k + 1] = ["should", "be"]
+
+
+# Participles of the verbs of a passive order ("are brought", "is taken")
+_DONE = {"brought", "taken", "sent", "put", "left", "kept", "driven", "shut", "carried", "moved", "delivered",
+         "returned", "switched", "turned", "closed", "opened", "placed"}
 
 
 _RUN_ON_OPENERS = {"right", "ok", "okay", "so", "alright", "well", "now", "and", "also", "oh", "hey", "um", "uh"}

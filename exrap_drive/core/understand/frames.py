@@ -367,6 +367,10 @@ class Frames:
             raise Refuse("action", "one 'never' over several orders: say each on its own")  # "Never: a, b"
         for part in parts:
             g = self._subaction(part)
+            nowhere = self._no_place(part) if g is not None and g.kind == "unknown" else None
+            if nowhere:  # "put the apple on the table": which table? (not 'nothing changes its state')
+                raise Refuse("action", f"'{nowhere}' names no one place of this world (places: "
+                                       f"{listing(self.world.places)}); say which")
             if g is not None:
                 goals.append(g)
         if any(g.kind in ("loc", "home") for g in goals):  # "take it out and put it in the fridge"

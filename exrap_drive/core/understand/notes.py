@@ -56,7 +56,8 @@ def unnote(text: str, world) -> str:
         text = _ON_CALL_END.sub(", whenever it calls", text)
     text = _ASIDE.sub(lambda m: _aside(m, world), text)
     if world.delivery:
-        text = _form(_call_heading(text, world), world)
+        text = _speaker(text, world)
+        text = _form(_call_heading(_CALL_COLON.sub(lambda m: _call_colon(m, world), text), world), world)
     if "\n" in text.strip():
         text = _lines(text, world)
     elif _BULLET.match(text.strip()) and _ARROW.search(text):
@@ -75,6 +76,51 @@ _CALL_HEAD = re.compile(r"^\s*(?:[A-Za-z]+\s*,?\s+){0,2}?(?:only\s+)?"
                         r"\s+(?:they|it|each one|one of them|either|the pickup building|the building|the caller)\s+"
                         r"(?:calls?|rings?|phones?)\s*(?::|\n)\s*", re.IGNORECASE)
 _PAIR = re.compile(r"^\s*(?:[-*+\u2022]\s*)?(.+?)\s*(?:-+>|=+>|\u2192|\u21d2|\bto\b)\s*(.+?)\s*$", re.IGNORECASE)
+
+
+def _speaker(text: str, world) -> str:
+    """'Hi, this is Maria from the yellow building, the bakery. When we call, could you take our
+    goods to red?': a sentence that says which building writes, and nothing else, goes; 'we',
+    'us' and 'our' of the rest are that building. Left as it is where the sentence names more than
+    one building, asks for anything, or nothing after it speaks as 'we'."""
+    cuts = [m.end() for m in re.finditer(r"[.!?]+(?:\s+|$)", text)]
+    for start, end in zip([0] + cuts, cuts):
+        said = text[start:end]
+        if not _INTRO.search(said) or _ASKS.search(said):
+            continue
+        units = [x for x in world.mentions(said) if x.kind != "punct"]
+        named = {x.ent for x in units if x.kind == "ent" and x.ent in world.places}
+        if len(named) != 1 or any(x.kind == "cargo" for x in units):
+            continue
+        rest = text[end:]
+        if not re.search(r"\b(?:we|us|our|ours)\b", rest, re.IGNORECASE):
+            return text
+        home = next(iter(named))
+        rest = re.sub(r"\b(?:our|ours)\b", f"{home}'s", rest, flags=re.IGNORECASE)
+        rest = re.sub(r"\b(?:we|us)\b", home, rest, flags=re.IGNORECASE)
+        return text[:start] + rest
+    return text
+
+
+_INTRO = re.compile(r"^\W*(?:(?:hi|hello|hey|hiya|morning|good morning|good afternoon|dear \w+)\W+)?(?:"
+                    r"this is|it's|it is|i am|i'm|we are|we're|greetings from|[a-z]+ (?:from|at) [a-z ]+ here)\b",
+                    re.IGNORECASE)
+_ASKS = re.compile(r"\b(?:calls?|calling|called|rings?|phones?|when|whenever|if|once|take|bring|deliver|drop|"
+                   r"send|carry|move|pick|goods|stuff|parcels?|boxes|please|could|can|would|will|should|not|never|"
+                   r"don't|no|only|but|until|unless)\b", re.IGNORECASE)
+
+
+# "- yellow calls: to orange", "When red calls: blue.": a call, a colon, and only where its goods go
+_CALL_COLON = re.compile(r"^([ \t]*(?:[-*+\u2022][ \t]*)?(?:(?:when|whenever|if)[ \t]+)?([A-Za-z' ]{1,30}?)[ \t]+"
+                         r"(?:calls?|rings?|phones?))[ \t]*:[ \t]*(?:to[ \t]+)?([^.;:,\n]+?)[ \t]*([.;!]?)[ \t]*$",
+                         re.IGNORECASE | re.MULTILINE)
+
+
+def _call_colon(m: re.Match, world) -> str:
+    """The call line with an arrow for its colon, where both sides name one building."""
+    if _building(m.group(2), world) is None or _building(m.group(3), world) is None:
+        return m.group(0)
+    return f"{m.group(1)} -> {m.group(3)}{m.group(4)}"
 
 
 def _building(phrase: str, world) -> str | None:

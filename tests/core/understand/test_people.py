@@ -190,8 +190,9 @@ def test_delivery_people_more_refused(drive, text):
 
 @pytest.mark.parametrize("text,want", [
     # a reviewer's misreads of this session's rules, each now read right
+    # (the scene's place is the towel's condition alone, as with one order: session 21)
     ("There's a towel on the bed. Put it in the closet and switch off the radio.",
-     [("towel not inside closet", "towel inside closet"), ("radio is on", "radio is off")]),
+     [("towel on bed", "towel inside closet"), ("radio is on", "radio is off")]),
     ("Take the apple on the bed to the fridge and the mug to the sink.",
      [("apple on bed", "apple inside fridge"), ("mug not inside sink", "mug inside sink")]),
     ("put the plate on the sofa", [("plate not on sofa", "plate on sofa")]),

@@ -1,0 +1,116 @@
+"""Session 21: shapes of real messages around an order (the writer's day with its times and
+counts, a count of the orders, who writes, dictated punctuation, an order called off) and a
+scene's place kept for its one thing when a second order follows. The sentences are variations
+written for these tests; each kind has neighbours that must stay refused."""
+
+from __future__ import annotations
+
+import pytest
+
+from exrap_drive.errors import GroundingError
+from tests.core.instruction_set import pairs
+
+
+@pytest.mark.parametrize("world,text,want", [
+    # a scene's place is the condition of its own thing's task, not of a second order's
+    ("home", "The mug is on the desk. Put it in the sink and turn off the tv.",
+     [("mug on desk", "mug inside sink"), ("tv is on", "tv is off")]),
+    ("home", "The book's on the bed. Put it back, then close the closet.",
+     [("book on bed", "book on bookshelf"), ("closet is open", "closet is closed")]),
+    ("home", "There's a plate on the sofa. Pop it in the sink and shut the fridge please.",
+     [("plate on sofa", "plate inside sink"), ("fridge is open", "fridge is closed")]),
+    ("home", "The mug is on the desk. Put it in the microwave and turn it on.",
+     [("mug on desk", "mug inside microwave"), ("microwave is off", "microwave is on")]),
+    ("home", "Anyway the apple is on the bed. Put it in the fridge.", [("apple on bed", "apple inside fridge")]),
+    ("home", "Oh, the towel is on the sofa. Put it back.", [("towel on sofa", "towel inside closet")]),
+    # who is spoken to, after a word of courtesy
+    ("home", "Please robot, the paper is on the bed. Bring it to the desk.", [("paper on bed", "paper on desk")]),
+    ("home", "ok team, turn off the radio", [("radio is on", "radio is off")]),
+    # the writer's day, with a time or a count that no order is near
+    ("home", "Off to the gym, back around seven. Turn off the computer please.",
+     [("computer is on", "computer is off")]),
+    ("home", "running late, 15 mins. if the stove is on switch it off",
+     [("stove is on", "stove is off")]),
+    ("home", "We had 6 people over last night, what a mess. Put the plate in the dishwasher.",
+     [("plate not inside dishwasher", "plate inside dishwasher")]),
+    ("home", "Thanks for earlier! Close the closet.", [("closet is open", "closet is closed")]),
+    ("home", "Turn off the tv. Back around nine.", [("tv is on", "tv is off")]),
+    ("drive", "The van's heater was broken last week, three days in the cold. Anyway. When red calls, "
+              "take its goods to blue.", [("red is calling", "goods_red at blue")]),
+    ("drive", "We did 22 drops on Friday! When white calls, take their goods to black.",
+     [("white is calling", "goods_white at black")]),
+    ("drive", "can't talk, driving. when green calls take its stuff to orange",
+     [("green is calling", "goods_green at orange")]),
+    # a count of the orders before a colon
+    ("drive", "Just two jobs today: when red calls, take its goods to blue. When green calls, take its goods to white.",
+     [("red is calling", "goods_red at blue"), ("green is calling", "goods_green at white")]),
+    ("home", "One thing for you: close the fridge.", [("fridge is open", "fridge is closed")]),
+    ("drive", "Three pickups to set up: when red calls, its goods go to yellow.",
+     [("red is calling", "goods_red at yellow")]),
+    # a call and its destination, a colon between
+    ("drive", "Runs:\n- purple calls: to red\n- black calls: white",
+     [("purple is calling", "goods_purple at red"), ("black is calling", "goods_black at white")]),
+    # who writes
+    ("home", "Hi, this is grandpa. Could you turn off the radio?", [("radio is on", "radio is off")]),
+    ("home", "It's mum here. Put the towel back.", [("towel not inside closet", "towel inside closet")]),
+    ("drive", "Hello, this is Ahmed from the green building. When we call, please take our boxes to purple.",
+     [("green is calling", "goods_green at purple")]),
+    ("drive", "We're the orange building. Whenever we ring, bring our stuff to black.",
+     [("orange is calling", "goods_orange at black")]),
+    ("drive", "We're the orange building. When red calls, take its goods to us.",
+     [("red is calling", "goods_red at orange")]),
+    # dictated punctuation, letters said one by one, 'n' for 'and'
+    ("home", "hi robot comma please close the fridge full stop", [("fridge is open", "fridge is closed")]),
+    ("home", "switch off the T V", [("tv is on", "tv is off")]),
+    ("home", "paper off the bed n onto the desk", [("paper on bed", "paper on desk")]),
+    ("home", "turn the radio off, its giving me a headache", [("radio is on", "radio is off")]),
+    ("home", "Turn off the tv and close the closet while you're at it.",
+     [("tv is on", "tv is off"), ("closet is open", "closet is closed")]),
+    # someone else's reason, said in passing
+    ("drive", "whenever black calls take their stuff to red dunno why but the boss said so",
+     [("black is calling", "goods_black at red")]),
+    # 'ensure that' over a condition and a passive
+    ("drive", "Please ensure that, upon a call from white, white's parcels are taken to green.",
+     [("white is calling", "goods_white at green")]),
+    # an order called off, and what is said in its place
+    ("home", "Put the book on the desk. Never mind, put the apple in the fridge.",
+     [("apple not inside fridge", "apple inside fridge")]),
+    ("home", "Open the cabinet... forget it, turn on the radio.", [("radio is off", "radio is on")]),
+    ("home", "When the radio is... oh never mind. Close the closet.", [("closet is open", "closet is closed")]),
+])
+def test_session21_reads(request, world, text, want):
+    assert pairs(request.getfixturevalue(world), text) == want
+
+
+@pytest.mark.parametrize("world,text", [
+    # a time the order could wait for, or a bare time, stays refused
+    ("home", "Back by six. Then turn off the tv."),
+    ("home", "Tonight. Turn off the tv."),
+    ("home", "In 20 mins. Turn off the tv."),
+    ("home", "Wait 20 mins. Turn off the tv."),
+    ("home", "Give it an hour. Then close the fridge."),
+    ("drive", "Two jobs, both after six: when red calls, take its goods to blue."),
+    ("drive", "One thing only: when red calls, take its goods to blue."),
+    # a call line whose destination is no one building
+    ("drive", "red calls: to the moon"),
+    ("drive", "red calls: to blue or green"),
+    # who writes, naming two buildings
+    ("drive", "This is red and blue. When we call take our goods to green."),
+    # 'never mind' after two orders: which one goes?
+    ("home", "Turn off the tv and close the fridge. Never mind, open the cabinet."),
+    ("home", "Turn off the tv. Oh never mind."),
+    # 'ensure that' over a passive that is negated
+    ("drive", "Make sure that when red calls, its goods are not taken to blue."),
+])
+def test_session21_refused(request, world, text):
+    assert pairs(request.getfixturevalue(world), text) is None
+
+
+@pytest.mark.parametrize("world,text,cause", [
+    ("home", "Put the apple on the table.", "'on the table' names no one place"),
+    ("home", "Turn off the tv and close the fridge. Never mind, open the cabinet.", "after several orders"),
+])
+def test_session21_refusals_name_the_cause(request, world, text, cause):
+    with pytest.raises(GroundingError) as err:
+        request.getfixturevalue(world).parse(text)
+    assert cause in str(err.value)
