@@ -545,7 +545,7 @@ COMMON_WORDS = {"former", "latter",
                 "have", "had", "be", "not", "no", "never", "always", "still", "keep", "make", "sure",
                 "goes", "go", "up", "down", "over", "out", "away", "here", "where", "what", "which", "thank",
                 "thanks", "much", "mate", "because", "since", "cause", "as", "two", "three", "seven", "ten",
-                "couple", "few", "things", "read", "reads", "reading"}
+                "couple", "few", "things", "read", "reads", "reading", "ran", "run"}
 COMMON_WORDS.discard("whenver")
 # The agent's own perception: a condition in these words says no more than "wherever it is" ("if
 # you find a towel, put it in the washer"), so it is read as the goal's default condition.
@@ -856,3 +856,17 @@ _SUBS = ((r"\s*\bcomma\b", ","), (r"\s*\b(?:full stop|new line|new paragraph)\b"
           r"(?:\s*(?:but|just|,))*\s*(?:(?:the|my|our|da)\s+)?(?:boss|manager|management|office|dispatch|hq|they|he|"
           r"she|someone|customer|client|mum|mom|dad)\s+(?:said|says|wants|wanted|asked)\s+(?:so|it|that|for it)\b",
           ".")) + _SUBS
+
+# A call and the order after it, said with no comma or with "you" between ("black calls bring their
+# stuff to blue", "yellow rings u take the packages to red"), and a destination named as "the drop"
+_SUBS = ((r"\b((?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building| one| place)? (?:calls|rings|phones|buzzes))"
+          r"\s+(?:you |u |ya |then |just )*(?=(?:take|bring|deliver|drop|haul|carry|send|move|run|ship|get|load)\b)",
+          r"\1, "),
+         (r"\b(" + "|".join(sorted(COLOURS)) + r")(?: building)?(?:'s| 's| is) the (?:drop|drop off|dropoff|drop point|"
+          r"destination)\b", r"take its goods to \1"),
+         (r"\btoo (?=(?:the )?(?:" + "|".join(sorted(COLOURS)) + r"|blew)\b)", "to "),
+         # "...; white's likewise": the order again for another caller; "calls from orange mean ...": a call
+         (r"([;,.]\s*)(?:and )?(" + "|".join(sorted(COLOURS)) + r")(?: building)?(?:'s| 's)?(?: ones| goods| stuff)? "
+          r"likewise\b", r"\1 same for \2"),
+         (r"\bcalls from (the )?(" + "|".join(sorted(COLOURS)) + r")( building)? mean\b", r"a call from \1\2\3 means"),
+         ) + _SUBS

@@ -196,11 +196,13 @@ class InstructionInterpreter:
             raise Refuse("instruction", f"'{_said(reported)}' reads as a report of how things are, not as an "
                                         "order: say what to change")
         parts = _later_condition(_before_anyway(parts, self.world), self.clauses, self.world)
-        parts = _placed_after([_aside_tail(_headed(p, self.world), self.world) for p in parts], self.world)
+        parts = _placed_after([_jotted(_aside_tail(_headed(p, self.world), self.world), self.world) for p in parts],
+                              self.world)
         said = [_remark(p, self.world, after=n > 0) or _chitchat(p, self.world) or
                 all(x.kind == "punct" or x.w in _ANYWAY for x in p) or  # "... Anyway. When purple calls, ..."
                 not n and _exclaimed(p, self.world) or
-                n and n == len(parts) - 1 and _again(p, self.world)
+                n and n + 1 < len(parts) and _told(p) and not any(x.is_ent for x in p) or  # "... Someone keeps
+                n and n == len(parts) - 1 and _again(p, self.world)  # moving it. Put it back ..."
                 or n and _aftertalk(p)
                 or n and (_aside(p, self.world) or _writer_remark(p, self.world) or _left_be(p, parts[:n])) and
                 _orders(parts[n - 1])
@@ -1095,6 +1097,52 @@ def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
         tuple(ws[:len(p)]) == p for p in _WHEREABOUTS)  # "can't talk, in a meeting"
 
 
+def _jotted(part: list[Unit], world: World) -> list[Unit]:
+    """'apple on the sofa, fridge please', 'my phone - on the kitchen table pls', 'the mug, sink':
+    a note of a thing (where it is, if said), a comma or a dash, and the one place it goes, with no
+    verb: the order 'put the apple on the sofa to the fridge', whose first place is where it is."""
+    if world.delivery:
+        return part
+    u = [x for x in part if not (x.kind == "w" and x.w in _JOT_TAILS)]
+    while u and u[-1].kind == "punct":
+        u = u[:-1]
+    k = 0
+    while k < len(u) and u[k].kind == "w" and u[k].w in _JOT_LEADS:
+        k += 1
+    if k >= len(u) or u[k].kind != "ent" or u[k].ent not in world.movables:
+        return part
+    thing, k = u[k], k + 1
+    where: list[Unit] = []
+    j = k
+    while j < len(u) and u[j].kind == "w" and u[j].w in _JOT_FOUND:
+        j += 1
+    if j < len(u) and u[j].kind == "w" and u[j].w in ("on", "in", "inside", "at") and j > k - 1:
+        p = j + 1
+        while p < len(u) and u[p].kind == "w" and u[p].w in lx.DETERMINERS:
+            p += 1
+        if p < len(u) and u[p].kind == "ent" and u[p].ent in world.places:
+            where, k = u[k:p + 1], p + 1
+            while k < len(u) and u[k].kind == "w" and u[k].w in ("again", "still", "now"):
+                k += 1
+    if k >= len(u) or u[k].w not in (",", ":", ";") and not where:
+        return part
+    k += u[k].w in (",", ":", ";")
+    while k < len(u) and u[k].kind == "w" and (u[k].w in ("back", "to", "into", "onto", "in", "on", "inside") or
+                                                u[k].w in lx.DETERMINERS):
+        k += 1
+    if k != len(u) - 1 or u[k].kind != "ent" or u[k].ent not in world.places or \
+            where and u[k].ent == where[-1].ent:
+        return part
+    return [Unit("put", "put"), Unit("the", "the"), thing] + where + [Unit("to", "to"), u[k]]
+
+
+# Words around a note of where a thing goes ("apple on the sofa, fridge please")
+_JOT_TAILS = {"please", "pls", "plz", "plse", "thanks", "thx", "ta", "cheers", "ty", "x", "xx", "asap", "now", "!"}
+_JOT_LEADS = {"the", "my", "your", "our", "a", "an", "any", "all", "ok", "okay", "so", "and", "also", "oh", "right"}
+_JOT_FOUND = {"is", "are", "'s", "lying", "sitting", "left", "you", "spot", "find", "see", "that", "which", "still",
+              "again"}
+
+
 def _chitchat(part: list[Unit], world: World) -> bool:
     """'Back around six.', 'stuck in traffic, 20 mins', 'We did 14 drops yesterday, a record!',
     'Thanks for yesterday!': a sentence of the writer's day, with a time or a count in it that
@@ -1105,25 +1153,45 @@ def _chitchat(part: list[Unit], world: World) -> bool:
     no word of what is to come), or thanks for something done. A bare time ('Tonight.', 'In 20
     mins.') is none of them and stays, to be refused."""
     words = [x for x in part if x.kind != "punct"]
-    if len(words) < 2 or part[-1].w == ":" or any(x.kind != "w" for x in words):
+    dummy = {k for k, x in enumerate(words) if x.kind == "pron" and x.w == "it" and k + 1 < len(words) and
+             words[k + 1].w in ("is", "'s", "was")}  # "It's 7pm and I'm shattered", "it's chaos here"
+    if len(words) < 2 or part[-1].w == ":" or any(x.kind != "w" and k not in dummy for k, x in enumerate(words)):
         return False
-    ws = [x.w for x in words]
-    timed = [w for w in ws if w in lx.DANGER_IN_CONDITION or any(ch.isdigit() for ch in w)]
-    if not timed or any(w not in _CHAT_TIMES and not _counted(w) for w in timed):
+    ws = [x.w for k, x in enumerate(words) if k not in dummy]
+    past = any(w in _CHAT_PAST or past_verb(w) for w in ws) and not any(w in ("will", "going", "gonna") for w in ws)
+    timed = [w for w in ws if w in lx.DANGER_IN_CONDITION or any(ch.isdigit() for ch in w) or
+             past and w in _CHAT_SINCE]
+    if not timed or any(w not in _CHAT_TIMES and not _counted(w) and not (past and w in _CHAT_SINCE) for w in timed):
         return False
     where = next((len(p) for p in _WHEREABOUTS if tuple(ws[:len(p)]) == p), 0)
     rest = [w for w in ws[where:] if w not in timed]  # ("off to the gym", "running late": not an order)
     if any(w in _NOT_REMARK - {"just", "all"} or w in lx.COND_MARKERS_FLAT or w in lx.MODALS - {"have", "has", "had"}
            or w in world.value_words or lx.norm(w) in world.value_words or w in _RETRACTS - {"for"} or
-           w in _CHAT_AHEAD for w in rest):
+           w in _CHAT_AHEAD and not (past and w in _CHAT_SINCE) for w in rest):
         return False
     verbs = [k for k, w in enumerate(ws) if k >= where and w in lx.ACTION_VERBS and w not in _CHAT_VERBS and not (
         k and ws[k - 1] in _NOUN_BEFORE | {"of", "for"} or ws[k - 1][:1].isdigit() or ws[k - 1] in _COUNT_WORDS)]
-    if verbs:
-        return False  # ("wait 20 mins", "give it an hour")
-    past = any(w in _CHAT_PAST or past_verb(w) for w in rest)
+    if verbs and (not past or any(_start_of(part, dummy, k) for k in verbs)):
+        return False  # ("wait 20 mins", "give it an hour"; in a story only a verb that starts a clause)
+    clock = bool(dummy) and min(dummy) == 0 and len(ws) > 1 and _counted(ws[1])  # "It's 7pm"
     thanks = ws[0] == "for" and any(w.endswith("ing") or w in ("yesterday", "earlier", "last") for w in ws[1:])
-    return bool(where) or past or thanks
+    return bool(where) or past or thanks or clock
+
+
+def _start_of(part: list[Unit], dummy: set[int], k: int) -> bool:
+    """Whether the k-th word of a would-be chat (punctuation and a dummy 'it' aside) starts a
+    clause: its first word, or one after a comma, 'and' or 'then' ('wait', not 'long shift')."""
+    words = [x for x in part if x.kind != "punct" or x.w == ","]
+    seen, n = -1, 0
+    for i, x in enumerate(words):
+        if x.kind == "punct" or x.kind == "pron" and n in dummy:
+            n += x.kind != "punct"
+            continue
+        seen += 1
+        if seen == k:
+            return i == 0 or words[i - 1].w in (",", "and", "then", "please", "just", "so")
+        n += 1
+    return False
 
 
 def _counted(w: str) -> bool:
@@ -1144,9 +1212,12 @@ _CHAT_AHEAD = {"you", "your", "tomorrow", "next", "by", "before", "after", "ever
                "whenever", "once", "if", "while", "during", "soon", "later", "from", "starting", "since"}
 # Verbs of the writer's day that order nothing ("we did 14 drops", "back around six")
 _CHAT_VERBS = {"did", "was", "were", "had", "went", "came", "made", "got", "be", "am", "is", "are", "'s", "'m",
-               "'re", "been", "missed", "ran", "sat", "took", "left"}
-_CHAT_PAST = {"did", "was", "were", "had", "went", "came", "made", "got", "missed", "ran", "sat", "took", "lost",
+               "'re", "been", "missed", "ran", "rang", "sat", "took", "left"}
+_CHAT_PAST = {"did", "was", "were", "had", "went", "came", "made", "got", "missed", "ran", "rang", "sat", "took",
+              "lost",
               "won", "saw", "slept", "ate", "spent"}
+# Words of a past story that bound its own time, not an order's ("the meeting ran till 6")
+_CHAT_SINCE = {"till", "until", "since", "ago", "earlier", "already", "last", "before", "after"}
 # Openings of where the writer is or will be ("Back around six.", "In a meeting till ...")
 _WHEREABOUTS = tuple(tuple(p.split()) for p in (
     "back", "home", "stuck", "running late", "late", "in a meeting", "in meetings", "at work", "on my way",
@@ -1795,7 +1866,8 @@ _LABEL_WORDS = {"new", "standing", "order", "orders", "rule", "rules", "instruct
                 "updated", "important", "urgent", "quick", "favour", "favor", "me", "us", "to", "message", "request",
                 "job", "jobs", "task", "tasks", "reminder", "notice", "dispatcher", "team", "customer", "service",
                 "routing", "route", "delivery", "deliveries", "pickup", "pickups", "note", "notes", "for", "robot",
-                "list", "todo", "runs", "run", "plan", "chores", "things", "stuff", "do", "today", "tonight", "todays",
+                "list", "todo", "runs", "run", "routes", "plan", "chores", "things", "stuff", "do", "today", "tonight",
+                "todays",
                 "daily", "of"}
 # Words of a label that set aside what follows it ("Ignore this list:", "Jobs done:", "Old rules:")
 _SET_ASIDE = {"unconfirmed", "possible", "retired", "superseded", "denied", "unapproved", "proposed", "tentative",
@@ -1807,7 +1879,8 @@ _SET_ASIDE = {"unconfirmed", "possible", "retired", "superseded", "denied", "una
               "canceled", "scrapped", "past", "previous", "draft", "example", "examples", "sample", "test", "obsolete",
               "void", "wrong", "yesterday", "hold", "paused"}
 _LABEL_NOUNS = {"rule", "order", "orders", "update", "reminder", "instruction", "instructions", "notice", "request"}
-_LIST_NOUNS = {"reminder", "reminders", "runs", "jobs", "orders", "tasks", "list", "plan", "chores", "rules", "notes",
+_LIST_NOUNS = {"reminder", "reminders", "runs", "routes", "jobs", "orders", "tasks", "list", "plan", "chores", "rules",
+               "notes",
                "stuff", "things",
                "deliveries", "pickups", "instructions", "todo"}
 _CALL_SIGNS = {"van", "truck", "lorry", "unit", "car", "vehicle", "driver", "courier", "base", "dispatch", "control"}
@@ -1826,7 +1899,9 @@ _REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
     "do not even ask", "do not ask me why", "do not ask", "do not judge me", "do not worry", "no idea why",
     "no idea who put it there", "no idea who put it in there", "no idea who left it there", "no idea how",
     "who knows why", "god knows why", "sorry can not talk", "can not talk", "can not talk now",
-    "can not talk right now", "cannot talk", "can not chat", "can not chat now", "can not speak", "sorry can not chat"))
+    "can not talk right now", "cannot talk", "can not chat", "can not chat now", "can not speak", "sorry can not chat",
+    "do not mix them up", "do not mix those up", "do not get them mixed up", "do not mix them", "do not mix it up",
+    "do not get them confused", "do not confuse them"))
 # Words that keep a sentence from being a remark: they could ask, limit or take back an order.
 _NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actually", "wait", "forget", "cancel",
                "scratch", "ignore", "stop", "only", "just", "except", "unless", "until", "till", "before", "after",
@@ -1847,6 +1922,11 @@ def _told(part: list[Unit]) -> bool:
     """'Someone left it on the bed again', 'I forgot it there': what a person did, in the past."""
     words = [x for x in part if x.kind != "punct"]
     k = 2 if len(words) > 2 and words[1].w in ("has", "have", "had", "'s", "is") else 1  # "someone's left it open"
+    kept = words[1:] if len(words) > 3 and words[0].w in ("the", "my", "our") and words[1].w in lx.PEOPLE else words
+    if len(kept) > 2 and kept[1].w in ("keeps", "keep", "kept") and kept[2].w.endswith("ing") and \
+            kept[2].w != "putting":  # ("The kids keep moving it.")
+        return kept[0].kind == "w" and kept[0].w in lx.PEOPLE and not any(  # "Someone keeps moving it.": what a
+            x.w in _RETRACTS or x.w in _NOT_ASIDE or x.kind == "ent" for x in kept)  # person does, again and again
     return len(words) > k and words[0].kind == "w" and words[0].w in lx.PEOPLE and words[k].kind == "w" and \
         past_verb(words[k].w) and not any(x.w in _RETRACTS or x.w in _NOT_ASIDE for x in words)
 

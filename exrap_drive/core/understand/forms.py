@@ -152,7 +152,8 @@ _TAILS = tuple(sorted((tuple(p.split()) for p in (
 # Openers that only take the floor ("Hang on, the radio's still on."), before a comma.
 _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), ("right",), ("well",), ("alright",),
             ("oh", "and"), ("by", "the", "way"), ("one", "more", "thing"), ("quick", "one"), ("heads", "up"),
-            ("reminder",), ("note",), ("fyi",), ("also",), ("sorry",), ("so",), ("going", "forward"),
+            ("reminder",), ("note",), ("please", "note"), ("fyi",), ("also",), ("sorry",), ("so",),
+            ("going", "forward"),
             ("from", "now", "on"), ("kindly", "note"), ("remember",), ("listen", "up"), ("listen", "up", "everyone"),
             ("before", "you", "do", "anything", "else"), ("first", "things", "first"), ("quick", "favour"),
             ("quick", "favor"), ("one", "thing"), ("just", "so", "you", "know")}
@@ -214,6 +215,10 @@ def _introduced(words: list[str], is_name) -> list[str]:
                 if k > j and k < len(words) - 1 and words[k] in (",", ".", "!"):
                     i = k + 1
                     continue
+            if words[i:i + 1] and words[i] in _WRITERS and words[i + 1:i + 2] == ["here"] and \
+                    words[i + 2:i + 3] in ([","], ["."], ["!"]) and i + 3 < len(words):
+                i += 3  # "Hi, dispatch here. ...", "mum here, ..."
+                continue
         out.append(words[i])
         i += 1
     return out
@@ -231,6 +236,9 @@ def _leading(words: list[str]) -> list[str]:
     out: list[str] = []
     i = 0
     greeting = 1 + (words[:1] == ["good"])  # "Morning!", "Good evening, ..."
+    if words[greeting - 1:greeting] in (["morning"], ["afternoon"], ["evening"]) and len(words) > greeting + 2 and \
+            words[greeting] in _ADDRESSEES and words[greeting + 1] in ("!", ",", "."):
+        words = words[greeting + 2:]  # "Morning driver! ...", "Evening all, ..."
     if words[greeting - 1:greeting] in (["morning"], ["afternoon"], ["evening"]) and len(words) > greeting + 1 and \
             words[greeting] in ("!", ",", ".") and (greeting == 2 or words[greeting] == "!"):
         words = words[greeting + 1:]
@@ -568,7 +576,8 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
             # them in the dishwasher": both, or the last?
         if rest[0] in lx.ACTION_VERBS and to is not None and plain:  # "... to blue. Sorry, I meant deliver to black."
             prep = next((j for j in range(1, min(stop, 4)) if rest[j] in lx.TO_PREPS | lx.AT_PREPS), None)
-            if prep is not None and 0 < stop - prep - 1 <= 3 and all(w in _SAME_GOODS for w in rest[1:prep]) and \
+            if prep is not None and 0 < stop - prep - 1 <= 3 and all(
+                    w in _SAME_GOODS or w == "back" and k for k, w in enumerate(rest[1:prep])) and \
                     not any(w in lx.ACTION_VERBS or w in _NOT_A_PHRASE or w in lx.COND_MARKERS_FLAT
                             for w in rest[prep + 1:stop]):
                 j = to + 1  # the destination taken back ends after its name ("to red when black calls")

@@ -1081,7 +1081,9 @@ def _said_after(u: list[Unit]) -> str | None:
         if j + 1 < len(u) and u[j].is_ent and u[j + 1].kind == "w" and u[j + 1].w in _SAID_VERBS:
             return u[j].ent
         if j + 1 < len(u) and u[j].kind == "w" and u[j].w in ("i", "we", "they", "he", "she", "someone", "somebody") \
-                and any(y.w in _IN_USE or y.w in lx.ACTION_VERBS and y.w not in _NOT_DOING for y in u[j + 1:]) \
+                and any(y.w in _IN_USE or y.w in lx.ACTION_VERBS and y.w not in _NOT_DOING and not (
+                    u[i - 1].w in lx.DETERMINERS or u[i - 2].w in lx.DETERMINERS)  # ("I have an early start")
+                        for i, y in enumerate(u[j + 1:], j + 1)) \
                 and not any(y.w in ("leave", "keep") for y in u[:k]):
             return u[j].w  # ", I'm still using it": what someone does, which the order must not pass over
     return None

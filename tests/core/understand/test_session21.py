@@ -77,6 +77,40 @@ from tests.core.instruction_set import pairs
      [("apple not inside fridge", "apple inside fridge")]),
     ("home", "Open the cabinet... forget it, turn on the radio.", [("radio is off", "radio is on")]),
     ("home", "When the radio is... oh never mind. Close the closet.", [("closet is open", "closet is closed")]),
+    # a call and the order after it, with no comma, or 'you' between; the destination as 'the drop'
+    ("drive", "green calls take greens stuff to white", [("green is calling", "goods_green at white")]),
+    ("drive", "purple rings you bring its boxes to black", [("purple is calling", "goods_purple at black")]),
+    ("drive", "white calls, orange is the drop", [("white is calling", "goods_white at orange")]),
+    ("drive", "when black calls take its goods too yellow", [("black is calling", "goods_black at yellow")]),
+    # one more caller, 'likewise'; a call said as 'calls from X mean'
+    ("drive", "Red's goods go to blue whenever red calls; green's likewise.",
+     [("red is calling", "goods_red at blue"), ("green is calling", "goods_green at blue")]),
+    ("drive", "Please note: calls from yellow mean its parcels go to purple.",
+     [("yellow is calling", "goods_yellow at purple")]),
+    ("drive", "When red calls, goods to green. When green calls, goods to red. Don't get them mixed up.",
+     [("red is calling", "goods_red at green"), ("green is calling", "goods_green at red")]),
+    ("drive", "Routes for tonight:\n- red calls: to white\n- white calls: to red",
+     [("red is calling", "goods_red at white"), ("white is calling", "goods_white at red")]),
+    # the writer's day: a clock time, a story with its own 'till', a remark with a dummy 'it'
+    ("home", "It's 11pm and I'm wiped. Turn off the radio please.", [("radio is on", "radio is off")]),
+    ("home", "Long shift, we worked till 9 and the bus was late. Could you close the fridge?",
+     [("fridge is open", "fridge is closed")]),
+    ("home", "Had 4 guests round, it's a tip in here. Put the plate in the sink.",
+     [("plate not inside sink", "plate inside sink")]),
+    ("drive", "Morning all! When blue calls, take its goods to yellow.", [("blue is calling", "goods_blue at yellow")]),
+    ("drive", "Hi, office here. Busy day, 5 runs so far. When red calls take its goods to green.",
+     [("red is calling", "goods_red at green")]),
+    # what someone keeps doing, between the scene and the order
+    ("home", "The book is on the sofa again. The kids keep moving it. Put it back.",
+     [("book on sofa", "book on bookshelf")]),
+    # a correction that puts it back somewhere
+    ("home", "Put the mug in the sink. No wait, put it back in the cabinet.",
+     [("mug not inside cabinet", "mug inside cabinet")]),
+    # a jotted note: the thing, where it is, and where it goes
+    ("home", "towel on the bed - closet please", [("towel on bed", "towel inside closet")]),
+    ("home", "book on the sofa, back on the shelf thx", [("book on sofa", "book on bookshelf")]),
+    ("home", "the plate, dishwasher please", [("plate not inside dishwasher", "plate inside dishwasher")]),
+    ("home", "Any apples you find on the desk, fridge please.", [("apple on desk", "apple inside fridge")]),
 ])
 def test_session21_reads(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
@@ -99,6 +133,12 @@ def test_session21_reads(request, world, text, want):
     # 'never mind' after two orders: which one goes?
     ("home", "Turn off the tv and close the fridge. Never mind, open the cabinet."),
     ("home", "Turn off the tv. Oh never mind."),
+    # a note that lists things, or a place that is where the thing already is
+    ("home", "the mug, the sink, the book"),
+    ("home", "mug on the desk, desk please"),
+    ("home", "the mug is on the desk, the plate in the sink"),
+    # a story of a time with a thing of the world in it
+    ("home", "The tv was on till 6. Turn it off."),
     # 'ensure that' over a passive that is negated
     ("drive", "Make sure that when red calls, its goods are not taken to blue."),
 ])
