@@ -196,6 +196,7 @@ class InstructionInterpreter:
             raise Refuse("instruction", f"'{_said(reported)}' reads as a report of how things are, not as an "
                                         "order: say what to change")
         parts = _later_condition(_before_anyway(parts, self.world), self.clauses, self.world)
+        parts = _place_after_scene(_topic_first(parts, self.world), self.world)
         parts = _placed_after([_jotted(_aside_tail(_headed(p, self.world), self.world), self.world) for p in parts],
                               self.world)
         said = [_remark(p, self.world, after=n > 0) or _chitchat(p, self.world) or
@@ -204,7 +205,8 @@ class InstructionInterpreter:
                 n and n + 1 < len(parts) and _told(p) and not any(x.is_ent for x in p) or  # "... Someone keeps
                 n and n == len(parts) - 1 and _again(p, self.world)  # moving it. Put it back ..."
                 or n and _aftertalk(p)
-                or n and (_aside(p, self.world) or _writer_remark(p, self.world) or _left_be(p, parts[:n])) and
+                or n and (_aside(p, self.world) or _writer_remark(p, self.world) or _left_be(p, parts[:n]) or
+                          _writer_plan(p)) and
                 _orders(parts[n - 1])
                 or not n and len(parts) > 1 and _roster(p, self.world) and
                 _callers(parts[1:]) <= {x.ent for x in p if x.kind == "ent"}
@@ -1097,6 +1099,45 @@ def _remark(part: list[Unit], world: World, after: bool = False) -> bool:
         tuple(ws[:len(p)]) == p for p in _WHEREABOUTS)  # "can't talk, in a meeting"
 
 
+def _topic_first(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
+    """'The book. It's on the coffee table. ...', 'Ok so the tv. Turn it off.': a sentence that only
+    names one thing, before a sentence that starts with 'it': the thing is that 'it'."""
+    out: list[list[Unit]] = []
+    for n, part in enumerate(parts):
+        words = [x for x in part if x.kind != "punct"]
+        k = 0
+        while k < len(words) and words[k].kind == "w" and (words[k].w in _JOT_LEADS or words[k].w in lx.DETERMINERS):
+            k += 1
+        nxt = [x for x in parts[n + 1]] if n + 1 < len(parts) else []
+        at = next((j for j, x in enumerate(nxt) if x.kind != "punct"), None)
+        if k == len(words) - 1 and words[k].kind == "ent" and (words[k].ent in world.movables or
+                                                              words[k].ent in world.states) and \
+                at is not None and nxt[at].kind == "pron" and nxt[at].w == "it" and not world.delivery:
+            thing = words[k]
+            parts[n + 1] = nxt[:at] + [Unit("", thing.ent, "ent", thing.ent, text=thing.text)] + nxt[at + 1:]
+            continue
+        out.append(part)
+    return out
+
+
+def _place_after_scene(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
+    """'The book is on the bed. Shelf please.': a place named alone, after a statement of where one
+    thing is (no order before it), is where that thing goes ('put it on the shelf')."""
+    out = list(parts)
+    for n in range(1, len(out)):
+        words = [x for x in out[n] if x.kind != "punct" and not (x.kind == "w" and (
+            x.w in _JOT_TAILS or x.w in lx.DETERMINERS or x.w in ("back", "to", "on", "in", "into", "onto")))]
+        before = [x for x in out[n - 1] if x.kind != "punct"]
+        things = {x.ent for x in before if x.kind == "ent" and x.ent in world.movables}
+        if world.delivery or len(words) != 1 or words[0].kind != "ent" or words[0].ent not in world.places or \
+                len(things) != 1 or not any(x.w in ("is", "'s", "are") for x in before) or \
+                starts_action(strip_lead(out[n - 1]) or out[n - 1]) or n > 1 and not all(
+                    not starts_action(strip_lead(p) or p) for p in out[:n - 1]):
+            continue
+        out[n] = [Unit("put", "put"), Unit("", "it", "pron"), Unit("to", "to"), words[0]]
+    return out
+
+
 def _jotted(part: list[Unit], world: World) -> list[Unit]:
     """'apple on the sofa, fridge please', 'my phone - on the kitchen table pls', 'the mug, sink':
     a note of a thing (where it is, if said), a comma or a dash, and the one place it goes, with no
@@ -1141,6 +1182,40 @@ _JOT_TAILS = {"please", "pls", "plz", "plse", "thanks", "thx", "ta", "cheers", "
 _JOT_LEADS = {"the", "my", "your", "our", "a", "an", "any", "all", "ok", "okay", "so", "and", "also", "oh", "right"}
 _JOT_FOUND = {"is", "are", "'s", "lying", "sitting", "left", "you", "spot", "find", "see", "that", "which", "still",
               "again"}
+
+
+def _writer_plan(part: list[Unit]) -> bool:
+    """'... I'll run it tonight.', '... I want to read it later.': after an order, what the writer
+    will do with the thing themself, with a verb no order here asks for, and a time of their own."""
+    ws = [x.w for x in part if x.kind != "punct"]
+    if len(ws) < 3 or ws[0] not in ("i", "we"):
+        return False
+    k = 1
+    for lead in (("will",), ("want", "to"), ("need", "to"), ("am", "going", "to"), ("are", "going", "to"),
+                 ("have", "to"), ("would", "like", "to"), ("can",)):
+        if tuple(ws[1:1 + len(lead)]) == lead:
+            k = 1 + len(lead)
+            break
+    else:
+        return False
+    if k >= len(ws) or ws[k] not in _OWN_VERBS:
+        return False
+    rest = ws[k + 1:]
+    if rest[:2] in (["to", "it"], ["to", "them"], ["with", "it"]):
+        rest = rest[1:]  # "listen to it"
+    if rest[:1] in (["it"], ["them"]):
+        rest = rest[1:]
+    return all(w in _OWN_TIMES for w in rest)
+
+
+# What the writer does with a thing themself, which no order here asks for
+_OWN_VERBS = {"read", "run", "use", "watch", "wear", "eat", "finish", "play", "need", "charge", "wash", "dry", "iron",
+              "cook", "fix", "empty", "load", "check", "listen"}
+# ... and when ("later", "tonight", "in the morning", "after dinner", "when I get home")
+_OWN_TIMES = {"later", "tonight", "tomorrow", "today", "in", "the", "morning", "evening", "afternoon", "after",
+              "dinner", "lunch", "breakfast", "work", "when", "i", "get", "home", "back", "first", "thing", "on",
+              "soon", "at", "some", "point", "again", "myself", "then", "properly", "this", "weekend", "before",
+              "bed", "sleep", "anyway", "probably", "maybe"}
 
 
 def _chitchat(part: list[Unit], world: World) -> bool:

@@ -265,7 +265,9 @@ def _leading(words: list[str]) -> list[str]:
                 i = j + 2  # "Actually, turn off the radio.": nothing before it to take back
                 continue
             hit = next((p for p in _OPENERS if tuple(words[j:j + len(p)]) == p and j + len(p) < len(words)
-                        and words[j + len(p)] in (",", ":", "!")), None)
+                        and (words[j + len(p)] in (",", ":", "!") or words[j + len(p)] == "." and
+                             j + len(p) + 1 < len(words) and p[0] not in _ADDRESSEES)), None)  # "Quick one. ..."
+
             if hit:
                 i = j + len(hit) + 1
                 continue

@@ -111,6 +111,16 @@ from tests.core.instruction_set import pairs
     ("home", "book on the sofa, back on the shelf thx", [("book on sofa", "book on bookshelf")]),
     ("home", "the plate, dishwasher please", [("plate not inside dishwasher", "plate inside dishwasher")]),
     ("home", "Any apples you find on the desk, fridge please.", [("apple on desk", "apple inside fridge")]),
+    # a sentence that only names the thing, then 'it'; a place alone after a scene
+    ("home", "The remote. It's on the sofa again. Put it back.",
+     [("remotecontrol on sofa", "remotecontrol on coffeetable")]),
+    ("home", "so the radio. turn it off please", [("radio is on", "radio is off")]),
+    ("home", "The towel is on the bed. Closet please.", [("towel on bed", "towel inside closet")]),
+    ("home", "Quick one. Turn off the computer.", [("computer is on", "computer is off")]),
+    # what the writer will do with the thing themself, after the order
+    ("home", "Turn on the radio. I want to listen to it tonight.", [("radio is off", "radio is on")]),
+    ("home", "Put the towel in the washing machine. I'll run it in the morning.",
+     [("towel not inside washingmachine", "towel inside washingmachine")]),
 ])
 def test_session21_reads(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
@@ -139,6 +149,12 @@ def test_session21_reads(request, world, text, want):
     ("home", "the mug is on the desk, the plate in the sink"),
     # a story of a time with a thing of the world in it
     ("home", "The tv was on till 6. Turn it off."),
+    # a place alone after an order, not a scene; the writer's plan with the order's own verb
+    ("home", "Put the mug in the sink. Cabinet."),
+    ("home", "Close the fridge. I'll open it later."),
+    ("home", "Put the mug in the sink. I'll do it later."),
+    # a bare name before a sentence that is not about it
+    ("home", "The book. Put the mug in the sink."),
     # 'ensure that' over a passive that is negated
     ("drive", "Make sure that when red calls, its goods are not taken to blue."),
 ])
