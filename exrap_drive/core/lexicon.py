@@ -308,7 +308,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
-          "cookfor"}
+          "cookfor", "onfire", "shutdown", "othersorder"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
@@ -328,7 +328,9 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "jointcall": "calling at the same time",
         "formerly": "used to", "partly": "part of", "nextweek": "a week, month or year",
         "goahead": "my go-ahead", "myself": "I will do it",
-        "cookfor": "make someone food or drink"}
+        "cookfor": "make someone food or drink", "onfire": "on fire",
+        "shutdown": "a building shut or not answering, which this world does not observe",
+        "othersorder": "orders for someone else beside the robot's"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
@@ -822,6 +824,8 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"parcel|crate|load|bag|item|pallet|sack)\b", " partly "),
                  (r"\b(?:call|calls|ring|rings|phone|phones) (?:at the same time|together|at once|simultaneously|"
                   r"both at once)\b", " jointcall "),
+                 (r"\b(?:when|whenever|if|once) (?:the )?\w+(?: building| one)? and (?:the )?\w+(?: building| one)?"
+                  r" (?:both|together) (?:call|ring|phone)\b", " jointcall "),  # "when red and green both call"
                  (r"\b(?:when|whenever|if|once) both (?:the )?\w+(?: building| one)? and (?:the )?\w+"
                   r"(?: building| one)?(?:s)? (?=call|ring|phone|are calling|are ringing|have called)", " jointcall "),
                  # ("when both red and green call": at the same time)
@@ -869,4 +873,11 @@ _SUBS = ((r"\b((?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building| one|
          (r"([;,.]\s*)(?:and )?(" + "|".join(sorted(COLOURS)) + r")(?: building)?(?:'s| 's)?(?: ones| goods| stuff)? "
           r"likewise\b", r"\1 same for \2"),
          (r"\bcalls from (the )?(" + "|".join(sorted(COLOURS)) + r")( building)? mean\b", r"a call from \1\2\3 means"),
+         # what no one here can see: a fire, a building shut or not answering ("If blue is shut, when red calls ...")
+         (r"\b(?:on fire|in flames|ablaze)\b", " onfire "),
+         (r"\b(" + "|".join(sorted(COLOURS)) + r")(?: building)?(?:'s| 's| is| has| was| are| were)"
+          r"(?: been| now| still)? (?:shut|closed|closing|shutting|not answering|not picking up|not responding|"
+          r"unreachable)\b", r"\1 shutdown"),
+         (r"\b(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:isn't|isnt|aren't|is not|are not|wasn't|was not)"
+          r" (?:answering|picking up|responding|open)\b", r"\1 shutdown"),
          ) + _SUBS

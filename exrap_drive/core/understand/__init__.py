@@ -20,6 +20,7 @@ Anything that cannot be read is refused, never guessed.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from itertools import pairwise
 
@@ -153,7 +154,16 @@ class InstructionInterpreter:
             out = self._second_reading(units, marks)
             if out is None:
                 raise Refusal(instruction, r.part, r.detail, self.suggestions.suggest(instruction, units)) from None
-        return list(dict.fromkeys(out))
+        out = list(dict.fromkeys(out))
+        counted = _counted_orders(re.findall(r"[a-z0-9']+|:", instruction.lower()))
+        listed = instruction.partition(":")[2]  # ("close the fridge, fridge shut, and the radio off": three said)
+        items = 0 if re.search(r"\b(?:when|whenever|if|once|unless)\b", listed, re.I) else len(
+            [p for p in re.split(r"[,;.!?\n]|\band\b|\bthen\b", listed) if p.strip()])
+        if counted is not None and counted[1] not in (items, len(out)):  # "Two jobs today: put the book on the desk.
+            raise Refusal(instruction, "instruction", f"'{counted[0]}' counts {counted[1]} orders, and {len(out)} "
+                                                      "follow: say each of them, or the count that is meant",
+                          self.suggestions.suggest(instruction, units))
+        return out
 
     def _second_reading(self, units: list[Unit], marks: frozenset[str]) -> list[Task] | None:
         """A refused sentence read again with a reference resolved from the whole message ('when the
@@ -1911,6 +1921,24 @@ def _headed(part: list[Unit], world: World) -> list[Unit]:
                 sign and _number(x.w)) for x in head):
         return part  # (a delivery world's "order" in a label names no caller: the rest must)
     return part[c + 1:]
+
+
+def _counted_orders(said: list[str]) -> tuple[str, int] | None:
+    """The head and its count where an instruction (its words) opens with a count of its orders
+    before a colon ('Two jobs today: ...'); None where it does not, or counts loosely ('a few things')."""
+    c = next((k for k, w in enumerate(said[:10]) if w == ":"), None)
+    if c is None:
+        return None
+    ws = [w for w in said[:c] if w not in lx.PUNCT]
+    if not _count_head(ws):
+        return None
+    n = next((w for w in ws if w in _COUNT_VALUES or w.isdigit()), None)
+    if n is None:
+        return None
+    return " ".join(ws), int(n) if n.isdigit() else _COUNT_VALUES[n]
+
+
+_COUNT_VALUES = {"one": 1, "a": 1, "two": 2, "couple": 2, "three": 3, "four": 4, "five": 5, "six": 6}
 
 
 def _count_head(ws: list[str]) -> bool:

@@ -113,6 +113,7 @@ def unwrap(words: list[str], is_name=lambda w: False) -> list[str]:
     """Polite wrappers dropped and passives turned round (see the module's docstring); `is_name`
     tells a word that names a thing of the world (for corrections that name one)."""
     words = _confirmed(_filler_commas(_narrative_time(_interrupting(words))), is_name)
+    words = _for_others(words)
     words = [w for w in _leading(_introduced(_corrected(words, is_name), is_name)) if w not in _INTERJECTIONS]
     words = _trailing(_phrases(_stutter(words)))
     words = _if_so(_instead(_left_alone(words), is_name))
@@ -156,6 +157,7 @@ _OPENERS = {("hang", "on"), ("hold", "on"), ("wait",), ("look",), ("listen",), (
             ("going", "forward"),
             ("from", "now", "on"), ("kindly", "note"), ("remember",), ("listen", "up"), ("listen", "up", "everyone"),
             ("before", "you", "do", "anything", "else"), ("first", "things", "first"), ("quick", "favour"),
+            ("no", "rush"), ("no", "hurry"), ("no", "pressure"), ("not", "urgent"), ("not", "important"),
             ("quick", "favor"), ("one", "thing"), ("just", "so", "you", "know")}
 # Where the writer is off to, before the comma of a message ("going to bed, can you ...")
 _OPENERS |= {tuple(p.split()) for p in (
@@ -196,6 +198,30 @@ _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "now please", "please", "asap", "quickly", "quick"))
 _ADDRESSED = {"sir", "madam", "maam", "mate", "boss", "dear", "love", "buddy", "pal", "team", "all", "everyone",
               "robot", "x", "xx", "xxx"}  # "Thank you sir.", "Thanks mate."
+
+
+def _for_others(words: list[str]) -> list[str]:
+    """'Kids, turn off the tv. Robot, close the fridge.': a message whose sentences speak to the
+    robot and to someone else, each by name before a comma or a colon; marked so that it is refused
+    (which orders are the robot's?)."""
+    heads: list[tuple[str, ...]] = []
+    start = 0
+    for k in range(len(words) + 1):
+        if k == len(words) or words[k] in (".", "!", "?", ";"):
+            sent = words[start:k]
+            c = next((j for j, w in enumerate(sent[:4]) if w in (",", ":")), None)
+            if c:
+                heads.append(tuple(w for w in sent[:c] if w not in ("hey", "hi", "ok", "okay", "and", "oh")))
+            start = k + 1
+    robot = any(h and all(w in _ROBOT_NAMES for w in h) for h in heads)
+    other = any(h and h[-1] in _OTHER_PEOPLE for h in heads)
+    return ["othersorder"] + words if robot and other else words
+
+
+_ROBOT_NAMES = {"robot", "assistant", "you", "u", "bot", "driver", "van"}
+_OTHER_PEOPLE = {"kids", "kid", "children", "son", "daughter", "dad", "daddy", "mum", "mom", "mummy", "mommy", "me",
+                 "husband", "wife", "grandma", "grandpa", "honey", "sweetie", "darling", "love", "babe", "drivers",
+                 "others", "everyone", "team", "guys", "folks", "tom", "sam", "jack", "anna", "ben", "lucy", "dave"}
 
 
 def _introduced(words: list[str], is_name) -> list[str]:

@@ -92,6 +92,13 @@ def _speaker(text: str, world) -> str:
         named = {x.ent for x in units if x.kind == "ent" and x.ent in world.places}
         if len(named) != 1 or any(x.kind == "cargo" for x in units):
             continue
+        at = next(k for k, x in enumerate(units) if x.kind == "ent" and x.ent in world.places)
+        before = [x.w for x in units[max(0, at - 2):at]]
+        after = units[at + 1].w if at + 1 < len(units) else ""
+        if not (after in _PLACE_NOUNS or before[-1:] in (["from"], ["at"], ["of"]) or
+                before[-2:] in (["from", "the"], ["at", "the"], ["of", "the"]) or
+                after in ("", "here") and before[-1:] in (["is"], ["are"], ["the"])):
+            return text  # "This is Jack White.", "the green team": a person or a team, no building
         rest = text[end:]
         if not re.search(r"\b(?:we|us|our|ours)\b", rest, re.IGNORECASE):
             return text
@@ -102,6 +109,7 @@ def _speaker(text: str, world) -> str:
     return text
 
 
+_PLACE_NOUNS = {"building", "one", "place", "site", "depot", "shop", "store", "office", "warehouse", "bakery"}
 _INTRO = re.compile(r"^\W*(?:(?:hi|hello|hey|hiya|morning|good morning|good afternoon|dear \w+)\W+)?(?:"
                     r"this is|it's|it is|i am|i'm|we are|we're|greetings from|[a-z]+ (?:from|at) [a-z ]+ here)\b",
                     re.IGNORECASE)

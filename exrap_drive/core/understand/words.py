@@ -558,6 +558,12 @@ def _first_vowel(word: str) -> str:
     return next((c for c in word.lower().replace("ph", "f") if c in "aeiou"), "")
 
 
+def _timed_label(head: list[Unit]) -> bool:
+    """A label before a colon that sets a time or a condition ('6pm', 'At 6', 'Every day', 'If time')."""
+    return any(any(ch.isdigit() for ch in x.w) or x.w in lx.COND_MARKERS_FLAT or x.w in ("every", "each", "daily")
+               for x in head)
+
+
 def strip_lead(units: list[Unit]) -> list[Unit]:
     changed = True
     while changed and units:
@@ -575,7 +581,8 @@ def strip_lead(units: list[Unit]) -> list[Unit]:
         colon = next((j for j, x in enumerate(units[:4]) if x.w == ":"), None)
         if colon is not None and not any(x.is_ent or x.kind == "pron" or x.w in lx.NEGATORS or x.w in lx.DANGER
                                          or x.w in lx.NEGATING_VERBS or x.w in lx.JUDGING or x.w in lx.VOID_LABELS
-                                         for x in units[:colon]):  # (not "never: ...", "avoid: ...", "example: ...")
+                                         for x in units[:colon]) and not _timed_label(units[:colon]):
+            # (not "never: ...", "avoid: ...", "example: ...", "6pm: ...", "If time: ...", "Every day: ...")
             units = units[colon + 1:]
             changed = True
             continue
@@ -683,6 +690,8 @@ def doubting_remark(u: list[Unit]) -> str | None:
     """The remark after an order that takes it back, puts it off or doubts it (', it's a joke',
     ', it's for tomorrow', ', it's not time yet'; of a delivery, ', it's closed'), or None."""
     i = _remark_at(u)
+    if i is not None and any(y.w in ("shutdown", "onfire") for y in u[i + 1:]):
+        return " ".join(y.text or y.w for y in u[i + 1:])  # "..., since blue is closed today": against the order
     if i is None or u[i].w in _REASONS:
         return None
     remark = [y for k, y in enumerate(u[i + 1:]) if not (k == 1 and y.w == "never")]  # ", it never stays shut"

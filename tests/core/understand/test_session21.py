@@ -45,7 +45,7 @@ from tests.core.instruction_set import pairs
     ("drive", "Just two jobs today: when red calls, take its goods to blue. When green calls, take its goods to white.",
      [("red is calling", "goods_red at blue"), ("green is calling", "goods_green at white")]),
     ("home", "One thing for you: close the fridge.", [("fridge is open", "fridge is closed")]),
-    ("drive", "Three pickups to set up: when red calls, its goods go to yellow.",
+    ("drive", "One pickup to set up: when red calls, its goods go to yellow.",
      [("red is calling", "goods_red at yellow")]),
     # a call and its destination, a colon between
     ("drive", "Runs:\n- purple calls: to red\n- black calls: white",
@@ -121,6 +121,15 @@ from tests.core.instruction_set import pairs
     ("home", "Turn on the radio. I want to listen to it tonight.", [("radio is off", "radio is on")]),
     ("home", "Put the towel in the washing machine. I'll run it in the morning.",
      [("towel not inside washingmachine", "towel inside washingmachine")]),
+    # ... and what must still read: a count that matches, a building that writes, a heading of priority
+    ("home", "Two things: close the fridge and turn off the tv.",
+     [("fridge is open", "fridge is closed"), ("tv is on", "tv is off")]),
+    ("drive", "This is the white building. When we call, take our goods to green.",
+     [("white is calling", "goods_white at green")]),
+    ("drive", "Hi, Omar from the purple shop here. When we call, take our parcels to red.",
+     [("purple is calling", "goods_purple at red")]),
+    ("home", "No rush: put the book back.", [("book not on bookshelf", "book on bookshelf")]),
+    ("home", "Not urgent: turn off the computer.", [("computer is on", "computer is off")]),
 ])
 def test_session21_reads(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
@@ -155,6 +164,29 @@ def test_session21_reads(request, world, text, want):
     ("home", "Put the mug in the sink. I'll do it later."),
     # a bare name before a sentence that is not about it
     ("home", "The book. Put the mug in the sink."),
+    # hunt 21 (a black-box tester at 3847882): a building shut or not answering, a fire
+    ("drive", "If white is closed, when black calls take their goods to red."),
+    ("drive", "If yellow isn't answering, when orange calls take its stuff to blue."),
+    ("drive", "When red calls take their goods to blue, as blue is shut today."),
+    ("home", "If the microwave is on fire, open the fridge."),
+    # ... a surname or a team that is a colour is no building that writes
+    ("drive", "This is Pete Green. When we call, take our boxes to red."),
+    ("drive", "Hi, this is Ann Black. When red calls, bring their goods to us."),
+    ("drive", "This is the orange team. When we call, take our stuff to white."),
+    # ... a time or a condition as a label before a colon
+    ("home", "7pm: turn off the radio"),
+    ("home", "By 8: put the mug in the sink"),
+    ("home", "Every night: close the closet"),
+    ("home", "If time: open the dishwasher."),
+    # ... a count of orders that the orders do not match
+    ("home", "Three jobs: close the fridge."),
+    ("home", "Two things: put the book on the desk, turn off the tv, open the closet."),
+    ("drive", "Two pickups today: when red calls, take its goods to blue."),
+    # ... orders for someone else beside the robot's
+    ("home", "Kids, close the fridge. Robot, turn off the tv."),
+    ("home", "Robot: open the cabinet. Dad: turn off the radio."),
+    # ... two callers at once
+    ("drive", "When blue and white both call, take their goods to red."),
     # 'ensure that' over a passive that is negated
     ("drive", "Make sure that when red calls, its goods are not taken to blue."),
 ])
