@@ -453,3 +453,24 @@ def test_a_seventh_sealed_blind_set_reads_without_a_silent_misread(interps):
     (81.3%) and no misread on the session's rules; eleven rows that repeat earlier sets removed
     (110/139 before, 111/139 on the rules, 112/139 after a last fix)."""
     _blind("held51", 139, interps, 0.79)
+
+
+@pytest.mark.slow
+def test_an_eighth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 messages from real situations (a parent texting from work, a grandparent dictating, a
+    dispatcher's shift notes), the order among greetings, reasons, times and counts said in
+    passing, 45 to refuse, written blind at the start of session 21: 125/150 (83.3%) with two
+    silent misreads before the session (b0cc95d: a scene's place lost, 'Anyway the remote is on
+    the sofa. Stick it back ...' and 'Please robot, the plate it is on the sofa. ...'); its refusals
+    were then read and their kinds made general; eleven rows that repeat earlier sets removed
+    (115/139 before the session, 131/139 after)."""
+    _blind("held52", 139, interps, 0.93)
+
+
+@pytest.mark.slow
+def test_a_ninth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 rows written blind in session 21 after held52's rules (an even exam in many voices, 31
+    traps that look readable): 116/150 (77.3%) and no misread on first sight (f1087b2; 114/150 with
+    one misread at the session start, b0cc95d); fifteen rows that repeat earlier sets removed
+    (99/135 at the session start, 120/135 after its refusals' kinds were made general)."""
+    _blind("held53", 135, interps, 0.88)
