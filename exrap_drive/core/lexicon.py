@@ -308,7 +308,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
-          "cookfor", "onfire", "shutdown", "othersorder"}
+          "cookfor", "onfire", "shutdown", "othersorder", "withstate"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
@@ -330,7 +330,8 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "goahead": "my go-ahead", "myself": "I will do it",
         "cookfor": "make someone food or drink", "onfire": "on fire",
         "shutdown": "a building shut or not answering, which this world does not observe",
-        "othersorder": "orders for someone else beside the robot's"}
+        "othersorder": "orders for someone else beside the robot's",
+        "withstate": "how someone likes things to be, which asks for nothing"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
@@ -875,6 +876,9 @@ _SUBS = ((r"\b((?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building| one|
          (r"\bcalls from (the )?(" + "|".join(sorted(COLOURS)) + r")( building)? mean\b", r"a call from \1\2\3 means"),
          # what no one here can see: a fire, a building shut or not answering ("If blue is shut, when red calls ...")
          (r"\b(?:on fire|in flames|ablaze)\b", " onfire "),
+         # how the writer likes things, which asks for nothing ("I always sleep with the radio on")
+         (r"\b(?:(?:i|we|i'm|i am|we're|we are)\b[^.!?,;:]{0,30}?|(?:can't|cannot|can not|cant) \w+ )"
+          r"with (?:the|my|our) \w+ (?:on|off|open|closed|shut)\b", " withstate "),
          (r"\b(" + "|".join(sorted(COLOURS)) + r")(?: building)?(?:'s| 's| is| has| was| are| were)"
           r"(?: been| now| still)? (?:shut|closed|closing|shutting|not answering|not picking up|not responding|"
           r"unreachable)\b", r"\1 shutdown"),

@@ -185,6 +185,10 @@ def test_session21_reads(request, world, text, want):
     # ... orders for someone else beside the robot's
     ("home", "Kids, close the fridge. Robot, turn off the tv."),
     ("home", "Robot: open the cabinet. Dad: turn off the radio."),
+    # ... how the writer likes things, which asks for nothing
+    ("home", "I always fall asleep with the tv on."),
+    ("home", "We usually eat with the radio on."),
+    ("home", "Can't work with the radio on. Put the mug in the sink."),
     # ... two callers at once
     ("drive", "When blue and white both call, take their goods to red."),
     # 'ensure that' over a passive that is negated
