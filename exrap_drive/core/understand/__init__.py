@@ -1118,7 +1118,7 @@ def _topic_first(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
         k = 0
         while k < len(words) and words[k].kind == "w" and (words[k].w in _JOT_LEADS or words[k].w in lx.DETERMINERS):
             k += 1
-        nxt = [x for x in parts[n + 1]] if n + 1 < len(parts) else []
+        nxt = parts[n + 1] if n + 1 < len(parts) else []
         at = next((j for j, x in enumerate(nxt) if x.kind != "punct"), None)
         if k == len(words) - 1 and words[k].kind == "ent" and (words[k].ent in world.movables or
                                                               words[k].ent in world.states) and \
@@ -1167,7 +1167,7 @@ def _jotted(part: list[Unit], world: World) -> list[Unit]:
     j = k
     while j < len(u) and u[j].kind == "w" and u[j].w in _JOT_FOUND:
         j += 1
-    if j < len(u) and u[j].kind == "w" and u[j].w in ("on", "in", "inside", "at") and j > k - 1:
+    if j < len(u) and u[j].kind == "w" and u[j].w in ("on", "in", "inside", "at"):
         p = j + 1
         while p < len(u) and u[p].kind == "w" and u[p].w in lx.DETERMINERS:
             p += 1
@@ -1200,7 +1200,6 @@ def _writer_plan(part: list[Unit]) -> bool:
     ws = [x.w for x in part if x.kind != "punct"]
     if len(ws) < 3 or ws[0] not in ("i", "we"):
         return False
-    k = 1
     for lead in (("will",), ("want", "to"), ("need", "to"), ("am", "going", "to"), ("are", "going", "to"),
                  ("have", "to"), ("would", "like", "to"), ("can",)):
         if tuple(ws[1:1 + len(lead)]) == lead:
@@ -1295,12 +1294,11 @@ _CHAT_TIMES = _COUNT_WORDS | {"today", "yesterday", "tonight", "morning", "eveni
 # Words of what is to come, or of a time the order could wait for ("back by six, then ...")
 _CHAT_AHEAD = {"you", "your", "tomorrow", "next", "by", "before", "after", "every", "each", "then", "when",
                "whenever", "once", "if", "while", "during", "soon", "later", "from", "starting", "since"}
-# Verbs of the writer's day that order nothing ("we did 14 drops", "back around six")
-_CHAT_VERBS = {"did", "was", "were", "had", "went", "came", "made", "got", "be", "am", "is", "are", "'s", "'m",
-               "'re", "been", "missed", "ran", "rang", "sat", "took", "left"}
+# Verbs of what happened in the writer's day ("we did 14 drops"), and with them the verbs of such a day
+# that order nothing ("back around six": 'be')
 _CHAT_PAST = {"did", "was", "were", "had", "went", "came", "made", "got", "missed", "ran", "rang", "sat", "took",
-              "lost",
-              "won", "saw", "slept", "ate", "spent"}
+              "lost", "won", "saw", "slept", "ate", "spent"}
+_CHAT_VERBS = _CHAT_PAST | {"be", "am", "is", "are", "'s", "'m", "'re", "been", "left"}
 # Words of a past story that bound its own time, not an order's ("the meeting ran till 6")
 _CHAT_SINCE = {"till", "until", "since", "ago", "earlier", "already", "last", "before", "after"}
 # Openings of where the writer is or will be ("Back around six.", "In a meeting till ...")
