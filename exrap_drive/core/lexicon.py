@@ -197,7 +197,8 @@ _SUBS = (
     (r"(\w)s'(?=\s|$)", r"\1s"),  # plural possessive: "the buildings' goods"
     (r"\s+[-\u2013\u2014]+\s+(?=(?:whenever|when|if|once) (?:it|they|he|she) (?:does|do|calls?|rings?|phones?)\b)",
      ". "),  # "yellow's been calling a lot - whenever they do, ...": the statement, then its condition
-    (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
+    (r"(\w)'s\b", r"\1 's"), (r"_", " "), (r"(\w)[\u2013\u2014]+(?=\w)", r"\1, "),  # "dishwasher\u2014sorry"
+    (r"(\w)-(?=\w)", r"\1 "), (r"\s+[-\u2013\u2014]+\s+", ", "),
     (r"\bno one\b", "nobody"), (r"\b(?:as soon as possible|as quickly as possible|asap)\b", " "),
     (r"\bas and when\b", "whenever"), (r"\b(the|its|their|that|this|each|a) load\b", r"\1 goods"),
     (r"\btheirs\b", "their goods"), (r"\b(?:sings?|sang|shouts?|yells?|calls?) out\b", "calls"),
@@ -308,7 +309,7 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
-          "cookfor", "onfire", "shutdown", "othersorder", "withstate"}
+          "cookfor", "onfire", "shutdown", "othersorder", "withstate", "tome"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
@@ -330,8 +331,9 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "goahead": "my go-ahead", "myself": "I will do it",
         "cookfor": "make someone food or drink", "onfire": "on fire",
         "shutdown": "a building shut or not answering, which this world does not observe",
-        "othersorder": "orders for someone else beside the robot's",
-        "withstate": "how someone likes things to be, which asks for nothing"}
+        "othersorder": "an order spoken to someone other than the robot",
+        "withstate": "how someone likes things to be, which asks for nothing",
+        "tome": "a thing brought to a person, whom this world does not know"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
@@ -770,6 +772,9 @@ _SUBS = _SUBS + ((r"\b(" + "|".join(sorted(COLOURS)) + r") (goods|stuff|parcels|
                   r"ignore that)\b\s*(?:[.!?,;)]|$))", ". "),
                  (r"(?<=\w)\s+(?:wait no|actually no|no wait|oh wait)\s+(?=(?:close|open|turn|switch|put|take|bring|"
                   r"shut|move|deliver|drop|the|to)\b)", ", no wait, "),  # "close the fridge wait no close the closet"
+                 # "..., no wait, the tv turn on the tv": the name said first, then the order again in full
+                 (r"\b((?:no,? wait|wait,? no|no|sorry|actually|i mean)),?\s+(?:the|my|your) ([a-z]+(?: [a-z]+)?)\s+"
+                  r"(?=(?:close|open|turn|switch|put|take|bring|shut|move|pop|stick)\b[^.!?;]*\b\2\b)", r"\1, "),
                  (r"(?<=\w)(?<!\bis)(?<!\bare)(?<!\bwas)(?<!'s)(?<!\bor)(?<!\band)(?<!\bif)(?<!\bsay)"
                   r"(?<!\bto)(?<!\bat)(?<!\bin)(?<!\bon)(?<!\binto)(?<!\bonto)"
                   r"\s+(?:(?:uh|um|er|erm|oh) )?(?:no|correction|make that)"
@@ -882,6 +887,190 @@ _SUBS = ((r"\b((?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building| one|
          (r"\b(" + "|".join(sorted(COLOURS)) + r")(?: building)?(?:'s| 's| is| has| was| are| were)"
           r"(?: been| now| still)? (?:shut|closed|closing|shutting|not answering|not picking up|not responding|"
           r"unreachable)\b", r"\1 shutdown"),
+         # a thing brought to the writer ("Bring me the remote", "get us red's stuff"): to a person
+         (r"\b(?:bring|get|fetch|grab|hand|pass|give|chuck|toss|throw)(?: (?:it|them|that|this))? (?:me|us)\b"
+          r"(?! (?:know|off|out|up|a (?:hand|shout|call|ring|bell|buzz|minute|sec|second|moment|heads up))\b)",
+          " tome "),
          (r"\b(" + "|".join(sorted(COLOURS)) + r")(?: building)? (?:isn't|isnt|aren't|is not|are not|wasn't|was not)"
           r" (?:answering|picking up|responding|open)\b", r"\1 shutdown"),
+         ) + _SUBS
+
+# Session 22. What people say around an order as they speak: fillers at its start ("so yeah like if
+# ...", "ok so basically ..."), "em" for "them", a list of three callers with no comma before "or",
+# goods to send said of a building, and last words that close the message ("Nothing else.", "no cap",
+# "gotta go", "I'm late").
+_C = "|".join(sorted(COLOURS))
+_SUBS = ((r"(^|[.!?]\s+)(?:(?:so|yeah|yea|like|basically|um+|uh+|erm?|ok|okay|right|well)\s*,?\s+){2,}", r"\1"),
+         (r"(^|[.!?]\s+)(?:like|basically)\s*,?\s+", r"\1"),
+         (r"\b(take|bring|drop|put|get|send|haul|move|carry|run|ship|deliver|chuck|toss) '?em\b", r"\1 them"),
+         (r"\b(when|whenever|if|once|should|any time) ((?:the )?(?:" + _C + r")), ((?:the )?(?:" + _C + r")),? or "
+          r"((?:the )?(?:" + _C + r"))\b", r"\1 \2 or \3 or \4"),
+         (r"\b((?:the )?(?:" + _C + r")), ((?:the )?(?:" + _C + r")) (or|and) ((?:the )?(?:" + _C + r"))\b",
+          r"\1, \2, \3 \4"),
+         (r"\b(" + _C + r")( building| one)? (?:has|have|'s got|has got|got) (?:some |any )?(?:goods|stuff|something|"
+          r"anything|parcels|things|a parcel|a delivery|a load|cargo|packages|boxes)"
+          r" (?:to send|to go out|to ship|for (?:pickup|collection|us|you)|ready(?: for (?:pickup|collection))?)\b"
+          r"(?! to\b)", r"\1\2 calls"),
+         (r"[,;]?\s*\bno cap\b", ""),
+         (r"(?:[.!,;]\s*|\s+)(?:gotta go|got to go|gtg|g2g|nothing else(?: changes)?|"
+          r"simple(?: swap| as that)?,? yeah\??|"
+          r"(?:thanks,? )?(?:and )?drive safe(?:ly)?|(?:i'm|im|i am) (?:late|running late|in a rush|in a hurry))"
+          r"\s*[.!]*\s*$", "."),
+         ) + _SUBS
+
+# Session 22, delivery notes: "white's go to black" (the goods left out), a rule's number or a "tell
+# the van" before an order, "you're taking ..." for "take ...", "anything red sends", "blue's calls are
+# for orange", "it would help a lot if", "from now on".
+_ING = {"taking": "take", "bringing": "bring", "delivering": "deliver", "dropping": "drop", "hauling": "haul",
+        "carrying": "carry", "running": "run", "shipping": "ship", "moving": "move", "putting": "put",
+        "turning": "turn", "switching": "switch", "closing": "close", "opening": "open", "shutting": "shut",
+        "sending": "send", "getting": "get", "leaving": "leave"}
+_SUBS = ((r"\b(" + _C + r")( building)?'s (go|goes|get|gets|should|are|need|needs|must|have to)\b",
+          r"\1\2's goods \3"),
+         (r"(^|[.!?\n:]\s*)(?:rule|step|item|point|no\.?|number)\s*(?:#\s*)?(?:\d+|one|two|three|four|five|six)"
+          r"\s*[:.)-]\s*", r"\1"),
+         (r"(^|[.!?\n\"]\s*)(?:please )?(?:tell|remind) (?:the )?(?:van|driver|robot|bot)(?: that)?\s*[:,]?\s*", r"\1"),
+         (r"\byou(?:'re| are) (?:going to )?(" + "|".join(_ING) + r")\b", lambda m: _ING[m.group(1)]),
+         (r"\b(?:anything|whatever|everything|all) (?:that )?(?:the )?(" + _C + r")(?: building)?"
+          r" (?:sends|has|gives us|gives you|ships|hands over|puts out)\b", r"\1's goods"),
+         (r"\b(?:the )?(" + _C + r")(?: building)?'s calls (?:are for|go to|are to go to|should go to|get sent to)"
+          r" (?:the )?(" + _C + r")\b", r"when \1 calls, take its goods to \2"),
+         (r"\bit would (help|be (?:great|nice|lovely|brilliant|ideal|perfect|good))(?: a lot| a great deal| loads| so"
+          r" much| massively| enormously| hugely| really)\b", r"it would \1"),
+         (r"\bfrom now on\b,?\s*(?=(?:when|whenever|if|once|every time|any time)\b)", ""),
+         ) + _SUBS
+
+# Session 22, speech: whom an order speaks to with no comma after ("okay robot uh open the wardrobe"),
+# and an order begun with "just" after a statement with no comma ("the tv's been on all day just turn
+# it off").
+_SUBS = ((r"(^|[.!?]\s*)(?:(?:ok|okay|hey|hi|oi|yo)\s+)?(?:robot|bot|assistant)\s+(?:(?:uh|um|er|erm)\s+)?"
+          r"(?=(?:please\s+|pls\s+|can you\s+|could you\s+)?(?:" + "|".join(sorted(ACTION_VERBS)) + r")\b)", r"\1"),
+         (r"((?:^|[.!?]\s*)(?:bruh |ugh |omg |so |and )?(?:the|my|your|our)\b[^.!?,;]{1,30}?(?:\bis|\bare|'s|\bwas|"
+          r"\bwere|\bbeen)\b[^.!?,;]{1,40}?)\s+(just (?:turn|switch|close|open|shut|put|take|bring|move|pop|stick|"
+          r"kill)\b)", r"\1, \2"),
+         ) + _SUBS
+
+# Session 22, courtesy: a wish for the reader's day ("I do hope you are keeping well.", "hope the van's
+# running ok after the repair"), and where the writer is off to before a list's colon ("Quick list
+# before I run:").
+_SUBS = ((r"(^|[.!?]\s*|,\s*)(?:i |we )?(?:do |really |sure )?hope (?:that )?(?:you|your|ur|u|all|everything|things|"
+          r"the (?:van|day|week|weekend|trip|repair|update|weather|shift|drive|family))\b"
+          r"(?![^.!?]*\b(?:can|could|will|'ll|would|remember|don't|dont|do not|manage|get to|have time)\b)"
+          r"[^.!?]{0,60}[.!?]", r"\1"),
+         (r"\s*\bbefore (?:i|we) (?:run|go|leave|head (?:out|off)|dash|forget|go out|head to work|go to work)\s*(?=:)",
+          ""),
+         ) + _SUBS
+
+# Session 22, corrections and scenes: "Actually leave the tv, turn on the computer instead" (the tv's
+# order taken back), "... actually no, it's clean, put it in the closet instead" (the reason between),
+# "the mug on the coffee table is mine" (where it is), "The couch has a book on it".
+_SUBS = ((r"\b(actually|no|wait|hmm|oh)\s*,?\s+(?:no\s*,?\s+)?leave (the |my )?(\w+(?: \w+)??)(?: alone| be)?\s*,\s*"
+          r"(?=(?:just |please |and )?(?:turn|switch|put|close|open|shut|take|bring|move|pop|stick|do)\b)",
+          r"\1, forget \2\3, "),
+         (r"\b(forget|scratch|never mind|skip|drop) (the |my )?(\w+(?: \w+)?),\s*([^.!?]*?)\s+instead\b",
+          r"\1 \2\3, \4"),
+         (r"\b(actually,? no|no,? wait|wait,? no)\s*,\s*(?:it|that|they)(?:'s| is| are|'re) (?:\w+ ){0,2}?\w+\s*,\s*"
+          r"(?=(?:put|take|turn|switch|close|open|shut|move|bring|pop|stick|leave)\b)", r"\1, "),
+         (r"\b(the|that|my) (\w+(?: \w+)?) (on|in|inside) (the \w+(?: \w+)?) (?:is|'s) (?:mine|his|hers|ours|theirs|"
+          r"yours|my \w+'s)\b", r"\1 \2 is \3 \4"),
+         (r"(^|[.!?]\s*)(the \w+(?: \w+)?) (?:has|had|'s got|has got) (a|an|the|my|some) (\w+(?: \w+)?) (on|in|inside)"
+          r" it\b", r"\1\3 \4 is \5 \2"),
+         ) + _SUBS
+
+# Session 22, more delivery notes: "upon receipt of a pickup request", "submits a pickup request",
+# "deliveries originating from", "Let's be clear:", "black it is", "Hang on", "Red's to green when red
+# calls, green's to blue when ...", "don't keep its goods waiting", "yellow has started sending stuff".
+_SUBS = ((r"\bupon receipt of\b", "upon"),
+         (r"\b(?:submits|submit|places|place|makes|make|puts in|sends in|files|lodges|raises|logs) (?:a |an )?"
+          r"(?:pickup|pick-up|pick up|collection) (?:request|call|order)\b", "calls"),
+         (r"\b(deliveries|consignments|shipments|parcels|goods|packages|boxes|stuff|freight) "
+          r"(?:originating|coming|sent|"
+          r"shipped|dispatched) from\b", r"\1 from"),
+         (r"(^|[.!?]\s*)(?:(?:let's|let us|let me|just|so) be clear|(?:just )?to be clear|for the record)\s*[:,]\s*",
+          r"\1"),
+         (r"(,\s*)(" + _C + r") it is\b", r"\1take its goods to \2"),
+         (r"\b((?:anything|whatever|everything|all) (?:that )?(?:the )?(" + _C + r")(?: building)? (?:sends|has|ships|"
+          r"gives us)) (when|whenever|if|once) (?:it|they) (calls|rings|phones)\b", r"\3 \2 calls, \1"),
+         (r"\b(" + _C + r")'s (to|at) (?=(?:the )?(?:" + _C + r")\b)", r"\1's goods \2 "),
+         (r"(\b(?:to|at) (?:the )?(?:" + _C + r")(?: building)? (?:when|whenever|if|once) (?:the )?(?:" + _C +
+          r")(?: building)? (?:calls|rings|phones|buzzes))\s*,\s*(?=(?:and )?(?:the )?(?:" + _C +
+          r")(?: building)?'s\b)",
+          r"\1; "),
+         (r"\b(?:don't|do not|dont|never) (?:leave|keep) ((?:the |its |their |[a-z]+'s )?(?:goods|stuff|parcels|boxes|"
+          r"cargo|freight|packages|things)) (?:sitting there|sitting around|waiting|hanging around|lying around)\b"
+          r"\s*[;,\u2014-]*\s*", ""),
+         (r"\b(?:the )?(" + _C + r")(?: building)? (?:has|have) (?:started|begun) (?:sending|shipping|calling)"
+          r"(?: \w+)?\s*,\s*(?:so\s+)?", ""),
+         ) + _SUBS
+
+
+def _run_on(m: re.Match) -> str:
+    """A stop between a statement of where a thing is and the order after it, said with none ("the
+    remote is on the bed again put it back"); not inside a condition ("if the mug is on the desk put
+    it ...")."""
+    start = max(m.string.rfind(c, 0, m.start()) for c in ".!?;\n")
+    if re.search(r"\b(?:if|when|whenever|once|while|unless|in case)\b", m.string[start + 1:m.start()]):
+        return m.group(0)
+    return m.group(1) + ". "
+
+
+# Session 22, run-on speech: a scene and the order after it with no stop ("the remote control is on
+# the bed again I keep losing it put it where it lives").
+_SUBS = ((r"(\b(?:is|are|'s) (?:on|in|inside|under) (?:the|my|your|our) \w+(?: \w+)?(?: again| now| still| today)?)"
+          r"\s+(?=(?:please |pls |can you |could you )?(?:put|take|move|bring|pop|stick|chuck|get|turn|switch|close|"
+          r"open|"
+          r"shut)\b)", _run_on),
+         (r"\b(again|now|still|today)\s+(?=i (?:keep|always|can't|cannot|never|just|hate)\b)", r"\1. "),
+         (r"\b(i keep (?:losing|forgetting|moving|misplacing|dropping) (?:it|them))\s+(?=(?:put|take|move|bring|pop|"
+          r"stick)\b)", r"\1. "),
+         ) + _SUBS
+
+# Session 22, lead-ins and last words of messages: "For the last time:", "Third time I'm saying this:",
+# "One more for the list:", "For the avoidance of doubt:", "I confirm that,", "Dear Sir or Madam,",
+# "Simple as that.", "Nothing fancy.", "Got it?", "places a call", "are to be serviced by delivering",
+# "Morning." before the message, "??" after a statement, emoji.
+_SUBS = ((r"(^|[.!?\n]\s*)(?:(?:for the (?:last|final|hundredth|millionth) time|"
+          r"(?:this is the |for the )?(?:second|third|"
+          r"fourth|fifth|tenth|\d+(?:st|nd|rd|th)) time (?:i'm|i am|i've|i have) (?:saying|said|told you|telling you)"
+          r" (?:this|it|you)|one more (?:for the list|thing|rule|job)|for the avoidance of doubt|"
+          r"(?:just )?(?:a )?(?:quick )?(?:reminder|recap|update)(?: for you)?(?=\s*[:,]\s*(?:when|whenever|if|once|"
+          r"should|upon|on a call)\b)|"
+          r"(?:i )?(?:can )?confirm(?:ing)? that|please be advised that|please note that|be advised that|"
+          r"with immediate effect|as (?:discussed|agreed)(?: on the phone| earlier| yesterday)?)\s*[:,]\s*)+", r"\1"),
+         (r"^\s*dear (?:sir|madam|sir or madam|sir/madam|all|team|colleagues|drivers?)\s*[,:]\s*", ""),
+         (r"(?:[.!]\s*|\s+)(?:simple as that|nothing fancy|easy|easy peasy|got it\??|understood\??|capisce\??|"
+          r"you'll get the hang of it|you will get the hang of it|that's the lot|that's everything)\s*[.!?]*\s*$", "."),
+         (r"\b(?:places|place|makes|make|puts in|put in|gives|give) (?:a |us a |you a )?(?:call|ring|bell|buzz)\b",
+          "calls"),
+         (r"\bcalls from (?:the )?(" + _C + r")(?: building)? (?:are|is) to be (?:serviced|handled|dealt with|answered)"
+          r" by (?:delivering|taking|bringing|carrying|moving)\b", r"when \1 calls, take"),
+         (r"^\s*(?:good )?(?:morning|afternoon|evening)\s*\.\s+(?=\S)", ""),
+         (r"(^|[.!?\n]\s*)((?!(?:is|are|was|were|do|does|did|can|could|would|will|have|has|who|what|where|when|why|how|"
+          r"which|should|shall)\b)[^.!?\n]{0,40}?\b(?:moved|left|put|dropped|threw|found|forgot|hid|dumped|sitting|"
+          r"lying)\b[^.!?\n]*?)\s*\?{2,}(?!\s*if\b)", r"\1\2."),
+         (r"[\U0001F600-\U0001F64F\U0001F910-\U0001F92F\U0001F970-\U0001F97F\U0001F495-\U0001F49F\u2764]+", " "),
+         ) + _SUBS
+
+# Session 22, household speech: "The mug, he is in the sink" (a thing said first, then 'he' for it),
+# "this is Walter speaking", "put him on the table" (a non-native 'him'
+# for a thing), "please put away" and "please close." with the thing left out, "If is closed, no
+# problem.", a purpose after the order ("so the plates can dry", "so I can see"), "It'll keep longer.",
+# "Tomorrow I have exam.", "is the telly on if it is turn it off".
+_SUBS = ((r"(^|[.!?]\s*)(the \w+(?: \w+)?),? (?:he|she) (is|'s|was|stays?)\b", r"\1\2 \3"),
+         (r"(^|[.!?,]\s*|\brobot\s+)this is (?:\w+ ){1,2}speaking\b[.,!]?\s*", r"\1"),
+         (r"\b(put|bring|take|move|place|carry|pop|stick|leave|turn|switch|close|open|shut) (him|her)\b"
+          r"(?=\s+(?:on|in|into|onto|to|off|back|away|inside|there|please)\b|\s*[,.!?]|$)", r"\1 it"),
+         (r"\b(put|pop|stick|move|tidy) (away|back)(?=\s*(?:[.!?,;]|$|please\b|thanks\b|pls\b))", r"\1 it \2"),
+         (r"\b(please |pls |then |just )(close|shut|open)(?=\s*(?:[.!?;]|$))", r"\1\2 it"),
+         (r"[.!?;]\s*(?:and )?if (?:it )?(?:is|'s) (?:already )?(?:closed|shut|open|off|on)\s*,?\s*(?:no problem|"
+          r"no worries|fine|leave it|that's fine|that is fine|don't worry|nothing to do|ok|okay|all good)\s*[.!]?",
+          "."),
+         (r"\s*,?\s*\bso (?:that )?(?:i|we|he|she|they|it|the \w+|my \w+)(?: can| could| will| would| don't| won't| "
+          r"doesn't| stays?| keeps?)\b[^.!?;\n]*", ""),
+         (r"(^|[.!?]\s*)it(?:'ll| will) (?:keep|last|stay) (?:longer|fresh|fresher|cool|cold|better|nice)\s*[.!]?",
+          r"\1"),
+         (r"(^|[.!?]\s*)(?:tomorrow|today|tonight) i(?: have| 've got| am| 'm)(?: got)? (?:an? )?(?:exam|test|work|"
+          r"school|early start|interview|meeting|appointment|flight|early shift)\b[^.!?]*[.!?]?", r"\1"),
+         (r"^\s*(is|are) (the \w+(?: \w+)?) (on|off|open|closed|shut)\s+(?=if (?:it|they) (?:is|are)\b)",
+          r"\1 \2 \3? "),
          ) + _SUBS

@@ -474,3 +474,29 @@ def test_a_ninth_sealed_blind_set_reads_without_a_silent_misread(interps):
     one misread at the session start, b0cc95d); fifteen rows that repeat earlier sets removed
     (99/135 at the session start, 120/135 after its refusals' kinds were made general)."""
     _blind("held53", 135, interps, 0.88)
+
+
+@pytest.mark.slow
+def test_a_tenth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 messages as they really arrive (voice transcripts with fillers, a teenager's texts, a
+    non-native speaker, an elderly writer, shift notes, forwarded notes, small talk before the
+    order), 46 to refuse, written blind at the start of session 22: 103/150 (68.7%) with three
+    silent misreads at the session start (3ed0e43: a story's place lost, 'turn on the radio wait no
+    the tv turn on the tv' read as both, 'the heavy boxes' read as all the goods); one row that
+    repeats an earlier set removed (102/149 at the session start, 131/149 after its refusals' kinds
+    were made general)."""
+    _blind("held54", 149, interps, 0.87)
+
+
+@pytest.mark.slow
+def test_an_eleventh_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 rows of an even exam of how people say things (synonyms, typos, politeness, passives,
+    ellipsis, pronouns, 'the other one', corrections, lists), 46 to refuse, written blind at the
+    start of session 22: 122/150 (81.3%) with five misreads at the session start (3ed0e43), three of
+    them real (an em-dash correction read as both orders, 'Bring me the remote, I'm on the couch'
+    read as a move to the sofa, 'when black calls and the parcels are light' with the condition
+    dropped) and two the labels' conventions, relabelled to the sets' ones (an elliptical 'and the radio too' under a
+    condition repeats the clause for the radio, its condition included; the buildings' tasks in the
+    world's order); eight rows that repeat earlier sets removed (116/142 at the session start,
+    131/142 after)."""
+    _blind("held55", 142, interps, 0.92)

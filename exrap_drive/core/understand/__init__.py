@@ -196,7 +196,11 @@ class InstructionInterpreter:
         scene: list[Unit] | None = None
         asked: list[Unit] | None = None
         unread: Refuse | None = None  # why the part taken for the scene could not be read as an order
-        units = _former(units)
+        found: tuple[list[str], str, list[Unit]] | None = None  # the things a scene found at one place, for
+        # the fragments after the order on them
+        units = _other_of_two(_former(units), self.world)
+        if self.world.delivery:
+            _goods_kinds(units)
         opened = {id(units[k + 1]) for k in range(len(units) - 1) if units[k].w in lx.CLAUSE_END}  # sentence starts
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
                                                                             self.world), self.world), self.world)))
@@ -207,14 +211,15 @@ class InstructionInterpreter:
                                         "order: say what to change")
         parts = _later_condition(_before_anyway(parts, self.world), self.clauses, self.world)
         parts = _place_after_scene(_topic_first(parts, self.world), self.world)
-        parts = _placed_after([_jotted(_aside_tail(_headed(p, self.world), self.world), self.world) for p in parts],
-                              self.world)
+        parts = _comma_statement(_placed_after([_jotted(_aside_tail(_story_head(_headed(p, self.world), self.world),
+                                                                    self.world), self.world) for p in parts],
+                                               self.world))
         said = [_remark(p, self.world, after=n > 0) or _chitchat(p, self.world) or
                 all(x.kind == "punct" or x.w in _ANYWAY for x in p) or  # "... Anyway. When purple calls, ..."
                 not n and _exclaimed(p, self.world) or
                 n and n + 1 < len(parts) and _told(p) and not any(x.is_ent for x in p) or  # "... Someone keeps
                 n and n == len(parts) - 1 and _again(p, self.world)  # moving it. Put it back ..."
-                or n and _aftertalk(p)
+                or n and _aftertalk(p) or _about_me(p, self.world)
                 or n and (_aside(p, self.world) or _writer_remark(p, self.world) or _left_be(p, parts[:n]) or
                           _writer_plan(p)) and
                 _orders(parts[n - 1])
@@ -277,8 +282,8 @@ class InstructionInterpreter:
             if frag is not None:
                 if frag.other:  # "..., and the other one as well": the instruction's one thing left
                     named = {x.ent for x in prev.units if x.kind == "ent"}
-                    pool = [x.ent for x in units if x.kind == "ent" and (x.ent in self.world.states or
-                                                                           x.ent in self.world.movables)]
+                    pool = found[0] if found else [x.ent for x in units if x.kind == "ent" and (
+                        x.ent in self.world.states or x.ent in self.world.movables)]  # (of the things found)
                     left = [e for e in dict.fromkeys(pool) if e not in named]
                     if len(left) != 1 or frag.subjects:
                         raise Refuse("action", "'the other one' points at no one thing: name it")
@@ -291,6 +296,8 @@ class InstructionInterpreter:
                         raise
                     more = None  # "closet shut. cup to sink.": no gap of "shut", a note of its own
                 if more is not None:
+                    if found:  # "There's a mug and a plate in the sink. Put the mug ... and the plate ..."
+                        more = _found_at(more, *found, self.world)
                     if prev.condition is None:
                         standing.extend(more)
                     elif out and frag.condition is None and all(c == out[-1][0] for c, _g in more) and \
@@ -326,6 +333,8 @@ class InstructionInterpreter:
                         raise Refuse("condition", "it states two conditions for one action")
                     clause = Clause(clause.action, asked, False, clause.flip, asked + clause.units)
                     asked = None
+                several = _several_at(clause, scene, self.world) if scene is not None else None
+                before, found = found, None
                 if scene is not None:
                     lent = _in_scene(_calling_now(_stated(clause, scene, self.world), scene, self.world), scene,
                                      self.world)
@@ -343,6 +352,12 @@ class InstructionInterpreter:
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
                 tasks = self._tasks(clause)
+                if several is not None:
+                    tasks = _found_at(tasks, *several, scene, self.world)
+                    found = (*several, scene)
+                elif before is not None and clause.condition is None:  # "... and the other one back in the ..."
+                    tasks = _found_at(tasks, *before, self.world)
+                    found = before
             except Refuse as refusal:
                 if prev is not None and refusal.detail == STATEMENT and _told(part):
                     continue  # "... Someone left it on the bed again.": a remark after the order, no order
@@ -965,25 +980,17 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     its own, after a statement of where its thing is, has that statement as its condition."""
     if clause.condition is not None or world.delivery:
         return clause
-    cut = next((k for k, x in enumerate(scene) if x.w == "," and sum(y.kind == "ent" for y in scene[:k]) == 2 and
-                not any(y.kind == "ent" for y in scene[k + 1:])), None)
-    if cut is not None:  # "The book's lying on the bed again, it doesn't belong there.": a remark after the place
-        scene = scene[:cut]
-    kept = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
-    while kept and kept[0].kind == "w" and kept[0].w in _SCENE_OPENERS:
-        kept = kept[1:]  # "Anyway the remote is on the sofa.", "Oh, the mug's on the desk."
-    words = kept
-    lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
-    if lead and any(x.w in ("there", "see", "saw", "noticed", "left", "forgot", "dropped") for x in scene[:lead + 1]):
-        words = words[lead:]  # "There's a mug on the couch.", "I saw the book on the bed."
+    kept = words = _scene_words(scene, world)
+    said = _state_said(words, world)
+    if said is not None and any(x.kind == "ent" and x.ent == said or x.kind == "pron" for x in clause.action) and \
+            only_on([x for x in clause.action if not (x.kind == "ent" and x.ent == said)], world):
+        return Clause(clause.action, words, False, clause.flip, clause.units)  # "The tv is off. Turn it off.": said
+    words, story = _found_words(words, scene)
+    if story:
+        kept = words
     ents = [k for k, x in enumerate(words) if x.kind == "ent"]
-    if len(ents) > 2 and words[ents[-1]].ent in world.places and ents[-1] == len(words) - 1 and all(
-            words[k].ent in world.movables for k in ents[:-1]) and any(
-            x.w in lx.AT_PREPS for x in words[ents[-2] + 1:ents[-1]]) and any(
-            x.kind == "ent" and x.ent in {words[k].ent for k in ents[:-1]} or x.kind == "pron" or x.w == "other"
-            for x in clause.action):
-        raise Refuse("condition", f"'{_said(scene)}' says where several things are: say the condition of each "
-                                  "order ('if the ... is on the ..., ...')")  # (one condition per clause: whose?)
+    if _several_at(clause, scene, world):
+        return clause  # its tasks get their conditions, thing by thing (_found_at)
     if len(ents) != 2 or ents[0] != next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in lx.DETERMINERS),
                                          None):
         return clause
@@ -1005,6 +1012,166 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
             act = act[:k] + [Unit("", thing, "ent", thing, text=words[ents[0]].text)] + act[k + 1:]
         return Clause(act, where, False, clause.flip, clause.units)
     return Clause(clause.action, kept, False, clause.flip, clause.units)
+
+
+def _other_of_two(units: list[Unit], world: World) -> list[Unit]:
+    """'There's a mug and a plate in the sink. Put the mug in the cabinet and the other one in the
+    dishwasher.': 'the other one' after a sentence that finds two things at one place, in a
+    sentence that names one of them, is the other."""
+    ends = [k for k, x in enumerate(units) if x.w in lx.CLAUSE_END]
+    if world.delivery or not ends:
+        return units
+    first = units[:ends[0]]
+    ents = [x.ent for x in first if x.kind == "ent"]
+    if len(ents) != 3 or ents[2] not in world.places or not all(e in world.movables for e in ents[:2]) or \
+            ents[0] == ents[1] or any(x.kind == "w" and x.w in lx.ACTION_VERBS for x in first[:1]) or \
+            not all(x.kind == "ent" or x.kind == "punct" or x.w in _LISTED | FOUND_BEFORE | FOUND_BETWEEN
+                    for x in first):
+        return units
+    out = list(units)
+    start = ends[0] + 1
+    for end in ends[1:] + [len(units)]:
+        sent = out[start:end]
+        named = [x.ent for x in sent if x.kind == "ent" and x.ent in ents[:2]]
+        k = next((i for i, x in enumerate(sent) if x.w == "other" and i and sent[i - 1].w == "the"), None)
+        if k is not None and len(set(named)) == 1:
+            left = ents[1] if named[0] == ents[0] else ents[0]
+            stop = k + 1 + (sent[k + 1:k + 2] != [] and sent[k + 1].w == "one")
+            at = start + k - 1
+            out[at:start + stop] = [Unit("the", "the"), Unit("", left, "ent", left, text=left)]
+            break
+        start = end + 1
+    return out
+
+
+def _goods_kinds(units: list[Unit]) -> None:
+    """Refuses goods told apart by how they are ('the heavy boxes', 'when ... the parcels are
+    light'): the world sees only which buildings call, not what their goods are like."""
+    for k, x in enumerate(units):
+        start = max((i for i in range(k) if units[i].w in lx.CLAUSE_END), default=-1)
+        if not any(y.w in _GOODS_ASKED for y in units[start + 1:k]) and units[start + 1:start + 2] and \
+                units[start + 1].w not in lx.ACTION_VERBS:
+            continue  # ("Purple has a big shipment going out today.": what the writer knows, not what to do)
+        if x.kind == "cargo" or x.w in ("ones", "one") and k and units[k - 1].w in _GOODS_KINDS:
+            j = k - 1
+            while j >= 0 and units[j].w in _GOODS_GRADE:
+                j -= 1
+            if j >= 0 and units[j].w in _GOODS_KINDS:
+                raise Refuse("object", f"'{units[j].w} {x.text or x.w}': this world does not tell goods apart by "
+                                       "how they are; it sees only which buildings call")
+        if x.kind in ("cargo", "pron") and units[k + 1:k + 2] and units[k + 1].w in ("is", "are", "'re", "'s"):
+            j = k + 2
+            while j < len(units) and units[j].w in _GOODS_GRADE:
+                j += 1
+            if j < len(units) and units[j].w in _GOODS_KINDS and any(y.w in _GOODS_ASKED - lx.ACTION_VERBS
+                                                                      for y in units[start + 1:k]):
+                raise Refuse("condition", f"'{units[j].w}' is nothing this world observes of goods; it sees only "
+                                          "which buildings call")
+
+
+_GOODS_KINDS = {"heavy", "light", "lighter", "heavier", "fragile", "big", "bigger", "bulky", "small", "smaller",
+                "large", "larger", "little", "tiny", "huge", "frozen", "chilled", "cold", "hot", "perishable",
+                "valuable", "expensive", "cheap", "broken", "damaged", "wet", "leaking", "oversized", "urgent",
+                "delicate", "breakable", "flammable", "hazardous", "dangerous", "refrigerated"}
+_GOODS_ASKED = {"if", "when", "whenever", "once", "unless", "provided", "as", "long"} | lx.ACTION_VERBS
+_GOODS_GRADE = {"very", "really", "quite", "too", "extra", "super", "so", "more", "less"}
+
+
+def _scene_words(scene: list[Unit], world: World) -> list[Unit]:
+    """A scene's words without punctuation, its remark after a comma and its openers; 'to' after
+    a moved thing is where it is now ("someone moved the mug to the desk")."""
+    scene = [Unit("on", "on") if x.w in ("to", "onto") and k and scene[k - 1].kind == "ent" and
+             scene[k - 1].ent in world.movables and any(y.w in ("moved", "took", "brought", "carried", "threw")
+                                                        for y in scene[:k]) else x for k, x in enumerate(scene)]
+    cut = next((k for k, x in enumerate(scene) if x.w == "," and sum(y.kind == "ent" for y in scene[:k]) == 2 and
+                not any(y.kind == "ent" for y in scene[k + 1:])), None)
+    if cut is not None:  # "The book's lying on the bed again, it doesn't belong there.": a remark after the place
+        scene = scene[:cut]
+    kept = [x for x in scene if x.kind != "punct" and not (x.kind == "w" and x.w in _SCENE_DROP - {"is", "are"})]
+    while kept and kept[0].kind == "w" and kept[0].w in _SCENE_OPENERS:
+        kept = kept[1:]  # "Anyway the remote is on the sofa.", "Oh, the mug's on the desk."
+    return kept
+
+
+def _found_words(words: list[Unit], scene: list[Unit]) -> tuple[list[Unit], bool]:
+    """The words from the first thing on: "There's a mug on the couch.", "I saw the book on the bed.";
+    and whether a story before it went ("My son left his book on the bed.")."""
+    lead = next((k for k, x in enumerate(words) if x.kind != "w" or x.w not in FOUND_BEFORE), len(words))
+    if lead and any(x.w in ("there", "see", "saw", "noticed", "left", "forgot", "dropped", "found")
+                    for x in scene[:lead + 1]):
+        while lead + 1 < len(words) and words[lead].kind == "w" and words[lead].w in _LEFT_WITH - lx.DETERMINERS:
+            lead += 1  # "My son left his book on the bed."
+        return words[lead:], False
+    thing = next((k for k, x in enumerate(words) if x.kind == "ent"), None)
+    if thing is not None and sum(x.kind == "ent" for x in words) == 2:  # "So my sister came over and of course
+        j = thing - 1  # left her mug on the desk.": what someone did with the thing, the story before it aside
+        while j >= 0 and words[j].kind in ("w", "pron", "poss") and words[j].w in _LEFT_WITH:
+            j -= 1
+        if j >= 0 and words[j].w in _LEFT and not any(x.kind == "ent" for x in words[:j]):
+            return [Unit(_MOVED_TO[x.w], _MOVED_TO[x.w]) if x.kind == "w" and x.w in _MOVED_TO else x
+                    for x in words[thing:]], True  # ("someone moved my book to the couch": it is on the couch)
+    return words, False
+
+
+_LEFT = {"left", "forgot", "dropped", "put", "threw", "dumped", "abandoned", "placed", "stuck", "shoved", "chucked",
+         "tossed", "hid", "stashed", "set", "lost", "moved", "took", "brought", "carried"}
+_MOVED_TO = {"to": "on", "into": "in", "onto": "on"}
+_LEFT_WITH = {"the", "a", "an", "his", "her", "their", "my", "your", "our", "its", "some", "that", "this"}
+
+
+def _several_at(clause: Clause, scene: list[Unit], world: World) -> tuple[list[str], str] | None:
+    """'There's a mug and a plate in the sink.' before an order on them with no condition of its
+    own: the things and their one place, or None."""
+    if clause.condition is not None or world.delivery:
+        return None
+    words = _found_words(_scene_words(scene, world), scene)[0]
+    ents = [k for k, x in enumerate(words) if x.kind == "ent"]
+    if len(ents) > 2 and words[ents[-1]].ent in world.places and ents[-1] == len(words) - 1 and all(
+            words[k].ent in world.movables for k in ents[:-1]) and any(
+            x.w in lx.AT_PREPS for x in words[ents[-2] + 1:ents[-1]]) and any(
+            x.kind == "ent" and x.ent in {words[k].ent for k in ents[:-1]} or x.kind == "pron" or x.w == "other"
+            for x in clause.action):
+        if not all(x.kind == "w" and x.w in _LISTED for x in words[ents[0] + 1:ents[-2]] if x.kind != "ent"):
+            raise Refuse("condition", f"'{_said(scene)}' says where several things are: say the condition of "
+                                      "each order ('if the ... is on the ..., ...')")  # ("next to my phone on ...")
+        return list(dict.fromkeys(words[k].ent for k in ents[:-1])), words[ents[-1]].ent
+    return None
+
+
+_LISTED = {"and", ",", "a", "an", "the", "my", "your", "our", "some", "both", "also", "plus"}
+
+
+def _found_at(tasks: list[Task], things: list[str], place: str, scene: list[Unit], world: World) -> list[Task]:
+    """The tasks of an order after 'There's a mug and a plate in the sink.': each thing's task has
+    the place as its condition ('the mug in the sink goes in the cabinet')."""
+    out = []
+    for cond, goal in tasks:
+        subjects = {f.subject for f in goal}
+        if subjects & set(things) and (len(subjects) > 1 or cond.subject not in subjects or not cond.negated):
+            raise Refuse("condition", f"'{_said(scene)}' says where several things are: say the condition of "
+                                      "each order ('if the ... is on the ..., ...')")
+        if subjects & set(things):
+            if any(f.value == place for f in goal):
+                raise Refuse("goal", f"nothing to do: '{_said(scene)}' says the goal already holds")
+            cond = Fact(cond.subject, world.vocab.place_relation[place], place)
+        out.append((cond, goal))
+    return out
+
+
+def _state_said(words: list[Unit], world: World) -> str | None:
+    """The thing of a scene that only says its state ('the tv is off', "the fridge's already open"),
+    or None."""
+    words = [x for x in words if not (x.kind == "w" and x.w in lx.DETERMINERS)]
+    if len(words) < 3 or words[0].kind != "ent" or words[0].ent not in world.settable:
+        return None
+    *mid, last = words[1:]
+    if not mid or mid[0].w not in ("is", "are", "'s") or any(x.kind != "w" or x.w not in _STATE_SAID for x in mid[1:]):
+        return None
+    return words[0].ent if last.kind == "w" and world.vocab.state_words.get(last.w) in world.settable[words[0].ent] \
+        else None
+
+
+_STATE_SAID = {"already", "still", "now", "again", "currently", "just"}
 
 
 def _there_said(clause: Clause, scene: list[Unit], world: World) -> Clause:
@@ -1328,27 +1495,76 @@ _REVERSALS = {"reversed", "reverse", "backwards", "swapped", "opposite", "invert
 def _placed_after(parts: list[list[Unit]], world: World) -> list[list[Unit]]:
     """'Could the apple go back where it belongs? It's been sitting on the desk all week.': a
     sentence after an order on one thing that only says where 'it' is reads as the statement
-    before the order ('The apple has been sitting on the desk. ...'), whose place is the condition."""
+    before the order ('The apple has been sitting on the desk. ...'), whose place is the condition.
+    So does such a sentence after the order's comma ("Put the remote on the coffee table, it's on
+    the couch.") and one that leaves 'it' out ("... Is on kitchen table now.")."""
+    if world.delivery:
+        return parts
     out = list(parts)
+    n = 0
+    while n < len(out):
+        part = out[n]
+        k = max((i for i, x in enumerate(part) if x.w == ","), default=None)
+        if k is not None and part[k + 1:k + 2] and part[k + 1].kind == "pron" and part[k + 1].w in ("it", "its"):
+            tail = ([Unit("it", "it", "pron"), Unit("is", "is")] if part[k + 1].w == "its" else [part[k + 1]]) + \
+                part[k + 2:]
+            if _where_it_is(tail, world) is not None and _order_on_one(part[:k], world) is not None:
+                out[n:n + 1] = [part[:k], tail]
+        n += 1
     for n in range(1, len(out)):
-        words = [x for x in out[n] if x.kind != "punct"]
-        if len(words) < 3 or words[0].kind != "pron" or words[0].w != "it" or world.delivery:
-            continue
-        places = [k for k, x in enumerate(words) if x.kind == "ent"]
-        if len(places) != 1 or words[places[0]].ent not in world.places or not any(
-                x.w in lx.AT_PREPS for x in words[1:places[0]]) or not all(
-                x.kind == "w" and (x.w in FOUND_BETWEEN or x.w in lx.COPULAS or x.w in ("been", "has"))
-                for x in words[1:places[0]]) or not all(x.kind == "w" and x.w in _SCENE_DROP | {"again", "now", "still"}
-                                                       for x in words[places[0] + 1:]):
-            continue
-        things = {x.ent for x in out[n - 1] if x.kind == "ent" and x.ent in world.movables}
-        if len(things) != 1 or not starts_action(strip_lead(out[n - 1]) or out[n - 1]) and not any(
-                x.w in ("could", "can", "would", "please") for x in out[n - 1][:2]):
-            continue
-        thing = next(iter(things))
-        said = [Unit("", thing, "ent", thing, text=thing)] + words[1:]
-        out[n - 1:n + 1] = [said, out[n - 1]]
+        words = _where_it_is(out[n], world)
+        thing = _order_on_one(out[n - 1], world) if words is not None else None
+        if thing is not None:
+            out[n - 1:n + 1] = [[Unit("", thing, "ent", thing, text=thing)] + words[1:], out[n - 1]]
     return out
+
+
+def _comma_statement(parts: list[list[Unit]]) -> list[list[Unit]]:
+    """'close the fridge, it stays open.': after an order and its comma, how 'it' stays is a sentence
+    of its own (a statement, never the order's goal)."""
+    out: list[list[Unit]] = []
+    for part in parts:
+        c = next((k for k, x in enumerate(part) if x.w == "," and part[k + 1:k + 2] and part[k + 1].kind == "pron" and
+                  part[k + 1].w in ("it", "they") and part[k + 2:k + 3] and part[k + 2].w in _IT_DOES), None)
+        if c is not None and starts_action(strip_lead(part[:c]) or part[:c]) and not any(
+                x.w in lx.COND_MARKERS_FLAT or x.w in ("case", "time") for x in part[:c]):
+            out += [part[:c], part[c + 1:]]
+        else:
+            out.append(part)
+    return out
+
+
+_IT_DOES = {"stays", "stay", "keeps", "remains", "stayed", "remained"}  # (which an order's 'keep' could take)
+
+
+def _where_it_is(part: list[Unit], world: World) -> list[Unit] | None:
+    """The words of "It's been sitting on the desk all week." (with 'it' put back in "Is on the
+    desk now."), or None for a sentence that says more than where 'it' is."""
+    words = [x for x in part if x.kind != "punct"]
+    if words[:1] and words[0].w == "is":
+        words = [Unit("it", "it", "pron")] + words
+    if len(words) < 3 or words[0].kind != "pron" or words[0].w != "it":
+        return None
+    places = [k for k, x in enumerate(words) if x.kind == "ent"]
+    if len(places) != 1 or words[places[0]].ent not in world.places or not any(
+            x.w in lx.AT_PREPS for x in words[1:places[0]]) or not all(
+            x.kind == "w" and (x.w in FOUND_BETWEEN or x.w in lx.COPULAS or x.w in ("been", "has"))
+            for x in words[1:places[0]]) or not all(x.kind == "w" and x.w in _SCENE_DROP | _WHERE_TAIL
+                                                   for x in words[places[0] + 1:]):
+        return None
+    return words
+
+
+_WHERE_TAIL = {"again", "now", "still", "currently", "right", "at", "the", "moment"}  # "... on the bed at the moment"
+
+
+def _order_on_one(part: list[Unit], world: World) -> str | None:
+    """The one movable thing an order acts on, or None."""
+    things = {x.ent for x in part if x.kind == "ent" and x.ent in world.movables}
+    if len(things) != 1 or not starts_action(strip_lead(part) or part) and not any(
+            x.w in ("could", "can", "would", "please") for x in part[:2]):
+        return None
+    return next(iter(things))
 
 
 # "forget (about) the X", "scratch X", "scrap the X one", "never mind X": an order before taken back by its
@@ -1637,6 +1853,43 @@ _ANYWAY_BLOCKS = {"only", "just", "except", "instead", "unless", "until", "till"
                   "confirmation", "hold", "max", "limit", "hypothetical", "example", "demo"}
 
 
+def _about_me(part: list[Unit], world: World) -> bool:
+    """'I can never work these gadgets.', "I'm not very good with these things.", 'My knees are not
+    what they were.': what the writer says of themselves, naming nothing of the world and asking
+    nothing (no 'you', no verb of doing, no time or condition), even with a negation."""
+    ws = [x.w for x in part if x.kind != "punct"]
+    if len(ws) < 3 or any(x.kind not in ("w", "punct") and not (x.kind == "pron" and x.w in ("these", "those", "they"))
+                          for x in part) or ws[0] not in ("i", "my") or \
+            ws[:2] == ["i", "will"]:
+        return False
+    return not any(w in _ME_ASKS or w in _NOT_REMARK - lx.NEGATORS - {"these", "things"} or
+                   w in lx.ACTION_VERBS - _ME_VERBS or
+                   w in lx.COND_MARKERS_FLAT or
+                   w in lx.DANGER - {"never", "not", "no"} or w in world.value_words for w in ws)
+
+
+_ME_ASKS = {"request", "order", "orders", "cancelled", "canceled", "changed", "plan", "plans", "mistake", "wrong",
+            "joke", "kidding", "you", "your", "u", "ur", "want", "wants", "need", "needs", "like", "prefer", "rather",
+            "wish", "hate",
+            "please", "should", "must", "mind", "later", "tonight", "tomorrow", "soon", "then", "instead", "it", "them",
+            "one", "ones", "everything", "all", "nothing", "anything"}
+_ME_VERBS = {"work", "do", "go", "get", "have", "make", "use", "try", "keep", "stay"}
+
+
+def _story_head(part: list[Unit], world: World) -> list[Unit]:
+    """'I was reading last night, the book's still on the bed, can you ...': the writer's story
+    before the first comma, naming nothing of the world, is left out when the world's things follow."""
+    c = next((k for k, x in enumerate(part) if x.w == ","), None)
+    if c is None or c < 2 or not any(x.kind == "ent" for x in part[c + 1:]):
+        return part
+    head = part[:c]
+    ws = [x.w for x in head if x.kind == "w"]
+    if len(ws) != len(head) or not ws or ws[0] not in ("i", "we", "so", "well", "ok", "okay") or \
+            not _remark(head, world, after=False):
+        return part
+    return part[c + 1:]
+
+
 def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
     """'... switch the radio on, it's way too quiet in here', 'Open the dishwasher, I'll unload it
     later.': after an order and a comma, what the writer will do or how things are, asking
@@ -1653,8 +1906,8 @@ def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
         end = len(part)
         while end > c + 1 and part[end - 1].kind == "punct":
             end -= 1
-        if _aside(part[c + 1:end], world):
-            return head + [x for x in part[end:] if x.w != ","]
+        if _aside(part[c + 1:end], world) or _remark(part[c + 1:end], world, after=True):
+            return head + [x for x in part[end:] if x.w != ","]  # (or a remark: "..., the cat keeps getting in")
     return part
 
 

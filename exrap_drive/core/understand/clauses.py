@@ -91,6 +91,10 @@ class Clauses:
                 raise Refuse("condition", "it states two conditions for one action")
             if not act_u:
                 raise Refuse("action", NO_ACTION)
+            bare = [x for x in cond_u if not (x.kind == "w" and x.w in lx.DETERMINERS) and x.kind != "punct"]
+            if len(bare) == 1 and bare[0].kind == "ent" and act_u[0].kind == "w" and act_u[0].w in _OWN_VERBS:
+                raise Refuse("condition", f"it is unclear where the condition on {bare[0].ent} ends: say "
+                                          f"'if the {bare[0].ent} is ..., ...'")  # "if the cabinet stay open you ..."
         else:
             act_u, cond_u = u[:i], u[i + len(m):]
             # "pick up from orange when it calls and drop off at purple": the order goes on
@@ -676,6 +680,7 @@ _QUESTION_STARTS = {"is", "are", "was", "were", "does", "did", "has", "have", "w
 # Words around "the mug ... on the couch" in a statement of where a thing is, before an order on it
 FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "some", "oh", "so", "and", "i", "think",
                  "see", "saw", "noticed", "also", "well", "any", "all", "every", "left", "forgot", "dropped", "someone",
+                 "found",
                  "somebody", "we", "you", "he", "she", "they"} | lx.HOUSEHOLD
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
@@ -701,6 +706,11 @@ _BIDDING = {"turn", "switch", "close", "shut", "open", "put", "take", "bring", "
 # Words that call off what a condition would set going ("If the tv is on... no.", "... never mind")
 _CANCELS = {"no", "not", "nothing", "never", "ignore", "forget", "whatever", "either", "fine", "ok", "okay", "nope",
             "doesn", "mind", "skip", "cancel", "scratch"}
+
+
+# Verbs that a condition's subject could have ("if the cabinet stay open you close it"): no order's start
+_OWN_VERBS = {"stay", "stays", "remain", "remains", "keep", "keeps", "is", "are", "get", "gets", "go", "goes",
+              "become", "becomes", "stayed", "remained", "was", "were", "be"}
 
 
 def only_on(rest: list[Unit], world: World) -> bool:

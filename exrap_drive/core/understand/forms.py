@@ -133,7 +133,8 @@ _TAG_WORDS = {"yes", "yeah", "right", "alright", "yep", "ya", "innit", "eh", "no
 # thanks", "kill the telly pls").
 _INTERJECTIONS = {"um", "umm", "uh", "uhh", "erm", "er", "hmm", "hm", "yo", "hey", "hi", "hiya", "pls", "plz", "smh",
                   "plse", "thx", "thanks", "thankyou", "ty", "cheers", "ta", "lol", "btw", "okay", "ok", "oh",
-                  "ah", "xx", "x", "mate", "buddy", "pal", "guys", "folks", "bro", "dude"}
+                  "ah", "xx", "x", "mate", "buddy", "pal", "guys", "folks", "bro", "dude", "bruh", "fam", "omg", "ugh",
+                  "lmao", "lmfao", "tbh", "ngl"}
 # Polite tails before the end of a clause ("turn off the telly whenever you get a chance"): no
 # condition, a courtesy.
 _TAILS = tuple(sorted((tuple(p.split()) for p in (
@@ -183,8 +184,11 @@ _OPENERS |= {(*so, *a, n, *of, t) for so in ((), ("so",)) for a in ((), ("a",)) 
     if not (a and n in ("two", "three", "four", "some"))}
 
 
+# Words after a sign-off's first word that make it no sign-off ("Thanks, and close the fridge.")
+_NOT_SIGNED = {"and", "also", "too", "then", "if", "when", "whenever", "but", "please", "pls"}
+# First words of a sign-off ("Kind regards, M.", "Many thanks, Priya", "With thanks", "Thx, Dad")
 _SIGN_OFFS = {"regards", "best", "cheers", "thanks", "ta", "sincerely", "love", "kind", "many", "warm", "warmest",
-              "yours", "respectfully", "with"}  # "Kind regards, M.", "Many thanks, Priya", "With thanks"
+              "yours", "respectfully", "with", "thx", "thnx", "tx", "ty", "tnx", "xoxo"}
 # A last sentence that only closes the message ("That's all, thanks!", "Got it?")
 _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "that is all", "that is it", "that will be all", "that is everything", "got it", "that is all for now",
@@ -195,7 +199,11 @@ _LAST_WORDS = tuple(tuple(p.split()) for p in (
     "i am going to sleep", "i am going to lie down", "going to lie down", "going to crash", "bye", "bye now",
     "see you", "see you later", "ttyl", "much obliged", "thank you kindly", "now", "right now",
     "so do that", "do that", "just do that", "do that please", "so do that please", "please do that",
-    "now please", "please", "asap", "quickly", "quick"))
+    "now please", "please", "asap", "quickly", "quick", "talk later", "anyway talk later", "speak later",
+    "anyway speak later", "talk soon", "speak soon", "catch you later", "gotta run", "got to run", "must dash",
+    "gotta dash", "i have got to run", "long story", "long story short", "do not ask", "dont ask",
+    "thank you very much", "thanks very much", "thanks so much", "many thanks", "thank you kindly dear",
+    "thank you dear", "bye bye", "thanks bye", "thank you bye", "ok bye", "okay bye"))
 _ADDRESSED = {"sir", "madam", "maam", "mate", "boss", "dear", "love", "buddy", "pal", "team", "all", "everyone",
               "robot", "x", "xx", "xxx"}  # "Thank you sir.", "Thanks mate."
 
@@ -215,13 +223,17 @@ def _for_others(words: list[str]) -> list[str]:
             start = k + 1
     robot = any(h and all(w in _ROBOT_NAMES for w in h) for h in heads)
     other = any(h and h[-1] in _OTHER_PEOPLE for h in heads)
-    return ["othersorder"] + words if robot and other else words
+    alone = not robot and any(len(h) == 1 and h[0] in _PEOPLE_ONLY for h in heads)  # "Kids, turn off the tv!"
+    return ["othersorder"] + words if robot and other or alone else words
 
 
 _ROBOT_NAMES = {"robot", "assistant", "you", "u", "bot", "driver", "van"}
 _OTHER_PEOPLE = {"kids", "kid", "children", "son", "daughter", "dad", "daddy", "mum", "mom", "mummy", "mommy", "me",
                  "husband", "wife", "grandma", "grandpa", "honey", "sweetie", "darling", "love", "babe", "drivers",
                  "others", "everyone", "team", "guys", "folks", "tom", "sam", "jack", "anna", "ben", "lucy", "dave"}
+# ... who are never the robot, even when a message speaks to no one else
+_PEOPLE_ONLY = {"kids", "kid", "children", "daughter", "dad", "daddy", "mum", "mom", "mummy", "mommy", "husband",
+                "wife", "grandma", "grandpa", "tom", "sam", "jack", "anna", "ben", "lucy", "dave"}
 
 
 def _introduced(words: list[str], is_name) -> list[str]:
@@ -273,10 +285,13 @@ def _leading(words: list[str]) -> list[str]:
         if c is not None and c + 1 < len(words):
             i = c + 1
     for k in range(len(words) - 1, i, -1):  # "... Regards, M.", "... Thanks, Sam", "... That's all!": a sign-off
-        if words[k - 1] in (".", "!", "?") and (words[k] in _SIGN_OFFS and len(words) - k <= 6 or any(
+        if words[k - 1] in (".", "!", "?") and (words[k] in _SIGN_OFFS and len(words) - k <= 12 and not any(
+                w in lx.ACTION_VERBS or w in _NOT_SIGNED for w in words[k + 1:]) or any(
                 tuple(words[k:k + len(p)]) == p and all(w in lx.PUNCT or w in _INTERJECTIONS or w in _ADDRESSED
                                                         for w in words[k + len(p):]) for p in _LAST_WORDS)):
             words = words[:k]  # (not "..., best to close it"); "That's it. Going to sleep.": each, last first
+    if len(words) > 3 and words[-1] in _WRITERS and words[-2] == "," and words[-3] in (".", "!", "?"):
+        words = words[:-2]  # "... shut it. - Dad": who writes, after a dash
     while i < len(words):
         if not out or out[-1] in _BOUNDARY:
             nice = next((p for p in _PLEASANTRIES if tuple(words[i:i + len(p)]) == p and i + len(p) < len(words)
@@ -305,16 +320,19 @@ def _leading(words: list[str]) -> list[str]:
 # Words that take back what was just said, and whether they may stand without a comma before
 # them ("turn on the radio no wait the tv"; a bare "actually" or "sorry" needs one).
 _CORRECTIONS = tuple(sorted(((tuple(p.split()), free) for p, free in (
-    ("no wait", True), ("no , wait", True), ("actually no", True), ("actually", False), ("i mean", False),
+    ("no hang on", True), ("no , hang on", True), ("no hold on", True), ("no wait", True), ("no , wait", True),
+    ("wait no", True), ("wait , no", True), ("actually no", True), ("actually", False), ("i mean", False),
     ("or actually", False), ("or , actually", False), ("or , actually ,", False), ("or wait", False),
     ("i meant", True), ("sorry", False), ("or rather", True), ("no sorry", True), ("no , sorry", True),
     ("sorry , i meant", True), ("sorry i meant", True), ("sorry , i mean", True), ("sorry i mean", True),
     ("no ,", False), ("oops", False), ("my bad", False), ("scratch that", False), ("correction", False),
-    ("make that", False), ("or better", False), ("or better yet", False), ("or even better", False),
+    ("make that", False), ("hang on", False), ("hold on", False), ("or better", False), ("or better yet", False),
+    ("or even better", False),
 )), key=lambda h: len(h[0]), reverse=True))
 # Markers that take back the whole order before them when a new order follows
 _RETRACTING = {("no", "wait"), ("no", ",", "wait"), ("actually", "no"), ("no", "sorry"), ("no", ",", "sorry"),
-               ("i", "meant"), ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"), ("scratch", "that")}
+               ("i", "meant"), ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"), ("scratch", "that"),
+               ("wait", "no"), ("wait", ",", "no"), ("sorry", ",", "i", "mean"), ("sorry", "i", "mean")}
 # Words that make a correction more than a replacement ("Sorry, I meant when white calls too.")
 _NOT_PLAIN = {"too", "also", "well", "first", "then", "or", "and", "but", "stops", "stop", "stopped", "stopping",
               "only", "again", "before", "after", "until", "till", "unless", "except", "instead", "either", "both",
@@ -395,6 +413,7 @@ def _interrupting(words: list[str]) -> list[str]:
 
 
 _OWNERS = {"'s", "the", "its", "their"}
+_ASKING = {"could", "can", "would", "will", "you", "u", "please", "kindly", "pls"}  # before an order asked for
 _MARKER_WORDS = {"when", "whenever", "once", "if", "as", "after", "every", "each", "any"}
 # Words a subject's verb phrase begins with ("... get dropped at white", "... should go to red")
 _PREDICATE_STARTS = {"get", "gets", "go", "goes", "should", "must", "need", "needs", "are", "is", "have", "has",
@@ -557,7 +576,7 @@ def _instead_last(words: list[str], is_name) -> list[str] | None:
 def _correct_once(words: list[str], is_name) -> list[str] | None:
     for m in range(2, len(words)):
         hit = next((p for p, free in _CORRECTIONS if tuple(words[m:m + len(p)]) == p and (
-            free or words[m - 1] in (",", ".", "!", ";"))), None)
+            free or words[m - 1] in (",", ".", "!", "?", ";"))), None)
         if hit is None:
             continue
         after = m + len(hit)
@@ -567,8 +586,13 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
             after += 2
             while after < len(words) and words[after] in _RESTART:
                 after += 1
+        if words[after:after + 1] in (["it"], ["that"], ["they"]) and words[after + 1:after + 2] in (
+                ["is"], ["'s"], ["are"]):  # "no hang on, it's clean, put it in the cupboard": the reason between
+            comma = next((j for j in range(after + 2, min(len(words), after + 6)) if words[j] == ","), None)
+            if comma is not None and words[comma + 1:comma + 2] and words[comma + 1] in lx.ACTION_VERBS:
+                after = comma + 1
         end = m  # where the taken-back words end ("to black... actually no, ...")
-        while end > 0 and words[end - 1] in (",", ".", "!", ";", "wait", "hmm", "oh"):
+        while end > 0 and words[end - 1] in (",", ".", "!", "?", ";", "wait", "hmm", "oh"):
             end -= 1
         start = max((j + 1 for j in range(end) if words[j] in (",", ";", ".", "!", "?", "and", "then")), default=0)
         if after < len(words) and words[after] == "not":  # "wait, no, not the sink, the dishwasher"
@@ -595,8 +619,11 @@ def _correct_once(words: list[str], is_name) -> list[str] | None:
         det = max((j for j in range(start, end) if words[j] in _ARTICLES), default=None)
         stop = next((j for j in range(len(rest)) if rest[j] in lx.CLAUSE_END), len(rest))
         plain = not any((w in _NOT_PLAIN and not (w == "on" and (rest[j] in lx.COPULAS or rest[j + 2:j + 3] in (
-            ["the"], ["my"], ["your"], ["our"])))) or w in lx.DANGER or w in lx.NEGATORS or w.isdigit()
-            for j, w in enumerate(rest[1:stop]))  # ("... is on": a state; "on the shelf": a place)
+            ["the"], ["my"], ["your"], ["our"])) or w == "instead" and j + 2 == stop)) or w in lx.DANGER or
+            w in lx.NEGATORS or w.isdigit() for j, w in enumerate(rest[1:stop]))  # ("... is on": a state; "on the
+        # shelf": a place; "... instead" at the end: the replacement said again)
+        while start + 1 < end and words[start] in _ASKING:  # "Could you put the towel in ...? Actually no, ..."
+            start += 1
         s0 = max((j + 1 for j in range(end) if words[j] in (".", "!", "?", ";")), default=0)
         if rest[0] in lx.ACTION_VERBS and to is not None and plain and "them" in rest[1:stop] and \
                 sum(w in lx.TO_PREPS | lx.AT_PREPS for w in words[s0:end]) > 1:
@@ -902,9 +929,9 @@ def _trailing(words: list[str]) -> list[str]:
     while i < len(out):
         for p in _TAILS:
             k = len(p)
-            if tuple(out[i:i + k]) == p and (i + k == len(out) or out[i + k] in (",", ";", ".", "!", "?")) \
-                    and i > 0:
-                del out[i:i + k]
+            if tuple(out[i:i + k]) == p and ((i + k == len(out) or out[i + k] in (",", ";", ".", "!", "?")) and i > 0
+                                             or not i and out[k:k + 1] == [":"] and k + 1 < len(out)):
+                del out[i:i + k + (not i)]  # (and a courtesy that heads the message: "When you get a second: ...")
                 while i > 0 and i <= len(out) and out[i - 1] == "," and (i == len(out) or out[i] in _BOUNDARY):
                     del out[i - 1]
                     i -= 1

@@ -97,7 +97,8 @@ def _speaker(text: str, world) -> str:
         after = units[at + 1].w if at + 1 < len(units) else ""
         if not (after in _PLACE_NOUNS or before[-1:] in (["from"], ["at"], ["of"]) or
                 before[-2:] in (["from", "the"], ["at", "the"], ["of", "the"]) or
-                after in ("", "here") and before[-1:] in (["is"], ["are"], ["the"])):
+                after in ("", "here") and before[-1:] in (["is"], ["are"], ["the"]) or
+                after == "here" and at == 0):  # "Green here."
             return text  # "This is Jack White.", "the green team": a person or a team, no building
         rest = text[end:]
         if not re.search(r"\b(?:we|us|our|ours)\b", rest, re.IGNORECASE):
@@ -109,9 +110,11 @@ def _speaker(text: str, world) -> str:
     return text
 
 
-_PLACE_NOUNS = {"building", "one", "place", "site", "depot", "shop", "store", "office", "warehouse", "bakery"}
+_PLACE_NOUNS = {"building", "one", "place", "site", "depot", "shop", "store", "office", "warehouse", "bakery",
+                "premises", "unit"}
 _INTRO = re.compile(r"^\W*(?:(?:hi|hello|hey|hiya|morning|good morning|good afternoon|dear \w+)\W+)?(?:"
-                    r"this is|it's|it is|i am|i'm|we are|we're|greetings from|[a-z]+ (?:from|at) [a-z ]+ here)\b",
+                    r"this is|it's|its|it is|i am|i'm|we are|we're|greetings from|[a-z]+ (?:from|at) [a-z ]+ here|"
+                    r"(?:the )?[a-z]+(?: building| shop| store| office)? here)\b",
                     re.IGNORECASE)
 _ASKS = re.compile(r"\b(?:calls?|calling|called|rings?|phones?|when|whenever|if|once|take|bring|deliver|drop|"
                    r"send|carry|move|pick|goods|stuff|parcels?|boxes|please|could|can|would|will|should|not|never|"
@@ -271,7 +274,9 @@ def _lines(text: str, world) -> str:
             under = True
             continue
         if k + 1 < len(lines) and words and words[0] in ("if", "when", "whenever", "once") and \
-                (ln.endswith(":") or ln[-1] not in _END and "," not in ln and not _ARROW.search(ln)):
+                (ln.endswith(":") or ln[-1] not in _END and "," not in ln and not _ARROW.search(ln) and not any(
+                    w in lx.ACTION_VERBS or w in ("go", "goes") for w in words[2:])):  # (not "if red rings its
+                # parcels go to green": a line of its own)
             out += [ln.rstrip(":"), ","]  # "When the tv is on:" / "If the tv is on" over its actions
             under = True
             continue
@@ -327,7 +332,8 @@ def _joint(left: list, right: list, world) -> tuple[str, str]:
     lw = [x for x in left if x.kind != "punct"]
     rw = [x for x in right if x.kind != "punct" and not (x.kind == "w" and x.w in lx.DETERMINERS)]
     tail = all(x.kind == "w" and x.w in ("please", "now", "too", "asap", "again") for x in rw[1:])
-    place = bool(rw) and rw[0].kind == "ent" and rw[0].ent in world.places and tail
+    later = len(rw) > 1 and rw[1].kind == "w" and rw[1].w in lx.COND_MARKERS_FLAT  # "orange -> yellow whenever ..."
+    place = bool(rw) and rw[0].kind == "ent" and rw[0].ent in world.places and (tail or later)
     words = {x.w for x in lw if x.kind == "w"}
     verbs = words & (lx.ACTION_VERBS | lx.COPULAS | lx.MODALS)
     marked = bool(words & lx.COND_MARKERS_FLAT)

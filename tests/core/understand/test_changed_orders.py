@@ -186,7 +186,8 @@ def test_other_word_orders_home(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
 
 
-# -- 'back' is the first thing's own place; a scene of several things lends no one condition ----------
+# -- 'back' is the first thing's own place; a scene of several things at one place lends that place to
+# each thing's own order (session 22: before, refused)
 @pytest.mark.parametrize("text,want", [
     ("Put the mug back and the cellphone on the desk.",
      [("mug not inside cabinet", "mug inside cabinet"), ("cellphone not on desk", "cellphone on desk")]),
@@ -197,7 +198,8 @@ def test_other_word_orders_home(request, world, text, want):
      [("towel not inside closet", "towel inside closet"), ("paper not on desk", "paper on desk")]),
     ("About the towel: it's on the bed again. Put it away.", [("towel on bed", "towel inside closet")]),
     ("The apple and the paper are on the bed. Turn the radio on.", [("radio is off", "radio is on")]),
-    ("The mug and the book are both on the sofa. Put the mug in the sink.", None),
+    ("The mug and the book are both on the sofa. Put the mug in the sink.", [("mug on sofa", "mug inside sink")]),
+    ("The mug is next to the book on the sofa. Put it in the sink.", None),
 ])
 def test_back_and_scenes_of_several_things(home, text, want):
     assert pairs(home, text) == want

@@ -307,9 +307,10 @@ def test_reviewed_household_shapes_read(home, text, want):
 
 
 @pytest.mark.parametrize("text,want", [
-    # where two things are said to be is each one's condition, which one clause cannot hold (session 19;
-    # read before with the conditions lost): refused
-    ("There's a towel and a book on the bed. Put the former in the closet and the latter on the shelf.", None),
+    # where two things are said to be is each one's condition (session 19: refused, as one clause cannot
+    # hold them; session 22: read, each thing's task with the one place)
+    ("There's a towel and a book on the bed. Put the former in the closet and the latter on the shelf.",
+     [("towel on bed", "towel inside closet"), ("book on bed", "book on bookshelf")]),
     ("The tv and the radio are both in here. If the latter is on, turn the former off.",
      [("radio is on", "tv is off")]),
     # a remark in brackets that names nothing of this world
