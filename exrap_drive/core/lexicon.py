@@ -309,7 +309,8 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
-          "cookfor", "onfire", "shutdown", "othersorder", "withstate", "tome"}
+          "cookfor", "onfire", "shutdown", "othersorder", "withstate", "tome", "ahabit", "aneighbour",
+          "extrastep"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
 SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "only once",
@@ -333,7 +334,10 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "shutdown": "a building shut or not answering, which this world does not observe",
         "othersorder": "an order spoken to someone other than the robot",
         "withstate": "how someone likes things to be, which asks for nothing",
-        "tome": "a thing brought to a person, whom this world does not know"}
+        "tome": "a thing brought to a person, whom this world does not know",
+        "ahabit": "what someone usually does, which asks for nothing",
+        "aneighbour": "a building named by the one beside it, which this world does not tell",
+        "extrastep": "a step after the delivery that no skill does"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
 # In a condition "unless" is a marker and "asks for a pickup" a call; in an action "ask" is an
@@ -953,7 +957,8 @@ _SUBS = ((r"(^|[.!?]\s*)(?:(?:ok|okay|hey|hi|oi|yo)\s+)?(?:robot|bot|assistant)\
 # Session 22, courtesy: a wish for the reader's day ("I do hope you are keeping well.", "hope the van's
 # running ok after the repair"), and where the writer is off to before a list's colon ("Quick list
 # before I run:").
-_SUBS = ((r"(^|[.!?]\s*|,\s*)(?:i |we )?(?:do |really |sure )?hope (?:that )?(?:you|your|ur|u|all|everything|things|"
+_SUBS = ((r"(^|[.!?]\s*|,\s*)(?:(?:hey|hi|hello|oh|and)\s+)?(?:i |we )?(?:do |really |sure )?hope (?:that )?"
+          r"(?:you|your|ur|u|all|everything|things|"
           r"the (?:van|day|week|weekend|trip|repair|update|weather|shift|drive|family))\b"
           r"(?![^.!?]*\b(?:can|could|will|'ll|would|remember|don't|dont|do not|manage|get to|have time)\b)"
           r"[^.!?]{0,60}[.!?]", r"\1"),
@@ -1073,4 +1078,122 @@ _SUBS = ((r"(^|[.!?]\s*)(the \w+(?: \w+)?),? (?:he|she) (is|'s|was|stays?)\b", r
           r"school|early start|interview|meeting|appointment|flight|early shift)\b[^.!?]*[.!?]?", r"\1"),
          (r"^\s*(is|are) (the \w+(?: \w+)?) (on|off|open|closed|shut)\s+(?=if (?:it|they) (?:is|are)\b)",
           r"\1 \2 \3? "),
+         ) + _SUBS
+
+# Session 22, what is said around a dispatcher's order: a reason after the comma ("we're expecting
+# them"), apologies and stories of a mix-up, "first rule of the job:", "Day two, kid,", ", you take
+# ..." for "take ...", "and to no other building", a memo's last words, "When we (yellow) call",
+# "my neighbour at the purple building asked me to pass on that", "X and Y both send to Z when they
+# call", "I always mix those two up", "dont overthink it", "thanks bye" at the end of speech.
+_SUBS = ((r",\s*(?:we're|we are|we've|we have|i'm|i am|i've|i have|they're|they are) (?:expecting|waiting|been waiting|"
+          r"got a deal|a deal|short|running low|out of|desperate|keen|happy|glad)\b[^.!?;\n]*", ""),
+         (r"(^|[.!?]\s*)sorry (?:about|for) the (?:mix-?up|confusion|mess|delay|trouble|error|shouting|caps|rant)"
+          r"[^.!?\n]*[.!?]?", r"\1"),
+         (r"[,;]?\s*\bsorry for the (?:shouting|caps|rant|typos|spam)\b[^.!?\n]*", "."),
+         (r"(^|[.!?]\s*)(?:yesterday|last week|on monday|this morning|last time)?,? ?(?:our|the|their|his|her|my) "
+          r"(?:goods|stuff|parcels|boxes|delivery|deliveries) "
+          r"(?:ended up|went|got sent|was sent|were sent|went missing)"
+          r"[^.!?\n]*[.!?]", r"\1"),
+         (r"(?:[.!]\s*|\s+)is that so hard\s*\?*\s*$", "."),
+         (r"\b(?:it's|its|it has) been (?:a (?:long |mad |crazy )?(?:week|day|month)|one of those days|mad|crazy|"
+          r"hectic)\b", ""),
+         (r"(^|[.!?:]\s*)(?:alright |ok |right )?(?:kid|mate|son)?,?\s*(?:the )?(?:first|golden|only|main|number one) "
+          r"rule(?: of the (?:job|road|trade))?\s*:\s*", r"\1"),
+         (r"(^|[.!?]\s*)day (?:one|two|three|four|five|\d+),\s*(?:kid,\s*)?"
+          r"(?:and you're doing (?:fine|well|great)\.?\s*)?",
+          r"\1"),
+         (r"(,\s*)(?:then )?you (take|bring|deliver|drop|haul|carry|run|ship|move|put|turn|switch|close|open|shut|send|"
+          r"get)\b", r"\1\2"),
+         (r"\s*,?\s*and (?:to )?no(?:where| other (?:building|place|one))(?: else)?\b", ""),
+         (r"(^|[.!?]\s*)(?:this|these) (?:arrangement|rule|instruction|routing)s? (?:is|are) to (?:be followed|apply|"
+          r"stand|remain)[^.!?\n]*[.!?]?", r"\1"),
+         (r"\bwe \((?:the )?(" + _C + r")(?: building| shop)?\)", r"\1"),
+         (r"(?:\band )?my (?:neighbour|neighbor|friend|cousin|colleague|boss|manager) (?:at|from|in) the (?:" + _C +
+          r") (?:building|shop) (?:asked|told|wanted) me to (?:pass on|tell you|let you know|say)(?: that)?\s*", ""),
+         (r"\b(" + _C + r") and (" + _C + r") (?:both )?send (?:their (?:goods|stuff) )?to (" + _C +
+          r") when (?:they|either(?: one)?) calls?\b", r"when \1 or \2 calls, their goods go to \3"),
+         (r"[,;]?\s*\b(?:sorry,? )?i always (?:mix|get|muddle) (?:those|them|these|the) (?:two )?"
+          r"(?:up|mixed up|confused)\b",
+          ""),
+         (r"\b(?:don't|dont|do not) overthink (?:it|this)\b,?", ""),
+         (r"^\s*(?:listen|look)\s+(?=(?:when|whenever|if)\b)", ""),
+         (r"\s+(?:thanks|thank you|cheers|ta)(?: so much| a lot)?,? (?:bye|love|x+|mate|darling|hun|bye bye)\s*$", "."),
+         (r"\b(calls|rings|buzzes|phones),? yeah,?\s+", r"\1, "),
+         (r"\bif (it|they) (is|are)\s+(?=(?:turn|switch) (?:it|them)\b|(?:close|open|shut|put|take) (?:it|them|the)\b)",
+          r"if \1 \2, "),
+         (r"\((?:it|they|that) (?:went off|was on|were on|rang|has been|had been|kept)[^)]*\)", ""),
+         (r"^\s*(?:fwd|fw|forwarding|forwarded)(?: from \w+| \w+'s (?:note|message|text))?\s*:\s*", ""),
+         ) + _SUBS
+
+# Session 22: "Drivers are reminded that,", "Quick recap because you mixed them up earlier:".
+_SUBS = ((r"(^|[.!?]\s*)(?:all )?(?:drivers|staff|you) (?:are|is) (?:kindly )?(?:reminded|asked|requested|advised) "
+          r"that\s*,?\s*", r"\1"),
+         (r"(^|[.!?]\s*)(?:a )?(?:quick )?(?:recap|reminder|update)\b[^:.!?\n]{0,60}:\s*(?=(?:when|whenever|if|should|"
+          r"upon|on a call|(?:the )?(?:" + _C + r"))\b)", r"\1"),
+         ) + _SUBS
+
+# Session 22: where things go, listed with commas ("the mug on the desk goes in the sink, the plate on
+# the bed goes in the dishwasher"): a sentence each.
+_SUBS = ((r"\b(goes|go|belongs|belong)( (?:back )?(?:in|on|into|onto|inside|to)(?: the| my)? \w+(?: \w+)?)\s*,\s*"
+          r"(?:and )?(?=(?:the|my) \w+(?: \w+)? (?:on|in|from) (?:the|my) \w+(?: \w+)? (?:goes|go|belongs|belong)\b)",
+          r"\1\2. "),
+         ) + _SUBS
+
+# Session 22, who writes and how they are: "Hello, this is Margaret.", "it's Priya from dispatch.",
+# "I'm running late from work and the house is a mess.", "I'm so sorry to bother you.", "new week, new
+# rules", "whoever left the telly on, ugh, turn it off", "Per our agreement,".
+_SUBS = ((r"((?:^|[.!?]\s*)(?:hi|hello|hey|hiya|dear \w+|good (?:morning|afternoon|evening))\s*(?:robot|driver)?"
+          r"\s*[,!]?\s*)"
+          r"(?:this is|it is|it's|its) (?!(?:on|off|open|closed|shut|here|there|not|too|so|very|all|the|a|an|my|your|"
+          r"our|now|time|it|that|this|in|at|still|already|ok|okay|fine)\b)([a-z]+(?: [a-z]+)?)(?: (?:from|at) (?:the )?"
+          r"[a-z]+)?\s*[.,!]\s+(?=\S)", r"\1"),
+         (r"(^|[.!?]\s*)(?:this is|it is|it's|its) [a-z]+(?: [a-z]+)? (?:from|at) (?:the )?[a-z]+\s*[.,!]\s+(?=\S)",
+          r"\1"),
+         (r"(^|[.!?]\s*)(?:sorry,? )?(?:i'm|i am) (?:running late|late|stuck|on my way|on the way|out|away|at work|"
+          r"still at"
+          r" work)(?: from work| at work| again| today| tonight)?(?: and [^.!?]*)?[.!]", r"\1"),
+         (r"(^|[.!?]\s*)(?:i'm |i am )?(?:so |very |really )?sorry to (?:bother|trouble|disturb|bug) you[^.!?]*[.!?]",
+          r"\1"),
+         (r"(^|[.!?,]\s*)new (?:week|day|month|year|shift),? new (?:rules|routes|plan|plans)\s*[.!]?\s*", r"\1"),
+         (r"\b(?:and )?whoever (?:left|put|has left) (the \w+(?: \w+)?) (on|off|open|closed)\s*,\s*(?:ugh,\s*)?",
+          r"\1 is \2. "),
+         (r"(^|[.!?]\s*)(?:per (?:our|the) (?:agreement|contract|conversation|discussion|call|arrangement)|"
+          r"with reference to [^,.!?]{1,50}|further to [^,.!?:]{1,50})\s*[,:]\s*", r"\1"),
+         ) + _SUBS
+
+# Session 22, a black-box hunt's misreads: a habit of someone's ("my wife always leaves the fridge
+# open"), an order given to someone else ("I asked Sam to close the fridge", "let Dad put the book
+# back", "the other driver takes ..."), a building named by its neighbour ("the building next to red"),
+# a step no skill does after a delivery ("... and pick up payment"), and "wait for the tv to be off,
+# then ..." (a condition).
+_WAITED = {"close": "closed", "shut": "closed", "open": "open", "turn off": "off", "switch off": "off",
+           "turn on": "on", "switch on": "on"}
+_SUBS = ((r"\b(?:my \w+|he|she|they|the kids|(?!(?:is|are|was|were|be|been|it|that|this|stays?|remains?|keeps?|"
+          r"should|must|will|would|can|could|not|and|to|please|you|always)\b)[a-z]+) (?:always|usually|often|"
+          r"constantly|normally|typically) (?:leaves|puts|turns|opens|closes|switches|shuts|moves|drops|forgets|leave|"
+          r"put|turn)\b", " ahabit "),
+         (r"\b(?:i|we) (?:asked|told|want(?:ed)?|need(?:ed)?|got) (?!you\b|u\b|the robot\b|the bot\b)(?:my |the )?"
+          r"[a-z]+ to (?=(?:close|open|turn|switch|put|take|bring|move|shut|deliver|drop)\b)", " othersorder "),
+         (r"(^|[.!?,;]\s*)(?:just )?let (?!me\b|us\b|it\b|them\b|him\b|her\b)(?:the \w+|my \w+|[a-z]+) "
+          r"(?=(?:close|open|turn|switch|put|take|bring|move|shut|deliver|drop)\b)", r"\1 othersorder "),
+         (r"\bthe other (?:driver|van|drivers|vans)\b", " othersorder "),
+         (r"\b(?:building|shop|one|house|place|store|unit) (?:next to|across from|behind|near|opposite|beside|"
+          r"next door to|in front of|across the road from|round the corner from) (?:the )?(?:" + _C + r")\b",
+          " aneighbour "),
+         (r"\band (?:then )?(?:pick up|collect|get|take) (?:the )?(?:payment|money|cash|empty boxes|empties|returns|"
+          r"a signature|the signature|signature)\b|\band then (?:go|head|come) (?:home|back)\b", " extrastep "),
+         (r"\bwait (?:for|until|till) (the \w+(?: \w+)?) (?:to be|to go|to get|is|goes|gets) (on|off|open|closed|shut)"
+          r"(?:,? and then|,? and|,? then|,)\s*", lambda m: f"when {m.group(1)} is {m.group(2)}, "),
+         (r"\bwait (?:for|until|till) (?:me|us|someone|[a-z]+) to (close|shut|open|turn off|turn on|switch off|"
+          r"switch on) (the \w+(?: \w+)?)(?:,? and then|,? and|,? then|,)\s*",
+          lambda m: f"when {m.group(2)} is {_WAITED[m.group(1)]}, "),
+         ) + _SUBS
+
+# Session 22: a duty of the writer's own ("I have to put the book back"), "..., well, not the radio"
+# after a list that named it (which the order leaves unclear), "... and green?" after a delivery.
+_SUBS = ((r"(^|[.!?,]\s*)i (?:have to|must|need to|gotta|have got to|'ve got to) (?=(?:close|open|turn|switch|put|take|"
+          r"bring|move|shut|deliver)\b)", r"\1 myself "),
+         (r",\s*(?:well,?\s*|but\s*|oh\s*)?not the (\w+)\s*(?=[.!?]|$)",
+          lambda m: " unclearfix" if re.search(r"\bthe " + m.group(1) + r"\b", m.string[:m.start()]) else m.group(0)),
+         (r"[.!]\s*(?:and|what about|how about) (?:the )?(?:" + _C + r")(?: building| one)?\s*\?\s*$", ". unclearfix"),
          ) + _SUBS

@@ -483,9 +483,9 @@ def test_a_tenth_sealed_blind_set_reads_without_a_silent_misread(interps):
     order), 46 to refuse, written blind at the start of session 22: 103/150 (68.7%) with three
     silent misreads at the session start (3ed0e43: a story's place lost, 'turn on the radio wait no
     the tv turn on the tv' read as both, 'the heavy boxes' read as all the goods); one row that
-    repeats an earlier set removed (102/149 at the session start, 131/149 after its refusals' kinds
+    repeats an earlier set removed (102/149 at the session start, 136/149 after its refusals' kinds
     were made general)."""
-    _blind("held54", 149, interps, 0.87)
+    _blind("held54", 149, interps, 0.91)
 
 
 @pytest.mark.slow
@@ -498,5 +498,18 @@ def test_an_eleventh_sealed_blind_set_reads_without_a_silent_misread(interps):
     dropped) and two the labels' conventions, relabelled to the sets' ones (an elliptical 'and the radio too' under a
     condition repeats the clause for the radio, its condition included; the buildings' tasks in the
     world's order); eight rows that repeat earlier sets removed (116/142 at the session start,
-    131/142 after)."""
-    _blind("held55", 142, interps, 0.92)
+    135/142 after)."""
+    _blind("held55", 142, interps, 0.95)
+
+
+@pytest.mark.slow
+def test_a_twelfth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 messages of one week in a household and a delivery firm (ten people, each with a way of
+    writing: a grandparent who dictates, a lodger learning English, a formal manager, a dispatcher's
+    mentor), 46 to refuse, written blind in session 22 and scored once, after the session's first
+    rules (2bbc22a's, uncommitted then) and at its start (3ed0e43): 88/150 (58.7%) with two silent
+    misreads both times ('the remote control is on the bed again I keep losing it put it where it
+    lives please' read as a move to the bed; a correction with its reason, '— no hang on, it's clean,
+    put it in the cupboard', dropped); one row that repeats an earlier set removed (87/149 at the
+    start, 118/149 after its refusals' kinds were made general)."""
+    _blind("held56", 149, interps, 0.79)

@@ -201,6 +201,8 @@ class InstructionInterpreter:
         units = _other_of_two(_former(units), self.world)
         if self.world.delivery:
             _goods_kinds(units)
+        else:
+            _unseen_kinds(units)
         opened = {id(units[k + 1]) for k in range(len(units) - 1) if units[k].w in lx.CLAUSE_END}  # sentence starts
         parts = _split_reverse(self.clauses.split(_they_call(_anyone(_pair(_gapped_call(units, self.world),
                                                                             self.world), self.world), self.world)))
@@ -664,6 +666,8 @@ def _asks_whether(part: list[Unit]) -> bool:
     words = [x for x in part if x.kind != "punct"]
     if not words or part[-1].w != "?" or not any(x.is_ent or x.kind == "pron" for x in words):
         return False
+    if any(x.w in ("could", "can", "would", "will") and y.w in ("you", "u") for x, y in pairwise(words)):
+        return False  # "The remote's on the table again, could you put it back?": a request after its scene
     first = words[0]
     return first.kind != "w" or first.w in _QUESTION_VERBS or first.w in lx.DETERMINERS or \
         [x.w for x in words[:2]] in (["there", "is"], ["there", "are"])  # "there's a mug in the microwave?"
@@ -1044,6 +1048,25 @@ def _other_of_two(units: list[Unit], world: World) -> list[Unit]:
     return out
 
 
+def _unseen_kinds(units: list[Unit]) -> None:
+    """Refuses a condition on how a thing is that the household does not observe ('if the apple is
+    bad', 'if the mug is yours', 'if the towel is white')."""
+    for k, x in enumerate(units[:-1]):
+        nxt = units[k + 1].w
+        if x.w not in ("is", "are", "'s") or nxt not in _UNSEEN:
+            continue
+        start = max((i for i in range(k) if units[i].w in lx.CLAUSE_END), default=-1)
+        if any(y.w in ("if", "when", "whenever", "once", "unless", "while") for y in units[start + 1:k]) and \
+                any(y.is_ent or y.kind == "pron" for y in units[start + 1:k]):
+            raise Refuse("condition", f"'{nxt}' is nothing this world observes of a thing; it sees only the "
+                                      "states and where things are")
+
+
+_UNSEEN = {"bad", "good", "white", "yours", "mine", "his", "hers", "ours", "theirs", "rotten", "fresh", "old", "new",
+           "nice", "heavy", "light", "big", "small", "wet", "dry", "cold", "hot", "warm", "full", "empty", "broken",
+           "ready", "done", "finished"}
+
+
 def _goods_kinds(units: list[Unit]) -> None:
     """Refuses goods told apart by how they are ('the heavy boxes', 'when ... the parcels are
     light'): the world sees only which buildings call, not what their goods are like."""
@@ -1217,7 +1240,9 @@ def _belongs(part: list[Unit]) -> bool:
     words = [x for x in part if x.kind != "punct"]
     return bool(words) and not (words[0].kind == "w" and words[0].w in lx.ACTION_VERBS) and \
         any(x.kind == "w" and x.w in ("belongs", "belong", "lives", "live") for x in words) and \
-        sum(x.kind == "ent" for x in words) >= 2
+        sum(x.kind == "ent" for x in words) >= 2 and not any(  # (not "..., could you put it back where it belongs?")
+            x.kind == "w" and x.w in lx.ACTION_VERBS - lx.COPULAS - {"belongs", "belong", "lives", "live"}
+            for x in words)
 
 
 def _joint(part: list[Unit]) -> bool:
@@ -2255,7 +2280,9 @@ _REMARK_IDIOMS = tuple(tuple(p.split()) for p in (
     "who knows why", "god knows why", "sorry can not talk", "can not talk", "can not talk now",
     "can not talk right now", "cannot talk", "can not chat", "can not chat now", "can not speak", "sorry can not chat",
     "do not mix them up", "do not mix those up", "do not get them mixed up", "do not mix them", "do not mix it up",
-    "do not get them confused", "do not confuse them"))
+    "do not get them confused", "do not confuse them", "that is just how it is", "that is how it is",
+    "that is just how it is always been", "that is how it is always been", "that is just the way it is",
+    "do not ask me why , that is just how it is always been", "do not ask me why , that is just how it is"))
 # Words that keep a sentence from being a remark: they could ask, limit or take back an order.
 _NOT_REMARK = {"not", "no", "never", "nobody", "nothing", "none", "nor", "actually", "wait", "forget", "cancel",
                "scratch", "ignore", "stop", "only", "just", "except", "unless", "until", "till", "before", "after",

@@ -86,6 +86,13 @@ class Clauses:
         if i == 0:
             b, skip = self._boundary(u, len(m))
             cond_u, act_u = u[len(m):b], strip_lead(u[b + skip:])
+            v = next((k for k in range(2, len(cond_u) - 1) if cond_u[k].kind == "w" and cond_u[k].w in _ORDER_STARTS
+                      and (cond_u[k - 1].kind == "w" and cond_u[k - 1].w in self.world.value_words or
+                           cond_u[k - 1].kind == "ent" and cond_u[k - 1].ent in self.world.places) and
+                      cond_u[k + 1].kind in ("pron", "ent", "w") and cond_u[k + 1].w not in ("and", "or")), None)
+            if v is not None and act_u:  # "if the fridge is open close it, and turn off the tv": the order begins
+                act_u = cond_u[v:] + [Unit(",", ",", "punct")] + act_u  # at its verb, before the comma
+                cond_u = cond_u[:v]
             later = [(j, mm) for j, mm in marks if j >= b + skip]
             if later:
                 raise Refuse("condition", "it states two conditions for one action")
@@ -708,6 +715,8 @@ _CANCELS = {"no", "not", "nothing", "never", "ignore", "forget", "whatever", "ei
             "doesn", "mind", "skip", "cancel", "scratch"}
 
 
+# Verbs that start an order inside a condition said with no comma ("if the fridge is open close it, ...")
+_ORDER_STARTS = {"close", "shut", "open", "turn", "switch", "put", "take", "move", "bring", "pop", "stick", "kill"}
 # Verbs that a condition's subject could have ("if the cabinet stay open you close it"): no order's start
 _OWN_VERBS = {"stay", "stays", "remain", "remains", "keep", "keeps", "is", "are", "get", "gets", "go", "goes",
               "become", "becomes", "stayed", "remained", "was", "were", "be"}

@@ -324,6 +324,9 @@ class Frames:
             if x.w in ("on", "onto") and self.world.vocab.place_relation.get(units[j].ent) == "inside" and \
                     not self.world.delivery:  # "put the apple on the stove": on the hob, not in the oven
                 raise Refuse("action", f"things go inside {units[j].ent}, not on it")
+            if x.w == "inside" and self.world.vocab.place_relation.get(units[j].ent) == "on" and \
+                    not self.world.delivery:  # "put the paper inside the desk": nothing goes in it
+                raise Refuse("action", f"things go on {units[j].ent}, not inside it")
             out[i] = (x.w, j)
         return out
 
@@ -368,6 +371,9 @@ class Frames:
         for part in parts:
             g = self._subaction(part)
             nowhere = self._no_place(part) if g is not None and g.kind == "unknown" else None
+            if g is not None and g.kind == "loc" and not any(x.w == "or" for x in part):
+                nowhere = self._no_place(part)  # "put the mug in the sink on the table": which, and where?
+                nowhere = nowhere if nowhere and nowhere.split()[-1] in _FURNITURE else None
             if nowhere:  # "put the apple on the table": which table? (not 'nothing changes its state')
                 raise Refuse("action", f"'{nowhere}' names no one place of this world (places: "
                                        f"{listing(self.world.places)}); say which")
@@ -1178,6 +1184,8 @@ _UNSEEN_HOME = {"use", "idle", "annoying", "annoys", "annoy", "bother", "bothers
 # Sounds that say an alarm clock is on, and say nothing of the state of anything else ("when the microwave beeps")
 _RINGS = {"ring", "rings", "rang", "ringing", "beep", "beeps", "beeping", "beeped", "buzz", "buzzing", "buzzes",
           "sounding", "sounds", "ding", "dings", "pings", "chimes"}
+# Furniture that names no one place of a household (which table?), said after the place an order names
+_FURNITURE = {"table", "tables", "counter", "worktop", "chair", "cupboards", "shelves"}
 _BENIGN_IN_CONDITION = {"happens", "happen", "happened", "happening", "something", "anything", "whatever",
                         "receiving", "receive", "receives", "received", "gone", "wide", "ever", "anyway"}
 

@@ -234,7 +234,7 @@ def _place_note(m: re.Match, world) -> str:
 
 
 def _lines(text: str, world) -> str:
-    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not _MEMO_HEAD.match(ln.strip())]
     if any(_TICKED.search(ln) for ln in lines):  # "[x] tv off", "tv off ✓": done already, never done again
         return "Done: " + " ".join(lines)
     items = [bool(_BULLET.match(ln)) and not re.match(r"^\d+\.\d", ln) for ln in lines]
@@ -289,6 +289,9 @@ def _lines(text: str, world) -> str:
     return re.sub(r"\s+", " ", " ".join(out)).replace(" ,", ",").replace(" .", ".")
 
 
+# A memo's header lines ("MEMORANDUM", "To: All drivers", "Re: Revised routing"): who and what it is for
+_MEMO_HEAD = re.compile(r"^(?:memorandum|memo|notice|to\s*:\s*(?:all )?(?:drivers?|staff|team|everyone|vans?)|"
+                        r"(?:re|subject|subj|date|cc)\s*:.*)$", re.IGNORECASE)
 # A ticked item of a checklist
 _TICKED = re.compile(r"^\s*\[[xX\u2713\u2714]\]|[\u2713\u2714\u2705]|~~")
 # Headings that only say the items are in no hurry ("No rush:", "Not urgent:")

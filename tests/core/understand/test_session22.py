@@ -175,6 +175,63 @@ from tests.core.instruction_set import pairs
     ("home", "Found the remote on the bed, can you put it on the coffee table.",
      [("remotecontrol on bed", "remotecontrol on coffeetable")]),
     ("home", "omg \U0001F62D close the fridge", [("fridge is open", "fridge is closed")]),
+    # a dispatcher's message: a reason after the comma, apologies and stories, rules and recaps, a memo
+    ("drive", "If the white building calls, their goods to blue please, we're expecting them.",
+     [("white is calling", "goods_white at blue")]),
+    ("drive", "Sorry about the mix-up yesterday, our fault. Going forward, when red rings, please take our goods to "
+              "black.", [("red is calling", "goods_red at black")]),
+    ("drive", "I am FURIOUS. Last week our parcels went to white. For the last time: when green calls, green's goods "
+              "go to orange. Is that so hard??", [("green is calling", "goods_green at orange")]),
+    ("drive", "Alright kid, golden rule of the job: black buzzes, you take black's stuff to yellow.",
+     [("black is calling", "goods_black at yellow")]),
+    ("drive", "Day three, kid. Quick recap because you mixed them up: purple's goods go to red when purple calls.",
+     [("purple is calling", "goods_purple at red")]),
+    ("drive", "All drivers are reminded that, upon a call from Blue, Blue's goods are to be delivered to White and "
+              "to no other building.", [("blue is calling", "goods_blue at white")]),
+    ("drive", "MEMO\nTo: All drivers\nRe: Routing\n\n1. Upon a call from Red, convey Red's goods to Green.\n2. Upon a "
+              "call from Green, convey Green's goods to Red.\n\nThis arrangement is to be followed until further "
+              "notice.", [("red is calling", "goods_red at green"), ("green is calling", "goods_green at red")]),
+    ("drive", "Purple and white both send to black when they call.",
+     [("purple is calling", "goods_purple at black"), ("white is calling", "goods_white at black")]),
+    ("drive", "if red calls take their things to blue\u2014no, green, sorry, I always mix those two up",
+     [("red is calling", "goods_red at green")]),
+    ("drive", "listen when orange rings dont overthink it, orange's boxes go to red.",
+     [("orange is calling", "goods_orange at red")]),
+    ("drive", "White's a funny one. When white rings, their goods go to green. Don't ask me why, that's just how it "
+              "is.", [("white is calling", "goods_white at green")]),
+    ("drive", "me again. when red buzzes send our boxes to white NOT blue. sorry for the shouting its been a week",
+     [("red is calling", "goods_red at white")]),
+    # where things go, listed with commas
+    ("home", "the book on the bed goes on the shelf, the towel on the sofa goes in the closet",
+     [("book on bed", "book on bookshelf"), ("towel on sofa", "towel inside closet")]),
+    # who writes and how they are, before the order
+    ("home", "Hello, this is Edith. Switch the radio off please.", [("radio is on", "radio is off")]),
+    ("drive", "Hi, it's Omar from dispatch. When white calls, take its goods to red.",
+     [("white is calling", "goods_white at red")]),
+    ("home", "I'm running late from work and the kitchen is a mess. Close the fridge.",
+     [("fridge is open", "fridge is closed")]),
+    ("drive", "I'm so sorry to bother you. If green rings, take its stuff to black.",
+     [("green is calling", "goods_green at black")]),
+    ("drive", "Morning driver, new week, new routes. When yellow calls, take its goods to red.",
+     [("yellow is calling", "goods_yellow at red")]),
+    ("home", "And whoever left the radio on, ugh, turn it off.", [("radio is on", "radio is off")]),
+    ("drive", "Per our agreement, parcels from the Red building go to the Blue building whenever Red calls.",
+     [("red is calling", "goods_red at blue")]),
+    ("drive", "oh hope the van's running ok. when purple rings, their goods go to white.",
+     [("purple is calling", "goods_purple at white")]),
+    # an order asked after its scene, with 'where it belongs' in it: an order, not a statement of where
+    # the thing belongs (which dropped it)
+    ("home", "The book's on the bed again, could you put it back where it goes? And if the fridge's open, shut it.",
+     [("book on bed", "book on bookshelf"), ("fridge is open", "fridge is closed")]),
+    # a condition said with no comma before its order, which has a comma of its own
+    ("home", "if the closet is open shut it, and turn off the radio", [("closet is open",
+                                                                        "closet is closed and radio is off")]),
+    ("home", "if the towel is on the sofa put it away, then close the fridge",
+     [("towel on sofa", "towel inside closet and fridge is closed")]),
+    # waiting for a state is its condition
+    ("home", "wait for the radio to be off, then turn on the tv", [("radio is off", "tv is on")]),
+    ("home", "wait for me to shut the fridge and then switch the computer off", [("fridge is closed",
+                                                                                  "computer is off")]),
 ])
 def test_session22_reads(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
@@ -204,6 +261,21 @@ def test_session22_reads(request, world, text, want):
     # a condition that is only its thing, with the verb it could have taken as the order's
     ("home", "if the closet stay open you shut it"),
     ("home", "When the fridge, keep it shut."),
+    # found by a black-box hunt at 2bbc22a, read there as orders
+    ("home", "my husband always leaves the radio on"),  # a habit
+    ("home", "the kids usually put the mug on the sofa"),
+    ("home", "I asked Anna to shut the closet"),  # an order given to someone else
+    ("home", "let Grandpa turn the radio off"),
+    ("drive", "the other van takes white's goods to red when it calls"),
+    ("drive", "when the shop next to green calls, take its goods to white"),  # a building named by its neighbour
+    ("drive", "when white calls, take its goods to red and collect the empty boxes"),  # a step no skill does
+    ("home", "if the plate is yours put it in the sink"),  # how a thing is, which no one observes
+    ("home", "if the towel is wet, put it in the washing machine"),
+    ("home", "put the book inside the bed"),  # inside a place things go on
+    ("home", "put the plate in the dishwasher on the table"),  # a second place that names none
+    ("home", "I must close the fridge"),  # the writer's own duty
+    ("home", "switch off the computer and the tv, well, not the tv"),  # a list taken back in part
+    ("drive", "when green calls, take its goods to black. and white?"),  # a question after the order
     # a taking back that reads as a remark about the writer
     ("home", "Switch on the radio. My request was cancelled."),
 ])
@@ -238,6 +310,9 @@ def test_session22_refused(request, world, text):
     ("drive", "black calls?? take it to yellow. thats it", [("black is calling", "goods_black at yellow")]),
     ("home", "The dishwasher finished, so you can open it now.", None),
     ("home", "is the fridge open?? close it", [("fridge is open", "fridge is closed")]),  # a question, kept one
+    ("home", "It is on. Turn it off.", None),  # ('it is on' is no one's name)
+    ("home", "It's open, close it.", None),
+    ("home", "close the fridge, it stays open.", None),  # ('it stays open': no goal of the order's)
 ])
 def test_session22_neighbours(request, world, text, want):
     assert pairs(request.getfixturevalue(world), text) == want
