@@ -904,6 +904,8 @@ _SUBS = ((r"\b((?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building| one|
 # goods to send said of a building, and last words that close the message ("Nothing else.", "no cap",
 # "gotta go", "I'm late").
 _C = "|".join(sorted(COLOURS))
+# The rest of a remark, up to where an order could start ("sorry for the shouting and close the fridge")
+_TO_ORDER = r"(?:(?!\b(?:and|then|also|but|plus|so|please|pls)\b)[^.!?;,\n])*"
 _SUBS = ((r"(^|[.!?]\s+)(?:(?:so|yeah|yea|like|basically|um+|uh+|erm?|ok|okay|right|well)\s*,?\s+){2,}", r"\1"),
          (r"(^|[.!?]\s+)(?:like|basically)\s*,?\s+", r"\1"),
          (r"\b(take|bring|drop|put|get|send|haul|move|carry|run|ship|deliver|chuck|toss) '?em\b", r"\1 them"),
@@ -960,7 +962,8 @@ _SUBS = ((r"(^|[.!?]\s*)(?:(?:ok|okay|hey|hi|oi|yo)\s+)?(?:robot|bot|assistant)\
 _SUBS = ((r"(^|[.!?]\s*|,\s*)(?:(?:hey|hi|hello|oh|and)\s+)?(?:i |we )?(?:do |really |sure )?hope (?:that )?"
           r"(?:you|your|ur|u|all|everything|things|"
           r"the (?:van|day|week|weekend|trip|repair|update|weather|shift|drive|family))\b"
-          r"(?![^.!?]*\b(?:can|could|will|'ll|would|remember|don't|dont|do not|manage|get to|have time)\b)"
+          r"(?![^.!?]*\b(?:can|could|will|'ll|would|remember|don't|dont|do not|manage|get to|have time|please|and|"
+          r"but|so|turn|switch|close|open|shut|put|take|bring|move)\b)"
           r"[^.!?]{0,60}[.!?]", r"\1"),
          (r"\s*\bbefore (?:i|we) (?:run|go|leave|head (?:out|off)|dash|forget|go out|head to work|go to work)\s*(?=:)",
           ""),
@@ -1071,11 +1074,11 @@ _SUBS = ((r"(^|[.!?]\s*)(the \w+(?: \w+)?),? (?:he|she) (is|'s|was|stays?)\b", r
           r"no worries|fine|leave it|that's fine|that is fine|don't worry|nothing to do|ok|okay|all good)\s*[.!]?",
           "."),
          (r"\s*,?\s*\bso (?:that )?(?:i|we|he|she|they|it|the \w+|my \w+)(?: can| could| will| would| don't| won't| "
-          r"doesn't| stays?| keeps?)\b[^.!?;\n]*", ""),
+          r"doesn't| stays?| keeps?)\b(?:(?!\b(?:and|then|also|but|plus)\b)[^.!?;,\n])*", ""),  # (up to the next order)
          (r"(^|[.!?]\s*)it(?:'ll| will) (?:keep|last|stay) (?:longer|fresh|fresher|cool|cold|better|nice)\s*[.!]?",
           r"\1"),
          (r"(^|[.!?]\s*)(?:tomorrow|today|tonight) i(?: have| 've got| am| 'm)(?: got)? (?:an? )?(?:exam|test|work|"
-          r"school|early start|interview|meeting|appointment|flight|early shift)\b[^.!?]*[.!?]?", r"\1"),
+          r"school|early start|interview|meeting|appointment|flight|early shift)\b" + _TO_ORDER + r"[.!?]?", r"\1"),
          (r"^\s*(is|are) (the \w+(?: \w+)?) (on|off|open|closed|shut)\s+(?=if (?:it|they) (?:is|are)\b)",
           r"\1 \2 \3? "),
          ) + _SUBS
@@ -1086,14 +1089,15 @@ _SUBS = ((r"(^|[.!?]\s*)(the \w+(?: \w+)?),? (?:he|she) (is|'s|was|stays?)\b", r
 # "my neighbour at the purple building asked me to pass on that", "X and Y both send to Z when they
 # call", "I always mix those two up", "dont overthink it", "thanks bye" at the end of speech.
 _SUBS = ((r",\s*(?:we're|we are|we've|we have|i'm|i am|i've|i have|they're|they are) (?:expecting|waiting|been waiting|"
-          r"got a deal|a deal|short|running low|out of|desperate|keen|happy|glad)\b[^.!?;\n]*", ""),
+          r"got a deal|a deal|short|running low|out of|desperate|keen|happy|glad)\b" + _TO_ORDER, ""),
          (r"(^|[.!?]\s*)sorry (?:about|for) the (?:mix-?up|confusion|mess|delay|trouble|error|shouting|caps|rant)"
-          r"[^.!?\n]*[.!?]?", r"\1"),
-         (r"[,;]?\s*\bsorry for the (?:shouting|caps|rant|typos|spam)\b[^.!?\n]*", "."),
+          r"[^.!?\n,;]*(?:,\s*(?:totally |entirely |all |completely )?(?:our|my) (?:fault|bad|mistake))?\s*[.!?]",
+          r"\1"),
+         (r"[,;]?\s*\bsorry for the (?:shouting|caps|rant|typos|spam)\b" + _TO_ORDER, "."),
          (r"(^|[.!?]\s*)(?:yesterday|last week|on monday|this morning|last time)?,? ?(?:our|the|their|his|her|my) "
           r"(?:goods|stuff|parcels|boxes|delivery|deliveries) "
           r"(?:ended up|went|got sent|was sent|were sent|went missing)"
-          r"[^.!?\n]*[.!?]", r"\1"),
+          r"[^.!?\n,;]*[.!?]", r"\1"),
          (r"(?:[.!]\s*|\s+)is that so hard\s*\?*\s*$", "."),
          (r"\b(?:it's|its|it has) been (?:a (?:long |mad |crazy )?(?:week|day|month)|one of those days|mad|crazy|"
           r"hectic)\b", ""),
@@ -1151,9 +1155,10 @@ _SUBS = ((r"((?:^|[.!?]\s*)(?:hi|hello|hey|hiya|dear \w+|good (?:morning|afterno
           r"\1"),
          (r"(^|[.!?]\s*)(?:sorry,? )?(?:i'm|i am) (?:running late|late|stuck|on my way|on the way|out|away|at work|"
           r"still at"
-          r" work)(?: from work| at work| again| today| tonight)?(?: and [^.!?]*)?[.!]", r"\1"),
-         (r"(^|[.!?]\s*)(?:i'm |i am )?(?:so |very |really )?sorry to (?:bother|trouble|disturb|bug) you[^.!?]*[.!?]",
-          r"\1"),
+          r" work)(?: from work| at work| again| today| tonight)?(?: and (?:the|my|it|everything|things|traffic|work)\b"
+          r"(?:(?!\b(?:need|needs|please|could|can|should|must|and|then)\b)[^.!?,;\n])*)?[.!]", r"\1"),
+         (r"(^|[.!?]\s*)(?:i'm |i am )?(?:so |very |really )?sorry to (?:bother|trouble|disturb|bug) you" + _TO_ORDER +
+          r"[.!?]", r"\1"),
          (r"(^|[.!?,]\s*)new (?:week|day|month|year|shift),? new (?:rules|routes|plan|plans)\s*[.!]?\s*", r"\1"),
          (r"\b(?:and )?whoever (?:left|put|has left) (the \w+(?: \w+)?) (on|off|open|closed)\s*,\s*(?:ugh,\s*)?",
           r"\1 is \2. "),

@@ -309,6 +309,13 @@ def test_session22_refused(request, world, text):
     ("home", "\U0001F4FA off plz", [("tv is on", "tv is off")]),
     ("drive", "black calls?? take it to yellow. thats it", [("black is calling", "goods_black at yellow")]),
     ("home", "The dishwasher finished, so you can open it now.", None),
+    # a purpose or a remark ends where the next order starts
+    ("home", "Switch the radio off so I can sleep, and close the closet", [("radio is on", "radio is off"),
+                                                                           ("closet is open", "closet is closed")]),
+    ("home", "Open the washing machine so the towel can dry, then put the book on the shelf",
+     [("washingmachine is closed", "washingmachine is open"), ("book not on bookshelf", "book on bookshelf")]),
+    ("home", "sorry for the shouting and open the cabinet", [("cabinet is closed", "cabinet is open")]),
+    ("home", "Tomorrow I have work so switch on the alarm clock.", [("alarmclock is off", "alarmclock is on")]),
     ("home", "is the fridge open?? close it", [("fridge is open", "fridge is closed")]),  # a question, kept one
     ("home", "It is on. Turn it off.", None),  # ('it is on' is no one's name)
     ("home", "It's open, close it.", None),
