@@ -905,7 +905,9 @@ _SUBS = ((r"\b((?:the )?(?:" + "|".join(sorted(COLOURS)) + r")(?: building| one|
 # "gotta go", "I'm late").
 _C = "|".join(sorted(COLOURS))
 # The rest of a remark, up to where an order could start ("sorry for the shouting and close the fridge")
-_TO_ORDER = r"(?:(?!\b(?:and|then|also|but|plus|so|please|pls)\b)[^.!?;,\n])*"
+# or a word that asks for what no task says (a marker an earlier substitution left: "... extrastep")
+_TO_ORDER = (r"(?:(?!\b(?:and|then|also|but|plus|so|please|pls|" + "|".join(sorted(w for w in DANGER if w.isalpha())) +
+             r")\b)[^.!?;,\n])*")
 _SUBS = ((r"(^|[.!?]\s+)(?:(?:so|yeah|yea|like|basically|um+|uh+|erm?|ok|okay|right|well)\s*,?\s+){2,}", r"\1"),
          (r"(^|[.!?]\s+)(?:like|basically)\s*,?\s+", r"\1"),
          (r"\b(take|bring|drop|put|get|send|haul|move|carry|run|ship|deliver|chuck|toss) '?em\b", r"\1 them"),

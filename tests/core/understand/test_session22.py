@@ -276,6 +276,8 @@ def test_session22_reads(request, world, text, want):
     ("home", "I must close the fridge"),  # the writer's own duty
     ("home", "switch off the computer and the tv, well, not the tv"),  # a list taken back in part
     ("drive", "when green calls, take its goods to black. and white?"),  # a question after the order
+    # a remark after the comma ends at a step no skill does, which stays to be refused
+    ("drive", "When green calls, take its goods to red, we're expecting them and then go home"),
     # a taking back that reads as a remark about the writer
     ("home", "Switch on the radio. My request was cancelled."),
 ])
