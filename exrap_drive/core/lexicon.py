@@ -309,7 +309,8 @@ DANGER = {"until", "till", "except", "excluding", "instead", "rather", "neither"
           "yeahno", "ignorethat", "staysso", "andit", "jointcall",
           "notsure", "formerly", "lunchtime", "midday", "teatime", "sundown", "nightfall", "summer", "winter",
           "autumn", "nite", "occasionally", "regularly", "periodically", "nightly", "hourly", "goahead", "myself",
-          "cookfor", "onfire", "shutdown", "othersorder", "withstate", "tome", "ahabit", "aneighbour",
+          "cookfor", "onfire", "shutdown", "othersorder", "withstate", "tome", "ahabit", "aneighbour", "whoseits",
+          "calledto",
           "extrastep"}
 # (a count a task cannot say, a meal, a while; a count of orders, "two things: ...", is dropped before)
 # The words the substitutions above make of phrases, said back as the user wrote them.
@@ -337,6 +338,8 @@ SAID = {"awhile": "for a while", "firsttime": "the first time", "onceonly": "onl
         "tome": "a thing brought to a person, whom this world does not know",
         "ahabit": "what someone usually does, which asks for nothing",
         "aneighbour": "a building named by the one beside it, which this world does not tell",
+        "whoseits": "'its' after two buildings that call together: whose goods",
+        "calledto": "a call made to a building or by the writer, where this world sees only the calls a building makes",
         "extrastep": "a step after the delivery that no skill does"}
 # Words of a label that judge what follows it ("Avoid:", "Not allowed:"): the label is never dropped.
 JUDGING = {"avoid", "wrong", "bad", "allowed", "forbidden", "banned", "prohibited", "stop", "except", "dont"}
@@ -416,7 +419,8 @@ VALUE_SYNONYMS = {
                 "signal", "signals", "signalling", "signaling", "signaled", "signalled", "ping",
                 "pings", "pinging", "pinged", "buzz", "buzzes", "buzzing", "buzzed", "order", "orders",
                 "ordering", "ordered", "collection", "shout", "shouts", "holler", "hollers", "flag", "flags",
-                "flagged", "flagging", "bell"},
+                "flagged", "flagging", "bell", "text", "texts", "texted", "texting", "message", "messages",
+                "messaged", "messaging", "beep", "beeps", "beeped", "beeping"},
     "idle": {"idle", "quiet", "inactive"},
 }
 # A state value's opposite for the canonical sentences of suggestions.
@@ -451,7 +455,8 @@ NO_ACTION = {"ignore", "ignored", "disregard", "nothing", "alone", "wait", "skip
              "nevermind"}
 # Words for the thing carried in a delivery world (the world's own word for its goods is added).
 CARGO_NOUNS = {"good", "goods", "cargo", "package", "parcel", "shipment", "freight", "item", "stuff",
-               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article", "gear", "junk"}
+               "box", "boxe", "crate", "consignment", "merchandise", "product", "thing", "article", "gear", "junk",
+               "pallet", "carton", "sack"}
 # Nouns after a place name that name the place itself ("the green building", "the red shop").
 PLACE_NOUNS = {"building", "house", "shop", "store", "warehouse", "depot", "site", "office", "place",
                "location", "customer", "client", "spot", "station", "one", "block", "tower", "hall",
@@ -496,33 +501,35 @@ COPULAS = {"is", "are", "was", "were", "be", "been", "being", "stay", "stays", "
 # kind has a single member in the worlds here ("fruit": the apple); one that could mean several
 # things ("machine", "appliance", "device") is left out, so that it stays unknown and is refused.
 ENTITY_SYNONYMS = {
-    "tv": ("telly", "tele", "telie", "television set", "tv set", "telly set", "flatscreen"),
+    "tv": ("telly", "tele", "telie", "television set", "tv set", "telly set", "flatscreen", "idiot box",
+           "gogglebox", "goggle box", "boob tube"),
     "stove": ("cooker", "hob", "cooktop", "stovetop", "oven", "range"),
     "cellphone": ("mobile", "mobile phone", "cell phone", "cell", "smartphone", "smart phone", "handset",
-                  "phone", "iphone", "telephone"),
+                  "phone", "iphone", "telephone", "handphone", "hand phone"),
     "computer": ("laptop", "desktop", "pc", "notebook computer", "desktop computer", "laptop computer", "mac",
-                 "workstation"),
-    "fridge": ("refrigerator", "icebox", "fridge freezer", "fridgefreezer"),
-    "remotecontrol": ("remote", "clicker", "zapper", "remote control", "tv remote", "controller"),
+                 "workstation", "lappy", "lappie", "lapi"),
+    "fridge": ("refrigerator", "icebox", "fridge freezer", "fridgefreezer", "ice box", "frig", "frige"),
+    "remotecontrol": ("remote", "clicker", "zapper", "remote control", "tv remote", "controller", "doofer",
+                      "doofah"),
     "sofa": ("couch", "settee", "sofa bed", "loveseat", "divan"),
     "bookshelf": ("bookcase", "book shelf", "book case", "shelf", "bookshelves"),
     "sink": ("washbasin", "basin", "wash basin", "kitchen sink"),
     "alarmclock": ("alarm", "alarm clock", "clock", "alarm thing"),
-    "mug": ("cup", "coffee cup", "coffee mug", "teacup", "tea cup", "mugs", "cups", "beaker"),
-    "apple": ("fruit",),
-    "closet": ("wardrobe", "armoire", "clothes cupboard"),
+    "mug": ("cup", "coffee cup", "coffee mug", "teacup", "tea cup", "mugs", "cups", "beaker", "cuppa"),
+    "apple": ("fruit", "granny smith",),
+    "closet": ("wardrobe", "armoire", "clothes cupboard", "almirah", "almira", "almari"),
     "cabinet": ("cupboard", "kitchen cupboard", "kitchen cabinet"),
     "washingmachine": ("washer", "washing machine", "washer machine", "laundry machine", "washer door"),
     "dishwasher": ("dish washer", "dishwashing machine"),
-    "microwave": ("microwave oven", "micro"),
-    "coffeetable": ("coffee table", "side table", "lounge table"),
+    "microwave": ("microwave oven", "micro", "nuker"),
+    "coffeetable": ("coffee table", "side table", "lounge table", "centre table", "center table"),
     "kitchentable": ("kitchen table", "dining table"),
     "towel": ("bath towel", "hand towel"),
     "paper": ("newspaper", "paper sheet", "sheet of paper"),
     "plate": ("dinner plate", "dish", "dishes"),
     "radio": ("wireless", "radio set", "stereo"),
     "book": ("novel", "paperback", "hardback"),
-    "desk": ("writing desk", "work desk", "computer desk"),
+    "desk": ("writing desk", "work desk", "computer desk", "study table", "study desk", "writing table"),
     "bed": ("bunk",),
 }
 # States said of one kind of thing only: an alarm "goes off" when it rings, a radio "blares".
@@ -1203,4 +1210,283 @@ _SUBS = ((r"(^|[.!?,]\s*)i (?:have to|must|need to|gotta|have got to|'ve got to)
          (r",\s*(?:well,?\s*|but\s*|oh\s*)?not the (\w+)\s*(?=[.!?]|$)",
           lambda m: " unclearfix" if re.search(r"\bthe " + m.group(1) + r"\b", m.string[:m.start()]) else m.group(0)),
          (r"[.!]\s*(?:and|what about|how about) (?:the )?(?:" + _C + r")(?: building| one)?\s*\?\s*$", ". unclearfix"),
+         ) + _SUBS
+
+# Session 23, where a thing belongs said as a noun ("put it in its place", "put to the place of it"),
+# "any goods from red" (red's goods), "can their stuff go to yellow" (a request), a lead-in that
+# presents the list after it ("Here's the whole of it written down:"), a formal amendment's lead-in
+# ("I wish to amend the instruction regarding purple:"), a line of a board ("Red: on call -> purple"),
+# fillers inside speech ("hamid at green um so when ..."), "I'm going to bed" said after the order,
+# "no not the sofa the coffee table" (a correction said without stops), a reason after a dash ("- I
+# don't want it anywhere near the hob").
+_SUBS = ((r"\b(?:back )?(?:in|into|to|on|onto|at) (?:its|their|the) (?:own )?(?:proper |usual |right |rightful |"
+          r"normal )?"
+          r"(?:place|places|spot|spots|home|homes)(?: of (?:it|them))?\b(?! (?:on|in|of|for|near|by)\b)", "back"),
+         (r"\b(?:any|all|every|each)(?: of the)? (goods|stuff|parcels?|boxes|consignments?|shipments?|packages?|"
+          r"freight|"
+          r"cargo|deliveries|items?|crates?) (?:from|of) (?:the )?(" + _C + r")\b", r"the \1 from \2"),
+         (r"\b(?:can|could|would|will) (their|its|the|(?:" + _C + r")'s) (goods|stuff|parcels|boxes|cargo|things|"
+          r"deliveries|delivery|load|packages|consignments?) (?:please )?(?:go|be taken|be sent|be delivered|"
+          r"be brought|be dropped|get taken|get sent|get delivered) (?:over )?to\b", r"take \1 \2 to"),
+         (r"(^|[.!?\n]\s*)(?:ok,? |okay,? |right,? |so,? )?(?:here(?:'s| is| it is| are| they are| you go| goes)|"
+          r"below (?:is|are)|as follows)"
+          r"(?![^:.!?\n]*\b(?:if|when|whenever|unless|until|till|except|only|not|never|once|before|after|or)\b)"
+          r"[^:.!?\n]{0,80}:\s*", r"\1"),
+         (r"(^|[.!?\n]\s*)i (?:wish|would like|want|'d like|am writing|write) to (?:amend|update|change|revise|clarify|"
+          r"correct|confirm) (?:the |my |our |an? )?(?:instruction|instructions|rule|rules|routing|routings|"
+          r"arrangement|arrangements|order|orders)(?: (?:regarding|for|about|concerning|on) (?:the )?\w+"
+          r"(?: building| premises)?)?\s*:\s*", r"\1"),
+         (r"(?<=[a-z]) (?:um+|uh+|erm+|uhm+|umm+)\b,?", ""),
+         (r"\s*,?\s*(?:as |because |cause |cos |coz )?(?:i'm|im|i am|we're|we are) (?:going|off|heading|away) "
+          r"(?:to bed|to sleep|out|to work|to school|home|upstairs|now)\b\s*(?:now\s*)?(?=[.!?]|$)", "."),
+         (r"\bno,? not (?:on |in )?the (\w+),? (?:on |in |it's |its )?the (?=\w)", r", no, not the \1, the "),
+         (r"\bput off (the|my|your|our) ", r"switch off \1 "),
+         (r",\s*(?:someone|somebody|some idiot|the kids|the children|[a-z]+) (?:left|has left|'s left|must have left) "
+          r"(?:it|them) (?:open|on|running)(?: again)?\s*(?=[.!?]|$)", "."),
+         (r"\s*(?:[\u2014\u2013;,]|\s-)\s*i (?:don't|do not|dont) want (?:it|them) (?:anywhere )?near (?:the |my )?\w+"
+          r"\s*(?=[.!?]|$)", "."),
+         ) + _SUBS
+
+# Session 23, words people use for a call and for goods: "lights up", "flashes", "the orange one's
+# light comes on", "on the blower", "red's lot" (its people, or its goods), "bits", "has something to
+# send" of "the yellow place", "you'll hear from white"; "they go to blue" after a call (the goods);
+# "don't touch anything else" (no task); a correction that first scratches the old place ("no, scratch
+# that, to yellow"); "make the radio to be silent" (a learner's words).
+_SUBS = ((r"\b(" + _C + r")( building| one| place| shop| store| office)? (?:lights up|lit up|flashes|flashed|blinks|"
+          r"blinked|is flashing|is blinking|is lit up|lights|goes green on the board|shows up on the board)\b",
+          r"\1\2 signals"),
+         (r"\b(" + _C + r")( building| one| place| shop| store| office)?'s (?:light|lamp|bulb|button|signal|icon) "
+          r"(?:comes on|goes on|is on|lights up|flashes|turns on|blinks)\b", r"\1\2 signals"),
+         (r"\b(" + _C + r")( building| one| place| shop| store| office)?('s lot)? (?:is |are |gets |get )?(?:on "
+                        r"the blower|"
+          r"on the phone|on the line|on the horn|in touch)\b", r"\1\2 calls"),
+         (r"\b(" + _C + r")'s lot (?=(?:ring|rings|call|calls|phone|phones|buzz|buzzes|holler|hollers|shout|shouts|"
+          r"ping|pings)\b)", r"\1 "),
+         (r"\b(take|bring|move|haul|carry|drive|get|grab|run|ship|deliver|drop|cart|ferry|lug) (" + _C +
+          r")'s (?:lot|bits|bits and bobs|odds and ends)\b", r"\1 \2's goods"),
+         (r"\b(" + _C + r")'s (?:bits|bits and bobs|odds and ends)\b", r"\1's goods"),
+         (r"\b(" + _C + r")( place| shop| store| office| lot)? (?:has|have|'s got|has got|got) (?:something|"
+                        r"anything|stuff|"
+          r"goods|a parcel|parcels|a load) (?:to send|to go out|to ship|waiting|ready|for (?:pickup|collection))\b"
+          r"(?! to\b)", r"\1 calls"),
+         (r"\b(?:you(?:'ll| will)? )?(?:hear|hears|heard) from (?:the )?(" + _C + r")( building| one| place| shop)?\b",
+          r"\1\2 calls"),
+         (r"\b((?:if|when|whenever|once) (?:the )?(?:" + _C + r")(?: building| one| place| shop)? (?:calls|rings"
+                                                              r"|phones|"
+          r"buzzes)(?: for a pickup)?,? )(?:they|it) (go|goes|get|gets|should go|must go|are to go|need to go)\b",
+          r"\1its goods \2"),
+         (r"\s*,?\s*(?:and |but )?(?:don't|do not|dont) (?:touch|move|take|do|bother with) anything else\b", ""),
+         (r"\b(?:(?:no|wait|sorry|oops|actually)\s*,?\s*)?(?:scratch|strike|scrap|cancel|forget) that\s*,?\s*"
+          r"(?=(?:to|into|onto|in|on|at)\b)", "no, "),
+         (r"\bmake (the \w+(?: \w+)?) (?:to )?(?:be |go |become )?(?:silent|quiet)\b", r"silence \1"),
+         (r"\b(calls|rings|phones|asks|buzzes) for (?:a )?(?:pickup|pick-up|collection|van|driver)(?=\s+(?:the|"
+          r"its|their|"
+          r"take|bring|send|deliver|drive|grab|haul|run|ship|get|carry|move)\b)", r"\1 for a pickup,"),
+         ) + _SUBS
+
+# Session 23, the order of steps and where a message ends: "After that," and "Finally," for "then";
+# "before you turn on the tv" (an order after this one), "After you've put the plate in the cabinet,
+# shut it" (an order before); "That's all I need." and "That's the only rule." after the order; "Not
+# on the bed, on the desk." (the place said again, with the one it is not); "whenever the computer
+# is" (the state of the order before it, left out); "Leave the tv alone. But ..." (no task for it).
+_PAST = {"put": "put", "closed": "close", "opened": "open", "shut": "shut", "turned": "turn", "switched": "switch",
+         "taken": "take", "moved": "move", "placed": "place", "brought": "bring", "popped": "pop", "stuck": "stick"}
+_STEP = r"(?:close|open|shut|turn|switch|put|take|move|bring|pop|stick|place|load|start|boot|kill)"
+_SUBS = ((r"(^|[.!?]\s*)(?:and )?(?:after that|after this|once that's done|once that is done|when that's done|"
+          r"when you're done|when you are done|finally|lastly|last of all|last but not least|to finish)\s*,?\s*"
+          r"(?=" + _STEP + r"\b)", r"\1then "),
+         (r"\b(" + _STEP + r"\b[^.!?;,]*?),? before you (?=" + _STEP + r"\b)", r"\1, then "),
+         (r"(^|[.!?]\s*)before you (" + _STEP + r"\b[^.!?;,]*),\s*(?:please\s+)?(" + _STEP + r"\b[^.!?;]*?)\s*(?"
+                                                                                             r"=[.!?;]|$)",
+          r"\1\3, then \2"),
+         (r"(^|[.!?]\s*)(?:once|after|when) you(?:'ve| have)? (" + "|".join(_PAST) + r")\b([^.!?;,]*),\s*(?:please\s+)?"
+          r"(?=" + _STEP + r"\b)", lambda m: f"{m.group(1)}{_PAST[m.group(2)]}{m.group(3)}, then "),
+         (r"(?:[.!]\s*|\s+)(?:that's|that is|thats) (?:all|it|the only rule|the only thing|everything|all i need|all i "
+          r"ask|all for now|all for today|the lot|all from me)(?: (?:i need|i ask|for now|for today|from me))?"
+          r"\s*[.!]*\s*$", "."),
+         (r"(^|[.!?]\s*)not (on|in|at|to|into|inside) (?:the )?\w+(?: \w+)?\s*,\s*(?:but\s+)?(on|in|at|to|into|inside) "
+          r"(?=the\b|\w)", r"\1no, \3 "),
+         (r"\b(on|off|open|closed|shut)\b([^.!?;]*?\b(?:whenever|when|if|while|once|as long as) (?:the|my) \w+(?"
+          r": \w+)? "
+          r"(?:is|are))(?=\s*(?:[.!?,;]|$))", r"\1\2 \1"),
+         (r"(^|[.!?]\s*)(?:please\s+)?(?:just\s+)?leave (?:the|my) \w+(?: \w+)? (?:alone|be|as it is|as is)\s*[.!,]\s*"
+          r"(?:but|and)\s*,?\s*", r"\1"),
+         ) + _SUBS
+
+# Session 23: a pickup said in one sentence and its drop in the next ("pick up its goods. Drop them
+# at purple.", "go get its stuff. It belongs at the green building.").
+_PICKED = (r"\b((?:pick up|pick|collect|grab|get|fetch|load|go get|go and get)\b[^.!?;]*?\b(?:goods|stuff|"
+           r"parcels?|boxes|"
+           r"cargo|load|things|packages?|delivery|freight|consignment|lot|bits|gear))\s*[.!;]\s+(?:then\s*,?\s*)?")
+_SUBS = ((_PICKED + r"(?=(?:drop|take|bring|deliver|haul|carry|run|drive|unload|ferry|ship) (?:them|it|those|"
+                    r"they|the lot)"
+          r"\b)", r"\1 and "),
+         (_PICKED + r"(?:it|they|them|those) (?:belongs?|goes|go|should go|needs? to go|must go|are to go|is to go) "
+          r"(?:at|to|in|over to) ", r"\1 and take it to "),
+         ) + _SUBS
+
+# Session 23, dispatch rules said around the routes: "Keep an ear out for green and blue.", "When it
+# calls again, do the same." (no new task), "its goods don't go to white, they go to red", "Both green
+# and yellow, once they call, get their goods sent to black" (and notes.unnote's call headings).
+_SUBS = ((r"(^|[.!?]\s*)(?:keep|have) an (?:ear|eye) (?:out )?(?:for|on) (?:the )?(?:" + _C + r")(?:(?:,| and| "
+                                                                                              r"or) (?:the )?"
+          r"(?:" + _C + r"))*(?: buildings?)?\s*[.!](?!\s*(?:if|when|whenever|once|as soon as|should) (?:it|they"
+                        r"|one)\b)\s*",
+          r"\1"),  # (not "Keep an eye on white. If it calls, ...": the building 'it' is)
+         (r"(^|[.!?]\s*)(?:and )?(?:when|whenever|if|every time) (?:it|they) (?:calls?|rings?) again,? (?:just )?"
+          r"(?:do the same(?: thing)?|same again|same thing|same|likewise)\s*[.!]?", r"\1"),
+         (r"\b(?:don't|do not|dont|doesn't|does not|shouldn't|should not|mustn't|must not|never) go to (?:the )?"
+          r"(?:" + _C + r")(?: building)?\s*,\s*(?:but )?(?:they|it)(?: should| must)? (?:go|goes) to\b", "go to"),
+         (r"(^|[.!?]\s*)(?:both )?(?:the )?(" + _C + r")(?: building)? and (?:the )?(" + _C + r")(?: buildings?)?,\s*"
+          r"(?:once|when|whenever|if|as soon as) (?:they|either of them|each of them|either|each) (?:calls?|rings?),\s*"
+          r"(?:(?:both |they |they both )?(?:go|get sent|are sent|send|get taken|are taken) (?:their (?:goods|"
+          r"stuff) )?to\b)?",
+          lambda m: f"{m.group(1)}when {m.group(2)} or {m.group(3)} calls, " + (
+              "their goods go to" if m.group(0).rstrip().endswith("to") else "")),
+         (r"\b(?:get|gets|have|has) (its|their|(?:" + _C + r")'s) (goods|stuff|parcels|boxes|cargo|load|things) "
+          r"(?:sent|taken|delivered|brought|moved|shipped|dropped|carried|driven) (?:over )?to\b", r"take \1 \2 to"),
+         ) + _SUBS
+
+# Session 23, a dispatcher's way of putting it: "pings us with a pickup", "whatever they've got",
+# "here's the deal,", "Message for you, not the other driver:", "Blue's buzzing, run its goods to
+# white" (a call said as it happens, then the order), "Scratch the second one." (of two orders: the
+# last), "Off for the weekend." (where the writer goes).
+def _scratched(m: re.Match) -> str:
+    """'Scratch the last one.' takes back the order before; 'the second one' only where two were said."""
+    said = len(re.findall(r"[.!?;]+(?:\s|$)", m.string[:m.end(1)]))
+    return m.group(1) + " never mind." if m.group(2) == "last" or m.group(2) == "second" and said == 2 else m.group(0)
+
+
+_SUBS = ((r"\b(calls|rings|pings|buzzes|phones|call|ring|ping|buzz|phone)(?: us| you| me)? with (?:a |an )?(?:pickup|"
+          r"pick-up|request|call|job|collection)\b", r"\1"),
+         (r"\bwhatever (?:they've|they have|it has|it's|they|it) got\b|\bwhatever (?:they|it) (?:have|has)\b",
+         "its goods"),
+         (r"(^|[.!?]\s*)(?:(?:ok|okay|right|so|alright)\s*,?\s+)*here(?:'s| is) the (?:deal|thing|plan|rule|"
+          r"story|score)"
+          r"\s*[,:.]\s*", r"\1"),
+         (r"(^|[.!?\n]\s*)(?:a )?(?:message|note|this one is|this is) for you(?:,? not (?:the other (?:driver|"
+          r"van)s?|anyone "
+          r"else|the others))?\s*[:,.]\s*", r"\1"),
+         (r"^\s*(?:the )?(" + _C + r")(?: building| one| shop)?(?:'s| is) (?:buzzing|calling|ringing|phoning|pinging)"
+          r"(?: now| again)?\s*,\s*(?=(?:run|take|bring|drive|haul|get|grab|deliver|ship|send|carry|move)\b)",
+          r"when \1 calls, "),
+         (r"(^|[.!?]\s*)(?:scratch|forget|cancel|drop|ignore|scrap) the (second|last) (?:one|rule|bit|order|part"
+          r")\s*[.!]?",
+          _scratched),
+         (r"(^|[.!?]\s*)(?:the |my |our )?(?:boss|manager|dispatch|dispatcher|office|head office|management|"
+          r"owner|gaffer)"
+          r" (?:says|said|wants|asked|told me|tells me)(?: that)?,?\s*(?=(?:from now on|when|whenever|if|once|"
+          r"every time|"
+          r"any time)\b)", r"\1"),
+         (r"(^|[.!?]\s*)(?:i'm |we're |i am |we are )?(?:off|away|out) (?:for the (?:weekend|week|day|night|"
+          r"evening)|on "
+          r"holiday|on vacation)\s*[.!]\s*", r"\1"),
+         ) + _SUBS
+
+# Session 23: "When red and blue call, take its goods to green": 'its' after two callers joined by
+# 'and' could be either's goods (with 'or', or with 'their', each caller's own).
+_SUBS = ((r"\b((?:when|whenever|if|once|as soon as) (?:both )?(?:the )?(?:" + _C + r")(?: building)? and (?:the )?"
+          r"(?:" + _C + r")(?: buildings?)? (?:both )?(?:call|ring|phone|buzz)\b[^.!?;]*?)\bits\b", r"\1 whoseits "),
+         ) + _SUBS
+
+# Session 23, a black-box hunt: a call made TO a building ("when you call red", "when red is called",
+# "when red gets a call"), a call of the writer's own ("when I call, take red's goods ..."), and the
+# end of a call ("when red's calling ends"): this world observes only the calls a building makes.
+_SUBS = ((r"\b(?:when|whenever|if|once|after|as soon as) (?:you|we|i|someone|somebody|the office|dispatch|they|he|she|"
+          r"the boss|the manager)(?:'ve| have| has)? (?:call|calls|called|ring|rings|rung|rang|phone|phones|"
+          r"phoned|buzz|"
+          r"buzzes|buzzed|ping|pings|pinged|text|texts|texted) (?:the )?(?=(?:" + _C + r")\b)", " calledto "),
+         (r"\b(?:" + _C + r")(?: building| one| shop)? (?:is|gets|has been|was|got|is being|gets being) "
+                          r"(?:called|rung|phoned|"
+          r"buzzed|pinged|rang|texted|contacted)\b", " calledto "),
+         (r"\b(?:" + _C + r")(?: building| one| shop)? (?:receives|gets|got|received) (?:a |an )?(?:call|ring|phone "
+          r"call|buzz|ping|text)\b", " calledto "),
+         (r"\b(?:when|whenever|if|once|as soon as) (?:i|you) (?:call|ring|phone|buzz|ping)\b(?!\s+(?:the )?(?:" + _C +
+          r")\b)", " calledto "),
+         (r"\b(?:" + _C + r")(?: building)?'s (?:call|calling|ringing|request) (?:ends|stops|is over|finishes|"
+                          r"ended|stopped)\b",
+          " calledto "),
+         ) + _SUBS
+
+# Session 23, corrections said in passing: "to blue or, better, green", "blue, err, green", "blue -
+# typo, I meant black", "blue*green", "the tv, the radio, no, just the radio", "put the mug in the
+# sink, no, the plate in the dishwasher" (the whole order said anew); "the same for all the others"
+# (which buildings?); "tv off, and close the fridge" (a note of a state, then an order: two orders).
+_FUNCTION = {"to", "the", "a", "an", "when", "whenever", "if", "and", "or", "at", "in", "on", "into", "onto", "so",
+"then",
+             "take", "put", "its", "their", "it", "them", "is", "are", "calls", "rings", "of", "from", "for", "with",
+             "okay",
+             "ok", "well", "yeah", "like", "um", "uh"}
+
+
+def _just(m: re.Match) -> str:
+    """'the tv, the radio, no, just the radio': the one kept of the two, where it is one of them."""
+    if m.group(5) in (m.group(1), m.group(3)):
+        return f"the {m.group(5)}{m.group(4) or ''}"
+    return m.group(0) + " unclearpick"  # ("the fridge, the closet, no, just the cabinet": which one it replaces)
+
+
+def _order_anew(m: re.Match) -> str:
+    """', no, the plate in the dishwasher' after a 'put' order: that order taken back, this one said."""
+    start = max(m.string.rfind(c, 0, m.start()) for c in ".!?;\n")
+    said = m.string[start + 1:m.start()].split()
+    return ". never mind, put " if said and said[0] in ("put", "pop", "stick", "place", "move") else m.group(0)
+
+
+_SUBS = ((r"\s*,?\s*(?:or\s*,?\s*)?(?:better yet|better still|even better|or better|better)\s*,?\s+(?=(?:to |the )?\w)",
+          ", no, "),
+         (r"\b([a-z]+)\s*,\s*(?:err+|erm+|um+|uh+|uhm+|eh+|ah+)\s*,\s*",
+          lambda m: m.group(1) + (" " if m.group(1) in _FUNCTION else ", no, ")),  # ("to, um, green": no name before)
+         (r"\s*(?:[-,;]|\s-)\s*(?:typo|sorry|oops|whoops|my bad)\s*[,:]?\s*i meant\s+", ", no, "),
+         (r"(?<=[a-z])\s*\*\s*(?=[a-z])", ", no, "),
+         (r"\b(?:the )?([a-z]+)(,| and| or) (?:the )?([a-z]+)( calls| rings| phones)?\s*,?\s*(?:no|well|actually"
+          r"|sorry|wait)"
+          r"\s*,?\s*(?:just|only) (?:the )?([a-z]+)(?: really| then| please)?\b", _just),
+         (r",\s*no\s*,\s*(?=(?:the|my) [a-z]+(?: [a-z]+)? (?:in|into|on|onto|inside) (?:the|my) )", _order_anew),
+         (r"\s*,?\s*\b(?:and )?(?:the same|likewise|same|do that|do the same|same deal|same goes)(?: thing)? (?:"
+          r"for|with|"
+          r"applies to|goes for|to) (?:all|every|each|any|everyone|everybody|the others|the rest)\b[^.!?;]*",
+          " allbuildings"),
+         (r",?\s*\bor any other (?:building|one|shop|place)\b,?", " allbuildings "),
+         (r"(^|[.!?]\s*)((?:the )?[a-z]+(?: [a-z]+)?) (on|off|open|closed|shut)( please| now| pls)?\s*(?:,\s*(?:"
+          r"and|then|and "
+          r"then)|\s+-|\s*;)\s+(?=(?:while you're at it,? )?(?:close|open|shut|turn|switch|put|take|move|bring|"
+          r"pop|stick)\b)",
+          r"\1\2 \3\4. "),
+         ) + _SUBS
+
+# Session 23: an order with its condition after it, then ", and" another order ("turn off the radio
+# if the tv is on, and close the fridge"): the condition is the first order's alone, so the second
+# is a sentence of its own.
+_ORDER_VERB = r"(?:close|open|shut|turn|switch|put|take|move|bring|pop|stick|kill|start)"
+_SUBS = ((r"(^|[.!?;]\s*)((?:please |pls |can you |could you )?" + _ORDER_VERB + r"\b[^.!?;,]*?"
+          r"\b(?:if|when|whenever|once|while|as soon as)\b(?![^.!?;,]*\b(?:it|they|them|its|their)\b)[^.!?;,]*?),\s*"
+          r"(?:and|then|and then|also|plus)\s+(?=(?:please |also )?" + _ORDER_VERB + r"\b)", r"\1\2. "),
+         ) + _SUBS  # ("Put the mug in the sink if it's on the desk, and ...": whose place 'it' is, refused)
+
+# Session 23: "put the apple in the fridge after opening it" (the opening first).
+_SUBS = ((r"\b((?:put|pop|stick|place|load)\b[^.!?;,]*?\b(?:in|into|inside) (?:the )?([a-z]+(?: machine)?))\s*,?\s*"
+          r"(?:after (?:opening|you open|you've opened|you have opened)|having opened|once you've opened) (?:it|that)"
+          r"(?: first)?\b", r"open the \2, then \1"),
+         ) + _SUBS
+
+# Session 23: "Make sure the tv is off and the radio is on": two things, each with its own state (the
+# states would otherwise be read for both).
+_SUBS = ((r"\b(make sure|ensure|see that|check that|be sure)( that)? (the [a-z]+(?: [a-z]+)?) (is|are) (on|off|"
+          r"open|closed|"
+          r"shut) and (the [a-z]+(?: [a-z]+)?) (is|are) (on|off|open|closed|shut)\b",
+          lambda m: m.group(0) if m.group(5) == m.group(8) else
+          f"{m.group(1)} {m.group(3)} {m.group(4)} {m.group(5)}, and "
+          f"{m.group(1)} {m.group(6)} {m.group(7)} {m.group(8)}"),
+         (r"\b(the [a-z]+(?: [a-z]+)?) (should|must|needs to|has to) be (on|off|open|closed|shut) and (the [a-z]"
+          r"+(?: [a-z]+)?) "
+          r"(should|must|needs to|has to) be (on|off|open|closed|shut)\b", r"\1 \2 be \3. \4 \5 be \6"),
+         ) + _SUBS
+
+# Session 23: "... So does the book." (the order before, for another thing), "The mug as well, and then
+# close the cabinet." (a fragment, then an order of its own).
+_SUBS = ((r"(^|[.!?]\s*)(?:and )?so (?:does|do|should|must|is|are) (the [a-z]+(?: [a-z]+)?|my [a-z]+(?: [a-z]+)?)\s*"
+          r"(?=[.!]|$)", r"\1and \2 too"),
+         (r"(^|[.!?]\s*)((?:and )?(?:the|my) [a-z]+(?: [a-z]+)? (?:as well|too|also))\s*,\s*(?=(?:and |then |and then )"
+          r"(?:close|open|shut|turn|switch|put|take|move|bring|pop|stick)\b)", r"\1\2. "),
          ) + _SUBS

@@ -335,6 +335,8 @@ class InstructionInterpreter:
                         raise Refuse("condition", "it states two conditions for one action")
                     clause = Clause(clause.action, asked, False, clause.flip, asked + clause.units)
                     asked = None
+                if scene is not None:
+                    clause = _them_in_scene(clause, scene, self.world)
                 several = _several_at(clause, scene, self.world) if scene is not None else None
                 before, found = found, None
                 if scene is not None:
@@ -353,6 +355,8 @@ class InstructionInterpreter:
                     clause = _there_said(lent, scene, self.world)
                 clause = _the_other(clause, units, self.world)
                 clause = _there(clause, [x for p in parts[:n] for x in p], self.world)
+                if n:
+                    clause = _in_it(clause, parts[n - 1], self.world)
                 tasks = self._tasks(clause)
                 if several is not None:
                     tasks = _found_at(tasks, *several, scene, self.world)
@@ -538,6 +542,26 @@ def _there(clause: Clause, before: list[Unit], world: World) -> Clause:
         raise Refuse("condition", "'there' points at no place: name it")
     at = [Unit("at", "at"), Unit("", places[-1], "ent", places[-1], text=places[-1])]
     return Clause(clause.action, cond[:k] + at + cond[k + 1:], clause.negating, clause.flip, clause.units)
+
+
+def _in_it(clause: Clause, before: list[Unit], world: World) -> Clause:
+    """'Open the dishwasher. Put the mug and the plate in it.': 'in it' in an order that names no
+    place is the one place the order before names (and only where it names one)."""
+    act = clause.action
+    k = next((i for i, x in enumerate(act) if x.kind == "pron" and x.w in ("it", "them") and i and
+              act[i - 1].w in ("in", "into", "inside", "on", "onto")), None)
+    if k is None or world.delivery or any(x.kind == "ent" and x.ent in world.places for x in act) or \
+            clause.condition is not None and any(x.kind == "ent" and x.ent in world.places for x in clause.condition):
+        return clause
+    places = {x.ent for x in before if x.kind == "ent" and x.ent in world.places}
+    if len(places) != 1 or any(x.kind == "ent" and x.ent in world.movables for x in before) or not _orders(before) or \
+            any(x.kind == "w" and x.w in lx.COPULAS for x in before):
+        # (after a scene, "The fridge is open. Put the apple in it and close it.", the scene may be the
+        # condition of both goals or of the one on its thing: refused)
+        return clause
+    place = next(iter(places))
+    return Clause(act[:k] + [Unit("", place, "ent", place, text=place)] + act[k + 1:], clause.condition,
+                  clause.negating, clause.flip, clause.units)
 
 
 def _there_too(clause: Clause, before: list[Unit], world: World) -> Clause:
@@ -984,6 +1008,11 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
     its own, after a statement of where its thing is, has that statement as its condition."""
     if clause.condition is not None or world.delivery:
         return clause
+    mine = _scene_part(clause, scene, world)
+    if mine is not None:  # "There's a book on the desk and a mug on the bed. Put the mug in the sink.": the mug's
+        again = _stated(clause, mine, world)
+        if again is not clause:
+            return again
     kept = words = _scene_words(scene, world)
     said = _state_said(words, world)
     if said is not None and any(x.kind == "ent" and x.ent == said or x.kind == "pron" for x in clause.action) and \
@@ -1016,6 +1045,34 @@ def _stated(clause: Clause, scene: list[Unit], world: World) -> Clause:
             act = act[:k] + [Unit("", thing, "ent", thing, text=words[ents[0]].text)] + act[k + 1:]
         return Clause(act, where, False, clause.flip, clause.units)
     return Clause(clause.action, kept, False, clause.flip, clause.units)
+
+
+def _scene_part(clause: Clause, scene: list[Unit], world: World) -> list[Unit] | None:
+    """Of a scene that says two things joined by 'and' or a comma ('the tv is on and the mug is on
+    the bed'), the one part that names the one thing the order moves (named, not 'it'); None
+    otherwise."""
+    if any(x.kind == "pron" for x in clause.action):
+        return None
+    named = {x.ent for x in clause.action if x.kind == "ent" and x.ent in world.movables}
+    if len(named) != 1:
+        return None
+    parts, cur = [], []
+    for x in scene:
+        if x.w in ("and", ",", ";") or x.kind == "punct":
+            if cur:
+                parts.append(cur)
+            cur = []
+        else:
+            cur.append(x)
+    if cur:
+        parts.append(cur)
+    mine = [p for p in parts if any(x.kind == "ent" and x.ent in named for x in p)]
+    said = [p for p in parts if len([x for x in p if x.kind == "ent"]) >= 2 or any(
+        x.kind == "ent" for x in p) and any(x.kind == "w" and x.w in world.value_words for x in p)]
+    if len(said) < 2 or len(mine) != 1 or mine[0] not in said or \
+            not any(x.kind == "ent" and x.ent in world.places for x in mine[0]):
+        return None  # (each part says a thing and where or how it is: not "the mug and the plate are in the sink")
+    return mine[0] + [Unit(".", ".", "punct")]
 
 
 def _other_of_two(units: list[Unit], world: World) -> list[Unit]:
@@ -1894,8 +1951,8 @@ def _about_me(part: list[Unit], world: World) -> bool:
 
 
 _ME_ASKS = {"request", "order", "orders", "cancelled", "canceled", "changed", "plan", "plans", "mistake", "wrong",
-            "joke", "kidding", "you", "your", "u", "ur", "want", "wants", "need", "needs", "like", "prefer", "rather",
-            "wish", "hate",
+            "joke", "kidding", "you", "your", "u", "ur", "want", "wants", "need", "needs", "prefer", "rather",
+            "wish", "would", "'d", "d",  # ("I like some sound in the house.", "I hate a silent room.": of the writer)
             "please", "should", "must", "mind", "later", "tonight", "tomorrow", "soon", "then", "instead", "it", "them",
             "one", "ones", "everything", "all", "nothing", "anything"}
 _ME_VERBS = {"work", "do", "go", "get", "have", "make", "use", "try", "keep", "stay"}
@@ -1931,7 +1988,8 @@ def _aside_tail(part: list[Unit], world: World) -> list[Unit]:
         end = len(part)
         while end > c + 1 and part[end - 1].kind == "punct":
             end -= 1
-        if _aside(part[c + 1:end], world) or _remark(part[c + 1:end], world, after=True):
+        if _aside(part[c + 1:end], world) or _remark(part[c + 1:end], world, after=True) or \
+                _others_doing(part[c + 1:end], world):
             return head + [x for x in part[end:] if x.w != ","]  # (or a remark: "..., the cat keeps getting in")
     return part
 
@@ -1964,6 +2022,30 @@ def _aside(part: list[Unit], world: World) -> bool:
         return False  # ("they are calling again")
     return ws[0] in ("it", "its", "that", "this", "there", "they") and (ws[0] == "its" or ws[1] in lx.COPULAS) and \
         not any(w in lx.ACTION_VERBS and w not in lx.COPULAS for w in ws[1:])
+
+
+def _others_doing(part: list[Unit], world: World) -> bool:
+    """'..., the cricket's about to start', "..., you're letting all the cold out": after an order,
+    what something of no world does (a subject no list knows, and its verb) or what the reader is
+    doing, naming nothing of the world, with no time, number, condition, negation or ask."""
+    words = [x for x in part if x.kind != "punct"]
+    ws = [x.w for x in words]
+    if len(ws) < 3 or any(x.kind != "w" for x in words) or any(
+            w in _NOT_ASIDE or w in _ASIDE_BLOCKS or w in _OTHERS_BLOCK or w in lx.DANGER or w in lx.NEGATORS or
+            w in lx.COND_MARKERS_FLAT or w in lx.MODALS or w in world.value_words or w in lx.PEOPLE - {"you"} or
+            w in lx.HOUSEHOLD or any(ch.isdigit() for ch in w) for w in ws):
+        return False
+    if ws[0] == "you" and ws[1] in ("are", "is") and ws[2].endswith("ing") and ws[2] not in lx.ACTION_VERBS:
+        return not any(w in lx.ACTION_VERBS and w not in lx.COPULAS for w in ws[3:])  # "you're letting the cold out"
+    return ws[0] in ("the", "my", "our", "his", "her", "their") and not world.is_known(ws[1]) and \
+        ws[2] in ("is", "are", "was", "has", "have", "keeps", "will", "starts", "begins", "comes", "gets")
+
+
+# Words after an order that tie what follows to it: a time, a number, a rule
+_OTHERS_BLOCK = {"at", "by", "in", "on", "from", "for", "minutes", "minute", "hours", "hour", "o'clock", "oclock", "pm",
+                 "am", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven",
+                 "twelve", "half", "quarter", "noon", "midnight", "morning", "evening", "night", "it", "them",
+                 "this", "that", "these", "those", "your"}
 
 
 _OFF_TO_BED = tuple(tuple(p.split()) for p in (
@@ -2360,6 +2442,36 @@ def _in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
     if clause.condition is not None:
         return Clause(clause.action, half, clause.negating, clause.flip, clause.units)
     return Clause(half, None, clause.negating, clause.flip, clause.units)
+
+
+def _them_in_scene(clause: Clause, scene: list[Unit], world: World) -> Clause:
+    """'The washer and the dishwasher are both open. Close them.', '... Switch each of them off.':
+    'them' (or 'both of them', 'each of them', 'all of them', 'them both') in an order that names
+    no thing of its own is the things the scene names (two or more, none of them a place it names
+    after a preposition)."""
+    act = clause.action
+    if clause.condition is not None or world.delivery or any(
+            x.kind == "ent" and (x.ent in world.movables or x.ent in world.states) and not any(
+                y.w in lx.TO_PREPS | lx.AT_PREPS for y in act[max(0, j - 2):j]) for j, x in enumerate(act)):
+        return clause  # (a place it names is no thing of its own: "put them in the dishwasher")
+    k = next((i for i, x in enumerate(act) if x.kind == "pron" and x.w in ("them", "they")), None)
+    if k is None or any(x.kind == "pron" and x.w in ("it", "its") for x in act):
+        return clause
+    things = list(dict.fromkeys(x.ent for j, x in enumerate(scene) if x.kind == "ent" and not any(
+        y.w in lx.TO_PREPS | lx.AT_PREPS | {"from", "out", "of"} for y in scene[max(0, j - 2):j])))
+    if len(things) < 2 or any(x.kind == "cargo" for x in scene):
+        return clause
+    start, end = k, k + 1
+    if start >= 2 and act[start - 1].w == "of" and act[start - 2].w in ("both", "each", "all"):
+        start -= 2  # "each of them"
+    if end < len(act) and act[end].w in ("both", "all"):
+        end += 1  # "them both"
+    listed: list[Unit] = []
+    for e in things:
+        if listed:
+            listed.append(Unit("and", "and"))
+        listed.append(Unit("", e, "ent", e, text=e))
+    return Clause(act[:start] + listed + act[end:], None, clause.negating, clause.flip, clause.units)
 
 
 def _first(half: list[Unit], clause: Clause) -> bool:

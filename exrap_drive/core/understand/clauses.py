@@ -70,7 +70,8 @@ class Clauses:
             raise Refuse("instruction", f"the word {said!r} asks for something a task cannot say")
         lone = next((k for k, x in enumerate(u) if x.w == "both" and k + 1 < len(u) and u[k + 1].is_ent
                      and not any(y.w in ("and", "or", ",", "&") for y in u[k + 2:k + 5])), None)
-        if lone is not None and self.world.movables and u[lone + 1].ent in self.world.movables:
+        if lone is not None and self.world.movables and (u[lone + 1].ent in self.world.movables or
+                                                         u[lone + 1].ent in self.world.states):  # "close both fridges"
             raise Refuse("instruction", f"'both' counts {u[lone + 1].ent}s; this world knows one of each")
         bidding = units[0] is u[0] and u[0].kind == "w" and u[0].w in _BIDDING
         if not polite and (units[-1].w == "?" and not bidding or u[0].w in _QUESTION_STARTS):
@@ -692,7 +693,8 @@ FOUND_BEFORE = {"there", "is", "are", "a", "an", "the", "my", "your", "our", "so
 FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", "lying", "sitting", "left", "there",
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
                   "somewhere", "probably", "around", "out", "back", "it", "you", "find", "see", "spot", "been",
-                  "has", "had"}
+                  "has", "had", "was", "were", "put", "thrown", "dropped", "placed", "tossed", "dumped", "chucked",
+                  "shoved", "stuffed", "stuck", "popped", "got"}  # ("the towel was put in the washer")
 # How long a thing has been where it is, after the place ("on the sofa again", "... all day")
 _SINCE = {"again", "now", "still", "already", "today", "all", "day", "week", "morning", "afternoon", "evening",
           "night", "since", "yesterday", "ages", "awhile", "for", "days", "weeks", "month", "months", "hours", "whole"}

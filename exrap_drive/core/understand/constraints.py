@@ -134,6 +134,10 @@ class Constraints:
                 vals, negated = g.values, g.negated
             can = self.world.settable.get(s, frozenset())
             pick = vals & can
+            if not pick and len(vals) == 1 and vals <= set(_SWITCHED) and _SWITCHED[next(iter(vals))] in can and \
+                    not can & set(_SWITCHED):  # "close the TV" (a learner's words): off
+                vals = frozenset({_SWITCHED[next(iter(vals))]})
+                pick = vals & can
             if not pick:
                 if s in self.world.states and vals & self.world.states[s]:
                     raise Refuse("goal", f"no skill makes {s} {'/'.join(sorted(vals & self.world.states[s]))}: "
@@ -207,6 +211,14 @@ class Constraints:
         # the action's pronouns point at the condition's subjects; one 'it' at one of them, which one
         both = len({s for c in conds for s in c.subjects if s != REF}) > 1 and (  # (not 'the tv or the radio')
             len([c for c in conds if c.kind != "none"]) > 1 or any(c.joint for c in conds))
+        for g in goals:  # "if the fridge is open, put the apple in the microwave and close it": which one?
+            if g.kind == "state" and g.pronoun == "it" and topics:
+                near = [o.place for o in goals[:goals.index(g)] if o.kind == "loc" and o.place not in topics and
+                        (o.place in g.subjects or REF in g.subjects) and
+                        g.values & self.world.settable.get(o.place, frozenset())]
+                other = [t for t in topics if t not in near and g.values & self.world.settable.get(t, frozenset())]
+                if near and other:
+                    raise Refuse("action", f"'it' could be the {other[0]} or the {near[0]}: name the one to act on")
         for g in goals:
             if both and g.pronoun == "it" and REF in g.subjects and g.kind != "delivery":
                 fit = list(dict.fromkeys(r for r in topics if r != g.place and self._can_act(g, r)))
@@ -292,6 +304,9 @@ class Constraints:
                         c.value in self.world.call_values and not c.negated or c.subject in self.world.places):
                     raise Refuse("goal", f"{owner}'s goods wait only while {owner} calls, and the condition is "
                                          f"{c.text()}")
+                if owner is not None and owner == c.subject and (c.negated or c.value not in self.world.call_values):
+                    raise Refuse("goal", f"{owner}'s goods wait only while {owner} calls, and the condition is "
+                                         f"{c.text()}")  # "when green isn't calling, ship its goods to red"
             if c in goal:
                 raise Refuse("goal", f"nothing to do: when {c.text()}, the goal already holds")
             if not goal:
@@ -322,6 +337,10 @@ class Constraints:
         (value,) = pick
         fact = Fact(s, v.state_relation, value)
         return self.flip(fact, "condition") if c.negated else fact
+
+
+# A door's states for a switch's, where a thing is only switched ("open the radio": on)
+_SWITCHED = {"closed": "off"}  # ("open the TV" stays refused: it could be its back)
 
 
 def fight(a: Fact, b: Fact, vocab) -> bool:

@@ -56,6 +56,8 @@ def unnote(text: str, world) -> str:
         text = _ON_CALL_END.sub(", whenever it calls", text)
     text = _ASIDE.sub(lambda m: _aside(m, world), text)
     if world.delivery:
+        for pattern, repl in _CALL_HEAD_SAID:
+            text = pattern.sub(repl, text)
         text = _speaker(text, world)
         text = _form(_call_heading(_CALL_COLON.sub(lambda m: _call_colon(m, world), text), world), world)
     if "\n" in text.strip():
@@ -75,6 +77,24 @@ _CALL_HEAD = re.compile(r"^\s*(?:[A-Za-z]+\s*,?\s+){0,2}?(?:only\s+)?"
                         r"(?:when|whenever|if|each time|every time|as soon as)"
                         r"\s+(?:they|it|each one|one of them|either|the pickup building|the building|the caller)\s+"
                         r"(?:calls?|rings?|phones?)\s*(?::|\n)\s*", re.IGNORECASE)
+# Call headings said in words: "Whenever a building calls, here's where its stuff goes: red to blue,
+# ...", "Green's goods to yellow and blue's to orange, both only when they call.", and a board's line
+# "Red: on call -> purple" (a building that names none reads as no building, and is refused).
+_ROUTE = (r"(?:the )?[a-z]+(?: building)?(?:'s(?: goods| stuff| parcels| boxes| load)?)? (?:go |goes )?to "
+          r"(?:the )?[a-z]+(?: building)?")
+_CALL_HEAD_SAID = (
+    (re.compile(r"^\s*(?:whenever|when|if|once) (?:a|any|each|every|one) (?:building|one|shop|place) "
+                r"(?:calls|rings),?\s*here(?:'s| is) where (?:its|their|the) (?:stuff|goods|parcels|"
+                r"things|boxes|load) (?:goes|go)\s*:\s*",
+                re.IGNORECASE), "when they call: "),
+    (re.compile(r"\b([a-z]+)( building)?\s*:\s*(?:on|upon|at|per|each|every) (?:a |each |every |any )?"
+                r"(?:call|calls|called|calling|request|pickup)\s*(?:-+>|=+>|\u2192)\s*(?:to )?(?:the )?([a-z]+)\b",
+                re.IGNORECASE), r"when \1 calls, take its goods to \3"),  # "Red: on call -> blue"
+    (re.compile(r"^\s*(" + _ROUTE + r"(?:(?:,? and |, )" + _ROUTE + r")+),\s*"
+                r"(?:both|all|each|all of them|both of them)? ?(?:only )?(?:when|whenever|if|once) "
+                r"(?:they|each one|each|it) (?:calls?|rings?)\s*[.!]?\s*$",
+                re.IGNORECASE), r"when they call: \1"),
+)
 _PAIR = re.compile(r"^\s*(?:[-*+\u2022]\s*)?(.+?)\s*(?:-+>|=+>|\u2192|\u21d2|\bto\b)\s*(.+?)\s*$", re.IGNORECASE)
 
 
@@ -137,7 +157,7 @@ def _call_colon(m: re.Match, world) -> str:
 def _building(phrase: str, world) -> str | None:
     """The one building a short phrase names ('red', 'the red building', "red's goods"), or None."""
     units = [x for x in world.mentions(phrase) if x.kind != "punct"]
-    ents = {x.ent for x in units if x.kind in ("ent", "cargo") and (x.ent or x.owner) in world.places}
+    ents = {x.ent for x in units if x.kind == "ent" and x.ent in world.places}
     ents |= {x.owner for x in units if x.kind == "cargo" and x.owner in world.places}
     rest = [x for x in units if not x.is_ent and x.w not in lx.DETERMINERS | {"building", "'s", "goods", "stuff"}]
     return next(iter(ents)) if len(ents) == 1 and not rest else None

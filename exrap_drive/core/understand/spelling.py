@@ -65,8 +65,9 @@ class Speller:
     """Corrections into `known` words; `meaning` groups words that mean the same thing."""
 
     def __init__(self, known: Iterable[str], meaning: dict[str, str] | None = None,
-                 short_targets: Iterable[str] = (), swap_targets: Iterable[str] = ()):
+                 short_targets: Iterable[str] = (), swap_targets: Iterable[str] = (), prefer: Iterable[str] = ()):
         self.known = {w for w in known if w.isalpha()}
+        self.prefer = set(prefer)  # a tie between one of these and words of no such rank goes to it
         self.short_targets = set(short_targets)  # the only words a 3- or 4-letter slip becomes
         self.swap_targets = set(swap_targets) - self.short_targets  # ... and these by a swap only ("mvoe")
         self.meaning = meaning or {}
@@ -101,9 +102,12 @@ class Speller:
             return None
         scored.sort()
         best = scored[0][0]
-        tied = {self.meaning.get(c, c) for d, c in scored if d == best}
+        tied = {self.meaning.get(c, c): c for d, c in scored if d == best}
         if len(tied) > 1:
-            return None
+            ranked = {m: c for m, c in tied.items() if c in self.prefer}
+            if len(ranked) != 1:
+                return None
+            return next(iter(ranked.values()))  # "moove": move, not mauve; "bleck": black, not block
         return scored[0][1]
 
 

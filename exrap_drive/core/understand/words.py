@@ -171,7 +171,8 @@ class World:
         short = {w for key in self._spoken for w in key} | set(self.value_words) | lx.COMMON_WORDS | lx.CARGO_NOUNS | \
             {w for m in lx.COND_MARKERS for w in m} | POLITE_WORDS  # "cna you": can
         verbs = {w for w in lx.ACTION_VERBS if len(w) <= 4}  # "mvoe": a swap only ("cat" is no "cart")
-        self.speller = Speller(self.known, meaning, short, verbs)
+        prefer = {w for key in self._spoken if len(key) == 1 for w in key} | set(self.value_words) | lx.ACTION_VERBS
+        self.speller = Speller(self.known, meaning, short, verbs, prefer)
 
     def observes(self) -> str:
         """What conditions can speak of, for a message."""
@@ -365,6 +366,11 @@ class World:
                     out and out[-1].w in ("to", "from", "at", "till", "until", "for") and (nxt is None or nxt.kind in (
                         "punct", "ent") or nxt.w in ("and", "when", "whenever", "if", "once", "as", "then"))):
                 u = Unit(u.w, u.n, "noplace", None, text=f"{u.w} building")  # "when pink calls", "to pink"
+            elif colour and (nxt is not None and nxt.w in _LISTED and after is not None and (
+                    after.kind == "ent" and after.ent in self.places or after.w in lx.COLOURS) or
+                    len(out) > 1 and out[-1].w in _LISTED and (out[-2].kind == "noplace" or out[-2].kind == "ent" and
+                                                              out[-2].ent in self.places)):
+                u = Unit(u.w, u.n, "noplace", None, text=f"{u.w} building")  # "when pink or green calls"
             if u.kind == "w" and u.w == "off" and out and any(
                     x.kind == "ent" and x.ent in lx.ENTITY_STATE_WORDS for x in out[-4:]) and \
                     out[-1].w in ("goes", "going", "went", "gone", "go"):
@@ -541,10 +547,15 @@ class World:
         return bool(ga & gb)
 
 
+# Words between the names of a list ("pink or green", "red, pink and blue")
+_LISTED = {"or", "and", "&", ",", "/"}
+
+
 def _sound(word: str) -> str:
     """The consonants of a word by their sound ('phone' and 'fone': fn; 'plate' and 'plait': plt)."""
     w = word.lower()
-    for a, b in (("ph", "f"), ("ck", "k"), ("wh", "w"), ("kn", "n"), ("gh", ""), ("qu", "kw"), ("x", "ks")):
+    for a, b in (("ph", "f"), ("ck", "k"), ("wh", "w"), ("kn", "n"), ("gh", ""), ("qu", "kw"), ("x", "ks"),
+                 ("dge", "j"), ("dj", "j"), ("pb", "b")):  # ("fridj": fridge; "cubbard": cupboard)
         w = w.replace(a, b)
     w = "".join("s" if c == "c" and nxt in "eiy" else "k" if c in "cq" else c for c, nxt in zip(w, w[1:] + " "))
     out = ""

@@ -48,11 +48,17 @@ def test_later_limits_refused(request, world, text):
 @pytest.mark.parametrize("text", [
     "after switching off the radio, shut the closet",
     "After you close the cabinet, turn the computer on.",
-    "once you've put the book away, close the fridge",
     "When you turn the tv on, open the closet.",
 ])
 def test_own_step_refused(home, text):
     assert pairs(home, text) is None
+
+
+def test_own_step_said_as_done_is_an_order_before(home):
+    """'once you've put the book away, close the fridge': the writer's step said as done, then the
+    order: two orders in that order (since session 23; a blind set labels them so)."""
+    assert pairs(home, "once you've put the book away, close the fridge") == [
+        ("book not on bookshelf", "book on bookshelf"), ("fridge is open", "fridge is closed")]
 
 
 @pytest.mark.parametrize("text,want", [

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pytest
 
+from exrap_drive.errors import GroundingError
 from tests.core.instruction_set import pairs
 
 
@@ -144,7 +145,6 @@ def test_household_chatter_refused(home, text):
 
 
 @pytest.mark.parametrize("text,want", [
-    ("when orange stops calling, take their goods to black", [("orange is calling", None)]),
     ("Unit three, be advised: whenever purple calls, run their load to white. Over.",
      [("purple is calling", "goods_purple at white")]),
     ("Van one, standing instruction: on any call from green, their cargo goes to red. Copy?",
@@ -168,11 +168,15 @@ def test_household_chatter_refused(home, text):
      [("white is calling", "goods_white at red")]),
 ])
 def test_delivery_chatter(drive, text, want):
-    got = pairs(drive, text)
-    if want[0][1] is None:  # "stops calling": the idle state, never the call
-        assert got is not None and got[0][0] == "orange is idle"
-    else:
-        assert got == want
+    assert pairs(drive, text) == want
+
+
+def test_a_stopped_call_is_never_a_call(drive):
+    """'when orange stops calling, take their goods to black': the idle state, never the call; and a
+    building's own goods wait only while it calls, so the order is refused (since session 23)."""
+    with pytest.raises(GroundingError) as err:
+        drive.parse("when orange stops calling, take their goods to black")
+    assert "orange is idle" in str(err.value) and "orange's goods wait only while orange calls" in str(err.value)
 
 
 @pytest.mark.parametrize("text", [
