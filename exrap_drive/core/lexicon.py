@@ -1292,7 +1292,10 @@ _SUBS = ((r"\b(" + _C + r")( building| one| place| shop| store| office)? (?:ligh
 _PAST = {"put": "put", "closed": "close", "opened": "open", "shut": "shut", "turned": "turn", "switched": "switch",
          "taken": "take", "moved": "move", "placed": "place", "brought": "bring", "popped": "pop", "stuck": "stick"}
 _STEP = r"(?:close|open|shut|turn|switch|put|take|move|bring|pop|stick|place|load|start|boot|kill)"
-_SUBS = ((r"(^|[.!?]\s*)(?:and )?(?:after that|after this|once that's done|once that is done|when that's done|"
+_SUBS = ((r"(?<=[a-z0-9])(?:\s*[,;]\s*(?:and )?|\s+and )(?:after that|after this|afterwards|afterward|next)\s*,?\s+"
+          r"(?=(?:please )?" + _STEP + r"\b)",
+          ", then "),  # ("put the plate away, after that put the paper on the bed": two orders)
+         (r"(^|[.!?]\s*)(?:and )?(?:after that|after this|once that's done|once that is done|when that's done|"
           r"when you're done|when you are done|finally|lastly|last of all|last but not least|to finish)\s*,?\s*"
           r"(?=" + _STEP + r"\b)", r"\1then "),
          (r"\b(" + _STEP + r"\b[^.!?;,]*?),? before you (?=" + _STEP + r"\b)", r"\1, then "),
@@ -1489,4 +1492,89 @@ _SUBS = ((r"(^|[.!?]\s*)(?:and )?so (?:does|do|should|must|is|are) (the [a-z]+(?
           r"(?=[.!]|$)", r"\1and \2 too"),
          (r"(^|[.!?]\s*)((?:and )?(?:the|my) [a-z]+(?: [a-z]+)? (?:as well|too|also))\s*,\s*(?=(?:and |then |and then )"
           r"(?:close|open|shut|turn|switch|put|take|move|bring|pop|stick)\b)", r"\1\2. "),
+         ) + _SUBS
+
+# Session 23: "the mug on the desk and the plate on the bed, both in the sink" (where each is, then one
+# place for both), "if it's not the case that the tv is on" (the state, negated).
+_SUBS = ((r"(^|[.!?]\s*)(?:the |my )([a-z]+) (on|in) (?:the |my )([a-z]+(?: [a-z]+)?),? and (?:the |my )([a-z]+) "
+          r"(on|in) "
+          r"(?:the |my )([a-z]+(?: [a-z]+)?),\s*(?:please )?(?:put |pop |stick )?(?:them both|both of them|both|them|"
+          r"the pair of them)\s+((?:back )?(?:in|into|on|onto|inside|to) (?:the |my )?[a-z]+(?: [a-z]+)?)",
+          r"\1the \2 \3 the \4 goes \8. the \5 \6 the \7 goes \8"),
+         (r"\b(?:it's|it is|its) not (?:the case|true) that (the [a-z]+(?: [a-z]+)?) (is|are) ", r"\1 \2 not "),
+         ) + _SUBS
+
+# Session 23, a second round of blind sets: "Close everything that's open: the fridge, ..." (the list
+# says which; the state said of them is the one to undo), a note's label ("Carer note 14/3:"), "quick
+# list for you:", "turn off and close the microwave" (two verbs, one thing), "are needed at black",
+# "I'd appreciate it if white's goods got taken to purple", "to green and not to blue", "That's the
+# whole job.", ", and take green's to purple when green calls" (an order with its own condition after).
+_SUBS = ((r"\b(?:everything|all|anything|whatever|the things|the ones|all the things)(?: that(?:'s| is| are|'ve "
+          r"been| have "
+          r"been| has been)| which (?:is|are))? (?:been )?(?:left )?(?:open|on|off|closed|shut|running)\s*:", "these:"),
+         (r"(^|[.!?\n]\s*)(?:[a-z]+ )?(?:note|notes|handover|memo)(?: \d{1,2}[/.-]\d{1,2}(?:[/.-]\d{2,4})?)?\s*:\s*",
+          r"\1"),
+         (r"(^|[.!?\n,]\s*)(?:a |here's a |here is a )?(?:quick |short |little )?(?:list|to-?do list|jobs|chores)"
+          r"(?: for you| for today| for the robot)?\s*:", r"\1"),
+         (r"(^|[.!?,;]\s*|\b(?:please|pls|just|then|you|and) )(turn|switch) (off|on) and (close|shut|open) "
+          r"(the [a-z]+(?: [a-z]+)?)", r"\1\2 \3 \5 and \4 it"),  # (an order's start: not "it is open and turn ...")
+         (r"(^|[.!?,;]\s*|\b(?:please|pls|just|then|you|and) )(close|shut|open) and (turn|switch) (off|on) "
+          r"(the [a-z]+(?: [a-z]+)?)", r"\1\2 \5 and \3 it \4"),
+         (r"\b(?:are|is) (?:needed|wanted|required|expected|due) (?:at|over at|in) ", "go to "),
+         (r"\b(?:got|get|gets) (?:taken|sent|delivered|brought|moved|shipped|dropped|carried) (?:over )?to\b", "go to"),
+         (r"(\bto (?:the )?(?:" + _C + r")(?: building)?)\s*,?\s*(?:and |but )?not (?:to|at) (?:the )?(?:" + _C +
+          r")(?: building)?\b", r"\1"),
+         (r"(?:[.!]\s*|\s+)(?:that's|that is|thats) the (?:whole|entire) (?:job|thing|lot|deal)\s*[.!]*\s*$", "."),
+         (r",\s*and\s+(?=(?:take|bring|deliver|haul|carry|run|drive|ship|send|move)\b[^.!?;,]*\b(?:when|whenever|"
+          r"if|once)"
+          r"\b)", ". "),
+         ) + _SUBS
+
+# Session 23, a second round of blind sets, more: whom an order is for ("for grandad", "for Dad"),
+# "Dad's phone" (the phone), "Yes, the cabinet." before the order it answers for, a rule's ordinal
+# ("Second, when red calls, ..."), ", same as last week", "the goods are for the purple shop", ", but
+# if blue calls, ..." (a rule of its own), "instead of orange" after the place said.
+_FAMILY = (r"(?:grandad|granddad|grandpa|grandma|granny|gran|nan|nana|mum|mom|mummy|dad|daddy|mother|father|the kids|"
+           r"the children|the grandchildren|the grandkids|the baby|my (?:wife|husband|son|daughter|partner))")
+_SUBS = ((r"\s+for (?:my |your |our )?" + _FAMILY + r"(?=\s*(?:[,.!?]|$|pls\b|please\b|thanks\b|ta\b))", ""),
+         (r"\b" + _FAMILY + r"'s (phone|mobile|mug|cup|book|towel|plate|apple|remote|paper|newspaper|laptop|computer|"
+          r"radio|tv|telly)\b", r"the \1"),
+         (r"^\s*(?:yes|yeah|yep|yup)\s*,?\s*(?:the |my )?[a-z]+(?: [a-z]+)?\s*[.!]\s+(?=(?:please |pls )?(?:put|"
+          r"take|turn|"
+          r"switch|close|open|shut|move|bring|pop|stick)\b)", ""),
+         (r"(^|[.!?]\s*)(?:first(?:ly)?|second(?:ly)?|third(?:ly)?|fourth(?:ly)?|next|and finally|finally|"
+          r"lastly)\s*,\s*"
+          r"(?=(?:when|whenever|if|once|should)\b)", r"\1"),
+         (r"\s*,\s*(?:same as|just like|like) (?:last week|last time|before|usual|always|ever|yesterday|normal)\b",
+          ""),
+         (r"\b(goods|stuff|parcels|boxes|load|things|deliveries|packages)(?: are| is) for (?:the )?"
+          r"(?=(?:" + _C + r")\b)",
+          r"\1 go to "),
+         (r",\s*but\s+(?=(?:if|when|whenever|once) (?:the )?(?:" + _C + r")\b)", ". "),
+         (r"(\bto (?:the )?(?:" + _C + r")(?: building)?)\s*,?\s*instead of (?:the )?(?:" + _C + r")(?: building)?\b",
+          r"\1"),
+         ) + _SUBS
+
+# Session 23: "Change of plan:" before the rule that replaces an old one, "The purple lot want their
+# stuff at yellow".
+_SUBS = ((r"(^|[.!?]\s*)(?:a )?(?:change of plan|new plan|update|small change|quick change)s?\s*[:!,-]\s*"
+          r"(?=(?:when|whenever|if|once|from now on)\b)", r"\1"),  # (before a bare order it is a correction)
+         (r"\b(?:the )?(" + _C + r")(?: lot| people| folks| shop| building| guys)? (?:want|wants|need|needs|would like|"
+          r"'d like) (?:their|its) (?:stuff|goods|parcels|boxes|things|deliveries) (?:at|to|taken to|sent to|"
+          r"delivered to|"
+          r"over at|dropped at|dropped off at) ", r"\1's goods go to "),
+         ) + _SUBS
+
+# Session 23: "can u" (a text's "you").
+_SUBS = ((r"\b(can|could|would|will|do|did|are|have|would|thank) u\b", r"\1 you"),
+         ) + _SUBS
+
+# Session 23: where the writer goes, before the order ("I'm heading up to bed, so could you ..."), and
+# who writes from a house number ("it's Pat from number 4").
+_SUBS = ((r"(^|[.!?]\s*)(?:i'm|im|i am|we're|we are) (?:going|off|heading)(?: up| out)? (?:to bed|to sleep|upstairs|"
+          r"to work|home)\s*,?\s*(?:so\s*,?\s*)?"
+          r"(?=(?:could|can|would|will|please|pls|turn|switch|close|open|put|take)\b)",
+          r"\1"),
+         (r"((?:^|[.!?]\s*)(?:hi|hello|hey|hiya)\s*,?\s*)(?:this is|it is|it's|its) [a-z]+ (?:from|at) (?:number|no\.?|"
+          r"flat|house) \d+\s*[.,!]\s+(?=\S)", r"\1"),
          ) + _SUBS

@@ -27,7 +27,7 @@ OTHER_NETWORKS = {"drive-custom": ("cyan", "magenta", "brown", "pink", "teal"),
 SPLITS = ("tune", "test", "new", "held26", "held27", "held28", "held29", "held30", "held31", "held32", "held33",
           "held34", "held35", "held36", "held37", "held38", "held39", "held40", "held41", "held42", "held43", "held44",
           "held45", "held46", "held47", "held48", "held49", "held50", "held51", "held52", "held53", "held54",
-          "held55", "held56", "held57", "held58", "held59")
+          "held55", "held56", "held57", "held58", "held59", "held60", "held61")
 # the second: issue 22's set (split "new"); the third: 150 sentences written blind after those
 # changes and scored once before any further change (split "held26")
 FILES = ("instructions.jsonl", "instructions_new.jsonl", "instructions_held26.jsonl", "instructions_held27.jsonl",
@@ -41,7 +41,8 @@ FILES = ("instructions.jsonl", "instructions_new.jsonl", "instructions_held26.js
          "instructions_held49.jsonl", "instructions_held50.jsonl", "instructions_held51.jsonl",
          "instructions_held52.jsonl", "instructions_held53.jsonl", "instructions_held54.jsonl",
          "instructions_held55.jsonl", "instructions_held56.jsonl", "instructions_held57.jsonl",
-         "instructions_held58.jsonl", "instructions_held59.jsonl")
+         "instructions_held58.jsonl", "instructions_held59.jsonl", "instructions_held60.jsonl",
+         "instructions_held61.jsonl")
 
 
 def load(split: str = "all") -> list[dict]:

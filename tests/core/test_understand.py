@@ -547,3 +547,25 @@ def test_a_fifteenth_sealed_blind_set_reads_without_a_silent_misread(interps):
     ones (an alarm clock that rings is on; the buildings' tasks in the world's order); three rows
     that repeat earlier sets removed (147/147 after)."""
     _blind("held59", 147, interps, 0.99)
+
+
+@pytest.mark.slow
+def test_a_sixteenth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 rows of the exam a careful reviewer would set (synonyms, misspellings, politeness,
+    passives, ellipsis, pronouns, two goals on one thing, where a thing is, several orders; refusals
+    with one clear cause each), 45 to refuse, written blind in session 23 after its first rules and
+    scored once on them (36f5bc3): 134/150 (89.3%) with one silent misread ('Close everything that's
+    open: the fridge, ...' read as opening them), the same count as at the session start (0c2d494);
+    eight rows that repeat earlier sets removed (126/142 on first sight, 133/142 after)."""
+    _blind("held60", 142, interps, 0.93)
+
+
+@pytest.mark.slow
+def test_a_seventeenth_sealed_blind_set_reads_without_a_silent_misread(interps):
+    """150 messages of a month in a retired couple's flat (their children, a carer's shift notes, a
+    grandchild, a neighbour) and a market-town courier (its owner, shopkeepers, an accountant who
+    writes formally), 46 to refuse, written blind in session 23 and scored once at 36f5bc3: 122/150
+    (81.3%) with one silent misread (a carer's note 'towel left in sink.' lost as the condition),
+    121/150 at the session start; three rows that repeat earlier sets removed (119/147 on first sight,
+    131/147 after)."""
+    _blind("held61", 147, interps, 0.89)

@@ -694,7 +694,8 @@ FOUND_BETWEEN = {"is", "are", "'s", "still", "again", "now", "already", "just", 
                   "over", "the", "a", "my", "your", "on", "in", "inside", "onto", "into", "at", "under", "up",
                   "somewhere", "probably", "around", "out", "back", "it", "you", "find", "see", "spot", "been",
                   "has", "had", "was", "were", "put", "thrown", "dropped", "placed", "tossed", "dumped", "chucked",
-                  "shoved", "stuffed", "stuck", "popped", "got"}  # ("the towel was put in the washer")
+                  "shoved", "stuffed", "stuck", "popped", "got", "somehow", "ended", "wound", "gone"}
+# (the passive of a put, "the towel was put in the washer", says where a thing is)
 # How long a thing has been where it is, after the place ("on the sofa again", "... all day")
 _SINCE = {"again", "now", "still", "already", "today", "all", "day", "week", "morning", "afternoon", "evening",
           "night", "since", "yesterday", "ages", "awhile", "for", "days", "weeks", "month", "months", "hours", "whole"}

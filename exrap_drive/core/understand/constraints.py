@@ -149,6 +149,15 @@ class Constraints:
                 groups = {self.world.vocab.group_of(x) for x in pick}
                 if len(groups) == 1:
                     raise Refuse("goal", f"it asks for {s} to be {' and '.join(sorted(pick))} at once")
+                by_group = {self.world.vocab.group_of(x): x for x in pick}
+                if len(by_group) == len(pick):  # "the microwave should be switched off and shut": one of each
+                    said = g.words.split()
+                    at = {x: next((k for k, w in enumerate(said) if x in self.world.value_words.get(w, ())), len(said))
+                          for x in pick}
+                    for value in sorted(pick, key=lambda x: (at[x], x)):  # in the order they are said
+                        fact = Fact(s, v.state_relation, value)
+                        out.append((s, self.flip(fact, "goal") if negated else fact))
+                    continue
                 raise Refuse("goal", f"it is unclear which state of {s} to set ({', '.join(sorted(pick))})")
             (value,) = pick
             fact = Fact(s, v.state_relation, value)

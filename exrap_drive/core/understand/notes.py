@@ -121,10 +121,12 @@ def _speaker(text: str, world) -> str:
                 after == "here" and at == 0):  # "Green here."
             return text  # "This is Jack White.", "the green team": a person or a team, no building
         rest = text[end:]
-        if not re.search(r"\b(?:we|us|our|ours)\b", rest, re.IGNORECASE):
+        if not re.search(r"\b(?:we|us|our|ours|my|mine)\b|\bI (?:call|ring|phone|buzz)\b", rest, re.IGNORECASE):
             return text
         home = next(iter(named))
-        rest = re.sub(r"\b(?:our|ours)\b", f"{home}'s", rest, flags=re.IGNORECASE)
+        rest = re.sub(r"\bI (call|ring|phone|buzz)\b", lambda m: f"{home} {m.group(1)}s", rest, flags=re.IGNORECASE)
+        rest = re.sub(r"\b(?:our|ours|my|mine)\b", f"{home}'s", rest, flags=re.IGNORECASE)  # ("When I ring, take
+        # my boxes ...": the writer speaks for the building)
         rest = re.sub(r"\b(?:we|us)\b", home, rest, flags=re.IGNORECASE)
         return text[:start] + rest
     return text
@@ -134,6 +136,8 @@ _PLACE_NOUNS = {"building", "one", "place", "site", "depot", "shop", "store", "o
                 "premises", "unit"}
 _INTRO = re.compile(r"^\W*(?:(?:hi|hello|hey|hiya|morning|good morning|good afternoon|dear \w+)\W+)?(?:"
                     r"this is|it's|its|it is|i am|i'm|we are|we're|greetings from|[a-z]+ (?:from|at) [a-z ]+ here|"
+                    r"[a-z]+ (?:from|at) the [a-z]+ (?:shop|building|store|office|bakery)(?: again)?(?=[.!])|"
+                    r"i (?:write|am writing|'m writing) on behalf of|"
                     r"(?:the )?[a-z]+(?: building| shop| store| office)? here)\b",
                     re.IGNORECASE)
 _ASKS = re.compile(r"\b(?:calls?|calling|called|rings?|phones?|when|whenever|if|once|take|bring|deliver|drop|"
@@ -325,11 +329,19 @@ _BANS = {"never", "not", "no", "do", "dont", "don", "t", "avoid", "allowed", "fo
 def _heading(line: str, world) -> bool:
     ws = lx.words(line)
     units = world.mentions(line)
+    if len(ws) in (4, 5) and ws[0] in _LIST_NOUNS and ws[1] == "for" and not set(ws) & _WHEN_WORDS:
+        ws = ws[:1]  # "Rules for the shift:", "Jobs for the van:" (not "Jobs for Saturday:": a time)
     return 0 < len(ws) <= 3 and not any(x.kind in ("cargo", "pron") or x.kind == "ent" and (
         x.ent in world.states or x.ent in world.movables or x.ent in world.places) for x in units) and \
         not any(w in lx.COND_MARKERS_FLAT or w in lx.ACTION_VERBS - {"do"} or w in lx.DANGER or w in lx.NEGATORS
                 or w in _VERDICTS for w in ws) and \
         not any(c.isdigit() for c in line)  # "To do:", "Kitchen:" (not "Evening:", "Mondays:")
+
+
+# Nouns that head a list ("Rules for the shift:"), and words of a time that such a heading may set
+_LIST_NOUNS = {"rules", "routes", "jobs", "runs", "instructions", "tasks", "orders", "notes"}
+_WHEN_WORDS = {"today", "tonight", "tomorrow", "morning", "afternoon", "evening", "night", "weekend", "week", "later",
+               "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday", "now", "soon", "next"}
 
 
 def _arrows(text: str, world) -> str:

@@ -678,7 +678,8 @@ _NOUNS = (lx.CARGO_NOUNS | lx.SERVICE_NOUNS | lx.PLACE_NOUNS | {"case", "cover",
        "collecting", "collection", "visit", "service", "delivery"}
 _NOT_NOUNS = {"somewhere", "anywhere", "everywhere", "nowhere", "elsewhere", "around", "about", "lately",
               "though", "also", "here", "there", "again", "instead", "anyway", "meanwhile", "then", "still",
-              "yet", "already", "together", "alone", "ever", "once", "twice", "often", "soon", "afterwards"}
+              "yet", "already", "together", "alone", "ever", "once", "twice", "often", "soon", "afterwards",
+              "somehow", "apparently", "obviously", "clearly", "probably", "definitely", "actually"}
 _PHRASE_END = (lx.COPULAS | lx.TO_PREPS | lx.AT_PREPS | {"and", "or", "off", "from", "when", "whenever", "if",
                                                          "once", "out", "of", "should", "must", "needs", "need",
                                                          "has", "have", "goes", "go", "back", "away"})
