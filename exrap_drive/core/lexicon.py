@@ -1021,7 +1021,7 @@ _SUBS = ((r"\bupon receipt of\b", "upon"),
          ) + _SUBS
 
 
-def _run_on(m: re.Match) -> str:
+def _scene_run_on(m: re.Match) -> str:
     """A stop between a statement of where a thing is and the order after it, said with none ("the
     remote is on the bed again put it back"); not inside a condition ("if the mug is on the desk put
     it ...")."""
@@ -1036,7 +1036,7 @@ def _run_on(m: re.Match) -> str:
 _SUBS = ((r"(\b(?:is|are|'s) (?:on|in|inside|under) (?:the|my|your|our) \w+(?: \w+)?(?: again| now| still| today)?)"
           r"\s+(?=(?:please |pls |can you |could you )?(?:put|take|move|bring|pop|stick|chuck|get|turn|switch|close|"
           r"open|"
-          r"shut)\b)", _run_on),
+          r"shut)\b)", _scene_run_on),
          (r"\b(again|now|still|today)\s+(?=i (?:keep|always|can't|cannot|never|just|hate)\b)", r"\1. "),
          (r"\b(i keep (?:losing|forgetting|moving|misplacing|dropping) (?:it|them))\s+(?=(?:put|take|move|bring|pop|"
           r"stick)\b)", r"\1. "),
@@ -1566,7 +1566,7 @@ _SUBS = ((r"(^|[.!?]\s*)(?:a )?(?:change of plan|new plan|update|small change|qu
          ) + _SUBS
 
 # Session 23: "can u" (a text's "you").
-_SUBS = ((r"\b(can|could|would|will|do|did|are|have|would|thank) u\b", r"\1 you"),
+_SUBS = ((r"\b(can|could|would|will|do|did|are|have|thank) u\b", r"\1 you"),
          ) + _SUBS
 
 # Session 23: where the writer goes, before the order ("I'm heading up to bed, so could you ..."), and
